@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages rotorlab needs to build, test and render.
+# Used by the README's two commands and by .ci/run. Safe to run again.
+set -euo pipefail
+PACKAGES=(
+  build-essential cmake pkg-config
+  libeigen3-dev            # linear algebra (sim/)
+  libyaml-cpp-dev          # scene files
+  libgtest-dev             # tests
+  libassimp-dev            # mesh loading (render/)
+  libosmesa6-dev           # off-screen OpenGL on the CPU (default backend)
+  libegl-dev libegl-mesa0 libgl-dev mesa-common-dev  # EGL backend and GL headers
+  python3-glad             # generates the OpenGL 3.3 core function loader at build time
+  libpng-dev               # PNG frames
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 (libx264 inside libavcodec)
+  libfreetype-dev fonts-dejavu-core  # HUD text
+  libplplot-dev plplot-driver-cairo  # plots
+)
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,31 @@
+#pragma once
+// CameraRig: where the camera is at each frame time, for every camera mode of RenderSettings.
+// World is z-up. Matrices follow OpenGL conventions (right-handed view, clip z in [-1, 1]).
+#include <Eigen/Core>
+
+#include "render/render_settings.h"
+#include "render/trajectory_sampler.h"
+
+namespace rotorlab {
+
+struct CameraPose {
+  Eigen::Vector3d eye_m = Eigen::Vector3d(-4, -6, 3);
+  Eigen::Vector3d target_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  double fov_deg = 45.0;              // vertical field of view (perspective)
+  bool orthographic = false;          // top and side views
+  double ortho_half_height_m = 5.0;   // half the visible height (orthographic)
+};
+
+class CameraRig {
+ public:
+  CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory);
+  // Camera at frame time t_s. Follow and chase are smoothed, so call with increasing t_s for a video;
+  // a single still is computed as if the video had played up to t_s.
+  CameraPose at(double t_s) const;
+};
+
+Eigen::Matrix4f view_matrix(const CameraPose& pose);
+Eigen::Matrix4f projection_matrix(const CameraPose& pose, double aspect, double near_m, double far_m);
+
+}  // namespace rotorlab

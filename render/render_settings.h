@@ -1,0 +1,77 @@
+#pragma once
+// RenderSettings: the scene's `render:` section plus command-line overrides.
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/yaml_fields.h"
+
+namespace rotorlab {
+
+enum class GlBackendKind { kOsmesa, kEgl };
+enum class CameraMode { kAuto, kFixed, kFollow, kOrbit, kChase, kTop, kSide };
+
+struct CameraSettings {
+  CameraMode mode = CameraMode::kAuto;          // auto: frame the whole flight
+  Eigen::Vector3d position_m{-4.0, -6.0, 3.0};  // fixed
+  Eigen::Vector3d target_m{0.0, 0.0, 1.0};      // fixed
+  double fov_deg = 45.0;
+  double distance_m = 4.0;                      // follow, orbit, chase
+  double orbit_period_s = 20.0;
+  double height_m = 1.5;                        // follow/chase elevation above the airframe
+};
+
+// A world object from the scene: walls, boxes, obstacles.
+struct WorldObject {
+  std::string shape = "box";                    // box | mesh
+  std::string mesh_file;                        // shape: mesh (path relative to the scene file)
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size_m{1.0, 1.0, 1.0};         // box extents
+  Eigen::Vector3d roll_pitch_yaw_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3d color_rgb{0.7, 0.7, 0.7};
+};
+
+// A mesh part attached to the airframe body, optionally through a chain of named joints.
+struct PartSettings {
+  std::string name;
+  std::string mesh_file;                        // any format assimp reads; relative to the scene file
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();        // in the parent frame
+  Eigen::Vector3d roll_pitch_yaw_rad = Eigen::Vector3d::Zero();
+  double scale = 1.0;
+  Eigen::Vector3d color_rgb{0.8, 0.8, 0.8};
+  std::string parent;                           // "" = body, or another part's name
+  std::string joint_column;                     // CSV column with the joint angle in rad ("" = fixed)
+  Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitY();      // joint rotation axis in the part frame
+};
+
+struct RenderSettings {
+  // Output
+  int width_px = 1280;
+  int height_px = 720;
+  double fps = 30.0;
+  double playback_speed = 1.0;                  // 2 = time-lapse x2, 0.5 = slow motion
+  double start_s = std::numeric_limits<double>::quiet_NaN();  // NaN: trajectory start
+  double end_s = std::numeric_limits<double>::quiet_NaN();    // NaN: trajectory end
+  int crf = 23;
+  std::string x264_preset = "veryfast";
+  GlBackendKind backend = GlBackendKind::kOsmesa;
+  // Look
+  int msaa_samples = 4;
+  bool shadows = true;
+  bool hud = true;
+  std::string title;                            // HUD title ("" = scene file name)
+  bool trail = true;
+  bool reference_path = true;
+  bool body_axes = false;
+  CameraSettings camera;
+  std::vector<WorldObject> world;
+  std::vector<PartSettings> parts;
+  bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe
+  std::string scene_dir;                        // for resolving relative mesh paths
+};
+
+// Reads the `render:` section (absent section: defaults). Errors are InputError with file:line.
+RenderSettings parse_render_settings(const YamlSection& render_section, const std::string& scene_dir);
+
+}  // namespace rotorlab

@@ -1,0 +1,6 @@
+# rotorlab_sim: the multirotor model as blocks (see README "Blocks").
+file(GLOB ROTORLAB_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(rotorlab_sim STATIC ${ROTORLAB_SIM_SOURCES})
+target_include_directories(rotorlab_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorlab_sim PRIVATE ${ROTORLAB_WARNINGS})
+target_link_libraries(rotorlab_sim PUBLIC Eigen3::Eigen yaml-cpp)
