@@ -1,0 +1,7 @@
+# rotorlab_plot: scopes — state plots with PLplot (cairo drivers), video panels, step-response analysis.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+file(GLOB ROTORLAB_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(rotorlab_plot STATIC ${ROTORLAB_PLOT_SOURCES})
+target_include_directories(rotorlab_plot PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorlab_plot PRIVATE ${ROTORLAB_WARNINGS})
+target_link_libraries(rotorlab_plot PUBLIC rotorlab_render rotorlab_sim PRIVATE PkgConfig::PLPLOT)

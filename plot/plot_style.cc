@@ -1,0 +1,1 @@
+// (placeholder translation unit so the library exists before its first block lands)
