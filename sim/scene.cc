@@ -1,0 +1,322 @@
+#include "sim/scene.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/input_error.h"
+
+// Scene loader: every section is read through YamlSection so that each message names
+// "FILE:LINE: field 'a.b'" and what is allowed. Values are validated here, once, so the blocks
+// (mixer, motors, dynamics, controller) can assume a physical airframe and a consistent time grid.
+namespace rotorlab {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+
+// Defaults: the AscTec Hummingbird as parameterised in RotorPy (Folk et al. 2023,
+// rotorpy/vehicles/hummingbird_params.py). scenes/default.yaml repeats them with the source.
+constexpr double kDefaultMassKg = 0.5;
+constexpr double kDefaultIxx = 3.65e-3, kDefaultIyy = 3.68e-3, kDefaultIzz = 7.03e-3;  // kg m^2
+constexpr double kDefaultArmLengthM = 0.17;
+constexpr double kDefaultThrustFactor = 5.57e-6;  // C_T, N/(rad/s)^2
+constexpr double kDefaultDragFactor = 1.36e-7;    // C_D, N m/(rad/s)^2
+constexpr double kDefaultMinSpeed = 0.0;          // rad/s
+constexpr double kDefaultMaxSpeed = 1500.0;       // rad/s
+constexpr double kDefaultMotorTau = 0.005;        // s
+constexpr double kDefaultGravity = 9.81;          // m/s^2
+constexpr double kDefaultPropRadius = 0.10;       // m (5" props on a 0.17 m arm, RotorPy's rotor_radius)
+
+std::string fmt(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+// Optional section: present -> the child, absent -> an empty section that still names the file.
+YamlSection section_or_empty(const YamlSection& root, const std::string& key) {
+  if (root.has(key)) return root.child(key);
+  return YamlSection(YAML::Node(), root.file(), key);
+}
+
+double non_negative(const YamlSection& s, const std::string& key, double fallback) {
+  const double value = s.number(key, fallback);
+  if (value < 0.0) s.fail(key, "must be >= 0, got " + fmt(value));
+  return value;
+}
+
+// An angle (or angle vector) given in radians under `key` or in degrees under `key_deg`, not both.
+bool has_angle(const YamlSection& s, const std::string& key, const std::string& key_deg) {
+  if (s.has(key) && s.has(key_deg)) {
+    s.fail(key_deg, "give either '" + key + "' (rad) or '" + key_deg + "' (degrees), not both");
+  }
+  return s.has(key) || s.has(key_deg);
+}
+
+double angle(const YamlSection& s, const std::string& key, const std::string& key_deg, double fallback) {
+  if (!has_angle(s, key, key_deg)) return fallback;
+  return s.has(key) ? s.number(key) : s.number(key_deg) * kDegToRad;
+}
+
+Eigen::Vector3d angles3(const YamlSection& s, const std::string& key, const std::string& key_deg) {
+  if (!has_angle(s, key, key_deg)) return Eigen::Vector3d::Zero();
+  return s.has(key) ? s.vec3(key) : Eigen::Vector3d(s.vec3(key_deg) * kDegToRad);
+}
+
+// ---- airframe ---------------------------------------------------------------------------------
+
+// inertia_kg_m2: [Ixx, Iyy, Izz] (principal axes = body axes) or a full 3x3 list of lists.
+Eigen::Matrix3d read_inertia(const YamlSection& s) {
+  const std::string key = "inertia_kg_m2";
+  if (!s.has(key)) return Eigen::Vector3d(kDefaultIxx, kDefaultIyy, kDefaultIzz).asDiagonal();
+  const YamlSection m = s.child(key);
+  const std::string allowed = "expected [Ixx, Iyy, Izz] or a 3x3 list of lists [[Ixx, Ixy, Ixz], [..], [..]] in kg m^2";
+  if (!m.node().IsSequence() || m.node().size() == 0) s.fail(key, allowed);
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  if (!m.node()[0].IsSequence()) {
+    const std::vector<double> d = s.numbers(key);
+    if (d.size() != 3) s.fail(key, allowed + ", got " + std::to_string(d.size()) + " numbers");
+    inertia = Eigen::Vector3d(d[0], d[1], d[2]).asDiagonal();
+  } else {
+    if (m.node().size() != 3) s.fail(key, allowed);
+    for (int i = 0; i < 3; ++i) {
+      const YAML::Node row = m.node()[static_cast<size_t>(i)];
+      if (!row.IsSequence() || row.size() != 3) s.fail(key, allowed);
+      for (int j = 0; j < 3; ++j) {
+        double v = 0.0;
+        const YAML::Node cell = row[static_cast<size_t>(j)];
+        if (!cell.IsScalar() || !YAML::convert<double>::decode(cell, v) || !std::isfinite(v)) {
+          s.fail(key, allowed + "; row " + std::to_string(i + 1) + " has a non-number");
+        }
+        inertia(i, j) = v;
+      }
+    }
+  }
+  const double scale = inertia.cwiseAbs().maxCoeff();
+  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
+    s.fail(key, "must be symmetric (Ixy = Iyx, ...); allowed: a symmetric positive definite matrix");
+  }
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues().minCoeff();
+  if (!(smallest > 0.0)) {
+    s.fail(key, "is not positive definite (smallest principal moment " + fmt(smallest) +
+                    " kg m^2); allowed: a symmetric positive definite matrix (all Ixx, Iyy, Izz > 0)");
+  }
+  return inertia;
+}
+
+Spin read_spin(const YamlSection& s) {
+  return s.choice("spin", {"cw", "ccw"}, "") == "cw" ? Spin::kCW : Spin::kCCW;
+}
+
+// Custom rotor list: {position_m, axis, spin, thrust_factor, drag_factor, propeller_radius_m}.
+std::vector<Rotor> read_custom_rotors(const YamlSection& airframe, const RotorDefaults& d) {
+  if (!airframe.has("rotors")) airframe.fail("rotors", "is required with preset 'custom' (a list of rotors)");
+  std::vector<Rotor> rotors;
+  for (const YamlSection& r : airframe.items("rotors")) {
+    r.check_keys({"position_m", "axis", "spin", "thrust_factor", "drag_factor", "propeller_radius_m"});
+    if (!r.has("spin")) r.fail("spin", "is required; allowed: cw, ccw (seen from above)");
+    Rotor rotor;
+    rotor.position_m = r.vec3("position_m");
+    const Eigen::Vector3d axis = r.vec3("axis", Eigen::Vector3d::UnitZ());
+    if (!(axis.norm() > 1e-9)) r.fail("axis", "must not be zero; allowed: any non-zero direction (normalised)");
+    rotor.axis = axis.normalized();
+    rotor.spin = read_spin(r);
+    rotor.thrust_factor_N_s2 = r.positive("thrust_factor", d.thrust_factor_N_s2);
+    rotor.drag_factor_N_m_s2 = non_negative(r, "drag_factor", d.drag_factor_N_m_s2);
+    rotor.propeller_radius_m = r.positive("propeller_radius_m", d.propeller_radius_m);
+    rotor.min_speed_rad_s = d.min_speed_rad_s;
+    rotor.max_speed_rad_s = d.max_speed_rad_s;
+    rotors.push_back(rotor);
+  }
+  if (rotors.empty()) airframe.fail("rotors", "needs at least 1 rotor");
+  return rotors;
+}
+
+RotorDefaults read_rotor_defaults(const YamlSection& s) {
+  RotorDefaults d;
+  d.thrust_factor_N_s2 = s.positive("thrust_factor", kDefaultThrustFactor);
+  d.drag_factor_N_m_s2 = non_negative(s, "drag_factor", kDefaultDragFactor);
+  d.min_speed_rad_s = non_negative(s, "min_speed_rad_s", kDefaultMinSpeed);
+  d.max_speed_rad_s = s.positive("max_speed_rad_s", kDefaultMaxSpeed);
+  d.propeller_radius_m = s.positive("propeller_radius_m", kDefaultPropRadius);
+  if (d.min_speed_rad_s > d.max_speed_rad_s) {
+    s.fail("min_speed_rad_s", "(" + fmt(d.min_speed_rad_s) + " rad/s) is above max_speed_rad_s (" +
+                                  fmt(d.max_speed_rad_s) + " rad/s); allowed: 0 <= min <= max");
+  }
+  return d;
+}
+
+// The airframe must be able to hover: w_hover = sqrt(m g / sum_i C_T,i axis_z,i) within [min, max].
+void check_hover(const YamlSection& s, const Airframe& a) {
+  double lift_per_w2 = 0.0;  // N/(rad/s)^2 upward at equal rotor speeds
+  for (const Rotor& r : a.rotors) lift_per_w2 += r.thrust_factor_N_s2 * r.axis.z();
+  const double weight_N = a.mass_kg * a.gravity_m_s2;
+  if (!(lift_per_w2 > 0.0)) {
+    s.fail("rotors", "the rotors give no upward thrust (sum of C_T * axis_z is " + fmt(lift_per_w2) +
+                         "); allowed: axes with a positive z component");
+  }
+  const double hover = std::sqrt(weight_N / lift_per_w2);
+  const double max_speed = a.rotors.front().max_speed_rad_s;
+  const double min_speed = a.rotors.front().min_speed_rad_s;
+  const std::string formula = " (sqrt(m g / sum C_T axis_z) = sqrt(" + fmt(a.mass_kg) + " * " +
+                              fmt(a.gravity_m_s2) + " / " + fmt(lift_per_w2) + "))";
+  if (max_speed < hover) {
+    s.fail("max_speed_rad_s", fmt(max_speed) + " rad/s is below the hover speed " + fmt(hover) + " rad/s" +
+                                  formula + "; allowed: max_speed_rad_s > " + fmt(hover));
+  }
+  if (min_speed > hover) {
+    s.fail("min_speed_rad_s", fmt(min_speed) + " rad/s is above the hover speed " + fmt(hover) + " rad/s" +
+                                  formula + "; allowed: min_speed_rad_s < " + fmt(hover));
+  }
+}
+
+Airframe read_airframe(const YamlSection& s) {
+  s.check_keys({"preset", "mass_kg", "inertia_kg_m2", "arm_length_m", "thrust_factor", "drag_factor",
+                "min_speed_rad_s", "max_speed_rad_s", "motor_time_constant_s", "gravity_m_s2", "rotors",
+                "propeller_radius_m"});
+  std::vector<std::string> presets = preset_names();
+  presets.push_back("custom");
+  Airframe a;
+  a.name = s.choice("preset", presets, "quad_x");
+  a.mass_kg = s.number("mass_kg", kDefaultMassKg);
+  if (!(a.mass_kg > 0.0)) s.fail("mass_kg", "must be > 0 kg, got " + fmt(a.mass_kg));
+  a.inertia_kg_m2 = read_inertia(s);
+  a.arm_length_m = s.positive("arm_length_m", kDefaultArmLengthM);
+  a.motor_time_constant_s = non_negative(s, "motor_time_constant_s", kDefaultMotorTau);
+  a.gravity_m_s2 = non_negative(s, "gravity_m_s2", kDefaultGravity);
+  const RotorDefaults defaults = read_rotor_defaults(s);
+  if (a.name == "custom") {
+    a.rotors = read_custom_rotors(s, defaults);
+  } else {
+    if (s.has("rotors")) s.fail("rotors", "is only allowed with preset 'custom' (preset is '" + a.name + "')");
+    a.rotors = preset_rotors(a.name, a.arm_length_m, defaults);
+  }
+  check_hover(s, a);
+  return a;
+}
+
+// ---- reference, initial state, simulation -----------------------------------------------------
+
+ReferenceConfig read_reference(const YamlSection& s, const InitialState& initial) {
+  ReferenceConfig ref;
+  if (!s.node().IsDefined() || s.node().IsNull()) {  // no reference: hold the initial pose
+    Waypoint hold;
+    hold.position_m = initial.position_m;
+    hold.yaw_rad = initial.roll_pitch_yaw_rad.z();
+    ref.waypoints.push_back(hold);
+    return ref;
+  }
+  s.check_keys({"interpolation", "waypoints"});
+  const std::string kind = s.choice("interpolation", {"step", "linear", "minimum_jerk"}, "step");
+  ref.interpolation = kind == "step"     ? Interpolation::kStep
+                      : kind == "linear" ? Interpolation::kLinear
+                                         : Interpolation::kMinimumJerk;
+  double yaw_rad = initial.roll_pitch_yaw_rad.z();  // a waypoint without yaw keeps the previous one
+  for (const YamlSection& w : s.items("waypoints")) {
+    w.check_keys({"t", "position", "yaw", "yaw_deg"});
+    Waypoint wp;
+    wp.t_s = w.number("t");
+    if (wp.t_s < 0.0) w.fail("t", "must be >= 0 s, got " + fmt(wp.t_s));
+    if (!ref.waypoints.empty() && !(wp.t_s > ref.waypoints.back().t_s)) {
+      w.fail("t", fmt(wp.t_s) + " s is not after the previous waypoint's " + fmt(ref.waypoints.back().t_s) +
+                      " s; allowed: waypoint times strictly increasing");
+    }
+    wp.position_m = w.vec3("position");
+    yaw_rad = angle(w, "yaw", "yaw_deg", yaw_rad);
+    wp.yaw_rad = yaw_rad;
+    ref.waypoints.push_back(wp);
+  }
+  if (ref.waypoints.empty()) s.fail("waypoints", "needs at least 1 waypoint {t, position, yaw}");
+  return ref;
+}
+
+InitialState read_initial(const YamlSection& s, const Airframe& airframe) {
+  s.check_keys({"position", "velocity", "roll_pitch_yaw", "roll_pitch_yaw_deg", "body_rates", "rotor_speeds"});
+  InitialState init;
+  init.position_m = s.vec3("position", Eigen::Vector3d::Zero());
+  init.velocity_m_s = s.vec3("velocity", Eigen::Vector3d::Zero());
+  init.roll_pitch_yaw_rad = angles3(s, "roll_pitch_yaw", "roll_pitch_yaw_deg");
+  init.body_rates_rad_s = s.vec3("body_rates", Eigen::Vector3d::Zero());
+  if (s.has("rotor_speeds")) {
+    init.rotor_speeds_rad_s = s.numbers("rotor_speeds");
+    const size_t n = airframe.rotors.size();
+    if (init.rotor_speeds_rad_s.size() != n) {
+      s.fail("rotor_speeds", "has " + std::to_string(init.rotor_speeds_rad_s.size()) +
+                                 " values; allowed: one per rotor (" + std::to_string(n) + ") in rad/s");
+    }
+    for (size_t i = 0; i < n; ++i) {
+      const Rotor& r = airframe.rotors[i];
+      const double w = init.rotor_speeds_rad_s[i];
+      if (w < r.min_speed_rad_s || w > r.max_speed_rad_s) {
+        s.fail("rotor_speeds", "w" + std::to_string(i + 1) + " = " + fmt(w) + " rad/s is outside [" +
+                                   fmt(r.min_speed_rad_s) + ", " + fmt(r.max_speed_rad_s) + "] rad/s");
+      }
+    }
+  }
+  return init;
+}
+
+SimulationConfig read_simulation(const YamlSection& s) {
+  s.check_keys({"duration_s", "dynamics_step_s", "controller_period_s", "log_rate_hz", "log_period_s",
+                "integrator"});
+  SimulationConfig c;
+  c.duration_s = s.positive("duration_s", c.duration_s);
+  c.dynamics_step_s = s.positive("dynamics_step_s", c.dynamics_step_s);
+  c.controller_period_s = s.positive("controller_period_s", c.dynamics_step_s);
+  if (c.dynamics_step_s > c.duration_s) {
+    s.fail("dynamics_step_s", fmt(c.dynamics_step_s) + " s is longer than duration_s " + fmt(c.duration_s) +
+                                  " s; allowed: dynamics_step_s <= duration_s");
+  }
+  // The controller ticks every k-th dynamics step and holds its output in between.
+  const double ratio = c.controller_period_s / c.dynamics_step_s;
+  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
+    s.fail("controller_period_s", fmt(c.controller_period_s) + " s; allowed: a whole multiple (1, 2, ...) of "
+                                      "dynamics_step_s (" + fmt(c.dynamics_step_s) + " s)");
+  }
+  if (s.has("log_rate_hz") && s.has("log_period_s")) {
+    s.fail("log_period_s", "give either log_rate_hz or log_period_s, not both");
+  }
+  if (s.has("log_rate_hz")) c.log_period_s = 1.0 / s.positive("log_rate_hz", 100.0);
+  c.log_period_s = non_negative(s, "log_period_s", c.log_period_s);
+  c.integrator = s.choice("integrator", {"rk4", "euler"}, "rk4") == "rk4" ? IntegratorKind::kRk4
+                                                                          : IntegratorKind::kEuler;
+  return c;
+}
+
+// Default airframe for scenes without an airframe section (planar scenes draw it in the renderer).
+Airframe default_airframe(const std::string& file) {
+  return read_airframe(YamlSection(YAML::Node(), file, "airframe"));
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path) {
+  const YamlSection root = load_yaml_file(path);
+  // A file with only comments is an empty map: every default (Hummingbird hovering at the origin).
+  if (!root.node().IsMap() && !root.node().IsNull()) {
+    throw InputError(path + ":1: the scene must be a map of sections (model, airframe, controller, "
+                            "reference, initial, simulation, render, panels)");
+  }
+  root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
+                   "render", "panels"});
+  Scene scene;
+  scene.file = path;
+  scene.root = root.node();
+  scene.model = root.choice("model", {"multirotor", "planar"}, "multirotor") == "planar" ? ModelKind::kPlanar
+                                                                                        : ModelKind::kMultirotor;
+  if (scene.model == ModelKind::kMultirotor && root.has("planar")) {
+    root.fail("planar", "is only read with 'model: planar' (this scene's model is multirotor)");
+  }
+  scene.airframe = root.has("airframe") ? read_airframe(root.child("airframe")) : default_airframe(path);
+  scene.controller = section_or_empty(root, "controller");
+  scene.planar = section_or_empty(root, "planar");
+  scene.simulation = read_simulation(section_or_empty(root, "simulation"));
+  scene.initial = read_initial(section_or_empty(root, "initial"), scene.airframe);
+  scene.reference = read_reference(section_or_empty(root, "reference"), scene.initial);
+  return scene;
+}
+
+}  // namespace rotorlab

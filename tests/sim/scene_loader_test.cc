@@ -1,0 +1,351 @@
+// Tests load_scene (sim/scene.cc): defaults, parsing, and every bad-input case with its
+// "FILE:LINE: field '...'" message and what is allowed. Expected numbers are worked out here by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "sim/input_error.h"
+#include "sim/scene.h"
+
+namespace rotorlab {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Writes `yaml` to a fresh file and returns its path.
+std::string write_scene(const std::string& yaml) {
+  static int counter = 0;
+  const std::string path = ::testing::TempDir() + "scene_loader_" + std::to_string(++counter) + ".yaml";
+  std::ofstream(path) << yaml;
+  return path;
+}
+
+// Loads `yaml`, expecting an InputError; returns its message with the temp path replaced by "S".
+std::string error_of(const std::string& yaml) {
+  const std::string path = write_scene(yaml);
+  try {
+    load_scene(path);
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    for (size_t at = message.find(path); at != std::string::npos; at = message.find(path)) {
+      message.replace(at, path.size(), "S");
+    }
+    return message;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << yaml;
+  return "";
+}
+
+#define EXPECT_HAS(message, text) EXPECT_NE((message).find(text), std::string::npos) << (message)
+
+TEST(SceneLoader, CommentOnlyFileGivesHummingbirdDefaults) {
+  const Scene s = load_scene(write_scene("# nothing but defaults\n"));
+  EXPECT_EQ(s.model, ModelKind::kMultirotor);
+  EXPECT_EQ(s.airframe.name, "quad_x");
+  EXPECT_DOUBLE_EQ(s.airframe.mass_kg, 0.5);
+  EXPECT_DOUBLE_EQ(s.airframe.inertia_kg_m2(0, 0), 3.65e-3);
+  EXPECT_DOUBLE_EQ(s.airframe.inertia_kg_m2(1, 1), 3.68e-3);
+  EXPECT_DOUBLE_EQ(s.airframe.inertia_kg_m2(2, 2), 7.03e-3);
+  EXPECT_DOUBLE_EQ(s.airframe.inertia_kg_m2(0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(s.airframe.arm_length_m, 0.17);
+  EXPECT_DOUBLE_EQ(s.airframe.motor_time_constant_s, 0.005);
+  EXPECT_DOUBLE_EQ(s.airframe.gravity_m_s2, 9.81);
+  ASSERT_EQ(s.airframe.rotors.size(), 4u);
+  for (const Rotor& r : s.airframe.rotors) {
+    EXPECT_DOUBLE_EQ(r.thrust_factor_N_s2, 5.57e-6);
+    EXPECT_DOUBLE_EQ(r.drag_factor_N_m_s2, 1.36e-7);
+    EXPECT_DOUBLE_EQ(r.max_speed_rad_s, 1500.0);
+    EXPECT_DOUBLE_EQ(r.min_speed_rad_s, 0.0);
+    EXPECT_NEAR(r.position_m.head<2>().norm(), 0.17, 1e-12);
+  }
+  // No reference: hold the initial pose (origin, yaw 0) from t = 0.
+  ASSERT_EQ(s.reference.waypoints.size(), 1u);
+  EXPECT_EQ(s.reference.waypoints[0].t_s, 0.0);
+  EXPECT_EQ(s.reference.waypoints[0].position_m, Eigen::Vector3d::Zero());
+  EXPECT_EQ(s.simulation.integrator, IntegratorKind::kRk4);
+  EXPECT_DOUBLE_EQ(s.simulation.controller_period_s, s.simulation.dynamics_step_s);
+  EXPECT_TRUE(s.initial.rotor_speeds_rad_s.empty());
+  EXPECT_EQ(s.controller.file(), s.file);  // so the controller registry's messages name the file
+}
+
+TEST(SceneLoader, ReadsEverySection) {
+  const Scene s = load_scene(write_scene(R"(
+model: multirotor
+airframe:
+  preset: hexa_plus
+  mass_kg: 1.5
+  inertia_kg_m2: [[0.02, 0.001, 0], [0.001, 0.03, 0], [0, 0, 0.04]]
+  arm_length_m: 0.25
+  thrust_factor: 1.0e-5
+  drag_factor: 2.0e-7
+  min_speed_rad_s: 50
+  max_speed_rad_s: 1000
+  motor_time_constant_s: 0.02
+  gravity_m_s2: 9.8
+controller:
+  type: cascade_pid
+reference:
+  interpolation: minimum_jerk
+  waypoints:
+    - {t: 0, position: [0, 0, 1], yaw_deg: 90}
+    - {t: 2.5, position: [1, 2, 3]}
+    - {t: 4, position: [1, 2, 2], yaw: -1.0}
+initial:
+  position: [0, 0, 1]
+  velocity: [0.1, 0, 0]
+  roll_pitch_yaw_deg: [10, 0, 180]
+  body_rates: [0, 0.2, 0]
+  rotor_speeds: [400, 400, 400, 400, 400, 400]
+simulation:
+  duration_s: 5
+  dynamics_step_s: 0.0005
+  controller_period_s: 0.002
+  log_rate_hz: 50
+  integrator: euler
+render: {anything: goes}
+panels: [whatever]
+)"));
+  EXPECT_EQ(s.airframe.name, "hexa_plus");
+  EXPECT_EQ(s.airframe.rotors.size(), 6u);
+  EXPECT_DOUBLE_EQ(s.airframe.inertia_kg_m2(0, 1), 0.001);
+  EXPECT_DOUBLE_EQ(s.airframe.rotors[0].min_speed_rad_s, 50.0);
+  EXPECT_DOUBLE_EQ(s.airframe.rotors[5].thrust_factor_N_s2, 1.0e-5);
+  EXPECT_NEAR(s.airframe.rotors[0].position_m.head<2>().norm(), 0.25, 1e-12);
+  EXPECT_EQ(s.controller.node()["type"].as<std::string>(), "cascade_pid");
+  EXPECT_EQ(s.reference.interpolation, Interpolation::kMinimumJerk);
+  ASSERT_EQ(s.reference.waypoints.size(), 3u);
+  EXPECT_NEAR(s.reference.waypoints[0].yaw_rad, kPi / 2, 1e-12);
+  EXPECT_NEAR(s.reference.waypoints[1].yaw_rad, kPi / 2, 1e-12);  // no yaw: keeps the previous one
+  EXPECT_DOUBLE_EQ(s.reference.waypoints[2].yaw_rad, -1.0);
+  EXPECT_EQ(s.reference.waypoints[1].position_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_NEAR(s.initial.roll_pitch_yaw_rad.x(), 10 * kPi / 180, 1e-12);
+  EXPECT_NEAR(s.initial.roll_pitch_yaw_rad.z(), kPi, 1e-12);
+  EXPECT_EQ(s.initial.velocity_m_s, Eigen::Vector3d(0.1, 0, 0));
+  EXPECT_EQ(s.initial.body_rates_rad_s, Eigen::Vector3d(0, 0.2, 0));
+  EXPECT_EQ(s.initial.rotor_speeds_rad_s.size(), 6u);
+  EXPECT_DOUBLE_EQ(s.simulation.duration_s, 5.0);
+  EXPECT_DOUBLE_EQ(s.simulation.dynamics_step_s, 0.0005);
+  EXPECT_DOUBLE_EQ(s.simulation.controller_period_s, 0.002);
+  EXPECT_DOUBLE_EQ(s.simulation.log_period_s, 0.02);
+  EXPECT_EQ(s.simulation.integrator, IntegratorKind::kEuler);
+  EXPECT_TRUE(s.root["render"].IsMap());
+}
+
+TEST(SceneLoader, PresetRotorCounts) {
+  const std::pair<const char*, size_t> cases[] = {{"quad_plus", 4}, {"quad_x", 4}, {"hexa_plus", 6},
+                                                  {"hexa_x", 6},    {"octo_plus", 8}, {"octo_x", 8}};
+  for (const auto& [preset, n] : cases) {
+    const Scene s = load_scene(write_scene(std::string("airframe: {preset: ") + preset + "}\n"));
+    EXPECT_EQ(s.airframe.rotors.size(), n) << preset;
+  }
+}
+
+TEST(SceneLoader, CustomRotorsAreNormalisedAndKeepPerRotorFactors) {
+  const Scene s = load_scene(write_scene(R"(airframe:
+  preset: custom
+  rotors:
+    - {position_m: [0.2, 0, 0], axis: [0, 1, 1], spin: ccw, thrust_factor: 8.0e-6}
+    - {position_m: [-0.2, 0, 0], axis: [0, -1, 1], spin: cw, drag_factor: 3.0e-7}
+    - {position_m: [0, 0.2, 0], spin: ccw}
+    - {position_m: [0, -0.2, 0], spin: cw}
+)"));
+  ASSERT_EQ(s.airframe.rotors.size(), 4u);
+  const Rotor& r1 = s.airframe.rotors[0];
+  EXPECT_NEAR(r1.axis.y(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(r1.axis.z(), std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(r1.spin, Spin::kCCW);
+  EXPECT_DOUBLE_EQ(r1.thrust_factor_N_s2, 8.0e-6);
+  EXPECT_DOUBLE_EQ(r1.drag_factor_N_m_s2, 1.36e-7);
+  EXPECT_EQ(s.airframe.rotors[1].spin, Spin::kCW);
+  EXPECT_DOUBLE_EQ(s.airframe.rotors[1].drag_factor_N_m_s2, 3.0e-7);
+  EXPECT_DOUBLE_EQ(s.airframe.rotors[1].thrust_factor_N_s2, 5.57e-6);
+  EXPECT_EQ(s.airframe.rotors[2].axis, Eigen::Vector3d::UnitZ());
+}
+
+TEST(SceneLoader, PlanarModelNeedsNoAirframe) {
+  const Scene s = load_scene(write_scene("model: planar\nplanar:\n  mass_kg: 1\n"));
+  EXPECT_EQ(s.model, ModelKind::kPlanar);
+  EXPECT_EQ(s.planar.path(), "planar");
+  EXPECT_EQ(s.planar.node()["mass_kg"].as<double>(), 1.0);
+  EXPECT_EQ(s.airframe.rotors.size(), 4u);  // default airframe, drawn by the renderer
+}
+
+// ---- bad input: each message names file:line, the field and what is allowed ----
+
+TEST(SceneLoaderErrors, UnknownTopLevelKeySuggestsClosest) {
+  const std::string m = error_of("model: multirotor\nairfame:\n  mass_kg: 1\n");
+  EXPECT_HAS(m, "S:2: field 'airfame'");
+  EXPECT_HAS(m, "did you mean 'airframe'");
+  EXPECT_HAS(m, "allowed: model, airframe, controller");
+}
+
+TEST(SceneLoaderErrors, UnknownKeysInEverySection) {
+  EXPECT_HAS(error_of("airframe:\n  preset: quad_x\n  mas_kg: 1\n"), "S:3: field 'airframe.mas_kg': unknown key; did you mean 'mass_kg'");
+  EXPECT_HAS(error_of("reference:\n  waypoint: []\n"), "S:2: field 'reference.waypoint': unknown key; did you mean 'waypoints'");
+  EXPECT_HAS(error_of("reference:\n  waypoints:\n    - {t: 0, positon: [0, 0, 1]}\n"),
+             "S:3: field 'reference.waypoints[0].positon': unknown key; did you mean 'position'");
+  EXPECT_HAS(error_of("initial:\n  rol_pitch_yaw: [0, 0, 0]\n"), "did you mean 'roll_pitch_yaw'");
+  EXPECT_HAS(error_of("simulation:\n\n  duration: 3\n"), "S:3: field 'simulation.duration': unknown key; did you mean 'duration_s'");
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n  rotors:\n    - {position_m: [1, 0, 0], spin: cw, axes: [0, 0, 1]}\n"),
+             "S:4: field 'airframe.rotors[0].axes': unknown key; did you mean 'axis'");
+}
+
+TEST(SceneLoaderErrors, NonPositiveMass) {
+  const std::string m = error_of("airframe:\n  preset: quad_x\n  mass_kg: 0\n");
+  EXPECT_HAS(m, "S:3: field 'airframe.mass_kg'");
+  EXPECT_HAS(m, "must be > 0 kg");
+  EXPECT_HAS(error_of("airframe:\n  mass_kg: -1.5\n"), "S:2: field 'airframe.mass_kg': must be > 0 kg, got -1.5");
+}
+
+TEST(SceneLoaderErrors, InertiaNotPositiveDefinite) {
+  std::string m = error_of("airframe:\n  inertia_kg_m2: [0.01, 0, 0.02]\n");
+  EXPECT_HAS(m, "S:2: field 'airframe.inertia_kg_m2'");
+  EXPECT_HAS(m, "not positive definite");
+  EXPECT_HAS(m, "allowed: a symmetric positive definite matrix");
+  // Positive diagonal but eigenvalues 0.03 and -0.01: still not positive definite.
+  m = error_of("airframe:\n  inertia_kg_m2: [[0.01, 0.02, 0], [0.02, 0.01, 0], [0, 0, 0.01]]\n");
+  EXPECT_HAS(m, "not positive definite (smallest principal moment -0.01 kg m^2)");
+  m = error_of("airframe:\n  inertia_kg_m2: [[0.01, 0.001, 0], [0, 0.01, 0], [0, 0, 0.01]]\n");
+  EXPECT_HAS(m, "S:2: field 'airframe.inertia_kg_m2': must be symmetric");
+  EXPECT_HAS(error_of("airframe:\n  inertia_kg_m2: [0.01, 0.01]\n"), "expected [Ixx, Iyy, Izz] or a 3x3 list of lists");
+}
+
+// Hover speed sqrt(m g / (N C_T)) for the default Hummingbird quad: 0.5 * 9.81 / (4 * 5.57e-6).
+double number_after(const std::string& message, const std::string& prefix) {
+  const size_t at = message.find(prefix);
+  if (at == std::string::npos) return NAN;
+  return std::stod(message.substr(at + prefix.size()));
+}
+
+TEST(SceneLoaderErrors, MaxSpeedBelowHoverSpeedSaysHoverSpeed) {
+  const std::string m = error_of("airframe:\n  preset: quad_x\n  max_speed_rad_s: 400\n");
+  EXPECT_HAS(m, "S:3: field 'airframe.max_speed_rad_s': 400 rad/s is below the hover speed");
+  const double hover = std::sqrt(0.5 * 9.81 / (4 * 5.57e-6));  // 469.2 rad/s
+  EXPECT_NEAR(number_after(m, "hover speed "), hover, 1e-3);
+  EXPECT_HAS(m, "allowed: max_speed_rad_s >");
+}
+
+TEST(SceneLoaderErrors, TiltedRotorsNeedMoreSpeedToHover) {
+  // Four rotors tilted 60 deg: only cos 60 = 0.5 of each thrust lifts, so hover is sqrt(2) * 469.2 rad/s.
+  // 600 rad/s would hover the untilted quad but not this one.
+  const std::string m = error_of(R"(airframe:
+  preset: custom
+  max_speed_rad_s: 600
+  rotors:
+    - {position_m: [0.17, 0, 0], axis: [0, 0.8660254037844386, 0.5], spin: ccw}
+    - {position_m: [0, 0.17, 0], axis: [-0.8660254037844386, 0, 0.5], spin: cw}
+    - {position_m: [-0.17, 0, 0], axis: [0, -0.8660254037844386, 0.5], spin: ccw}
+    - {position_m: [0, -0.17, 0], axis: [0.8660254037844386, 0, 0.5], spin: cw}
+)");
+  EXPECT_HAS(m, "S:3: field 'airframe.max_speed_rad_s'");
+  EXPECT_NEAR(number_after(m, "hover speed "), std::sqrt(0.5 * 9.81 / (4 * 5.57e-6 * 0.5)), 1e-2);
+}
+
+TEST(SceneLoaderErrors, MinSpeedAboveMaxOrHover) {
+  std::string m = error_of("airframe:\n  min_speed_rad_s: 1600\n  max_speed_rad_s: 1500\n");
+  EXPECT_HAS(m, "S:2: field 'airframe.min_speed_rad_s'");
+  EXPECT_HAS(m, "allowed: 0 <= min <= max");
+  m = error_of("airframe:\n  min_speed_rad_s: 600\n");  // always climbs: hover is 469 rad/s
+  EXPECT_HAS(m, "S:2: field 'airframe.min_speed_rad_s': 600 rad/s is above the hover speed");
+}
+
+TEST(SceneLoaderErrors, WaypointTimesNotIncreasing) {
+  const std::string m = error_of(R"(reference:
+  waypoints:
+    - {t: 0, position: [0, 0, 1]}
+    - {t: 2, position: [1, 0, 1]}
+    - {t: 2, position: [1, 1, 1]}
+)");
+  EXPECT_HAS(m, "S:5: field 'reference.waypoints[2].t': 2 s is not after the previous waypoint's 2 s");
+  EXPECT_HAS(m, "allowed: waypoint times strictly increasing");
+  EXPECT_HAS(error_of("reference:\n  waypoints:\n    - {t: -1, position: [0, 0, 1]}\n"), "S:3: field 'reference.waypoints[0].t': must be >= 0 s");
+  EXPECT_HAS(error_of("reference:\n  waypoints: []\n"), "S:2: field 'reference.waypoints': needs at least 1 waypoint");
+  EXPECT_HAS(error_of("reference:\n  waypoints:\n    - {t: 1}\n"), "S:3: field 'reference.waypoints[0].position': is required");
+}
+
+TEST(SceneLoaderErrors, UnknownPresetSuggestsClosest) {
+  const std::string m = error_of("airframe:\n  preset: hexx_x\n");
+  EXPECT_HAS(m, "S:2: field 'airframe.preset': 'hexx_x' is not allowed; did you mean 'hexa_x'?");
+  EXPECT_HAS(m, "quad_plus, quad_x, hexa_plus, hexa_x, octo_plus, octo_x, custom");
+}
+
+TEST(SceneLoaderErrors, WrongTypes) {
+  EXPECT_HAS(error_of("airframe:\n  mass_kg: heavy\n"), "S:2: field 'airframe.mass_kg': expected a finite number, got 'heavy'");
+  EXPECT_HAS(error_of("airframe: quad_x\n"), "S:1: field 'airframe': expected a map of keys");
+  EXPECT_HAS(error_of("initial:\n  position: [0, 0]\n"), "S:2: field 'initial.position': expected 3 numbers [x, y, z], got 2");
+  EXPECT_HAS(error_of("initial:\n  position: 1\n"), "expected a list of numbers");
+  EXPECT_HAS(error_of("reference:\n  waypoints: {t: 0}\n"), "S:2: field 'reference.waypoints': expected a list");
+  EXPECT_HAS(error_of("- a\n- b\n"), "S:1: the scene must be a map of sections");
+}
+
+TEST(SceneLoaderErrors, NegativeTimeConstant) {
+  const std::string m = error_of("airframe:\n  motor_time_constant_s: -0.01\n");
+  EXPECT_HAS(m, "S:2: field 'airframe.motor_time_constant_s': must be >= 0");
+}
+
+TEST(SceneLoaderErrors, FewerThanOneRotorOrZeroAxis) {
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n  rotors: []\n"), "S:3: field 'airframe.rotors': needs at least 1 rotor");
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n"), "S:2: field 'airframe.rotors': is required with preset 'custom'");
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n  rotors:\n    - {position_m: [0, 0, 0], axis: [0, 0, 0], spin: cw}\n"),
+             "S:4: field 'airframe.rotors[0].axis': must not be zero");
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n  rotors:\n    - {position_m: [0, 0, 0], spin: up}\n"),
+             "S:4: field 'airframe.rotors[0].spin': 'up' is not allowed; did you mean");
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n  rotors:\n    - {position_m: [0, 0, 0]}\n"),
+             "S:4: field 'airframe.rotors[0].spin': is required; allowed: cw, ccw");
+  EXPECT_HAS(error_of("airframe:\n  preset: quad_x\n  rotors:\n    - {position_m: [0, 0, 0], spin: cw}\n"),
+             "S:3: field 'airframe.rotors': is only allowed with preset 'custom'");
+  // Rotors that all point sideways give no lift at all.
+  EXPECT_HAS(error_of("airframe:\n  preset: custom\n  rotors:\n    - {position_m: [0, 0, 0], axis: [1, 0, 0], spin: cw}\n"),
+             "the rotors give no upward thrust");
+}
+
+TEST(SceneLoaderErrors, AnglesInRadiansOrDegreesNotBoth) {
+  EXPECT_HAS(error_of("reference:\n  waypoints:\n    - {t: 0, position: [0, 0, 1], yaw: 1, yaw_deg: 57}\n"),
+             "S:3: field 'reference.waypoints[0].yaw_deg': give either 'yaw' (rad) or 'yaw_deg' (degrees), not both");
+  EXPECT_HAS(error_of("initial:\n  roll_pitch_yaw: [0, 0, 0]\n  roll_pitch_yaw_deg: [0, 0, 0]\n"),
+             "S:3: field 'initial.roll_pitch_yaw_deg': give either");
+}
+
+TEST(SceneLoaderErrors, RotorSpeedsOnePerRotorWithinLimits) {
+  EXPECT_HAS(error_of("initial:\n  rotor_speeds: [400, 400]\n"),
+             "S:2: field 'initial.rotor_speeds': has 2 values; allowed: one per rotor (4) in rad/s");
+  EXPECT_HAS(error_of("initial:\n  rotor_speeds: [400, 400, 1600, 400]\n"),
+             "S:2: field 'initial.rotor_speeds': w3 = 1600 rad/s is outside [0, 1500] rad/s");
+}
+
+TEST(SceneLoaderErrors, SimulationTimes) {
+  EXPECT_HAS(error_of("simulation:\n  dynamics_step_s: 0.002\n  controller_period_s: 0.001\n"),
+             "S:3: field 'simulation.controller_period_s': 0.001 s; allowed: a whole multiple (1, 2, ...) of dynamics_step_s (0.002 s)");
+  EXPECT_HAS(error_of("simulation:\n  dynamics_step_s: 0.002\n  controller_period_s: 0.005\n"), "a whole multiple");
+  EXPECT_HAS(error_of("simulation:\n  duration_s: 0\n"), "S:2: field 'simulation.duration_s': must be > 0");
+  EXPECT_HAS(error_of("simulation:\n  dynamics_step_s: -0.001\n"), "S:2: field 'simulation.dynamics_step_s': must be > 0");
+  EXPECT_HAS(error_of("simulation:\n  duration_s: 1\n  dynamics_step_s: 2\n"), "dynamics_step_s <= duration_s");
+  EXPECT_HAS(error_of("simulation:\n  log_rate_hz: 10\n  log_period_s: 0.1\n"),
+             "S:3: field 'simulation.log_period_s': give either log_rate_hz or log_period_s, not both");
+  EXPECT_HAS(error_of("simulation:\n  log_rate_hz: 0\n"), "S:2: field 'simulation.log_rate_hz': must be > 0");
+  EXPECT_HAS(error_of("simulation:\n  integrator: rk45\n"),
+             "S:2: field 'simulation.integrator': 'rk45' is not allowed; did you mean 'rk4'? allowed: rk4, euler");
+}
+
+TEST(SceneLoaderErrors, ModelAndPlanarSection) {
+  EXPECT_HAS(error_of("model: planer\n"), "S:1: field 'model': 'planer' is not allowed; did you mean 'planar'?");
+  EXPECT_HAS(error_of("planar:\n  mass_kg: 1\n"), "S:1: field 'planar': is only read with 'model: planar'");
+  EXPECT_HAS(error_of("reference:\n  interpolation: cubic\n"), "allowed: step, linear, minimum_jerk");
+}
+
+TEST(SceneLoaderErrors, SyntaxErrorAndMissingFile) {
+  EXPECT_HAS(error_of("airframe:\n  mass_kg: [1, 2\n"), "S:3:");
+  EXPECT_HAS(error_of("airframe:\n  mass_kg: [1, 2\n"), "YAML syntax error");
+  try {
+    load_scene("/nonexistent/scene.yaml");
+    ADD_FAILURE() << "no error for a missing file";
+  } catch (const InputError& e) {
+    EXPECT_HAS(std::string(e.what()), "/nonexistent/scene.yaml: cannot open scene file");
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
