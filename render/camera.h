@@ -2,6 +2,7 @@
 // CameraRig: where the camera is at each frame time, for every camera mode of RenderSettings.
 // World is z-up. Matrices follow OpenGL conventions (right-handed view, clip z in [-1, 1]).
 #include <Eigen/Core>
+#include <vector>
 
 #include "render/render_settings.h"
 #include "render/trajectory_sampler.h"
@@ -23,6 +24,24 @@ class CameraRig {
   // Camera at frame time t_s. Follow and chase are smoothed, so call with increasing t_s for a video;
   // a single still is computed as if the video had played up to t_s.
   CameraPose at(double t_s) const;
+
+ private:
+  // Follow and chase: eye and target precomputed at a fixed step from the trajectory start, so at(t)
+  // is a pure function of t (a still equals the video frame at the same time).
+  struct Track {
+    double start_s = 0.0;
+    double step_s = 1.0 / 120.0;
+    std::vector<Eigen::Vector3d> eye_m, target_m;
+  };
+  CameraPose interpolate_track(double t_s) const;
+
+  CameraSettings settings_;
+  double start_s_ = 0.0;
+  double end_s_ = 0.0;
+  CameraPose static_pose_;                 // auto, fixed, top, side (and orbit's t = start pose)
+  Eigen::Vector3d orbit_centre_m_ = Eigen::Vector3d::Zero();
+  double orbit_radius_m_ = 0.0;            // eye distance from the centre
+  Track track_;
 };
 
 Eigen::Matrix4f view_matrix(const CameraPose& pose);
