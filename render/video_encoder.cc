@@ -1,0 +1,230 @@
+#include "render/video_encoder.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
+std::string av_error(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof(text));
+  return text;
+}
+
+// libav* logs every encode's statistics to stderr; keep only real errors (the progress bar owns stderr).
+void quiet_libav_logs() {
+  static const bool once = [] {
+    av_log_set_level(AV_LOG_ERROR);
+    return true;
+  }();
+  (void)once;
+}
+
+void check(int code, const std::string& what) {
+  if (code < 0) throw std::runtime_error(what + ": " + av_error(code));
+}
+
+}  // namespace
+
+std::string temporary_video_path(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + ".tmp.mp4";
+  return path.substr(0, dot) + ".tmp" + path.substr(dot);
+}
+
+void check_video_options(const VideoOptions& o) {
+  if (o.width_px <= 0 || o.height_px <= 0) {
+    throw InputError("video size " + std::to_string(o.width_px) + "x" + std::to_string(o.height_px) +
+                     ": width and height must be positive");
+  }
+  if (o.width_px % 2 != 0 || o.height_px % 2 != 0) {
+    throw InputError("video size " + std::to_string(o.width_px) + "x" + std::to_string(o.height_px) +
+                     ": H.264 with yuv420p needs an even width and height (e.g. 1280x720, 1920x1080, 320x180)");
+  }
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) {
+    throw InputError("fps " + std::to_string(o.fps) + ": must be > 0 and at most 240");
+  }
+  if (o.crf < 0 || o.crf > 51) {
+    throw InputError("crf " + std::to_string(o.crf) + ": must be 0 (lossless) .. 51 (smallest); 23 is the default");
+  }
+  bool known = false;
+  std::string list;
+  for (const char* p : kPresets) {
+    known = known || o.preset == p;
+    list += std::string(list.empty() ? "" : ", ") + p;
+  }
+  if (!known) throw InputError("x264 preset '" + o.preset + "': allowed: " + list);
+}
+
+struct VideoEncoder::State {
+  std::string path, tmp_path;
+  VideoOptions options;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  int64_t frames = 0;
+  bool file_open = false;
+  bool done = false;
+
+  ~State() {
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format && file_open) avio_closep(&format->pb);
+    avformat_free_context(format);
+    if (!done && file_open) std::remove(tmp_path.c_str());
+  }
+
+  void open();
+  void open_codec();
+  void open_converter();
+  // Sends `f` (nullptr: flush) and writes every packet the encoder returns.
+  void encode(AVFrame* f);
+};
+
+void VideoEncoder::State::open_codec() {
+  const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
+  if (!h264) throw std::runtime_error("libavcodec was built without libx264; cannot encode H.264");
+  codec = avcodec_alloc_context3(h264);
+  if (!codec) throw std::runtime_error("out of memory (codec context)");
+  const AVRational rate = av_d2q(options.fps, 100000);  // 30 -> 30/1, 29.97 -> 2997/100
+  codec->width = options.width_px;
+  codec->height = options.height_px;
+  codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  codec->framerate = rate;
+  codec->time_base = av_inv_q(rate);  // one tick per frame: pts = frame index
+  codec->gop_size = static_cast<int>(options.fps * 2.0 + 0.5);  // a key frame every 2 s for seeking
+  // BT.709, limited range: what HD players assume; the converter below uses the same matrix.
+  codec->colorspace = AVCOL_SPC_BT709;
+  codec->color_primaries = AVCOL_PRI_BT709;
+  codec->color_trc = AVCOL_TRC_BT709;
+  codec->color_range = AVCOL_RANGE_MPEG;
+  if (format->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  AVDictionary* opts = nullptr;
+  av_dict_set(&opts, "preset", options.preset.c_str(), 0);
+  av_dict_set(&opts, "crf", std::to_string(options.crf).c_str(), 0);
+  const int rc = avcodec_open2(codec, h264, &opts);
+  av_dict_free(&opts);
+  check(rc, "cannot open the libx264 encoder");
+  stream = avformat_new_stream(format, nullptr);
+  if (!stream) throw std::runtime_error("out of memory (stream)");
+  stream->time_base = codec->time_base;  // a hint; the muxer may choose a finer one in write_header
+  stream->avg_frame_rate = rate;
+  check(avcodec_parameters_from_context(stream->codecpar, codec), "cannot copy codec parameters");
+}
+
+void VideoEncoder::State::open_converter() {
+  frame = av_frame_alloc();
+  packet = av_packet_alloc();
+  if (!frame || !packet) throw std::runtime_error("out of memory (frame)");
+  frame->format = AV_PIX_FMT_YUV420P;
+  frame->width = options.width_px;
+  frame->height = options.height_px;
+  check(av_frame_get_buffer(frame, 0), "cannot allocate a video frame");
+  sws = sws_getContext(options.width_px, options.height_px, AV_PIX_FMT_RGBA, options.width_px, options.height_px,
+                       AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (!sws) throw std::runtime_error("cannot create the RGBA to YUV420p converter");
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  // Source full-range RGB (1), destination limited-range YUV (0); brightness 0, contrast and saturation 1.0.
+  sws_setColorspaceDetails(sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+}
+
+void VideoEncoder::State::open() {
+  quiet_libav_logs();
+  check_video_options(options);
+  check(avformat_alloc_output_context2(&format, nullptr, "mp4", tmp_path.c_str()), "cannot set up an MP4 file");
+  open_codec();
+  open_converter();
+  const int rc = avio_open(&format->pb, tmp_path.c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) throw std::runtime_error(tmp_path + ": cannot create file: " + av_error(rc));
+  file_open = true;
+  AVDictionary* opts = nullptr;
+  av_dict_set(&opts, "movflags", "+faststart", 0);
+  const int hr = avformat_write_header(format, &opts);
+  av_dict_free(&opts);
+  check(hr, tmp_path + ": cannot write the MP4 header");
+}
+
+void VideoEncoder::State::encode(AVFrame* f) {
+  check(avcodec_send_frame(codec, f), "H.264 encoding failed");
+  for (;;) {
+    const int rc = avcodec_receive_packet(codec, packet);
+    if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
+    check(rc, "H.264 encoding failed");
+    if (packet->duration == 0) packet->duration = 1;  // one frame: the last frame then counts in the duration
+    av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+    packet->stream_index = stream->index;
+    const int wr = av_interleaved_write_frame(format, packet);  // takes ownership of the packet's data
+    check(wr, tmp_path + ": write failed (disk full?)");
+  }
+}
+
+VideoEncoder::VideoEncoder(const std::string& path, const VideoOptions& options) : state_(new State) {
+  state_->path = path;
+  state_->tmp_path = temporary_video_path(path);
+  state_->options = options;
+  state_->open();
+}
+
+VideoEncoder::~VideoEncoder() = default;
+
+void VideoEncoder::add_frame(const Image& image) {
+  State& s = *state_;
+  if (s.done) throw std::logic_error("VideoEncoder::add_frame after finish");
+  if (image.width != s.options.width_px || image.height != s.options.height_px) {
+    throw std::invalid_argument("frame is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                ", video is " + std::to_string(s.options.width_px) + "x" +
+                                std::to_string(s.options.height_px));
+  }
+  check(av_frame_make_writable(s.frame), "cannot reuse the video frame");  // the encoder may still hold it
+  const uint8_t* src[1] = {image.rgba.data()};
+  const int src_stride[1] = {image.width * 4};
+  sws_scale(s.sws, src, src_stride, 0, image.height, s.frame->data, s.frame->linesize);
+  s.frame->pts = s.frames++;
+  s.encode(s.frame);
+}
+
+void VideoEncoder::finish() {
+  State& s = *state_;
+  if (s.done) return;
+  if (s.frames == 0) throw std::runtime_error(s.path + ": no frames to encode (empty time range?)");
+  s.encode(nullptr);  // flush delayed (B-)frames
+  check(av_write_trailer(s.format), s.tmp_path + ": cannot finish the MP4 (disk full?)");
+  check(avio_closep(&s.format->pb), s.tmp_path + ": cannot close the file (disk full?)");
+  s.file_open = false;
+  if (std::rename(s.tmp_path.c_str(), s.path.c_str()) != 0) {
+    std::remove(s.tmp_path.c_str());
+    throw std::runtime_error("cannot rename " + s.tmp_path + " to " + s.path);
+  }
+  s.done = true;
+}
+
+void VideoEncoder::abort() {
+  if (state_->done) return;
+  state_.reset(new State);  // frees everything and removes the temporary file
+  state_->done = true;
+}
+
+int64_t VideoEncoder::frames_added() const { return state_->frames; }
+const std::string& VideoEncoder::temporary_path() const { return state_->tmp_path; }
+
+}  // namespace rotorlab
