@@ -1,0 +1,170 @@
+#include "sim/cascade_pid_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace rotorlab {
+namespace {
+
+PidGains gains(const Eigen::Vector3d& kp, const Eigen::Vector3d& ki, const Eigen::Vector3d& kd,
+               const Eigen::Vector3d& integral_limit, double derivative_filter_s) {
+  PidGains g;
+  g.kp = kp;
+  g.ki = ki;
+  g.kd = kd;
+  g.integral_limit = integral_limit;
+  g.derivative_filter_s = derivative_filter_s;
+  return g;
+}
+
+PidGains parse_gains(const YamlSection& controller, const std::string& key, const PidGains& fallback) {
+  if (!controller.has(key)) return fallback;
+  const YamlSection s = controller.child(key);
+  s.check_keys({"kp", "ki", "kd", "integral_limit", "derivative_filter_s"});
+  PidGains g;
+  g.kp = s.vec3("kp", fallback.kp);
+  g.ki = s.vec3("ki", fallback.ki);
+  g.kd = s.vec3("kd", fallback.kd);
+  g.integral_limit = s.vec3("integral_limit", fallback.integral_limit);
+  g.derivative_filter_s = s.number("derivative_filter_s", fallback.derivative_filter_s);
+  for (int i = 0; i < 3; ++i) {
+    if (g.kp[i] < 0.0 || g.ki[i] < 0.0 || g.kd[i] < 0.0) s.fail("", "gains must be >= 0");
+    if (!(g.integral_limit[i] >= 0.0)) s.fail("integral_limit", "must be >= 0");
+  }
+  if (g.derivative_filter_s < 0.0) s.fail("derivative_filter_s", "must be >= 0 (0: no filter)");
+  return g;
+}
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+}  // namespace
+
+CascadePidConfig default_cascade_pid_config() {
+  using V = Eigen::Vector3d;
+  CascadePidConfig c;
+  // Loop time constants step down ~3x from outer to inner: position ~1 s, velocity ~0.4 s,
+  // attitude ~0.12 s, rate ~0.03 s (motor lag 5 ms, controller 1 ms).
+  c.position = gains(V(1.0, 1.0, 1.2), V::Zero(), V::Zero(), V::Zero(), 0.0);
+  c.velocity = gains(V(2.5, 2.5, 4.0), V(0.5, 0.5, 1.0), V::Zero(), V(2.0, 2.0, 3.0), 0.0);
+  c.attitude = gains(V(8.0, 8.0, 3.0), V::Zero(), V::Zero(), V::Zero(), 0.0);
+  c.rate = gains(V(35.0, 35.0, 12.0), V(0.0, 0.0, 0.0), V::Zero(), V(5.0, 5.0, 5.0), 0.0);
+  c.max_tilt_rad = 30.0 * kDegToRad;
+  c.max_speed_xy_m_s = 3.0;
+  c.max_speed_z_m_s = 2.0;
+  c.max_tilt_rate_rad_s = 4.0;
+  c.max_yaw_rate_rad_s = 2.0;
+  return c;
+}
+
+CascadePidConfig parse_cascade_pid_config(const YamlSection& controller) {
+  controller.check_keys({"type", "position", "velocity", "attitude", "rate", "max_tilt_deg",
+                         "max_speed_xy_m_s", "max_speed_z_m_s", "max_tilt_rate_rad_s",
+                         "max_yaw_rate_rad_s"});
+  CascadePidConfig c = default_cascade_pid_config();
+  c.position = parse_gains(controller, "position", c.position);
+  c.velocity = parse_gains(controller, "velocity", c.velocity);
+  c.attitude = parse_gains(controller, "attitude", c.attitude);
+  c.rate = parse_gains(controller, "rate", c.rate);
+  const double tilt_deg = controller.positive("max_tilt_deg", c.max_tilt_rad / kDegToRad);
+  if (tilt_deg >= 89.0) controller.fail("max_tilt_deg", "must be below 89 degrees");
+  c.max_tilt_rad = tilt_deg * kDegToRad;
+  c.max_speed_xy_m_s = controller.positive("max_speed_xy_m_s", c.max_speed_xy_m_s);
+  c.max_speed_z_m_s = controller.positive("max_speed_z_m_s", c.max_speed_z_m_s);
+  c.max_tilt_rate_rad_s = controller.positive("max_tilt_rate_rad_s", c.max_tilt_rate_rad_s);
+  c.max_yaw_rate_rad_s = controller.positive("max_yaw_rate_rad_s", c.max_yaw_rate_rad_s);
+  return c;
+}
+
+CascadePidController::CascadePidController(const Airframe& airframe, const CascadePidConfig& config)
+    : config_(config),
+      mass_kg_(airframe.mass_kg),
+      gravity_m_s2_(airframe.gravity_m_s2),
+      inertia_(airframe.inertia_kg_m2),
+      inverse_mixer_(airframe.rotors),
+      position_pid_(config.position),
+      velocity_pid_(config.velocity),
+      attitude_pid_(config.attitude),
+      rate_pid_(config.rate) {}
+
+void CascadePidController::reset(const State& /*initial*/) {
+  position_pid_.reset();
+  velocity_pid_.reset();
+  attitude_pid_.reset();
+  rate_pid_.reset();
+}
+
+Eigen::Matrix3d CascadePidController::desired_rotation(const Eigen::Vector3d& force_N, double yaw_rad) {
+  const Eigen::Vector3d z_d = force_N.normalized();
+  const Eigen::Vector3d heading(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
+  const Eigen::Vector3d y_d = z_d.cross(heading).normalized();
+  const Eigen::Vector3d x_d = y_d.cross(z_d);
+  Eigen::Matrix3d r;
+  r << x_d, y_d, z_d;
+  return r;
+}
+
+Eigen::Vector3d CascadePidController::limited_velocity(const Eigen::Vector3d& v_m_s) const {
+  Eigen::Vector3d v = v_m_s;
+  const double xy = v.head<2>().norm();
+  if (xy > config_.max_speed_xy_m_s) v.head<2>() *= config_.max_speed_xy_m_s / xy;
+  v.z() = std::clamp(v.z(), -config_.max_speed_z_m_s, config_.max_speed_z_m_s);
+  return v;
+}
+
+Eigen::Vector3d CascadePidController::limited_force(const Eigen::Vector3d& force_N) const {
+  // Keep some upward force (never command a flip), then cap the horizontal part to the tilt limit.
+  Eigen::Vector3d f = force_N;
+  f.z() = std::max(f.z(), 0.2 * mass_kg_ * gravity_m_s2_);
+  const double horizontal_max = f.z() * std::tan(config_.max_tilt_rad);
+  const double horizontal = f.head<2>().norm();
+  if (horizontal > horizontal_max) f.head<2>() *= horizontal_max / horizontal;
+  return f;
+}
+
+ControlOutput CascadePidController::update(const State& s, const ReferenceSample& ref, double dt_s) {
+  // Position and velocity loops (eq. 1).
+  const Eigen::Vector3d v_d = limited_velocity(
+      position_pid_.update_with_rate(ref.position_m - s.position_m, s.velocity_m_s, dt_s) +
+      ref.velocity_m_s);
+  const Eigen::Vector3d a_d = velocity_pid_.update(v_d - s.velocity_m_s, s.velocity_m_s, dt_s) +
+                              ref.acceleration_m_s2 + Eigen::Vector3d(0.0, 0.0, gravity_m_s2_);
+  const Eigen::Vector3d f_d = limited_force(mass_kg_ * a_d);
+  // Thrust along the current body z (eq. 3) and desired attitude (eq. 4).
+  const Eigen::Vector3d z_b = s.attitude * Eigen::Vector3d::UnitZ();
+  const double thrust_N = std::max(0.0, f_d.dot(z_b));
+  const Eigen::Matrix3d r_d = desired_rotation(f_d, ref.yaw_rad);
+  const double roll_d = std::atan2(r_d(2, 1), r_d(2, 2));
+  const double pitch_d = std::asin(std::clamp(-r_d(2, 0), -1.0, 1.0));
+  // Attitude loop on Euler angles, then Euler rates -> body rates: w = W(roll, pitch) eta'.
+  const double roll = s.roll_pitch_yaw_rad.x(), pitch = s.roll_pitch_yaw_rad.y();
+  const double sr = std::sin(roll), cr = std::cos(roll), sp = std::sin(pitch), cp = std::cos(pitch);
+  Eigen::Matrix3d w_of_eta;
+  w_of_eta << 1.0, 0.0, -sp, 0.0, cr, sr * cp, 0.0, -sr, cr * cp;
+  const Eigen::Vector3d eta_rate = w_of_eta.inverse() * s.body_rates_rad_s;
+  const Eigen::Vector3d attitude_error(roll_d - roll, pitch_d - pitch,
+                                       wrap_angle_rad(ref.yaw_rad - s.roll_pitch_yaw_rad.z()));
+  const Eigen::Vector3d eta_rate_d = attitude_pid_.update_with_rate(attitude_error, eta_rate, dt_s) +
+                                     Eigen::Vector3d(0.0, 0.0, ref.yaw_rate_rad_s);
+  Eigen::Vector3d w_d = w_of_eta * eta_rate_d;
+  w_d.head<2>() = w_d.head<2>().cwiseMax(-config_.max_tilt_rate_rad_s).cwiseMin(config_.max_tilt_rate_rad_s);
+  w_d.z() = std::clamp(w_d.z(), -config_.max_yaw_rate_rad_s, config_.max_yaw_rate_rad_s);
+  // Rate loop and torque (eq. 5 plus the gyroscopic term).
+  const Eigen::Vector3d& w = s.body_rates_rad_s;
+  const Eigen::Vector3d alpha_d = rate_pid_.update(w_d - w, w, dt_s);
+  const Eigen::Vector3d torque_N_m = inertia_ * alpha_d + w.cross(inertia_ * w);
+  ControlOutput out;
+  out.thrust_N = thrust_N;
+  out.torque_N_m = torque_N_m;
+  out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(thrust_N, torque_N_m);
+  return out;
+}
+
+}  // namespace rotorlab
+
+namespace rotorlab {
+// Registry factory (controller_registry.cc).
+std::unique_ptr<Controller> make_cascade_pid_controller(const Scene& scene) {
+  return std::make_unique<CascadePidController>(scene.airframe, parse_cascade_pid_config(scene.controller));
+}
+}  // namespace rotorlab

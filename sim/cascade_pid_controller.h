@@ -1,0 +1,61 @@
+#pragma once
+// Cascade PID controller of the paper (sec. 3.1, eq. 1-5):
+//   position PID:  v_d = PID(p_d - p) + p_d'                          (|v_d| limited: xy and z)
+//   velocity PID:  a_d = PID(v_d - p') + p_d'' + [0, 0, g]
+//                  F_d = m a_d                                         (tilt of F_d limited)
+//   thrust:        F_zd = F_d . z_B,   z_B = R e3                      (eq. 3)
+//   attitude:      z_d = F_d/|F_d|, y_d = z_d x [cos yaw_d, sin yaw_d, 0] (normalised), x_d = y_d x z_d
+//                  roll_d, pitch_d from R_d = [x_d y_d z_d] (ZYX)      (eq. 4)
+//   attitude PID:  Euler-rate command = PID(eta_d - eta) + [0, 0, yaw_d'], mapped to body rates w_d
+//   rate PID:      alpha_d = PID(w_d - w),   tau_d = J alpha_d + w x J w   (eq. 5)
+//   inverse mixer: rotor speeds from [F_zd, tau_d] (mixer.h, saturation policy there).
+// Gains are per axis (x, y, z for position/velocity; roll, pitch, yaw for attitude/rate) in SI units:
+// they act on accelerations, so the same gains fly quad, hexa and octo frames of any mass.
+// Derivative terms act on the measurement; integrals are clamped (pid.h).
+#include "sim/airframe.h"
+#include "sim/controller.h"
+#include "sim/mixer.h"
+#include "sim/pid.h"
+#include "sim/scene.h"
+#include "sim/yaml_fields.h"
+
+namespace rotorlab {
+
+struct CascadePidConfig {
+  PidGains position;  // output: velocity [m/s] per metre of error
+  PidGains velocity;  // output: acceleration [m/s^2] per m/s of error
+  PidGains attitude;  // output: Euler rates [rad/s] per rad of error
+  PidGains rate;      // output: angular acceleration [rad/s^2] per rad/s of error
+  double max_tilt_rad = 0.0;       // largest angle of F_d from vertical
+  double max_speed_xy_m_s = 0.0;   // limit on horizontal |v_d|
+  double max_speed_z_m_s = 0.0;    // limit on vertical |v_d|
+  double max_tilt_rate_rad_s = 0.0;  // limit on commanded roll/pitch rates
+  double max_yaw_rate_rad_s = 0.0;   // limit on commanded yaw rate
+};
+
+// Defaults (fly every preset with Hummingbird-like values; see the README's controller table).
+CascadePidConfig default_cascade_pid_config();
+// Reads the controller section (keys listed in the README); missing keys keep the defaults.
+CascadePidConfig parse_cascade_pid_config(const YamlSection& controller);
+
+class CascadePidController : public Controller {
+ public:
+  CascadePidController(const Airframe& airframe, const CascadePidConfig& config);
+  void reset(const State& initial) override;
+  ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) override;
+
+  // Desired attitude R_d (eq. 4) for a desired force and yaw; exposed for tests.
+  static Eigen::Matrix3d desired_rotation(const Eigen::Vector3d& force_N, double yaw_rad);
+
+ private:
+  Eigen::Vector3d limited_velocity(const Eigen::Vector3d& v_m_s) const;
+  Eigen::Vector3d limited_force(const Eigen::Vector3d& force_N) const;
+  CascadePidConfig config_;
+  double mass_kg_;
+  double gravity_m_s2_;
+  Eigen::Matrix3d inertia_;
+  InverseMixer inverse_mixer_;
+  Pid3 position_pid_, velocity_pid_, attitude_pid_, rate_pid_;
+};
+
+}  // namespace rotorlab

@@ -1,0 +1,39 @@
+#pragma once
+// Controller interface (the "Control" block): state + reference in, rotor speed commands out.
+// The simulator calls update() once per controller period and holds the output until the next tick.
+// To write your own controller see controller_registry.h (one new file + one registration line).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sim/mixer.h"
+#include "sim/reference.h"
+
+namespace rotorlab {
+
+// What the controller may measure (perfect state feedback).
+struct State {
+  double t_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();      // world, z up
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();    // world
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // body -> world
+  Eigen::Vector3d roll_pitch_yaw_rad = Eigen::Vector3d::Zero();  // ZYX Euler angles of attitude
+  Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();    // p, q, r
+  RotorVector rotor_speeds_rad_s;                                // real (lagged) speeds
+};
+
+struct ControlOutput {
+  RotorVector rotor_speed_cmd_rad_s;  // one per rotor; the motor block saturates them
+  double thrust_N = 0.0;              // what the controller asked for (logged): thrust along body z
+  Eigen::Vector3d torque_N_m = Eigen::Vector3d::Zero();  // and body torques
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Called once before the first update with the initial state.
+  virtual void reset(const State& /*initial*/) {}
+  // dt_s: controller period (time since the previous tick).
+  virtual ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) = 0;
+};
+
+}  // namespace rotorlab

@@ -1,0 +1,46 @@
+#pragma once
+// Integrators block: fixed-step explicit RK4 (default) and explicit Euler over the full state vector
+// (rigid body + motor speeds). The dynamics step is separate from the controller period: the caller
+// holds the control input constant across the step (and across all steps between controller ticks).
+// Templates, so the derivative is inlined: no virtual call and no allocation per step when the state is a
+// fixed-size (or fixed-capacity) Eigen vector.
+#include <string>
+
+#include "sim/scene.h"
+
+namespace rotorlab {
+
+// f(t, x, xdot) writes dx/dt at (t, x) into xdot.
+template <class Vector, class Derivative>
+void euler_step(const Derivative& f, double t_s, double h_s, Vector& x) {
+  Vector k1(x.size());
+  f(t_s, x, k1);
+  x += h_s * k1;
+}
+
+template <class Vector, class Derivative>
+void rk4_step(const Derivative& f, double t_s, double h_s, Vector& x) {
+  Vector k1(x.size()), k2(x.size()), k3(x.size()), k4(x.size()), xs(x.size());
+  f(t_s, x, k1);
+  xs = x + (0.5 * h_s) * k1;
+  f(t_s + 0.5 * h_s, xs, k2);
+  xs = x + (0.5 * h_s) * k2;
+  f(t_s + 0.5 * h_s, xs, k3);
+  xs = x + h_s * k3;
+  f(t_s + h_s, xs, k4);
+  x += (h_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+template <class Vector, class Derivative>
+void integrate_step(IntegratorKind kind, const Derivative& f, double t_s, double h_s, Vector& x) {
+  if (kind == IntegratorKind::kEuler) {
+    euler_step(f, t_s, h_s, x);
+  } else {
+    rk4_step(f, t_s, h_s, x);
+  }
+}
+
+// "rk4" / "euler" (the names scene files use).
+std::string integrator_name(IntegratorKind kind);
+
+}  // namespace rotorlab

@@ -1,0 +1,74 @@
+#include "sim/open_loop_controller.h"
+
+#include <memory>
+#include <string>
+
+namespace rotorlab {
+
+std::vector<OpenLoopEntry> parse_open_loop_schedule(const Scene& scene) {
+  const YamlSection& c = scene.controller;
+  c.check_keys({"type", "schedule"});
+  const auto n = static_cast<Eigen::Index>(scene.airframe.rotors.size());
+  std::vector<OpenLoopEntry> out;
+  for (const YamlSection& e : c.items("schedule")) {
+    e.check_keys({"t", "rotor_speeds", "thrust", "torque"});
+    OpenLoopEntry entry;
+    entry.t_s = e.number("t");
+    if (!out.empty() && !(entry.t_s > out.back().t_s)) {
+      e.fail("t", "times must increase strictly from one entry to the next");
+    }
+    entry.by_rotor_speeds = e.has("rotor_speeds");
+    if (entry.by_rotor_speeds == (e.has("thrust") || e.has("torque"))) {
+      e.fail("", "give either rotor_speeds [rad/s, one per rotor] or thrust [N] and torque [N m]");
+    }
+    if (entry.by_rotor_speeds) {
+      const std::vector<double> w = e.numbers("rotor_speeds");
+      if (static_cast<Eigen::Index>(w.size()) != n) {
+        e.fail("rotor_speeds", "has " + std::to_string(w.size()) + " values; the airframe has " +
+                                   std::to_string(n) + " rotors");
+      }
+      entry.rotor_speeds_rad_s = Eigen::Map<const Eigen::VectorXd>(w.data(), n);
+      if (entry.rotor_speeds_rad_s.minCoeff() < 0.0) e.fail("rotor_speeds", "must be >= 0 rad/s");
+    } else {
+      entry.thrust_N = e.number("thrust", 0.0);
+      entry.torque_N_m = e.vec3("torque", Eigen::Vector3d::Zero());
+    }
+    out.push_back(entry);
+  }
+  if (out.empty()) c.fail("schedule", "needs at least one entry");
+  return out;
+}
+
+OpenLoopController::OpenLoopController(const Airframe& airframe, std::vector<OpenLoopEntry> schedule)
+    : schedule_(std::move(schedule)) {
+  const Mixer mixer(airframe.rotors);
+  const InverseMixer inverse(airframe.rotors);
+  for (const OpenLoopEntry& e : schedule_) {
+    ControlOutput o;
+    if (e.by_rotor_speeds) {
+      o.rotor_speed_cmd_rad_s = e.rotor_speeds_rad_s;
+      const Wrench w = mixer.wrench(e.rotor_speeds_rad_s);  // log what these speeds ask for
+      o.thrust_N = w[2];
+      o.torque_N_m = w.tail<3>();
+    } else {
+      o.rotor_speed_cmd_rad_s = inverse.speeds(e.thrust_N, e.torque_N_m);
+      o.thrust_N = e.thrust_N;
+      o.torque_N_m = e.torque_N_m;
+    }
+    outputs_.push_back(o);
+  }
+}
+
+ControlOutput OpenLoopController::update(const State& state, const ReferenceSample& /*reference*/,
+                                         double /*dt_s*/) {
+  size_t i = 0;
+  while (i + 1 < schedule_.size() && state.t_s >= schedule_[i + 1].t_s - 1e-12) ++i;
+  return outputs_[i];
+}
+
+// Registry factory (controller_registry.cc).
+std::unique_ptr<Controller> make_open_loop_controller(const Scene& scene) {
+  return std::make_unique<OpenLoopController>(scene.airframe, parse_open_loop_schedule(scene));
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,40 @@
+#pragma once
+// Open-loop "controller" (lab exercise A style): plays fixed inputs from a time schedule, ignoring the
+// state. Each schedule entry holds from its time t until the next entry's time (steps); before the first
+// entry the first one applies. An entry gives either the rotor speed commands, or total thrust and body
+// torques which go through the inverse mixer (and its saturation policy):
+//   controller:
+//     type: open_loop
+//     schedule:
+//       - {t: 0.0, thrust: 4.905, torque: [0, 0, 0]}        # N and N m, body frame
+//       - {t: 1.0, rotor_speeds: [470, 470, 480, 480]}       # rad/s, one per rotor
+#include <vector>
+
+#include "sim/controller.h"
+#include "sim/mixer.h"
+#include "sim/scene.h"
+
+namespace rotorlab {
+
+struct OpenLoopEntry {
+  double t_s = 0.0;
+  bool by_rotor_speeds = false;
+  RotorVector rotor_speeds_rad_s;  // when by_rotor_speeds
+  double thrust_N = 0.0;           // otherwise
+  Eigen::Vector3d torque_N_m = Eigen::Vector3d::Zero();
+};
+
+// Reads scene.controller (type open_loop); InputError with file:line for bad entries.
+std::vector<OpenLoopEntry> parse_open_loop_schedule(const Scene& scene);
+
+class OpenLoopController : public Controller {
+ public:
+  OpenLoopController(const Airframe& airframe, std::vector<OpenLoopEntry> schedule);
+  ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) override;
+
+ private:
+  std::vector<OpenLoopEntry> schedule_;
+  std::vector<ControlOutput> outputs_;  // precomputed per entry
+};
+
+}  // namespace rotorlab

@@ -1,0 +1,197 @@
+#include "sim/planar_simulator.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/integrator.h"
+#include "sim/mixer.h"
+#include "sim/reference.h"
+#include "sim/rigid_body.h"
+
+namespace rotorlab {
+namespace {
+
+ScalarPidGains parse_loop(const YamlSection& gains, const std::string& key, ScalarPidGains g,
+                          bool allow_kd) {
+  if (!gains.has(key)) return g;
+  const YamlSection s = gains.child(key);
+  if (allow_kd) {
+    s.check_keys({"kp", "ki", "kd", "integral_limit"});
+  } else {
+    s.check_keys({"kp", "ki", "integral_limit"});  // inner loops: no derivative term
+  }
+  g.kp = s.number("kp", g.kp);
+  g.ki = s.number("ki", g.ki);
+  g.kd = s.number("kd", g.kd);
+  g.integral_limit = s.number("integral_limit", g.integral_limit);
+  if (g.kp < 0.0 || g.ki < 0.0 || g.kd < 0.0 || g.integral_limit < 0.0) s.fail("", "gains must be >= 0");
+  return g;
+}
+
+PlanarGains parse_gains(const YamlSection& planar) {
+  PlanarGains g;
+  if (!planar.has("gains")) return g;
+  const YamlSection s = planar.child("gains");
+  s.check_keys({"pitch", "pitch_rate", "x", "vx", "height", "vz", "max_pitch_rad", "max_speed_m_s"});
+  g.pitch = parse_loop(s, "pitch", g.pitch, true);
+  g.pitch_rate = parse_loop(s, "pitch_rate", g.pitch_rate, false);
+  g.x = parse_loop(s, "x", g.x, true);
+  g.vx = parse_loop(s, "vx", g.vx, false);
+  g.height = parse_loop(s, "height", g.height, true);
+  g.vz = parse_loop(s, "vz", g.vz, false);
+  g.max_pitch_rad = s.positive("max_pitch_rad", g.max_pitch_rad);
+  if (g.max_pitch_rad >= 1.4) s.fail("max_pitch_rad", "must be below 1.4 rad (80 degrees)");
+  g.max_speed_m_s = s.positive("max_speed_m_s", g.max_speed_m_s);
+  return g;
+}
+
+PlanarMode parse_mode(const YamlSection& planar) {
+  const std::string m =
+      planar.choice("mode", {"open_loop", "pitch", "position", "height", "full"}, "open_loop");
+  if (m == "pitch") return PlanarMode::kPitch;
+  if (m == "position") return PlanarMode::kPosition;
+  if (m == "height") return PlanarMode::kHeight;
+  if (m == "full") return PlanarMode::kFull;
+  return PlanarMode::kOpenLoop;
+}
+
+double pitch_at(const PlanarSetup& setup, double t_s) {
+  double theta = 0.0;
+  for (const auto& step : setup.pitch_reference) {
+    if (t_s >= step.t_s - 1e-12) theta = step.theta_rad;
+  }
+  return theta;
+}
+
+PlanarInput input_at(const PlanarSetup& setup, double t_s) {
+  PlanarInput u = setup.inputs.front().u;
+  for (const auto& in : setup.inputs) {
+    if (t_s >= in.t_s - 1e-12) u = in.u;
+  }
+  return u;
+}
+
+std::vector<std::string> planar_columns(size_t rotor_count) {
+  std::vector<std::string> c = trajectory_columns(rotor_count);
+  for (const char* name : {"x_p", "z_p", "theta", "theta_ref", "T", "tau"}) c.emplace_back(name);
+  return c;
+}
+
+}  // namespace
+
+PlanarSetup parse_planar(const Scene& scene) {
+  const YamlSection& p = scene.planar;
+  p.check_keys({"mass_kg", "inertia_yy_kg_m2", "gravity_m_s2", "mode", "inputs", "pitch_reference", "gains"});
+  PlanarSetup setup;
+  const Airframe& a = scene.airframe;
+  setup.parameters.mass_kg = p.positive("mass_kg", a.mass_kg > 0.0 ? a.mass_kg : 0.5);
+  setup.parameters.inertia_yy_kg_m2 =
+      p.positive("inertia_yy_kg_m2", a.inertia_kg_m2(1, 1) > 0.0 ? a.inertia_kg_m2(1, 1) : 3.68e-3);
+  setup.parameters.gravity_m_s2 = p.positive("gravity_m_s2", a.gravity_m_s2 > 0.0 ? a.gravity_m_s2 : 9.81);
+  setup.mode = parse_mode(p);
+  setup.gains = parse_gains(p);
+  const double hover_N = setup.parameters.mass_kg * setup.parameters.gravity_m_s2;
+  if (p.has("inputs")) {
+    for (const YamlSection& e : p.items("inputs")) {
+      e.check_keys({"t", "thrust", "torque"});
+      PlanarSetup::Input in{e.number("t"), PlanarInput{e.number("thrust", hover_N), e.number("torque", 0.0)}};
+      if (in.u.thrust_N < 0.0) e.fail("thrust", "must be >= 0 N (rotors only push)");
+      if (!setup.inputs.empty() && !(in.t_s > setup.inputs.back().t_s)) e.fail("t", "times must increase");
+      setup.inputs.push_back(in);
+    }
+  }
+  if (setup.mode == PlanarMode::kOpenLoop && setup.inputs.empty()) {
+    p.fail("inputs", "mode open_loop needs a list of inputs {t, thrust, torque}");
+  }
+  if (setup.mode != PlanarMode::kOpenLoop && p.has("inputs")) {
+    p.fail("inputs", "is only read in mode open_loop");
+  }
+  if (p.has("pitch_reference")) {
+    for (const YamlSection& e : p.items("pitch_reference")) {
+      e.check_keys({"t", "theta", "theta_deg"});
+      if (e.has("theta") == e.has("theta_deg")) e.fail("", "give one of theta [rad] or theta_deg");
+      const double theta = e.has("theta") ? e.number("theta") : e.number("theta_deg") * M_PI / 180.0;
+      if (!setup.pitch_reference.empty() && !(e.number("t") > setup.pitch_reference.back().t_s)) {
+        e.fail("t", "times must increase");
+      }
+      setup.pitch_reference.push_back({e.number("t"), theta});
+    }
+  }
+  return setup;
+}
+
+SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& options) {
+  const PlanarSetup setup = parse_planar(scene);
+  const PlanarModel model(setup.parameters);
+  PlanarController controller(setup.parameters, setup.mode, setup.gains);
+  const Reference reference(scene.reference);
+  const size_t n = scene.airframe.rotors.size();
+  std::unique_ptr<InverseMixer> mixer;
+  if (n > 0) mixer = std::make_unique<InverseMixer>(scene.airframe.rotors);
+
+  SimulationResult result;
+  result.trajectory = TrajectoryTable(planar_columns(n));
+  std::vector<double> row(result.trajectory.columns().size());
+  const SimulationConfig& cfg = scene.simulation;
+  const double h = cfg.dynamics_step_s;
+  const long long total = std::llround(cfg.duration_s / h);
+  const long long control_every = std::max(1LL, std::llround(cfg.controller_period_s / h));
+  const long long log_every = cfg.log_period_s > 0.0 ? std::max(1LL, std::llround(cfg.log_period_s / h)) : 1;
+
+  PlanarState x;
+  const InitialState& init = scene.initial;
+  x << init.position_m.x(), -init.position_m.z(), init.roll_pitch_yaw_rad.y(), init.velocity_m_s.x(),
+      -init.velocity_m_s.z(), init.body_rates_rad_s.y();
+  PlanarInput u;
+  PlanarReference ref;
+  double theta_ref = 0.0;
+  const auto f = [&](double, const PlanarState& s, PlanarState& d) { d = model.derivative(s, u); };
+  for (long long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const std::string why = divergence_reason(Eigen::Vector3d(x[0], 0.0, x[1]), Eigen::Vector3d(x[3], 0.0, x[4]),
+                                              Eigen::Vector3d(0.0, x[5], 0.0), x.allFinite());
+    if (!why.empty()) {
+      std::ostringstream msg;
+      msg << "simulation diverged at t = " << t << " s: " << why;
+      result.diverged = true;
+      result.diverged_at_s = t;
+      result.message = msg.str();
+      return result;
+    }
+    if (k % control_every == 0) {
+      const ReferenceSample r = reference.at(t);
+      ref.x_m = r.position_m.x();
+      ref.height_m = r.position_m.z();
+      ref.theta_rad = pitch_at(setup, t);
+      if (setup.mode == PlanarMode::kOpenLoop) {
+        u = input_at(setup, t);
+        theta_ref = 0.0;
+      } else {
+        u = controller.update(x, ref, static_cast<double>(control_every) * h, theta_ref);
+      }
+    }
+    if (options.log && k % log_every == 0) {
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitY()));
+      RotorVector w = RotorVector::Zero(static_cast<Eigen::Index>(n));
+      if (mixer) w = mixer->speeds(u.thrust_N, Eigen::Vector3d(0.0, u.torque_N_m, 0.0));
+      size_t c = 0;
+      for (double v : {t, x[0], 0.0, -x[1], x[3], 0.0, -x[4], q.w(), q.x(), q.y(), q.z(), 0.0, x[2], 0.0,
+                       0.0, x[5], 0.0}) {
+        row[c++] = v;
+      }
+      for (int rep = 0; rep < 2; ++rep) {
+        for (Eigen::Index i = 0; i < w.size(); ++i) row[c++] = w[i];  // real = commanded (no motor model)
+      }
+      for (double v : {ref.x_m, 0.0, ref.height_m, 0.0, u.thrust_N, 0.0, u.torque_N_m, 0.0, x[0], x[1], x[2],
+                       theta_ref, u.thrust_N, u.torque_N_m}) {
+        row[c++] = v;
+      }
+      result.trajectory.append(row);
+    }
+    if (k >= total) break;
+    integrate_step(cfg.integrator, f, t, h, x);
+  }
+  return result;
+}
+
+}  // namespace rotorlab

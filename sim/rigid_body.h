@@ -1,0 +1,86 @@
+#pragma once
+// Rigid-body block ("Multirotor Dynamics", eq. 9, in Newton-Euler form) in a z-up world:
+//   p' = v,   m v' = R F_body + m g + F_ext          (g = [0, 0, -g], F_ext in the world frame)
+//   q' = 1/2 q (x) [0, w],   J w' = tau - w x J w + tau_ext   (w body rates, tau and tau_ext body frame)
+// q is the unit quaternion body -> world (renormalised after each step by the simulator); roll/pitch/yaw
+// are the ZYX Euler angles of R = Rz(yaw) Ry(pitch) Rx(roll).
+// ExternalWrench is the hook for later effects (wall contact, ground effect, an arm's reaction).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+namespace rotorlab {
+
+struct RigidBodyState {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();  // world frame
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // body -> world
+  Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();    // p, q, r
+};
+
+// Extra force/torque acting on the body.
+struct ExternalLoad {
+  Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_body_N_m = Eigen::Vector3d::Zero();
+};
+
+class ExternalWrench {
+ public:
+  virtual ~ExternalWrench() = default;
+  virtual ExternalLoad at(double t_s, const RigidBodyState& state) const = 0;
+};
+using ExternalWrenchList = std::vector<std::shared_ptr<const ExternalWrench>>;
+
+// Packed rigid-body state: [p(3) v(3) q(w x y z)(4) w(3)].
+using RigidBodyVector = Eigen::Matrix<double, 13, 1>;
+RigidBodyVector pack(const RigidBodyState& s);
+RigidBodyState unpack(const RigidBodyVector& x);
+
+class RigidBody {
+ public:
+  RigidBody(double mass_kg, const Eigen::Matrix3d& inertia_kg_m2, double gravity_m_s2);
+
+  // Time derivative of the packed state for body force/torque (from the mixer) and external loads.
+  template <class In, class Out>
+  void derivative(const Eigen::MatrixBase<In>& x, const Eigen::Vector3d& force_body_N,
+                  const Eigen::Vector3d& torque_body_N_m, const ExternalLoad& external,
+                  Eigen::MatrixBase<Out> const& xdot_out) const;
+
+  double mass_kg() const { return mass_kg_; }
+  const Eigen::Matrix3d& inertia_kg_m2() const { return inertia_; }
+
+ private:
+  double mass_kg_;
+  Eigen::Matrix3d inertia_;
+  Eigen::Matrix3d inertia_inverse_;
+  Eigen::Vector3d gravity_m_s2_;
+};
+
+// ZYX Euler angles [roll, pitch, yaw] of a body -> world rotation, and back.
+Eigen::Vector3d roll_pitch_yaw(const Eigen::Quaterniond& q);
+Eigen::Quaterniond quaternion_from_roll_pitch_yaw(const Eigen::Vector3d& rpy_rad);
+// Rotational kinetic energy 1/2 w.(J w) [J].
+double rotational_energy_J(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& w);
+
+template <class In, class Out>
+void RigidBody::derivative(const Eigen::MatrixBase<In>& x, const Eigen::Vector3d& force_body_N,
+                           const Eigen::Vector3d& torque_body_N_m, const ExternalLoad& external,
+                           Eigen::MatrixBase<Out> const& xdot_out) const {
+  auto& xdot = const_cast<Eigen::MatrixBase<Out>&>(xdot_out);
+  const Eigen::Quaterniond q(x[6], x[7], x[8], x[9]);
+  const Eigen::Vector3d w = x.template segment<3>(10);
+  xdot.template segment<3>(0) = x.template segment<3>(3);
+  xdot.template segment<3>(3) =
+      (q * force_body_N + external.force_world_N) / mass_kg_ + gravity_m_s2_;
+  // q' = 1/2 q (x) [0, w]
+  const Eigen::Quaterniond qw = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
+  xdot[6] = 0.5 * qw.w();
+  xdot[7] = 0.5 * qw.x();
+  xdot[8] = 0.5 * qw.y();
+  xdot[9] = 0.5 * qw.z();
+  xdot.template segment<3>(10) =
+      inertia_inverse_ * (torque_body_N_m + external.torque_body_N_m - w.cross(inertia_ * w));
+}
+
+}  // namespace rotorlab

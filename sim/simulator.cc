@@ -1,0 +1,149 @@
+#include "sim/simulator.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "sim/controller_registry.h"
+#include "sim/integrator.h"
+#include "sim/multirotor_plant.h"
+#include "sim/planar_simulator.h"
+#include "sim/reference.h"
+
+namespace rotorlab {
+namespace {
+
+long long steps_in(double interval_s, double step_s) {
+  return std::max(1LL, std::llround(interval_s / step_s));
+}
+
+State state_of(const PlantVector& x, double t_s) {
+  State s;
+  s.t_s = t_s;
+  s.position_m = x.segment<3>(0);
+  s.velocity_m_s = x.segment<3>(3);
+  s.attitude = Eigen::Quaterniond(x[6], x[7], x[8], x[9]);
+  s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
+  s.body_rates_rad_s = x.segment<3>(10);
+  s.rotor_speeds_rad_s = x.tail(x.size() - kRigidBodyStates);
+  return s;
+}
+
+void fill_row(const State& s, const RotorVector& command, const ReferenceSample& ref,
+              const ControlOutput& out, std::vector<double>& row) {
+  size_t k = 0;
+  row[k++] = s.t_s;
+  for (int i = 0; i < 3; ++i) row[k++] = s.position_m[i];
+  for (int i = 0; i < 3; ++i) row[k++] = s.velocity_m_s[i];
+  row[k++] = s.attitude.w();
+  row[k++] = s.attitude.x();
+  row[k++] = s.attitude.y();
+  row[k++] = s.attitude.z();
+  for (int i = 0; i < 3; ++i) row[k++] = s.roll_pitch_yaw_rad[i];
+  for (int i = 0; i < 3; ++i) row[k++] = s.body_rates_rad_s[i];
+  for (Eigen::Index i = 0; i < s.rotor_speeds_rad_s.size(); ++i) row[k++] = s.rotor_speeds_rad_s[i];
+  for (Eigen::Index i = 0; i < command.size(); ++i) row[k++] = command[i];
+  for (int i = 0; i < 3; ++i) row[k++] = ref.position_m[i];
+  row[k++] = ref.yaw_rad;
+  row[k++] = out.thrust_N;
+  for (int i = 0; i < 3; ++i) row[k++] = out.torque_N_m[i];
+}
+
+std::string format_time(double t_s) {
+  std::ostringstream out;
+  out << "t = " << t_s << " s";
+  return out.str();
+}
+
+SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& options) {
+  const Airframe& airframe = scene.airframe;
+  const SimulationConfig& cfg = scene.simulation;
+  const MultirotorPlant plant(airframe, options.external_wrenches);
+  const Reference reference(scene.reference);
+  const std::unique_ptr<Controller> controller = make_controller(scene);
+  const Eigen::Index n = plant.rotor_count();
+
+  SimulationResult result;
+  result.trajectory = TrajectoryTable(trajectory_columns(static_cast<size_t>(n)));
+  std::vector<double> row(result.trajectory.columns().size());
+
+  const double h = cfg.dynamics_step_s;
+  const long long total_steps = std::llround(cfg.duration_s / h);
+  const long long control_every = steps_in(cfg.controller_period_s, h);
+  const long long log_every = cfg.log_period_s > 0.0 ? steps_in(cfg.log_period_s, h) : 1;
+  const double control_dt = static_cast<double>(control_every) * h;
+
+  PlantVector x = plant.initial_state(scene.initial, std::min(hover_speed_rad_s(airframe),
+                                                              airframe.rotors[0].max_speed_rad_s));
+  controller->reset(state_of(x, 0.0));
+  ControlOutput out;
+  RotorVector command(n);
+  ReferenceSample ref;
+  const auto f = [&](double t_s, const PlantVector& xs, PlantVector& xdot) {
+    plant.derivative(t_s, xs, command, xdot);
+  };
+  for (long long k = 0;; ++k) {
+    const double t_s = static_cast<double>(k) * h;
+    const bool control_tick = (k % control_every) == 0;
+    const bool log_tick = options.log && (k % log_every) == 0;
+    if (control_tick || log_tick || k >= total_steps) {
+      const State s = state_of(x, t_s);
+      const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s,
+                                                x.allFinite());
+      if (!why.empty()) {
+        result.diverged = true;
+        result.diverged_at_s = t_s;
+        result.message = "simulation diverged at " + format_time(t_s) + ": " + why;
+        return result;
+      }
+      if (control_tick) {
+        ref = reference.at(t_s);
+        out = controller->update(s, ref, control_dt);
+        command = plant.motors().saturate(out.rotor_speed_cmd_rad_s);
+        plant.settle_ideal_motors(x, command);
+      }
+      if (log_tick) {
+        fill_row(state_of(x, t_s), command, ref, out, row);
+        result.trajectory.append(row);
+      }
+    }
+    if (k >= total_steps) break;
+    integrate_step(cfg.integrator, f, t_s, h, x);
+    MultirotorPlant::normalize(x);
+  }
+  return result;
+}
+
+}  // namespace
+
+std::string divergence_reason(const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_s,
+                              const Eigen::Vector3d& rates_rad_s, bool all_finite) {
+  if (!all_finite) return "the state is not finite (NaN or Inf)";
+  std::ostringstream out;
+  if (position_m.norm() > 1e4) {
+    out << "|position| = " << position_m.norm() << " m > 1e4 m";
+  } else if (velocity_m_s.norm() > 1e3) {
+    out << "|velocity| = " << velocity_m_s.norm() << " m/s > 1e3 m/s";
+  } else if (rates_rad_s.norm() > 1e3) {
+    out << "|body rate| = " << rates_rad_s.norm() << " rad/s > 1e3 rad/s";
+  }
+  return out.str();
+}
+
+std::vector<std::string> trajectory_columns(size_t rotor_count) {
+  std::vector<std::string> c = {"t",  "x",  "y",  "z",  "vx",   "vy",    "vz",  "qw", "qx",
+                                "qy", "qz", "roll", "pitch", "yaw", "p", "q",  "r"};
+  for (size_t i = 1; i <= rotor_count; ++i) c.push_back("w" + std::to_string(i));
+  for (size_t i = 1; i <= rotor_count; ++i) c.push_back("w" + std::to_string(i) + "_cmd");
+  for (const char* name : {"x_ref", "y_ref", "z_ref", "yaw_ref", "thrust", "tau_x", "tau_y", "tau_z"}) {
+    c.emplace_back(name);
+  }
+  return c;
+}
+
+SimulationResult simulate(const Scene& scene, const SimulateOptions& options) {
+  if (scene.model == ModelKind::kPlanar) return simulate_planar(scene, options);
+  return simulate_multirotor(scene, options);
+}
+
+}  // namespace rotorlab

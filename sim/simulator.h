@@ -1,0 +1,44 @@
+#pragma once
+// Simulator: runs a scene. For the multirotor model each dynamics step is
+//   reference -> controller (every controller period, output held) -> motors -> mixer -> rigid body,
+// integrated with the scene's integrator (RK4 default). The planar model (scene.model == kPlanar) is
+// dispatched to planar_simulator.h.
+//
+// Logging: one row every log_period_s (0: every dynamics step) with trajectory_columns(N) (planar scenes
+// add planar columns, see planar_simulator.h).
+// Divergence: a non-finite state, |position| > 1e4 m, |velocity| > 1e3 m/s or |body rate| > 1e3 rad/s stops
+// the run with diverged = true, diverged_at_s and a message naming the time; rows logged so far are kept.
+// Bad controller or planar sections throw InputError (file:line, field).
+#include <string>
+#include <vector>
+
+#include "sim/rigid_body.h"
+#include "sim/scene.h"
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+
+struct SimulationResult {
+  TrajectoryTable trajectory;
+  bool diverged = false;
+  double diverged_at_s = 0.0;
+  std::string message;
+};
+
+struct SimulateOptions {
+  bool log = true;
+  // Extra forces/torques on the body (wall contact, ground effect, ...); multirotor model only.
+  ExternalWrenchList external_wrenches;
+};
+
+SimulationResult simulate(const Scene& scene, const SimulateOptions& options = {});
+
+// The CSV contract, in order: t, x, y, z, vx, vy, vz, qw, qx, qy, qz, roll, pitch, yaw, p, q, r,
+// w1..wN, w1_cmd..wN_cmd, x_ref, y_ref, z_ref, yaw_ref, thrust, tau_x, tau_y, tau_z.
+std::vector<std::string> trajectory_columns(size_t rotor_count);
+
+// Divergence check used by both models: empty if fine, else the reason.
+std::string divergence_reason(const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_s,
+                              const Eigen::Vector3d& rates_rad_s, bool all_finite);
+
+}  // namespace rotorlab
