@@ -1,0 +1,134 @@
+#include "render/render_overrides.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+[[noreturn]] void bad(const std::string& flag, const std::string& value, const std::string& allowed) {
+  throw InputError("option " + flag + ": '" + value + "' is not allowed; " + allowed);
+}
+
+double to_number(const std::string& flag, const std::string& value) {
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(x)) bad(flag, value, "expected a number");
+  return x;
+}
+
+int to_integer(const std::string& flag, const std::string& value) {
+  char* end = nullptr;
+  const long x = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || x < -1000000 || x > 1000000) bad(flag, value, "expected an integer");
+  return static_cast<int>(x);
+}
+
+int frame_side(const std::string& flag, const std::string& value) {
+  const int px = to_integer(flag, value);
+  if (px < 2 || px > kMaxFrameSide_px || px % 2 != 0) {
+    bad(flag, value, "expected an even number of pixels between 2 and " + std::to_string(kMaxFrameSide_px) +
+                         " (H.264 yuv420p needs even sizes)");
+  }
+  return px;
+}
+
+double positive(const std::string& flag, const std::string& value) {
+  const double x = to_number(flag, value);
+  if (!(x > 0.0)) bad(flag, value, "expected a number > 0");
+  return x;
+}
+
+int pick(const std::string& flag, const std::string& value, const std::vector<std::string>& names) {
+  const auto it = std::find(names.begin(), names.end(), value);
+  if (it == names.end()) bad(flag, value, "allowed: " + join(names));
+  return static_cast<int>(it - names.begin());
+}
+
+}  // namespace
+
+const std::vector<std::string>& x264_presets() {
+  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                                   "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return presets;
+}
+
+const std::vector<std::string>& camera_mode_names() {
+  static const std::vector<std::string> names = {"auto", "fixed", "follow", "orbit", "chase", "top", "side"};
+  return names;
+}
+
+const std::vector<std::string>& gl_backend_names() {
+  static const std::vector<std::string> names = {"osmesa", "egl"};
+  return names;
+}
+
+bool is_valid_msaa(int samples) {
+  return samples == 0 || samples == 1 || samples == 2 || samples == 4 || samples == 8;
+}
+
+const std::vector<std::string>& render_override_valued_flags() {
+  static const std::vector<std::string> flags = {"--width", "--height", "--fps",  "--speed", "--start", "--end",
+                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera"};
+  return flags;
+}
+
+const std::vector<std::string>& render_override_switches() {
+  static const std::vector<std::string> flags = {"--no-shadows", "--no-hud", "--no-trail"};
+  return flags;
+}
+
+std::string render_overrides_help() {
+  return "  --width N --height N   frame size in pixels, even (default 1280x720)\n"
+         "  --fps F                output frames per second (default 30)\n"
+         "  --speed F              playback speed: 2 = time-lapse x2, 0.5 = slow motion (default 1)\n"
+         "  --start S --end S      time span of the trajectory to render, seconds\n"
+         "  --crf N                H.264 quality 0..51, lower is better (default 23)\n"
+         "  --preset P             x264 preset: " + join(x264_presets()) + " (default veryfast)\n"
+         "  --gl osmesa|egl        OpenGL backend (default osmesa)\n"
+         "  --msaa N               multisampling: 0, 1, 2, 4 or 8 (default 4)\n"
+         "  --camera MODE          " + join(camera_mode_names()) + "\n"
+         "  --no-shadows --no-hud --no-trail\n";
+}
+
+void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& args) {
+  const auto& valued = render_override_valued_flags();
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& flag = args[i];
+    if (flag == "--no-shadows") r.shadows = false;
+    if (flag == "--no-hud") r.hud = false;
+    if (flag == "--no-trail") r.trail = false;
+    if (std::find(valued.begin(), valued.end(), flag) == valued.end()) continue;
+    if (i + 1 >= args.size()) throw InputError("option " + flag + " needs a value");
+    const std::string& v = args[++i];
+    if (flag == "--width") r.width_px = frame_side(flag, v);
+    if (flag == "--height") r.height_px = frame_side(flag, v);
+    if (flag == "--fps") r.fps = positive(flag, v);
+    if (flag == "--fps" && r.fps > 1000.0) bad(flag, v, "expected at most 1000 frames per second");
+    if (flag == "--speed") r.playback_speed = positive(flag, v);
+    if (flag == "--start") r.start_s = to_number(flag, v);
+    if (flag == "--end") r.end_s = to_number(flag, v);
+    if (flag == "--crf") r.crf = to_integer(flag, v);
+    if (flag == "--crf" && (r.crf < 0 || r.crf > 51)) bad(flag, v, "expected an integer 0..51");
+    if (flag == "--preset") r.x264_preset = x264_presets()[static_cast<size_t>(pick(flag, v, x264_presets()))];
+    if (flag == "--gl") r.backend = static_cast<GlBackendKind>(pick(flag, v, gl_backend_names()));
+    if (flag == "--msaa") r.msaa_samples = to_integer(flag, v);
+    if (flag == "--msaa" && !is_valid_msaa(r.msaa_samples)) bad(flag, v, "allowed: 0, 1, 2, 4, 8");
+    if (flag == "--camera") r.camera.mode = static_cast<CameraMode>(pick(flag, v, camera_mode_names()));
+  }
+  if (!std::isnan(r.start_s) && !std::isnan(r.end_s) && !(r.end_s > r.start_s)) {
+    throw InputError("options --start/--end: the end time (" + std::to_string(r.end_s) +
+                     " s) must be after the start time (" + std::to_string(r.start_s) + " s)");
+  }
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,34 @@
+#pragma once
+// Command-line overrides of the scene's `render:` section, and the allowed values both share.
+//   --width N --height N        frame size in pixels (even: H.264 yuv420p needs even sizes)
+//   --fps F --speed F           output frame rate; playback speed (2 = time-lapse x2, 0.5 = slow motion)
+//   --start S --end S           trajectory time span to render, seconds
+//   --crf N --preset P          H.264 quality 0..51 (lower is better) and x264 preset
+//   --gl osmesa|egl --msaa N    OpenGL backend; multisampling 0, 1, 2, 4 or 8
+//   --camera MODE               auto, fixed, follow, orbit, chase, top or side
+//   --no-shadows --no-hud --no-trail
+#include <string>
+#include <vector>
+
+#include "render/render_settings.h"
+
+namespace rotorlab {
+
+// Flags that take a value, and switches, for the command's own positionals()/check_flags().
+const std::vector<std::string>& render_override_valued_flags();
+const std::vector<std::string>& render_override_switches();
+// One line per flag, for the command's usage text.
+std::string render_overrides_help();
+
+// Applies every override flag found in `args` (the command's other arguments are ignored).
+// A bad value throws InputError naming the flag, the value and what is allowed.
+void apply_render_overrides(RenderSettings& settings, const std::vector<std::string>& args);
+
+// Allowed values (shared with parse_render_settings).
+const std::vector<std::string>& x264_presets();
+const std::vector<std::string>& camera_mode_names();  // in CameraMode order
+const std::vector<std::string>& gl_backend_names();   // in GlBackendKind order
+bool is_valid_msaa(int samples);                       // 0, 1, 2, 4 or 8
+constexpr int kMaxFrameSide_px = 8192;
+
+}  // namespace rotorlab

@@ -1,0 +1,189 @@
+#include "render/render_settings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "render/render_overrides.h"
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+int frame_side(const YamlSection& s, const std::string& key, int fallback) {
+  const int px = s.integer(key, fallback);
+  if (px < 2 || px > kMaxFrameSide_px || px % 2 != 0) {
+    s.fail(key, "must be an even number of pixels between 2 and " + std::to_string(kMaxFrameSide_px) +
+                    " (H.264 yuv420p needs even sizes), got " + std::to_string(px));
+  }
+  return px;
+}
+
+Eigen::Vector3d color(const YamlSection& s, const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d c = s.vec3("color", fallback);
+  if (c.minCoeff() < 0.0 || c.maxCoeff() > 1.0) {
+    s.fail("color", "components must be in [0, 1] ([r, g, b], e.g. [0.8, 0.2, 0.1])");
+  }
+  return c;
+}
+
+// rotation_rpy_rad or rotation_rpy_deg (not both): roll, pitch, yaw (ZYX) in radians.
+Eigen::Vector3d rotation(const YamlSection& s) {
+  if (s.has("rotation_rpy_rad") && s.has("rotation_rpy_deg")) {
+    s.fail("rotation_rpy_deg", "give rotation_rpy_rad or rotation_rpy_deg, not both");
+  }
+  if (s.has("rotation_rpy_deg")) return s.vec3("rotation_rpy_deg") * (kPi / 180.0);
+  return s.vec3("rotation_rpy_rad", Eigen::Vector3d::Zero());
+}
+
+// A mesh file: absolute, or relative to the scene's folder, or one of the project's meshes/.
+std::string mesh_path(const YamlSection& s, const std::string& scene_dir) {
+  const std::string name = s.text("mesh");
+  const fs::path given(name);
+  std::vector<fs::path> tried;
+  if (given.is_absolute()) {
+    tried.push_back(given);
+  } else {
+    tried.push_back(fs::path(scene_dir.empty() ? "." : scene_dir) / given);
+    tried.push_back(fs::path(ROTORLAB_MESH_DIR) / given);
+  }
+  for (const auto& p : tried) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  }
+  std::string list;
+  for (const auto& p : tried) list += (list.empty() ? "" : ", ") + p.lexically_normal().string();
+  s.fail("mesh", "mesh file not found (tried " + list + ")");
+}
+
+CameraSettings parse_camera(const YamlSection& s) {
+  s.check_keys({"mode", "position_m", "target_m", "fov_deg", "distance_m", "height_m", "orbit_period_s"});
+  CameraSettings c;
+  const std::string mode = s.choice("mode", camera_mode_names(), "auto");
+  c.mode = static_cast<CameraMode>(index_of(camera_mode_names(), mode));
+  c.position_m = s.vec3("position_m", c.position_m);
+  c.target_m = s.vec3("target_m", c.target_m);
+  c.fov_deg = s.number("fov_deg", c.fov_deg);
+  if (!(c.fov_deg >= 5.0 && c.fov_deg <= 150.0)) s.fail("fov_deg", "must be between 5 and 150 degrees");
+  c.distance_m = s.positive("distance_m", c.distance_m);
+  c.height_m = s.number("height_m", c.height_m);
+  c.orbit_period_s = s.number("orbit_period_s", c.orbit_period_s);
+  if (c.orbit_period_s == 0.0) s.fail("orbit_period_s", "must not be 0 (seconds per turn; negative turns clockwise)");
+  if (c.mode == CameraMode::kFixed && (c.position_m - c.target_m).norm() < 1e-6) {
+    s.fail("target_m", "must differ from position_m (the camera looks from position_m at target_m)");
+  }
+  return c;
+}
+
+WorldObject parse_world_object(const YamlSection& s, const std::string& scene_dir) {
+  WorldObject w;
+  w.shape = s.choice("shape", {"box", "mesh"}, s.has("mesh") ? "mesh" : "box");
+  if (w.shape == "box") {
+    s.check_keys({"shape", "position_m", "size_m", "rotation_rpy_rad", "rotation_rpy_deg", "color"});
+    w.size_m = s.vec3("size_m", w.size_m);
+    if (w.size_m.minCoeff() <= 0.0) s.fail("size_m", "box extents must all be > 0 metres");
+  } else {
+    s.check_keys({"shape", "mesh", "position_m", "rotation_rpy_rad", "rotation_rpy_deg", "color"});
+    w.mesh_file = mesh_path(s, scene_dir);
+  }
+  w.position_m = s.vec3("position_m", w.position_m);
+  w.roll_pitch_yaw_rad = rotation(s);
+  w.color_rgb = color(s, w.color_rgb);
+  return w;
+}
+
+PartSettings parse_part(const YamlSection& s, const std::string& scene_dir) {
+  s.check_keys({"name", "mesh", "position_m", "rotation_rpy_rad", "rotation_rpy_deg", "scale", "color",
+                "parent", "joint", "joint_axis"});
+  PartSettings p;
+  p.name = s.text("name");
+  if (p.name.empty()) s.fail("name", "must not be empty");
+  p.mesh_file = mesh_path(s, scene_dir);
+  p.position_m = s.vec3("position_m", p.position_m);
+  p.roll_pitch_yaw_rad = rotation(s);
+  p.scale = s.positive("scale", p.scale);
+  p.color_rgb = color(s, p.color_rgb);
+  p.parent = s.text("parent", "");
+  p.joint_column = s.text("joint", "");
+  p.joint_axis = s.vec3("joint_axis", p.joint_axis);
+  if (p.joint_axis.norm() < 1e-9) s.fail("joint_axis", "must not be [0, 0, 0] (the axis the joint turns about)");
+  p.joint_axis.normalize();
+  return p;
+}
+
+// Names unique, parents exist, and no part is its own ancestor.
+void check_part_tree(const std::vector<YamlSection>& items, const std::vector<PartSettings>& parts) {
+  std::map<std::string, size_t> by_name;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const auto [it, inserted] = by_name.emplace(parts[i].name, i);
+    if (!inserted) {
+      items[i].fail("name", "part name '" + parts[i].name + "' is already used by parts[" +
+                                std::to_string(it->second) + "]; names must be unique");
+    }
+  }
+  std::vector<std::string> names;
+  for (const auto& p : parts) names.push_back(p.name);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].parent.empty()) continue;
+    if (by_name.count(parts[i].parent) == 0) {
+      items[i].fail("parent", "no part is named '" + parts[i].parent + "'; did you mean '" +
+                                  closest_name(parts[i].parent, names) + "'? (leave it out to attach to the body)");
+    }
+    size_t at = i;
+    for (size_t hops = 0; !parts[at].parent.empty(); ++hops) {
+      at = by_name.at(parts[at].parent);
+      if (at == i || hops > parts.size()) items[i].fail("parent", "parts form a loop through '" + parts[i].name + "'");
+    }
+  }
+}
+
+}  // namespace
+
+RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
+  s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "shadows",
+                "hud", "title", "trail", "reference_path", "body_axes", "hide_default_airframe", "camera",
+                "world", "parts"});
+  RenderSettings r;
+  r.scene_dir = scene_dir;
+  r.width_px = frame_side(s, "width", r.width_px);
+  r.height_px = frame_side(s, "height", r.height_px);
+  r.fps = s.positive("fps", r.fps);
+  if (r.fps > 1000.0) s.fail("fps", "must be at most 1000 frames per second");
+  r.playback_speed = s.positive("speed", r.playback_speed);
+  r.start_s = s.number("start_s", r.start_s);
+  r.end_s = s.number("end_s", r.end_s);
+  if (s.has("start_s") && s.has("end_s") && !(r.end_s > r.start_s)) s.fail("end_s", "must be after start_s");
+  r.crf = s.integer("crf", r.crf);
+  if (r.crf < 0 || r.crf > 51) s.fail("crf", "must be an integer 0..51 (0 lossless, 23 default, 51 worst)");
+  r.x264_preset = s.choice("preset", x264_presets(), r.x264_preset);
+  r.backend = static_cast<GlBackendKind>(index_of(gl_backend_names(), s.choice("gl", gl_backend_names(), "osmesa")));
+  r.msaa_samples = s.integer("msaa", r.msaa_samples);
+  if (!is_valid_msaa(r.msaa_samples)) s.fail("msaa", "allowed: 0, 1, 2, 4, 8 (samples per pixel)");
+  r.shadows = s.boolean("shadows", r.shadows);
+  r.hud = s.boolean("hud", r.hud);
+  r.title = s.text("title", r.title);
+  r.trail = s.boolean("trail", r.trail);
+  r.reference_path = s.boolean("reference_path", r.reference_path);
+  r.body_axes = s.boolean("body_axes", r.body_axes);
+  r.hide_default_airframe = s.boolean("hide_default_airframe", r.hide_default_airframe);
+  if (s.has("camera")) r.camera = parse_camera(s.child("camera"));
+  if (s.has("world")) {
+    for (const auto& item : s.items("world")) r.world.push_back(parse_world_object(item, scene_dir));
+  }
+  if (s.has("parts")) {
+    const std::vector<YamlSection> items = s.items("parts");
+    for (const auto& item : items) r.parts.push_back(parse_part(item, scene_dir));
+    check_part_tree(items, r.parts);
+  }
+  return r;
+}
+
+}  // namespace rotorlab

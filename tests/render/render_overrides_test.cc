@@ -1,0 +1,63 @@
+#include "render/render_overrides.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+TEST(RenderOverrides, FlagsReplaceTheSceneValues) {
+  RenderSettings r;
+  apply_render_overrides(r, {"scene.yaml", "--width", "320", "--height", "180", "--fps", "60", "--speed", "0.25",
+                             "--start", "1", "--end", "4.5", "--crf", "30", "--preset", "ultrafast", "--gl", "egl",
+                             "--msaa", "0", "--camera", "top", "--no-shadows", "--no-hud", "--no-trail", "-o", "out"});
+  EXPECT_EQ(r.width_px, 320);
+  EXPECT_EQ(r.height_px, 180);
+  EXPECT_EQ(r.fps, 60.0);
+  EXPECT_EQ(r.playback_speed, 0.25);
+  EXPECT_EQ(r.start_s, 1.0);
+  EXPECT_EQ(r.end_s, 4.5);
+  EXPECT_EQ(r.crf, 30);
+  EXPECT_EQ(r.x264_preset, "ultrafast");
+  EXPECT_EQ(r.backend, GlBackendKind::kEgl);
+  EXPECT_EQ(r.msaa_samples, 0);
+  EXPECT_EQ(r.camera.mode, CameraMode::kTop);
+  EXPECT_FALSE(r.shadows || r.hud || r.trail);
+}
+
+TEST(RenderOverrides, NoFlagsChangeNothing) {
+  RenderSettings r;
+  r.width_px = 640;
+  apply_render_overrides(r, {"scene.yaml", "-o", "out", "--frames"});
+  EXPECT_EQ(r.width_px, 640);
+  EXPECT_TRUE(r.hud);
+}
+
+TEST(RenderOverrides, BadValuesNameTheFlagAndWhatIsAllowed) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--width", "641"}, "option --width: '641' is not allowed; expected an even number"},
+      {{"--height", "abc"}, "option --height: 'abc' is not allowed; expected an integer"},
+      {{"--fps", "0"}, "option --fps: '0' is not allowed; expected a number > 0"},
+      {{"--speed", "fast"}, "option --speed: 'fast' is not allowed; expected a number"},
+      {{"--crf", "60"}, "option --crf: '60' is not allowed; expected an integer 0..51"},
+      {{"--preset", "quick"}, "option --preset: 'quick' is not allowed; allowed: ultrafast"},
+      {{"--gl", "vulkan"}, "allowed: osmesa, egl"},
+      {{"--msaa", "16"}, "allowed: 0, 1, 2, 4, 8"},
+      {{"--camera", "drone"}, "allowed: auto, fixed, follow, orbit, chase, top, side"},
+      {{"--start", "5", "--end", "1"}, "must be after the start time"},
+      {{"--width"}, "option --width needs a value"},
+  };
+  for (const auto& [args, expected] : cases) {
+    RenderSettings r;
+    try {
+      apply_render_overrides(r, args);
+      ADD_FAILURE() << "no error for " << args[0];
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
