@@ -1,0 +1,58 @@
+#pragma once
+// TextRenderer: UTF-8 text rasterised by FreeType at one pixel size and alpha-blended into an Image.
+// Each glyph is rasterised once and cached (ASCII up front, others on first use), so drawing a line of
+// text costs only the blending of its coverage pixels. Safe to draw from one thread while another
+// constructs its own renderer; draw() itself may be called from several threads.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "render/image.h"
+
+namespace rotorlab {
+
+struct Rgba {
+  uint8_t r = 255, g = 255, b = 255, a = 255;  // a scales the glyph coverage (255: opaque text)
+};
+
+// Code points of a UTF-8 string; an invalid byte becomes U+FFFD.
+std::u32string utf8_to_u32(const std::string& utf8);
+std::string u32_to_utf8(const std::u32string& text);
+
+class TextRenderer {
+ public:
+  // Throws std::runtime_error naming the font file if FreeType cannot open it.
+  TextRenderer(const std::string& font_file, int pixel_size);
+  ~TextRenderer();
+  TextRenderer(const TextRenderer&) = delete;
+  TextRenderer& operator=(const TextRenderer&) = delete;
+
+  int pixel_size() const;
+  int ascender_px() const;    // above the baseline
+  int descender_px() const;   // below the baseline (positive)
+  int line_height_px() const; // baseline to baseline
+
+  // Ink bounding box of `text` drawn with the pen at (0, 0) on the baseline (y grows downwards):
+  // exactly the pixels draw() may touch. Empty text or only spaces: a zero-size rect.
+  PixelRect measure(const std::string& text) const;
+  // Horizontal pen advance of the whole string, pixels.
+  int advance_px(const std::string& text) const;
+  // Draws with the pen starting at x on baseline y. Pixels outside the image are skipped.
+  void draw(Image& image, int x, int baseline_y, const std::string& text, Rgba color) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Blends `color` over the pixel with coverage 0..255 ("over" compositing on 8-bit RGBA).
+inline void blend_pixel(uint8_t* dst, Rgba color, unsigned coverage) {
+  const unsigned a = (coverage * color.a + 127) / 255;
+  const unsigned keep = 255 - a;
+  dst[0] = static_cast<uint8_t>((dst[0] * keep + color.r * a + 127) / 255);
+  dst[1] = static_cast<uint8_t>((dst[1] * keep + color.g * a + 127) / 255);
+  dst[2] = static_cast<uint8_t>((dst[2] * keep + color.b * a + 127) / 255);
+  dst[3] = static_cast<uint8_t>(a + (dst[3] * keep + 127) / 255);
+}
+
+}  // namespace rotorlab
