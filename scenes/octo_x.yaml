@@ -1,7 +1,8 @@
 # Preset airframe octo_x (8 rotors): the default Hummingbird motors, propellers, mass and inertia
 # (see scenes/default.yaml for every key and where the values come from), arranged as octo_x.
 # Motor numbering and spin directions: README ("Airframes"). Classroom-style step waypoints,
-# 4 s apart so the cascade PID settles on each one (tests check it gets within 0.1 m).
+# 4 s apart (the last one held 8 s) so the cascade PID settles on each one; tests check it gets
+# within 0.1 m of every waypoint.
 airframe:
   preset: octo_x
 controller:
@@ -16,7 +17,7 @@ reference:
 initial:
   position: [0, 0, 1]    # starts hovering at the first waypoint
 simulation:
-  duration_s: 16
+  duration_s: 20
   dynamics_step_s: 0.001
   controller_period_s: 0.001
   log_rate_hz: 100

@@ -27,7 +27,7 @@ reference:
 initial:
   position: [0, 0, 1]
 simulation:
-  duration_s: 16
+  duration_s: 20
   dynamics_step_s: 0.001
   log_rate_hz: 100
 # render: the renderer's section goes here (README, "Rendering").

@@ -1,0 +1,93 @@
+// rotorlab simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]
+// Simulates a scene and writes DIR/trajectory.csv (via tmp+rename). Exit codes: 0 done, 2 bad input,
+// 3 the state diverged (the rows up to then are still written, so the student can see what happened).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "sim/input_error.h"
+#include "sim/scene.h"
+#include "sim/simulator.h"
+
+namespace rotorlab {
+namespace {
+
+constexpr int kExitDiverged = 3;
+
+// A strictly positive finite number from the command line, or InputError naming the option.
+double positive_option(const std::string& flag, const std::string& text) {
+  size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value) || !(value > 0.0)) {
+    throw InputError("option " + flag + " '" + text + "': allowed: a number > 0");
+  }
+  return value;
+}
+
+// The simulator's message may repeat "... diverged at t = ... s: " before the reason; say it once.
+std::string divergence_reason_only(const std::string& message) {
+  const size_t diverged = message.find("diverged at");
+  const size_t colon = message.find(": ", diverged == std::string::npos ? 0 : diverged);
+  if (diverged == std::string::npos || colon == std::string::npos) return message;
+  return message.substr(colon + 2);
+}
+
+// Command-line overrides of the scene's simulation section.
+void apply_overrides(const std::vector<std::string>& args, Scene& scene) {
+  const std::string rate = flag_value(args, "--log-rate", "");
+  if (!rate.empty()) scene.simulation.log_period_s = 1.0 / positive_option("--log-rate", rate);
+  const std::string duration = flag_value(args, "--duration", "");
+  if (!duration.empty()) {
+    scene.simulation.duration_s = positive_option("--duration", duration);
+    if (scene.simulation.duration_s < scene.simulation.dynamics_step_s) {
+      throw InputError("option --duration " + duration + ": allowed: at least the scene's dynamics step (" +
+                       std::to_string(scene.simulation.dynamics_step_s) + " s)");
+    }
+  }
+}
+
+int run_simulate(const std::vector<std::string>& args) {
+  const std::vector<std::string> valued = {"-o", "--log-rate", "--duration"};
+  check_flags(args, valued);
+  const std::vector<std::string> scenes = positionals(args, valued);
+  if (scenes.size() != 1) {
+    throw InputError("expected one scene file, got " + std::to_string(scenes.size()) +
+                     "; usage: rotorlab simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]");
+  }
+  const std::string out_dir = flag_value(args, "-o", "");
+  if (out_dir.empty()) throw InputError("option -o DIR is required (the folder for trajectory.csv)");
+
+  Scene scene = load_scene(scenes[0]);
+  apply_overrides(args, scene);
+  const SimulationResult result = simulate(scene);
+
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
+  if (error) throw InputError("-o " + out_dir + ": cannot create the folder: " + error.message());
+  const std::string csv = (std::filesystem::path(out_dir) / "trajectory.csv").string();
+  result.trajectory.write_csv(csv);
+
+  if (result.diverged) {
+    std::fprintf(stderr, "rotorlab simulate: diverged at t = %.6g s: %s\n", result.diverged_at_s,
+                 divergence_reason_only(result.message).c_str());
+    std::fprintf(stderr, "rotorlab simulate: wrote the %zu rows up to then to %s\n", result.trajectory.rows(),
+                 csv.c_str());
+    return kExitDiverged;
+  }
+  std::printf("wrote %s (%zu rows, %.6g s)\n", csv.c_str(), result.trajectory.rows(), scene.simulation.duration_s);
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"simulate", "simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]", &run_simulate});
+
+}  // namespace
+}  // namespace rotorlab
