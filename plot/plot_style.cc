@@ -1,1 +1,35 @@
-// (placeholder translation unit so the library exists before its first block lands)
+#include "plot/plot_style.h"
+
+#include <algorithm>
+
+namespace rotorlab {
+namespace {
+
+std::vector<Rgb> okabe_ito() {
+  return {{0, 114, 178},   {213, 94, 0},    {0, 158, 115},  {204, 121, 167}, {230, 159, 0},
+          {86, 180, 233},  {120, 80, 40},   {90, 90, 90},   {150, 150, 0},   {0, 80, 120},
+          {160, 40, 90},   {40, 120, 60}};
+}
+
+}  // namespace
+
+PlotStyle figure_style(int axes_height_px) {
+  PlotStyle s;
+  s.series = okabe_ito();
+  // Type about 1/36 of the axes height keeps 6-8 tick labels legible on a 1080p projector.
+  s.char_height_px = std::clamp(axes_height_px / 36.0, 12.0, 26.0);
+  s.line_width = std::clamp(axes_height_px / 220.0, 2.0, 4.5);
+  s.axis_width = std::max(1.0, s.line_width / 2.0);
+  return s;
+}
+
+PlotStyle panel_style(int panel_height_px) {
+  PlotStyle s;
+  s.series = okabe_ito();
+  s.char_height_px = std::clamp(panel_height_px / 17.0, 9.0, 18.0);
+  s.line_width = std::clamp(panel_height_px / 110.0, 1.5, 3.0);
+  s.axis_width = 1.0;
+  return s;
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,50 @@
+// rotorlab plot: the state figures of a trajectory CSV (scopes after a run), into DIR/plots/.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "plot/state_plots.h"
+#include "sim/input_error.h"
+#include "sim/scene.h"
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+namespace {
+
+int run_plot(const std::vector<std::string>& args) {
+  check_flags(args, {"--scene", "--trajectory", "-o", "--format"});
+  const std::vector<std::string> extra = positionals(args, {"--scene", "--trajectory", "-o", "--format"});
+  if (!extra.empty()) throw InputError("unexpected argument '" + extra.front() + "'");
+  const std::string csv = flag_value(args, "--trajectory", "");
+  const std::string out = flag_value(args, "-o", "");
+  if (csv.empty() || out.empty()) throw InputError("plot needs --trajectory CSV and -o DIR");
+  const std::string format = flag_value(args, "--format", "svg");
+  if (format != "svg" && format != "pdf" && format != "none") {
+    throw InputError("option --format '" + format + "': allowed are svg, pdf, none");
+  }
+
+  const std::string scene_path = flag_value(args, "--scene", "");
+  PlotOptions options;
+  if (!scene_path.empty()) options = plot_options_for(load_scene(scene_path));
+  if (options.title.empty()) options.title = std::filesystem::path(csv).filename().string();
+  options.vector_format = format == "none" ? "" : format;
+
+  const TrajectoryTable table = TrajectoryTable::read_csv(csv);
+  const std::string dir = (std::filesystem::path(out) / "plots").string();
+  const PlotReport report = write_state_plots(table, options, dir);
+  for (const SkippedGroup& s : report.skipped) {
+    std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());
+  }
+  if (report.groups.empty()) throw InputError(csv + ": nothing to plot (every group lacks its columns)");
+  std::printf("wrote %zu figures (%zu groups + overview) to %s\n", report.files.size(), report.groups.size(),
+              dir.c_str());
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"plot", "plot --trajectory CSV -o DIR [--scene SCENE.yaml] [--format svg|pdf|none]", &run_plot});
+
+}  // namespace
+}  // namespace rotorlab

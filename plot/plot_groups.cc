@@ -1,0 +1,118 @@
+#include "plot/plot_groups.h"
+
+#include <cmath>
+#include <regex>
+#include <stdexcept>
+
+namespace rotorlab {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+struct ColumnSpec {
+  std::string column;
+  std::string label;
+  int color;
+  LineKind kind;
+};
+
+std::vector<double> scaled(const std::vector<double>& v, double factor) {
+  std::vector<double> out(v);
+  for (double& x : out) x *= factor;
+  return out;
+}
+
+GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::vector<ColumnSpec>& specs,
+                       double factor) {
+  std::string wanted;
+  bool any_state = false;
+  for (const ColumnSpec& c : specs) {
+    if (c.kind == LineKind::kSolid) wanted += (wanted.empty() ? "" : ", ") + c.column;
+    if (!table.has(c.column)) continue;
+    if (c.kind == LineKind::kSolid) any_state = true;
+    data.series.push_back({c.label, scaled(table.column(c.column), factor), c.color, c.kind});
+  }
+  GroupResult r;
+  if (!table.has("t")) {
+    r.skipped_reason = "no column t";
+  } else if (!any_state) {
+    r.skipped_reason = "no column " + wanted;
+  } else {
+    data.t_s = table.column("t");
+    r.data = std::move(data);
+  }
+  return r;
+}
+
+// Three axes with optional dashed references "<col>_ref" in the same colour.
+std::vector<ColumnSpec> triple(const std::vector<std::string>& cols, const std::vector<std::string>& labels,
+                               bool with_refs) {
+  std::vector<ColumnSpec> specs;
+  for (size_t i = 0; i < cols.size(); ++i) {
+    specs.push_back({cols[i], labels[i], static_cast<int>(i), LineKind::kSolid});
+    if (with_refs) specs.push_back({cols[i] + "_ref", "", static_cast<int>(i), LineKind::kDashed});
+  }
+  return specs;
+}
+
+GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
+  // Real speeds w1..wN solid, commands w1_cmd..wN_cmd dashed in the same colour.
+  std::vector<ColumnSpec> specs;
+  const std::regex real("w([0-9]+)");
+  for (const std::string& c : table.columns()) {
+    std::smatch m;
+    if (!std::regex_match(c, m, real)) continue;
+    const int i = std::stoi(m[1]) - 1;
+    specs.push_back({c, c, i, LineKind::kSolid});
+    specs.push_back({c + "_cmd", "", i, LineKind::kDashed});
+  }
+  ScopeData d{"rotors", "Rotor speeds", "speed [rad/s]", {}, {}, {}, "commanded"};
+  if (limits.min_rad_s && *limits.min_rad_s > 0) d.limits.push_back({"limits", *limits.min_rad_s});
+  if (limits.max_rad_s) d.limits.push_back({"limits", *limits.max_rad_s});
+  GroupResult r = from_specs(table, d, specs, 1.0);
+  if (specs.empty()) r.skipped_reason = "no rotor speed columns w1..wN";
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> scope_group_names() {
+  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar"};
+}
+
+bool scope_group_is_optional(const std::string& name) { return name == "planar"; }
+
+GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
+  if (name == "position") {
+    return from_specs(table, {name, "Position", "position [m]", {}, {}, {}, "reference"},
+                      triple({"x", "y", "z"}, {"x", "y", "z"}, true), 1.0);
+  }
+  if (name == "attitude") {
+    return from_specs(table, {name, "Attitude (ZYX Euler)", "angle [deg]", {}, {}, {}, "desired"},
+                      triple({"roll", "pitch", "yaw"}, {"roll", "pitch", "yaw"}, true), kDegPerRad);
+  }
+  if (name == "velocity") {
+    return from_specs(table, {name, "Velocity (world)", "velocity [m/s]", {}, {}, {}, ""},
+                      triple({"vx", "vy", "vz"}, {"vx", "vy", "vz"}, false), 1.0);
+  }
+  if (name == "rates") {
+    return from_specs(table, {name, "Body rates", "rate [deg/s]", {}, {}, {}, ""},
+                      triple({"p", "q", "r"}, {"p", "q", "r"}, false), kDegPerRad);
+  }
+  if (name == "rotors") return rotors(table, limits);
+  if (name == "thrust") {
+    return from_specs(table, {name, "Total thrust", "thrust [N]", {}, {}, {}, ""},
+                      {{"thrust", "thrust", 0, LineKind::kSolid}}, 1.0);
+  }
+  if (name == "torques") {
+    return from_specs(table, {name, "Torques (body)", "torque [N m]", {}, {}, {}, ""},
+                      triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false), 1.0);
+  }
+  if (name == "planar") {
+    return from_specs(table, {name, "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
+                      triple({"theta"}, {"theta"}, true), kDegPerRad);
+  }
+  throw std::invalid_argument("unknown scope group '" + name + "'");
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,34 @@
+#pragma once
+// The standard scope groups of a trajectory CSV (the seed's "State Representation" scopes): which
+// columns each group draws, in which display units, and why a group is skipped when its columns are
+// missing. Shared by the figure files (state_plots) and the video panels (scope_panels).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plot/scope_axes.h"
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+
+struct RotorLimits {
+  std::optional<double> min_rad_s;  // drawn when > 0
+  std::optional<double> max_rad_s;
+};
+
+// position, attitude, velocity, rates, rotors, thrust, torques, planar (x, z, pitch lab model).
+std::vector<std::string> scope_group_names();
+// Groups that only some models log (planar): left out without a "skipped" note when absent.
+bool scope_group_is_optional(const std::string& name);
+
+struct GroupResult {
+  std::optional<ScopeData> data;  // empty when skipped
+  std::string skipped_reason;     // why, when skipped ("no columns vx, vy, vz")
+};
+
+// Builds one group from whatever of its columns `table` has (needs column t). Angles are shown in
+// degrees and angular rates in deg/s (the CSV holds rad, rad/s); rotor speeds stay in rad/s.
+// Throws std::invalid_argument for a name not in scope_group_names().
+GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits);
+
+}  // namespace rotorlab

@@ -1,0 +1,99 @@
+#include "plot/state_plots.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "plot/plplot_stream.h"
+#include "plot/scope_axes.h"
+
+namespace rotorlab {
+namespace {
+
+struct Output {
+  std::string driver;
+  std::string extension;
+};
+
+std::vector<Output> outputs(const std::string& vector_format) {
+  std::vector<Output> out = {{"pngcairo", ".png"}};
+  if (vector_format == "svg") {
+    out.push_back({"svgcairo", ".svg"});
+  } else if (vector_format == "pdf") {
+    out.push_back({"pdfcairo", ".pdf"});
+  } else if (!vector_format.empty()) {
+    throw std::invalid_argument("plot vector format '" + vector_format + "': allowed are svg, pdf or none");
+  }
+  return out;
+}
+
+void write_figure(const ScopeData& data, const PlotOptions& options, const Output& out, const std::string& path) {
+  const int w = options.figure_width_px, h = options.figure_height_px;
+  PlplotStream stream(out.driver, path, w, h, figure_style(h));
+  draw_scope(stream, data, {0, 0, w, h}, data.t_s.front(), data.t_s.back(), true);
+  stream.finish();
+}
+
+// Two columns of cells under a title band; each cell is one group's scope.
+void write_sheet(const std::vector<ScopeData>& groups, const PlotOptions& options, const Output& out,
+                 const std::string& path) {
+  const int cell_w = options.figure_width_px * 7 / 10, cell_h = options.figure_height_px * 6 / 10;
+  const int columns = groups.size() > 1 ? 2 : 1;
+  const int rows = (static_cast<int>(groups.size()) + columns - 1) / columns;
+  const PlotStyle style = figure_style(cell_h);
+  const int title_h = static_cast<int>(3.0 * style.char_height_px);
+  const int w = columns * cell_w, h = title_h + rows * cell_h;
+  PlplotStream stream(out.driver, path, w, h, style);
+  draw_page_title(stream, options.title.empty() ? "Trajectory" : options.title, 1.5 * style.char_height_px,
+                  0.55 * title_h);
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
+    const ScopeData& d = groups[i];
+    draw_scope(stream, d, {col * cell_w, title_h + row * cell_h, cell_w, cell_h}, d.t_s.front(), d.t_s.back(), true);
+  }
+  stream.finish();
+}
+
+}  // namespace
+
+PlotOptions plot_options_for(const Scene& scene) {
+  PlotOptions o;
+  o.title = std::filesystem::path(scene.file).filename().string();
+  if (!scene.airframe.name.empty()) o.title += " (" + scene.airframe.name + ")";
+  for (const Rotor& r : scene.airframe.rotors) {
+    o.rotor_limits.min_rad_s = std::min(o.rotor_limits.min_rad_s.value_or(r.min_speed_rad_s), r.min_speed_rad_s);
+    o.rotor_limits.max_rad_s = std::max(o.rotor_limits.max_rad_s.value_or(r.max_speed_rad_s), r.max_speed_rad_s);
+  }
+  return o;
+}
+
+PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& options, const std::string& out_dir) {
+  const std::vector<Output> outs = outputs(options.vector_format);
+  PlotReport report;
+  std::vector<ScopeData> drawn;
+  for (const std::string& name : scope_group_names()) {
+    GroupResult g = build_scope_group(name, table, options.rotor_limits);
+    if (!g.data) {
+      if (scope_group_is_optional(name)) continue;
+      report.skipped.push_back({name, g.skipped_reason});
+      continue;
+    }
+    report.groups.push_back(name);
+    drawn.push_back(std::move(*g.data));
+  }
+  if (drawn.empty()) return report;
+  std::filesystem::create_directories(out_dir);
+  for (const Output& out : outs) {
+    for (const ScopeData& d : drawn) {
+      const std::string path = (std::filesystem::path(out_dir) / (d.name + out.extension)).string();
+      write_figure(d, options, out, path);
+      report.files.push_back(path);
+    }
+    const std::string sheet = (std::filesystem::path(out_dir) / ("overview" + out.extension)).string();
+    write_sheet(drawn, options, out, sheet);
+    report.files.push_back(sheet);
+  }
+  return report;
+}
+
+}  // namespace rotorlab

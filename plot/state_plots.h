@@ -1,0 +1,43 @@
+#pragma once
+// State plots after a run: one figure per scope group (position vs reference, attitude vs desired,
+// velocity, body rates, rotor speeds real/commanded with saturation limits, thrust, torques, planar
+// pitch) plus one overview sheet with every drawn group, as PNG and SVG (or PDF), drawn with PLplot.
+// Works from any trajectory CSV: groups whose columns are missing are skipped and reported.
+// Not thread-safe with other PLplot users (see plot/plplot_stream.h): draws one figure at a time.
+#include <string>
+#include <vector>
+
+#include "plot/plot_groups.h"
+#include "sim/scene.h"
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+
+struct PlotOptions {
+  std::string title;                  // sheet title (scene file and airframe); empty: "Trajectory"
+  RotorLimits rotor_limits;           // saturation limits drawn on the rotor plot (optional)
+  int figure_width_px = 1600;         // one group's figure; the sheet's cells are scaled from it
+  int figure_height_px = 900;
+  std::string vector_format = "svg";  // "svg", "pdf", or "" for PNG only
+};
+
+// Title and rotor limits (the extreme min/max over the rotors) taken from a scene.
+PlotOptions plot_options_for(const Scene& scene);
+
+struct SkippedGroup {
+  std::string group;
+  std::string reason;  // "no column vx, vy, vz"
+};
+
+struct PlotReport {
+  std::vector<std::string> groups;   // drawn, in order
+  std::vector<std::string> files;    // every file written (full paths)
+  std::vector<SkippedGroup> skipped;
+};
+
+// Writes out_dir/<group>.png (+ .svg/.pdf) for each drawn group and out_dir/overview.png (+ vector).
+// Creates out_dir. Writes nothing if no group can be drawn. Each file appears under its final name only
+// once complete. Throws std::invalid_argument for a bad vector_format, std::runtime_error on write errors.
+PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& options, const std::string& out_dir);
+
+}  // namespace rotorlab

@@ -1,0 +1,205 @@
+#include "plot/step_response.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+bool is_angle(const std::string& channel) {
+  for (const char* a : {"roll", "pitch", "yaw", "theta", "phi", "psi"}) {
+    if (channel.rfind(a, 0) == 0) return true;
+  }
+  return false;
+}
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// Indices where a step starts: the first sample holding a new reference value.
+std::vector<size_t> step_starts(const std::vector<double>& ref, const std::vector<double>& y, bool angle,
+                                const StepOptions& o) {
+  auto diff = [&](double a, double b) { return angle ? wrap_pi(a - b) : a - b; };
+  auto holds = [&](size_t i) {  // reference constant for the next two samples (or to the end)
+    for (size_t k = i + 1; k < std::min(ref.size(), i + 3); ++k) {
+      if (std::fabs(ref[k] - ref[i]) > 1e-9 * (1.0 + std::fabs(ref[i]))) return false;
+    }
+    return true;
+  };
+  std::vector<size_t> starts;
+  if (!ref.empty() && std::fabs(diff(ref[0], y[0])) >= o.min_step_size && holds(0)) starts.push_back(0);
+  for (size_t i = 1; i < ref.size(); ++i) {
+    if (std::fabs(diff(ref[i], ref[i - 1])) >= o.min_step_size && holds(i)) starts.push_back(i);
+  }
+  return starts;
+}
+
+// Time at which the sampled signal e first reaches `level` (rising), interpolated; empty if never.
+std::optional<double> first_crossing(const std::vector<double>& t, const std::vector<double>& e, size_t begin,
+                                     size_t end, double level) {
+  for (size_t k = begin; k < end; ++k) {
+    if (e[k] < level) continue;
+    if (k == begin) return t[k];
+    return t[k - 1] + (level - e[k - 1]) / (e[k] - e[k - 1]) * (t[k] - t[k - 1]);
+  }
+  return std::nullopt;
+}
+
+StepMetrics measure(const std::string& channel, const std::vector<double>& t, const std::vector<double>& ref,
+                    const std::vector<double>& y_raw, size_t begin, size_t end, bool angle, const StepOptions& o) {
+  StepMetrics m;
+  m.channel = channel;
+  m.unit = angle ? "rad" : "m";
+  const double r = ref[begin];
+  // Angles: the state as seen from the new reference (short way round).
+  std::vector<double> y(y_raw);
+  if (angle) {
+    for (size_t k = begin; k < end; ++k) y[k] = r + wrap_pi(y_raw[k] - r);
+  }
+  m.t_step_s = t[begin];
+  m.t_end_s = t[end - 1];
+  m.start_value = y[begin];
+  m.reference = r;
+  const double amplitude = r - y[begin];
+  std::vector<double> e(y.size(), 0.0);  // normalised response: 0 at the step, 1 at the reference
+  double peak = 0.0;
+  for (size_t k = begin; k < end; ++k) {
+    e[k] = (y[k] - y[begin]) / amplitude;
+    peak = std::max(peak, e[k]);
+  }
+  const auto t10 = first_crossing(t, e, begin, end, 0.1), t90 = first_crossing(t, e, begin, end, 0.9);
+  if (t10 && t90) m.rise_time_s = *t90 - *t10;
+  if (const auto t63 = first_crossing(t, e, begin, end, 1.0 - std::exp(-1.0))) m.time_constant_s = *t63 - t[begin];
+  m.overshoot_percent = std::max(0.0, peak - 1.0) * 100.0;
+  m.steady_state_error = r - y[end - 1];
+
+  const double band = o.settle_band * std::fabs(amplitude);
+  size_t last_out = end;  // last sample outside the band
+  for (size_t k = begin; k < end; ++k) {
+    if (std::fabs(y[k] - r) > band) last_out = k;
+  }
+  if (last_out == end) {
+    m.settling_time_s = 0.0;
+  } else if (last_out + 1 < end) {
+    const double a = std::fabs(y[last_out] - r), b = std::fabs(y[last_out + 1] - r);
+    m.settling_time_s = t[last_out] + (a - band) / (a - b) * (t[last_out + 1] - t[last_out]) - t[begin];
+  }
+  return m;
+}
+
+std::string number(const std::optional<double>& v, const char* format) {
+  if (!v) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, *v);
+  return buf;
+}
+
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f.good()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+std::vector<std::string> step_channels(const TrajectoryTable& table) {
+  std::vector<std::string> channels;
+  const std::string suffix = "_ref";
+  for (const std::string& c : table.columns()) {
+    if (c.size() <= suffix.size() || c.compare(c.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string state = c.substr(0, c.size() - suffix.size());
+    if (table.has(state)) channels.push_back(state);
+  }
+  return channels;
+}
+
+std::vector<StepMetrics> analyze_steps(const TrajectoryTable& table, const StepOptions& options) {
+  if (!table.has("t")) throw InputError("trajectory has no column 't' (time), needed for step responses");
+  const std::vector<double>& t = table.column("t");
+  std::vector<StepMetrics> all;
+  for (const std::string& channel : step_channels(table)) {
+    const std::vector<double>& ref = table.column(channel + "_ref");
+    const std::vector<double>& y = table.column(channel);
+    const bool angle = is_angle(channel);
+    const std::vector<size_t> starts = step_starts(ref, y, angle, options);
+    for (size_t s = 0; s < starts.size(); ++s) {
+      const size_t begin = starts[s], end = s + 1 < starts.size() ? starts[s + 1] : t.size();
+      const double jump = angle ? wrap_pi(ref[begin] - y[begin]) : ref[begin] - y[begin];
+      if (end - begin < 2 || std::fabs(jump) < options.min_step_size) continue;  // already there
+      all.push_back(measure(channel, t, ref, y, begin, end, angle, options));
+    }
+  }
+  return all;
+}
+
+std::string step_report_text(const std::vector<StepMetrics>& steps, const std::vector<std::string>& channels) {
+  std::string out;
+  char line[256];
+  if (steps.empty()) {
+    std::string names;
+    for (const auto& c : channels) names += (names.empty() ? "" : ", ") + c;
+    return "no steps found (reference channels: " + (names.empty() ? std::string("none") : names) + ")\n";
+  }
+  std::snprintf(line, sizeof(line), "%-8s %4s %9s %10s %10s %9s %9s %10s %10s %11s\n", "channel", "unit", "t_step_s",
+                "from", "to", "rise_s", "tau63_s", "overshoot%", "settle2%_s", "ss_error");
+  out += line;
+  for (const StepMetrics& m : steps) {
+    auto cell = [](const std::optional<double>& v) { return v ? number(v, "%.4f") : std::string("-"); };
+    std::snprintf(line, sizeof(line), "%-8s %4s %9.3f %10.4f %10.4f %9s %9s %10.2f %10s %11.3e\n", m.channel.c_str(),
+                  m.unit.c_str(), m.t_step_s, m.start_value, m.reference, cell(m.rise_time_s).c_str(),
+                  cell(m.time_constant_s).c_str(), m.overshoot_percent,
+                  m.settling_time_s ? cell(m.settling_time_s).c_str() : "unsettled", m.steady_state_error);
+    out += line;
+  }
+  return out;
+}
+
+std::string step_report_csv(const std::vector<StepMetrics>& steps) {
+  std::string out =
+      "channel,unit,t_step_s,t_end_s,from,to,rise_time_s,time_constant_s,overshoot_percent,settling_time_s,"
+      "steady_state_error\n";
+  for (const StepMetrics& m : steps) {
+    out += m.channel + "," + m.unit + "," + number(m.t_step_s, "%.9g") + "," + number(m.t_end_s, "%.9g") + "," +
+           number(m.start_value, "%.9g") + "," + number(m.reference, "%.9g") + "," + number(m.rise_time_s, "%.9g") +
+           "," + number(m.time_constant_s, "%.9g") + "," + number(m.overshoot_percent, "%.9g") + "," +
+           number(m.settling_time_s, "%.9g") + "," + number(m.steady_state_error, "%.9g") + "\n";
+  }
+  return out;
+}
+
+std::string step_report_json(const std::vector<StepMetrics>& steps) {
+  auto value = [](const std::optional<double>& v) { return v ? number(v, "%.9g") : std::string("null"); };
+  std::string out = "[";
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const StepMetrics& m = steps[i];
+    out += std::string(i ? ",\n " : "\n ") + "{\"channel\": \"" + m.channel + "\", \"unit\": \"" + m.unit +
+           "\", \"t_step_s\": " + value(m.t_step_s) + ", \"t_end_s\": " + value(m.t_end_s) +
+           ", \"from\": " + value(m.start_value) + ", \"to\": " + value(m.reference) +
+           ", \"rise_time_s\": " + value(m.rise_time_s) + ", \"time_constant_s\": " + value(m.time_constant_s) +
+           ", \"overshoot_percent\": " + value(m.overshoot_percent) +
+           ", \"settling_time_s\": " + value(m.settling_time_s) +
+           ", \"steady_state_error\": " + value(m.steady_state_error) + "}";
+  }
+  return out + (steps.empty() ? "]\n" : "\n]\n");
+}
+
+std::vector<StepMetrics> write_step_report(const TrajectoryTable& table, const std::string& dir) {
+  const std::vector<StepMetrics> steps = analyze_steps(table);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path base = std::filesystem::path(dir) / "step_response";
+  write_atomically(base.string() + ".txt", step_report_text(steps, step_channels(table)));
+  write_atomically(base.string() + ".csv", step_report_csv(steps));
+  write_atomically(base.string() + ".json", step_report_json(steps));
+  return steps;
+}
+
+}  // namespace rotorlab
