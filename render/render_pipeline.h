@@ -1,0 +1,87 @@
+#pragma once
+// render_trajectory: a trajectory to DIR/video.mp4, DIR/frames/NNNNN.png or one still PNG.
+//
+// Two threads joined by a small pool of reusable frame buffers (kFrameBuffers), so memory stays flat
+// however long the video: the render thread creates the GL context (FrameRenderer), places the camera
+// (CameraRig) and draws the overlays; the encode thread converts and encodes (VideoEncoder) and writes
+// the PNG frames. Each waits only when the other is a whole pool behind.
+//
+// Frame k of the video shows trajectory time t_k = start + k * playback_speed / fps, for
+// k = 0 .. count-1, count = ceil((end - start) * fps / playback_speed): a 10 s flight at 30 fps is
+// 300 frames and a video of exactly 10 s. start/end default to the trajectory's own.
+//
+// Nothing half-made appears under a final name: the video is written as video.tmp.mp4 and the frames
+// into frames.tmp/, renamed when complete; on an error or Ctrl-C (SIGINT/SIGTERM, caught while a
+// render runs) both are removed and render_trajectory throws (RenderInterrupted for the signal).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/frame_overlay.h"
+#include "render/image.h"
+#include "render/render_settings.h"
+#include "render/trajectory_sampler.h"
+#include "sim/airframe.h"
+
+namespace rotorlab {
+
+constexpr int kFrameBuffers = 4;  // frames in flight between the threads
+
+struct RenderJob {
+  RenderSettings settings;
+  Airframe airframe;
+  const TrajectorySampler* trajectory = nullptr;  // must outlive the call
+  std::string out_dir;
+  bool video = true;                  // DIR/video.mp4
+  bool frames = false;                // DIR/frames/00000.png ...
+  std::optional<double> still_s;      // only DIR/still_<T>s.png (no video, no frames)
+  bool quiet = false;                 // no progress bar (it is also off when stderr is not a terminal)
+  // Drawn in order over each frame; the first overlay's view_rect() decides where the 3D view goes.
+  std::vector<const FrameOverlay*> overlays;
+};
+
+struct RenderResult {
+  int64_t frames = 0;
+  double wall_s = 0.0;
+  std::vector<std::string> outputs;   // files and folders written
+  std::string backend;                // e.g. "osmesa (llvmpipe ...)"
+};
+
+class RenderInterrupted : public std::runtime_error {
+ public:
+  RenderInterrupted() : std::runtime_error("interrupted; no partial output was kept") {}
+};
+
+struct FrameTimes {
+  double start_s = 0.0;
+  double step_s = 0.0;                // playback_speed / fps
+  int64_t count = 0;
+  double at(int64_t k) const { return start_s + static_cast<double>(k) * step_s; }
+};
+// Throws InputError if start/end lie outside the trajectory or do not span at least one frame.
+FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& trajectory);
+
+// "still_2.500s.png": the still's file name names its trajectory time.
+std::string still_file_name(double t_s);
+
+// Where the 3D view comes from. The default draws with FrameRenderer; tests substitute synthetic views.
+class ViewSource {
+ public:
+  virtual ~ViewSource() = default;
+  virtual void render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out) = 0;
+  virtual std::string description() const { return ""; }
+};
+// Called on the render thread (a GL context belongs to the thread that made it).
+using ViewSourceFactory = std::function<std::unique_ptr<ViewSource>(const RenderJob& job)>;
+
+RenderResult render_trajectory(const RenderJob& job);
+RenderResult render_trajectory(const RenderJob& job, const ViewSourceFactory& make_view);
+
+// True once SIGINT/SIGTERM arrived during the current render (for callers with their own loops).
+bool render_interrupt_requested();
+
+}  // namespace rotorlab
