@@ -35,13 +35,13 @@ Eigen::Vector3d color(const YamlSection& s, const Eigen::Vector3d& fallback) {
   return c;
 }
 
-// rotation_rpy_rad or rotation_rpy_deg (not both): roll, pitch, yaw (ZYX) in radians.
+// roll_pitch_yaw (rad) or roll_pitch_yaw_deg (not both), ZYX, as in the scene's initial section.
 Eigen::Vector3d rotation(const YamlSection& s) {
-  if (s.has("rotation_rpy_rad") && s.has("rotation_rpy_deg")) {
-    s.fail("rotation_rpy_deg", "give rotation_rpy_rad or rotation_rpy_deg, not both");
+  if (s.has("roll_pitch_yaw") && s.has("roll_pitch_yaw_deg")) {
+    s.fail("roll_pitch_yaw_deg", "give roll_pitch_yaw or roll_pitch_yaw_deg, not both");
   }
-  if (s.has("rotation_rpy_deg")) return s.vec3("rotation_rpy_deg") * (kPi / 180.0);
-  return s.vec3("rotation_rpy_rad", Eigen::Vector3d::Zero());
+  if (s.has("roll_pitch_yaw_deg")) return s.vec3("roll_pitch_yaw_deg") * (kPi / 180.0);
+  return s.vec3("roll_pitch_yaw", Eigen::Vector3d::Zero());
 }
 
 // A mesh file: absolute, or relative to the scene's folder, or one of the project's meshes/.
@@ -87,11 +87,11 @@ WorldObject parse_world_object(const YamlSection& s, const std::string& scene_di
   WorldObject w;
   w.shape = s.choice("shape", {"box", "mesh"}, s.has("mesh") ? "mesh" : "box");
   if (w.shape == "box") {
-    s.check_keys({"shape", "position_m", "size_m", "rotation_rpy_rad", "rotation_rpy_deg", "color"});
+    s.check_keys({"shape", "position_m", "size_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "color"});
     w.size_m = s.vec3("size_m", w.size_m);
     if (w.size_m.minCoeff() <= 0.0) s.fail("size_m", "box extents must all be > 0 metres");
   } else {
-    s.check_keys({"shape", "mesh", "position_m", "rotation_rpy_rad", "rotation_rpy_deg", "color"});
+    s.check_keys({"shape", "mesh", "position_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "color"});
     w.mesh_file = mesh_path(s, scene_dir);
   }
   w.position_m = s.vec3("position_m", w.position_m);
@@ -101,7 +101,7 @@ WorldObject parse_world_object(const YamlSection& s, const std::string& scene_di
 }
 
 PartSettings parse_part(const YamlSection& s, const std::string& scene_dir) {
-  s.check_keys({"name", "mesh", "position_m", "rotation_rpy_rad", "rotation_rpy_deg", "scale", "color",
+  s.check_keys({"name", "mesh", "position_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "scale", "color",
                 "parent", "joint", "joint_axis"});
   PartSettings p;
   p.name = s.text("name");

@@ -26,9 +26,9 @@ render:
     height_m: 2
     orbit_period_s: 12
   world:
-    - {shape: box, position_m: [2, 0, 1], size_m: [0.1, 4, 2], rotation_rpy_deg: [0, 0, 90], color: [0.9, 0.9, 1]}
+    - {shape: box, position_m: [2, 0, 1], size_m: [0.1, 4, 2], roll_pitch_yaw_deg: [0, 0, 90], color: [0.9, 0.9, 1]}
     - {mesh: cube.obj, position_m: [-2, 0, 0.5], color: [0.2, 0.6, 0.2]}
   parts:
     - {name: base, mesh: cube.obj, position_m: [0, 0, -0.1], scale: 0.1}
     - {name: link, mesh: cube.obj, parent: base, joint: q1, joint_axis: [0, 0, 2],
-       rotation_rpy_rad: [0.1, 0.2, 0.3], color: [1, 0.5, 0]}
+       roll_pitch_yaw: [0.1, 0.2, 0.3], color: [1, 0.5, 0]}
