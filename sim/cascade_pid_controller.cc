@@ -46,7 +46,7 @@ CascadePidConfig default_cascade_pid_config() {
   // Loop time constants step down ~3x from outer to inner: position ~1 s, velocity ~0.4 s,
   // attitude ~0.12 s, rate ~0.03 s (motor lag 5 ms, controller 1 ms).
   c.position = gains(V(1.0, 1.0, 1.2), V::Zero(), V::Zero(), V::Zero(), 0.0);
-  c.velocity = gains(V(2.5, 2.5, 4.0), V(0.5, 0.5, 1.0), V::Zero(), V(2.0, 2.0, 3.0), 0.0);
+  c.velocity = gains(V(2.5, 2.5, 4.0), V(0.1, 0.1, 0.3), V::Zero(), V(1.0, 1.0, 2.0), 0.0);
   c.attitude = gains(V(8.0, 8.0, 3.0), V::Zero(), V::Zero(), V::Zero(), 0.0);
   c.rate = gains(V(35.0, 35.0, 12.0), V(0.0, 0.0, 0.0), V::Zero(), V(5.0, 5.0, 5.0), 0.0);
   c.max_tilt_rad = 30.0 * kDegToRad;
@@ -133,7 +133,10 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
   // Thrust along the current body z (eq. 3) and desired attitude (eq. 4).
   const Eigen::Vector3d z_b = s.attitude * Eigen::Vector3d::UnitZ();
   const double thrust_N = std::max(0.0, f_d.dot(z_b));
-  const Eigen::Matrix3d r_d = desired_rotation(f_d, ref.yaw_rad);
+  // Roll/pitch are read from R_d built with the MEASURED yaw: Euler roll/pitch are relative to the
+  // heading, so with the desired yaw a large yaw error would rotate the tilt command (the vehicle
+  // would fly sideways while it turns). Yaw itself tracks the desired yaw (eq. 4's psi_d).
+  const Eigen::Matrix3d r_d = desired_rotation(f_d, s.roll_pitch_yaw_rad.z());
   const double roll_d = std::atan2(r_d(2, 1), r_d(2, 2));
   const double pitch_d = std::asin(std::clamp(-r_d(2, 0), -1.0, 1.0));
   // Attitude loop on Euler angles, then Euler rates -> body rates: w = W(roll, pitch) eta'.

@@ -24,9 +24,9 @@ struct ScalarPidGains {
 };
 
 struct PlanarGains {
-  ScalarPidGains pitch{5.7, 0.0, 0.0, 1e9};       // rad error -> rad/s
+  ScalarPidGains pitch{5.1, 0.0, 0.0, 1e9};       // rad error -> rad/s
   ScalarPidGains pitch_rate{40.0, 0.0, 0.0, 1e9};  // rad/s error -> rad/s^2
-  ScalarPidGains x{0.8, 0.0, 0.0, 1e9};           // m error -> m/s
+  ScalarPidGains x{0.74, 0.0, 0.0, 1e9};          // m error -> m/s
   ScalarPidGains vx{2.0, 0.0, 0.0, 1e9};          // m/s error -> m/s^2
   ScalarPidGains height{1.5, 0.0, 0.0, 1e9};      // m error -> m/s
   ScalarPidGains vz{6.0, 1.0, 0.0, 3.0};          // m/s error -> m/s^2

@@ -336,6 +336,17 @@ TEST(SceneLoaderErrors, ModelAndPlanarSection) {
   EXPECT_HAS(error_of("reference:\n  interpolation: cubic\n"), "allowed: step, linear, minimum_jerk");
 }
 
+TEST(SceneLoaderErrors, DuplicateKeysAnywhere) {
+  // yaml-cpp would silently keep the first value; the loader names the second copy's line.
+  EXPECT_HAS(error_of("airframe:\n  mass_kg: 0.5\n  preset: quad_x\n  mass_kg: 0.6\n"),
+             "S:4: field 'airframe.mass_kg': appears twice (first on line 2); allowed: each key once");
+  EXPECT_HAS(error_of("controller:\n  type: cascade_pid\n  rate:\n    kp: [1, 1, 1]\n    kp: [2, 2, 2]\n"),
+             "S:5: field 'controller.rate.kp': appears twice (first on line 4)");
+  EXPECT_HAS(error_of("reference:\n  waypoints:\n    - {t: 0, position: [0, 0, 1], t: 1}\n"),
+             "field 'reference.waypoints[0].t': appears twice");
+  EXPECT_HAS(error_of("simulation: {}\nsimulation: {}\n"), "S:2: field 'simulation': appears twice");
+}
+
 TEST(SceneLoaderErrors, SyntaxErrorAndMissingFile) {
   EXPECT_HAS(error_of("airframe:\n  mass_kg: [1, 2\n"), "S:3:");
   EXPECT_HAS(error_of("airframe:\n  mass_kg: [1, 2\n"), "YAML syntax error");
