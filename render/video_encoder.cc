@@ -56,10 +56,10 @@ void check_video_options(const VideoOptions& o) {
     throw InputError("video size " + std::to_string(o.width_px) + "x" + std::to_string(o.height_px) +
                      ": H.264 with yuv420p needs an even width and height (e.g. 1280x720, 1920x1080, 320x180)");
   }
-  if (!(o.fps > 0.0 && o.fps <= 240.0)) {
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) {
     char fps[32];
     std::snprintf(fps, sizeof(fps), "%g", o.fps);
-    throw InputError(std::string("fps ") + fps + ": must be > 0 and at most 240");
+    throw InputError(std::string("fps ") + fps + ": must be > 0 and at most 1000");
   }
   if (o.crf < 0 || o.crf > 51) {
     throw InputError("crf " + std::to_string(o.crf) + ": must be 0 (lossless) .. 51 (smallest); 23 is the default");

@@ -1,0 +1,194 @@
+// rotorlab render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--quiet] [render options]
+// rotorlab run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--quiet] [render options]
+// `render` draws a trajectory CSV (from `simulate` or any other source) to DIR/video.mp4; `run` simulates
+// the scene to DIR/trajectory.csv first. The scene gives the airframe and its `render:` section; the command
+// line overrides it (render/render_overrides.h). Exit codes: 0 done, 2 bad input, 1 render failure,
+// 3 (run) the simulation diverged (the rows up to then are rendered), 130 interrupted (Ctrl-C).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "render/hud_overlay.h"
+#include "render/render_overrides.h"
+#include "render/render_pipeline.h"
+#include "render/render_settings.h"
+#include "render/trajectory_sampler.h"
+#include "sim/input_error.h"
+#include "sim/scene.h"
+#include "sim/simulator.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitDiverged = 3;
+constexpr int kExitInterrupted = 130;  // the shell's convention for Ctrl-C
+
+// The flags both commands take besides their own.
+std::vector<std::string> with_render_flags(std::vector<std::string> valued) {
+  for (const auto& f : render_override_valued_flags()) valued.push_back(f);
+  return valued;
+}
+
+void check_all_flags(const std::vector<std::string>& args, const std::vector<std::string>& valued) {
+  std::vector<std::string> known = valued;
+  for (const auto& f : render_override_switches()) known.push_back(f);
+  known.push_back("--frames");
+  known.push_back("--quiet");
+  check_flags(args, known);
+}
+
+RenderSettings settings_from_scene(const Scene& scene) {
+  const YAML::Node section = scene.root["render"];
+  const std::string dir = fs::path(scene.file).parent_path().string();
+  return parse_render_settings(YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"),
+                               dir.empty() ? "." : dir);
+}
+
+// Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x).
+Airframe default_airframe(const TrajectorySampler& trajectory, bool quiet) {
+  int rotors = 0;
+  while (trajectory.has("w" + std::to_string(rotors + 1))) ++rotors;
+  const std::string preset = rotors == 6 ? "hexa_x" : rotors == 8 ? "octo_x" : "quad_x";
+  Airframe a;
+  a.name = preset;
+  a.arm_length_m = 0.17;  // the default scene's Hummingbird
+  RotorDefaults defaults;
+  defaults.propeller_radius_m = 0.1;
+  a.rotors = preset_rotors(preset, a.arm_length_m, defaults);
+  if (!quiet) {
+    std::fprintf(stderr, "rotorlab render: no --scene given: drawing a %s airframe (arm 0.17 m) with default render "
+                 "settings; pass --scene SCENE.yaml for the scene's airframe and render section\n", preset.c_str());
+  }
+  return a;
+}
+
+std::optional<double> still_time(const std::vector<std::string>& args) {
+  const std::string text = flag_value(args, "--still", "");
+  if (text.empty()) return std::nullopt;
+  size_t used = 0;
+  double t = 0.0;
+  try {
+    t = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(t)) {
+    throw InputError("option --still '" + text + "': allowed: a trajectory time in seconds");
+  }
+  return t;
+}
+
+void print_summary(const RenderJob& job, const RenderResult& r) {
+  for (const auto& out : r.outputs) std::printf("wrote %s\n", out.c_str());
+  if (job.still_s) return;
+  const double video_s = static_cast<double>(r.frames) / job.settings.fps;
+  std::printf("%lld frames (%.2f s at %g fps, %dx%d) in %.2f s: %.1f frames/s [%s]\n",
+              static_cast<long long>(r.frames), video_s, job.settings.fps, job.settings.width_px,
+              job.settings.height_px, r.wall_s, r.wall_s > 0 ? static_cast<double>(r.frames) / r.wall_s : 0.0,
+              r.backend.c_str());
+}
+
+// Shared by both commands: overrides, outputs, HUD, then the pipeline.
+int render_with(RenderJob job, const std::vector<std::string>& args, const std::string& title) {
+  apply_render_overrides(job.settings, args);
+  job.frames = has_flag(args, "--frames");
+  job.still_s = still_time(args);
+  job.quiet = has_flag(args, "--quiet");
+  if (job.still_s && job.frames) throw InputError("--still writes one PNG only; it cannot be combined with --frames");
+  // HUD last: overlays that reshape the view (plot panels) go before it, the first one decides the view.
+  const std::unique_ptr<FrameOverlay> hud =
+      make_hud_overlay(job.settings, *job.trajectory, job.settings.title.empty() ? title : job.settings.title);
+  job.overlays.push_back(hud.get());
+  try {
+    print_summary(job, render_trajectory(job));
+  } catch (const RenderInterrupted& e) {
+    std::fprintf(stderr, "rotorlab: %s\n", e.what());
+    return kExitInterrupted;
+  }
+  return 0;
+}
+
+std::string required_out_dir(const std::vector<std::string>& args, const std::string& what) {
+  const std::string dir = flag_value(args, "-o", "");
+  if (dir.empty()) throw InputError("option -o DIR is required (the folder for " + what + ")");
+  return dir;
+}
+
+int run_render(const std::vector<std::string>& args) {
+  const std::vector<std::string> valued = with_render_flags({"-o", "--scene", "--trajectory", "--still"});
+  check_all_flags(args, valued);
+  const auto extra = positionals(args, valued);
+  if (!extra.empty()) throw InputError("unexpected argument '" + extra[0] + "'; the CSV goes after --trajectory");
+  const std::string csv = flag_value(args, "--trajectory", "");
+  if (csv.empty()) throw InputError("option --trajectory CSV is required (a trajectory table, e.g. from simulate)");
+  RenderJob job;
+  job.out_dir = required_out_dir(args, "video.mp4");
+  const TrajectorySampler trajectory(TrajectoryTable::read_csv(csv), csv);
+  job.trajectory = &trajectory;
+  const std::string scene_file = flag_value(args, "--scene", "");
+  std::string title = fs::path(csv).stem().string();
+  if (!scene_file.empty()) {
+    const Scene scene = load_scene(scene_file);
+    job.settings = settings_from_scene(scene);
+    job.airframe = scene.airframe;
+    title = fs::path(scene_file).stem().string();
+  } else {
+    job.airframe = default_airframe(trajectory, has_flag(args, "--quiet"));
+  }
+  return render_with(job, args, title);
+}
+
+int run_run(const std::vector<std::string>& args) {
+  const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--still"});
+  check_all_flags(args, valued);
+  const auto scenes = positionals(args, valued);
+  if (scenes.size() != 1) {
+    throw InputError("expected one scene file, got " + std::to_string(scenes.size()) +
+                     "; usage: rotorlab run SCENE.yaml -o DIR [options]");
+  }
+  RenderJob job;
+  job.out_dir = required_out_dir(args, "trajectory.csv and video.mp4");
+  Scene scene = load_scene(scenes[0]);
+  const std::string duration = flag_value(args, "--duration", "");
+  if (!duration.empty()) {
+    char* end = nullptr;
+    scene.simulation.duration_s = std::strtod(duration.c_str(), &end);
+    if (*end != '\0' || !(scene.simulation.duration_s > 0.0) || !std::isfinite(scene.simulation.duration_s)) {
+      throw InputError("option --duration '" + duration + "': allowed: a number of seconds > 0");
+    }
+  }
+  job.settings = settings_from_scene(scene);  // bad render options fail before simulating
+  apply_render_overrides(job.settings, args);
+  job.airframe = scene.airframe;
+  const SimulationResult sim = simulate(scene);
+  std::error_code error;
+  fs::create_directories(job.out_dir, error);
+  if (error) throw InputError("-o " + job.out_dir + ": cannot create the folder: " + error.message());
+  const std::string csv = (fs::path(job.out_dir) / "trajectory.csv").string();
+  sim.trajectory.write_csv(csv);
+  std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
+  if (sim.diverged) std::fprintf(stderr, "rotorlab run: the simulation diverged: %s; rendering the rows up to then\n",
+                                 sim.message.c_str());
+  const TrajectorySampler trajectory(sim.trajectory, csv);
+  job.trajectory = &trajectory;
+  const int code = render_with(job, args, fs::path(scenes[0]).stem().string());
+  return code == 0 && sim.diverged ? kExitDiverged : code;
+}
+
+const bool kRenderRegistered = register_command(
+    {"render", "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--quiet] "
+               "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]",
+     &run_render});
+const bool kRunRegistered = register_command(
+    {"run", "run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--quiet] [render options as for render]",
+     &run_run});
+
+}  // namespace
+}  // namespace rotorlab
