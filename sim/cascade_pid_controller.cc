@@ -144,7 +144,10 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
   const double sr = std::sin(roll), cr = std::cos(roll), sp = std::sin(pitch), cp = std::cos(pitch);
   Eigen::Matrix3d w_of_eta;
   w_of_eta << 1.0, 0.0, -sp, 0.0, cr, sr * cp, 0.0, -sr, cr * cp;
-  const Eigen::Vector3d eta_rate = w_of_eta.inverse() * s.body_rates_rad_s;
+  const Eigen::Vector3d& w_body = s.body_rates_rad_s;  // eta' = W^-1 w in closed form
+  const double q_sr_r_cr = w_body.y() * sr + w_body.z() * cr;
+  const Eigen::Vector3d eta_rate(w_body.x() + q_sr_r_cr * sp / cp, w_body.y() * cr - w_body.z() * sr,
+                                 q_sr_r_cr / cp);
   const Eigen::Vector3d attitude_error(roll_d - roll, pitch_d - pitch,
                                        wrap_angle_rad(ref.yaw_rad - s.roll_pitch_yaw_rad.z()));
   const Eigen::Vector3d eta_rate_d = attitude_pid_.update_with_rate(attitude_error, eta_rate, dt_s) +

@@ -21,7 +21,9 @@ class MotorBank {
     return command_rad_s.cwiseMax(min_rad_s_).cwiseMin(max_rad_s_);
   }
   // d(speed)/dt [rad/s^2] for an already saturated command.
-  RotorVector derivative(const RotorVector& speed_rad_s, const RotorVector& saturated_command_rad_s) const {
+  template <class Speeds>
+  RotorVector derivative(const Eigen::MatrixBase<Speeds>& speed_rad_s,
+                         const RotorVector& saturated_command_rad_s) const {
     return (saturated_command_rad_s - speed_rad_s) * inverse_tau_;
   }
 

@@ -30,8 +30,8 @@ void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVe
                                  PlantVector& xdot) const {
   const Eigen::Index n = rotor_count();
   const bool ideal = motors_.ideal();
-  const RotorVector speeds = ideal ? command_rad_s : RotorVector(x.tail(n));
-  const Wrench w = mixer_.wrench(speeds);
+  const Wrench w = ideal ? mixer_.wrench(command_rad_s)
+                         : Wrench(mixer_.matrix() * x.tail(n).cwiseAbs2());
   ExternalLoad load;
   for (const auto& e : external_) {
     // Only reached when hooks are installed; unpacking costs nothing otherwise.
@@ -44,7 +44,7 @@ void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVe
   if (ideal) {
     xdot.tail(n).setZero();
   } else {
-    xdot.tail(n) = motors_.derivative(speeds, command_rad_s);
+    xdot.tail(n) = motors_.derivative(x.tail(n), command_rad_s);
   }
 }
 

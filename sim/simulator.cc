@@ -119,6 +119,10 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
 std::string divergence_reason(const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_s,
                               const Eigen::Vector3d& rates_rad_s, bool all_finite) {
   if (!all_finite) return "the state is not finite (NaN or Inf)";
+  // Fast path (every controller tick): no string, no stream.
+  if (position_m.squaredNorm() <= 1e8 && velocity_m_s.squaredNorm() <= 1e6 && rates_rad_s.squaredNorm() <= 1e6) {
+    return std::string();
+  }
   std::ostringstream out;
   if (position_m.norm() > 1e4) {
     out << "|position| = " << position_m.norm() << " m > 1e4 m";

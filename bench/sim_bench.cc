@@ -1,0 +1,67 @@
+// Closed-loop simulation speed: cascade PID + inverse mixer + motors + mixer + RK4 rigid body, logging
+// off, one core. Prints steps per second for quad_x and hexa_x (target >= 1,000,000), per wall-clock second
+// and per second of this process's CPU time (the fair figure when other jobs share the cores).
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+#include "sim/simulator.h"
+
+namespace {
+
+rotorlab::Scene bench_scene(const std::string& preset) {
+  using rotorlab::Waypoint;
+  rotorlab::Scene s;
+  s.file = "bench";
+  rotorlab::Airframe& a = s.airframe;
+  a.name = preset;
+  a.mass_kg = 0.5;  // RotorPy Hummingbird-like values
+  a.inertia_kg_m2 = Eigen::Vector3d(3.65e-3, 3.68e-3, 7.03e-3).asDiagonal();
+  a.arm_length_m = 0.17;
+  a.motor_time_constant_s = 0.005;
+  rotorlab::RotorDefaults d;
+  d.thrust_factor_N_s2 = 5.57e-6;
+  d.drag_factor_N_m_s2 = 1.36e-7;
+  d.max_speed_rad_s = 1500.0;
+  a.rotors = rotorlab::preset_rotors(preset, a.arm_length_m, d);
+  Waypoint w0, w1, w2;
+  w1.t_s = 1.0;
+  w1.position_m = Eigen::Vector3d(2, 1, 1.5);
+  w1.yaw_rad = 1.0;
+  w2.t_s = 6.0;
+  w2.position_m = Eigen::Vector3d(-1, 2, 1);
+  s.reference.waypoints = {w0, w1, w2};
+  s.simulation.duration_s = 20.0;
+  s.simulation.dynamics_step_s = 0.001;
+  s.simulation.controller_period_s = 0.001;
+  return s;
+}
+
+}  // namespace
+
+int main() {
+  for (const std::string preset : {"quad_x", "hexa_x"}) {
+    const rotorlab::Scene scene = bench_scene(preset);
+    const long long steps_per_run = std::llround(scene.simulation.duration_s / scene.simulation.dynamics_step_s);
+    rotorlab::SimulateOptions options;
+    options.log = false;
+    rotorlab::simulate(scene, options);  // warm up
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    int runs = 0;
+    double elapsed_s = 0.0;
+    bool diverged = false;
+    do {
+      diverged |= rotorlab::simulate(scene, options).diverged;
+      ++runs;
+      elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    } while (elapsed_s < 2.0);
+    const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    const double steps = static_cast<double>(steps_per_run) * runs;
+    std::printf("%-8s closed-loop RK4 steps/s (logging off): %.0f per wall second, %.0f per CPU second"
+                "  (%d runs of %lld steps%s)\n",
+                preset.c_str(), steps / elapsed_s, steps / cpu_s, runs, steps_per_run, diverged ? ", DIVERGED" : "");
+  }
+  return 0;
+}
