@@ -1,0 +1,27 @@
+# A student's own controller: sim/pd_hover_controller.cc is a complete example (a small-angle PD
+# position controller + PD attitude controller in one file, registered with one line
+# X("pd_hover", make_pd_hover_controller) in sim/controller_registry.cc). Copy it, rename it,
+# register it, and select it here with controller.type. Its keys (defaults shown) are read and checked
+# by its own factory.
+airframe:
+  preset: quad_x
+controller:
+  type: pd_hover
+  kp_position: 2.0     # 1/s^2: position error -> acceleration
+  kd_position: 2.5     # 1/s:   velocity error -> acceleration
+  kp_attitude: 60      # 1/s^2: attitude error -> angular acceleration
+  kd_attitude: 12      # 1/s:   body rate -> angular acceleration
+  max_tilt_rad: 0.4
+reference:
+  interpolation: minimum_jerk
+  waypoints:
+    - {t: 0,  position: [0, 0, 1], yaw_deg: 0}
+    - {t: 3,  position: [1, 0, 1.5]}
+    - {t: 6,  position: [1, 1, 1.5], yaw_deg: 90}
+    - {t: 9,  position: [0, 0, 1], yaw_deg: 0}
+initial:
+  position: [0, 0, 1]
+simulation:
+  duration_s: 12
+  dynamics_step_s: 0.001
+  log_rate_hz: 100

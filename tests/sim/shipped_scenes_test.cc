@@ -1,0 +1,69 @@
+// The scenes this block ships (planar exercises A-D, open loop, student controller) load and behave.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/simulator.h"
+
+namespace rotorlab {
+namespace {
+
+SimulationResult run(const std::string& name) {
+  const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/" + name);
+  SimulationResult r = simulate(s);
+  EXPECT_FALSE(r.diverged) << name << ": " << r.message;
+  return r;
+}
+
+double at(const TrajectoryTable& t, const std::string& column, double time_s) {
+  const auto& ts = t.column("t");
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (ts[i] >= time_s - 1e-9) return t.column(column)[i];
+  }
+  return NAN;
+}
+
+TEST(ShippedScenes, PlanarAOpenLoopHoversThenTilts) {
+  const TrajectoryTable t = run("planar_a_open_loop.yaml").trajectory;
+  EXPECT_NEAR(at(t, "z", 1.0), 5.0, 1e-9);  // T = m g, level: hovers
+  // +-0.005 N m for 0.2 s each: theta = (0.005 / 3.68e-3) * 0.2^2 = 0.0543 rad.
+  EXPECT_NEAR(at(t, "theta", 2.0), 0.005 / 3.68e-3 * 0.04, 1e-6);
+  EXPECT_GT(at(t, "x", 3.0), 0.0);
+}
+
+TEST(ShippedScenes, PlanarBFollowsPitchSteps) {
+  const TrajectoryTable t = run("planar_b_pitch.yaml").trajectory;
+  EXPECT_NEAR(at(t, "theta", 1.99), 10.0 * M_PI / 180.0, 1e-3);
+  EXPECT_NEAR(at(t, "theta", 3.49), -5.0 * M_PI / 180.0, 1e-3);
+  EXPECT_NEAR(at(t, "z", 5.0), 2.0, 1e-3);
+}
+
+TEST(ShippedScenes, PlanarCAndDReachTheirWaypoints) {
+  const TrajectoryTable c = run("planar_c_position.yaml").trajectory;
+  EXPECT_NEAR(at(c, "x", 7.99), 1.0, 0.02);
+  EXPECT_NEAR(at(c, "x", 15.0), -1.0, 0.02);
+  const TrajectoryTable d = run("planar_d_height.yaml").trajectory;
+  EXPECT_NEAR(at(d, "z", 5.99), 2.0, 0.02);
+  EXPECT_NEAR(at(d, "x", 12.99), 2.0, 0.02);
+  EXPECT_NEAR(at(d, "z", 20.0), 1.0, 0.02);
+  EXPECT_NEAR(at(d, "x", 20.0), 0.0, 0.02);
+}
+
+TEST(ShippedScenes, OpenLoopHoversThenFalls) {
+  const TrajectoryTable t = run("open_loop.yaml").trajectory;
+  EXPECT_NEAR(at(t, "z", 1.0), 20.0, 1e-9);
+  EXPECT_LT(at(t, "y", 2.5), 0.0);       // positive roll tilts thrust towards -y
+  EXPECT_GT(at(t, "r", 2.5), 0.0);       // positive yaw torque
+  EXPECT_LT(at(t, "vz", 5.0), -5.0);     // motors off for 1 s
+}
+
+TEST(ShippedScenes, StudentControllerFliesItsWaypoints) {
+  const TrajectoryTable t = run("student_controller.yaml").trajectory;
+  EXPECT_NEAR(at(t, "x", 12.0), 0.0, 0.03);
+  EXPECT_NEAR(at(t, "z", 12.0), 1.0, 0.03);
+  EXPECT_NEAR(at(t, "x", 5.99), 1.0, 0.05);
+  EXPECT_NEAR(at(t, "yaw", 6.0), M_PI / 2, 0.1);  // minimum-jerk yaw arrives at 90 deg at t = 6 s
+}
+
+}  // namespace
+}  // namespace rotorlab
