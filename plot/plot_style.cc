@@ -26,7 +26,8 @@ PlotStyle figure_style(int axes_height_px) {
 PlotStyle panel_style(int panel_height_px) {
   PlotStyle s;
   s.series = okabe_ito();
-  s.char_height_px = std::clamp(panel_height_px / 17.0, 9.0, 18.0);
+  s.char_height_px = std::clamp(panel_height_px / 20.0, 9.0, 16.0);
+  s.compact = true;
   s.line_width = std::clamp(panel_height_px / 110.0, 1.5, 3.0);
   s.axis_width = 1.0;
   return s;

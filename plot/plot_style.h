@@ -20,6 +20,8 @@ struct PlotStyle {
   double line_width = 3.0;      // curve width (PLplot width units, about a pixel each on cairo)
   double axis_width = 1.5;
   double char_height_px = 22.0; // tick-label height; titles and labels are scaled from it
+  // Video panels: no title and no "time [s]" label (the y label names the quantity), short legend.
+  bool compact = false;
 };
 
 // Style for a figure or sheet whose single axes are about `axes_height_px` tall.

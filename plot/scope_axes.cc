@@ -12,27 +12,33 @@ namespace {
 struct LegendEntry {
   std::string text;
   int color = kColorInk;
-  LineKind kind = LineKind::kSolid;
-  bool limit = false;
+  bool line = true;  // false: text only (dashed series: pllegend can only draw built-in line styles)
 };
 
-std::vector<LegendEntry> legend_entries(const ScopeData& data) {
+std::vector<LegendEntry> legend_entries(const ScopeData& data, bool compact) {
   std::vector<LegendEntry> entries;
   for (const Series& s : data.series) {
-    if (!s.label.empty()) entries.push_back({s.label, series_color(s.color), s.kind, false});
+    if (!s.label.empty()) entries.push_back({s.label, series_color(s.color), true});
   }
   const bool any_dashed = std::any_of(data.series.begin(), data.series.end(),
                                       [](const Series& s) { return s.kind == LineKind::kDashed; });
-  if (any_dashed && !data.dashed_label.empty()) entries.push_back({data.dashed_label + " (dashed)", kColorInk, LineKind::kDashed, false});
-  if (!data.limits.empty()) entries.push_back({data.limits.front().label + " (dashed)", kColorLimit, LineKind::kDashed, true});
+  // Panels are narrow: short names keep the legend on one or two rows.
+  auto text = [compact](const std::string& label) {
+    if (!compact) return "dashed: " + label;
+    if (label == "commanded") return std::string("- - cmd");
+    if (label == "limits") return std::string("- - limit");
+    return std::string("- - ref");
+  };
+  if (any_dashed && !data.dashed_label.empty()) entries.push_back({text(data.dashed_label), kColorInk, false});
+  if (!data.limits.empty()) entries.push_back({text(data.limits.front().label), kColorLimit, false});
   return entries;
 }
 
-// Legend columns that fit the plot width: each entry is a short line sample plus its text.
+// Legend columns that fit the plot width (pllegend gives every column the width of the longest entry).
 int legend_columns(const std::vector<LegendEntry>& entries, double width_px, double ch_px) {
   size_t longest = 1;
   for (const auto& e : entries) longest = std::max(longest, e.text.size());
-  const double entry_px = ch_px * (5.0 + 0.8 * static_cast<double>(longest));
+  const double entry_px = ch_px * (4.6 + 0.76 * static_cast<double>(longest));
   const int fit = std::max(1, static_cast<int>(width_px / entry_px));
   return std::min(fit, static_cast<int>(entries.size()));
 }
@@ -48,22 +54,34 @@ void set_line(LineKind kind, double width) {
   }
 }
 
-void draw_legend(const std::vector<LegendEntry>& entries, int columns, double line_width) {
+void draw_legend(const std::vector<LegendEntry>& entries, int columns, double line_width, double text_scale) {
   const int n = static_cast<int>(entries.size());
   const int rows = (n + columns - 1) / columns;
-  std::vector<PLINT> opts(n, PL_LEGEND_LINE), text_colors(n, kColorInk), line_colors, line_styles;
+  std::vector<PLINT> opts, text_colors, line_colors, line_styles(n, 1);
   std::vector<PLFLT> line_widths(n, line_width);
   std::vector<const char*> texts;
   for (const auto& e : entries) {
+    opts.push_back(e.line ? PL_LEGEND_LINE : PL_LEGEND_NONE);
+    text_colors.push_back(e.line ? kColorInk : e.color);
     line_colors.push_back(e.color);
-    line_styles.push_back(1);  // pllegend only draws built-in styles: the entry text says dashed
     texts.push_back(e.text.c_str());
   }
   PLFLT w = 0, h = 0;
   pllegend(&w, &h, PL_LEGEND_ROW_MAJOR, PL_POSITION_TOP | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.0, 0.01,
-           0.06, kColorBackground, kColorInk, 1, rows, columns, n, opts.data(), 0.8, 0.9, 1.6, 0.0,
+           0.05, kColorBackground, kColorInk, 1, rows, columns, n, opts.data(), 0.7, text_scale, 1.6, 0.0,
            text_colors.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, line_colors.data(),
            line_styles.data(), line_widths.data(), nullptr, nullptr, nullptr, nullptr);
+}
+
+// A 1-2-5 tick step giving at most `max_ticks` intervals over `span` (PLplot's automatic choice only
+// looks at the range, not at how many pixels the axis has, and crowds small panels).
+double tick_step(double span, int max_ticks) {
+  const double raw = span / std::max(1, max_ticks);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * decade >= raw) return m * decade;
+  }
+  return 10.0 * decade;
 }
 
 }  // namespace
@@ -94,13 +112,15 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
                      double t1_s, bool with_curves) {
   const PlotStyle& style = stream.style();
   const double ch = style.char_height_px;
-  const std::vector<LegendEntry> entries = legend_entries(data);
-  const int columns = legend_columns(entries, frame.width - 9.0 * ch, ch);
+  const std::vector<LegendEntry> entries = legend_entries(data, style.compact);
+  const double text_scale = style.compact ? 0.85 : 0.9;
+  const int columns = legend_columns(entries, (frame.width - 4.0 * ch) / text_scale, ch);
   const int rows = entries.empty() ? 0 : (static_cast<int>(entries.size()) + columns - 1) / columns;
 
   // Margins in pixels: tick labels and the y label on the left, title and legend rows on top.
-  const double left = 7.6 * ch, right = 2.2 * ch, bottom = 4.1 * ch;
-  const double top = 2.6 * ch + 1.6 * ch * rows;
+  const double left = (style.compact ? 6.0 : 7.6) * ch, right = (style.compact ? 1.2 : 2.2) * ch;
+  const double bottom = (style.compact ? 2.9 : 4.1) * ch;
+  const double top = (style.compact ? 0.9 : 2.6) * ch + 1.75 * ch * text_scale * rows;
   PixelRect area;
   area.x = frame.x + static_cast<int>(std::lround(left));
   area.y = frame.y + static_cast<int>(std::lround(top));
@@ -112,11 +132,13 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   double y_min = 0, y_max = 0;
   scope_y_range(data, &y_min, &y_max);
   plwind(t0_s, t1_s, y_min, y_max);
+  const double x_tick = tick_step(t1_s - t0_s, static_cast<int>(area.width / (4.5 * ch)));
+  const double y_tick = tick_step(y_max - y_min, static_cast<int>(area.height / (2.2 * ch)));
 
   pllsty(1);
   plcol0(kColorGrid);
   plwidth(1.0);
-  plbox("g", 0.0, 0, "g", 0.0, 0);
+  plbox("g", x_tick, 0, "g", y_tick, 0);
   for (const LimitLine& l : data.limits) {
     plcol0(kColorLimit);
     set_line(LineKind::kDashed, style.line_width * 0.8);
@@ -134,13 +156,15 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   pllsty(1);
   plcol0(kColorInk);
   plwidth(style.axis_width);
-  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-  plmtex("b", 3.0, 0.5, 0.5, "time [s]");
-  plmtex("l", 6.4, 0.5, 0.5, data.y_label.c_str());
-  plschr(0.0, 1.2);
-  plmtex("t", 0.75 + 1.35 * rows, 0.5, 0.5, data.title.c_str());
-  plschr(0.0, 1.0);
-  if (!entries.empty()) draw_legend(entries, columns, style.line_width);
+  plbox("bcnst", x_tick, 2, "bcnstv", y_tick, 2);
+  if (!style.compact) {
+    plmtex("b", 3.0, 0.5, 0.5, "time [s]");
+    plschr(0.0, 1.2);
+    plmtex("t", 0.8 + 1.55 * text_scale * rows, 0.5, 0.5, data.title.c_str());
+    plschr(0.0, 1.0);
+  }
+  plmtex("l", style.compact ? 4.6 : 6.4, 0.5, 0.5, data.y_label.c_str());
+  if (!entries.empty()) draw_legend(entries, columns, style.line_width, text_scale);
   return area;
 }
 

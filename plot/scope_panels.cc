@@ -1,0 +1,167 @@
+#include "plot/scope_panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "plot/plot_groups.h"
+#include "plot/plplot_stream.h"
+#include "sim/input_error.h"
+
+namespace rotorlab {
+
+// Pre-rendered panels for one frame size.
+struct ScopePanels::Layers {
+  struct Panel {
+    PixelRect rect;        // where the panel goes in the frame
+    PixelRect plot_area;   // inside the axes, panel coordinates
+    Image background;      // static layer
+    Image full;            // static layer + whole curves
+  };
+  int frame_w = 0, frame_h = 0;
+  std::vector<Panel> panels;
+};
+
+struct ScopePanels::Cache {
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const Layers>> entries;
+};
+
+namespace {
+
+Image filled(int w, int h, Rgb c) {
+  Image image(w, h);
+  for (size_t i = 0; i < image.rgba.size(); i += 4) {
+    image.rgba[i] = c.r;
+    image.rgba[i + 1] = c.g;
+    image.rgba[i + 2] = c.b;
+    image.rgba[i + 3] = 255;
+  }
+  return image;
+}
+
+}  // namespace
+
+PanelLayout read_panel_layout(const YamlSection& panels) {
+  PanelLayout layout;
+  if (panels.node().IsNull()) return layout;
+  panels.check_keys({"layout", "groups", "fraction", "enabled"});
+  layout.enabled = panels.boolean("enabled", true);
+  layout.side = panels.choice("layout", {"right", "bottom"}, "right") == "right" ? PanelLayout::Side::kRight
+                                                                                 : PanelLayout::Side::kBottom;
+  layout.fraction = panels.number("fraction", layout.side == PanelLayout::Side::kRight ? 0.35 : 0.3);
+  if (!(layout.fraction >= 0.15 && layout.fraction <= 0.6)) {
+    panels.fail("fraction", "must be between 0.15 and 0.6 (share of the frame given to the panels)");
+  }
+  if (panels.has("groups")) {
+    const std::vector<std::string> names = scope_group_names();
+    std::string allowed;
+    for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+    const YAML::Node node = panels.node()["groups"];
+    if (!node.IsSequence() || node.size() < 1 || node.size() > 3) {
+      panels.fail("groups", "must be a list of 1 to 3 panel groups from: " + allowed);
+    }
+    layout.groups.clear();
+    for (const YAML::Node& g : node) {
+      const std::string name = g.IsScalar() ? g.as<std::string>() : "";
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        const std::string hint = closest_name(name, names);
+        panels.fail("groups", "unknown group '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                                  "; allowed: " + allowed);
+      }
+      layout.groups.push_back(name);
+    }
+  }
+  return layout;
+}
+
+ScopePanels::ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const YamlSection& where)
+    : layout_(layout), cache_(std::make_shared<Cache>()) {
+  for (const std::string& name : layout.groups) {
+    GroupResult g = build_scope_group(name, table, {});
+    if (!g.data) where.fail("groups", "panel '" + name + "' cannot be drawn from this trajectory: " + g.skipped_reason);
+    scopes_.push_back(std::move(*g.data));
+  }
+  const std::vector<double>& t = table.column("t");
+  t0_s_ = t.front();
+  t1_s_ = t.back() > t.front() ? t.back() : t.front() + 1.0;
+}
+
+PixelRect ScopePanels::view_rect(int frame_w, int frame_h) const {
+  if (layout_.side == PanelLayout::Side::kRight) {
+    return {0, 0, frame_w - static_cast<int>(std::lround(frame_w * layout_.fraction)), frame_h};
+  }
+  return {0, 0, frame_w, frame_h - static_cast<int>(std::lround(frame_h * layout_.fraction))};
+}
+
+std::shared_ptr<const ScopePanels::Layers> ScopePanels::layers_for(int frame_w, int frame_h) const {
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  for (const auto& e : cache_->entries) {
+    if (e->frame_w == frame_w && e->frame_h == frame_h) return e;
+  }
+  auto layers = std::make_shared<Layers>();
+  layers->frame_w = frame_w;
+  layers->frame_h = frame_h;
+  const PixelRect view = view_rect(frame_w, frame_h);
+  const int n = static_cast<int>(scopes_.size());
+  for (int i = 0; i < n; ++i) {
+    Layers::Panel p;
+    if (layout_.side == PanelLayout::Side::kRight) {
+      const int x = view.width, w = frame_w - view.width;
+      p.rect = {x, i * frame_h / n, w, (i + 1) * frame_h / n - i * frame_h / n};
+    } else {
+      const int y = view.height, h = frame_h - view.height;
+      p.rect = {i * frame_w / n, y, (i + 1) * frame_w / n - i * frame_w / n, h};
+    }
+    const PlotStyle style = panel_style(p.rect.height);
+    for (bool curves : {false, true}) {
+      Image layer = filled(p.rect.width, p.rect.height, style.background);
+      {
+        PlplotStream stream(layer, style);
+        p.plot_area = draw_scope(stream, scopes_[i], {0, 0, p.rect.width, p.rect.height}, t0_s_, t1_s_, curves);
+        stream.finish();
+      }
+      (curves ? p.full : p.background) = std::move(layer);
+    }
+    layers->panels.push_back(std::move(p));
+  }
+  cache_->entries.push_back(layers);
+  return layers;
+}
+
+void ScopePanels::prepare(int frame_w, int frame_h) const { layers_for(frame_w, frame_h); }
+
+void ScopePanels::draw(double t_s, Image& frame) const {
+  const std::shared_ptr<const Layers> layers = layers_for(frame.width, frame.height);
+  const double u = std::clamp((t_s - t0_s_) / (t1_s_ - t0_s_), 0.0, 1.0);
+  for (const Layers::Panel& p : layers->panels) {
+    const PlotStyle style = panel_style(p.rect.height);
+    const int cursor = p.plot_area.x + static_cast<int>(std::lround(u * p.plot_area.width));
+    const size_t left = static_cast<size_t>(std::clamp(cursor, 0, p.rect.width)) * 4;
+    const size_t row = static_cast<size_t>(p.rect.width) * 4;
+    for (int y = 0; y < p.rect.height; ++y) {
+      uint8_t* dst = frame.pixel(p.rect.x, p.rect.y + y);
+      std::memcpy(dst, p.full.pixel(0, y), left);
+      std::memcpy(dst + left, p.background.pixel(0, y) + left, row - left);
+    }
+    // Time cursor: a 2-pixel line in the ink colour over the plot area.
+    for (int y = p.plot_area.y; y < p.plot_area.y + p.plot_area.height; ++y) {
+      for (int x = std::max(0, cursor - 1); x <= std::min(p.rect.width - 1, cursor); ++x) {
+        uint8_t* px = frame.pixel(p.rect.x + x, p.rect.y + y);
+        px[0] = style.ink.r;
+        px[1] = style.ink.g;
+        px[2] = style.ink.b;
+        px[3] = 255;
+      }
+    }
+  }
+}
+
+std::unique_ptr<FrameOverlay> make_scope_panels(const YamlSection& panels, const TrajectorySampler& trajectory) {
+  const PanelLayout layout = read_panel_layout(panels);
+  if (!layout.enabled) return nullptr;
+  return std::make_unique<ScopePanels>(layout, trajectory.table(), panels);
+}
+
+}  // namespace rotorlab

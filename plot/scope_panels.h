@@ -1,0 +1,62 @@
+#pragma once
+// Scope panels in the video: one to three scopes (the same groups and styling as the figure files)
+// beside or below the 3D view, each drawing its curves up to the frame's time with a time cursor; the
+// x axis spans the whole run so the curves grow.
+//
+// Speed: PLplot draws each panel only twice per frame size, when first needed (memcairo, into RGBA
+// images): once the static layer (frame, grid, ticks, labels, legend) and once the same with the whole
+// curves. A frame then copies, row by row, the full layer left of the cursor and the static layer right
+// of it, and paints the 2-pixel cursor line: two memcpy per row, no plotting per frame.
+//
+// Scene section (top level, optional):
+//   panels:
+//     layout: right            # right (a column beside the view) or bottom (a row under it)
+//     groups: [position, attitude, rotors]   # 1 to 3 of: position attitude velocity rates rotors thrust torques planar
+//     fraction: 0.35           # share of the frame width (right) or height (bottom): 0.15 .. 0.6
+//     enabled: true
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plot/scope_axes.h"
+#include "render/frame_overlay.h"
+#include "render/trajectory_sampler.h"
+#include "sim/yaml_fields.h"
+
+namespace rotorlab {
+
+struct PanelLayout {
+  enum class Side { kRight, kBottom };
+  Side side = Side::kRight;
+  std::vector<std::string> groups{"position", "attitude", "rotors"};
+  double fraction = 0.35;
+  bool enabled = true;
+};
+
+// Reads and checks the panels section (InputError "FILE:LINE: field 'panels.groups': ..." on bad input).
+PanelLayout read_panel_layout(const YamlSection& panels);
+
+class ScopePanels : public FrameOverlay {
+ public:
+  // Throws InputError (at the groups line of `where`) if a group has none of its columns in the trajectory.
+  ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const YamlSection& where);
+  PixelRect view_rect(int frame_w, int frame_h) const override;
+  // Thread-safe; the first call for a frame size renders the layers (tens of ms), later calls only copy.
+  void draw(double t_s, Image& frame) const override;
+  // Renders the layers for a frame size now (so the first frame costs no more than the others).
+  void prepare(int frame_w, int frame_h) const;
+
+ private:
+  struct Layers;
+  std::shared_ptr<const Layers> layers_for(int frame_w, int frame_h) const;
+  PanelLayout layout_;
+  std::vector<ScopeData> scopes_;
+  double t0_s_ = 0.0, t1_s_ = 1.0;
+  struct Cache;
+  std::shared_ptr<Cache> cache_;
+};
+
+// The scene's `panels:` section as an overlay for the renderer; nullptr when `enabled: false`.
+std::unique_ptr<FrameOverlay> make_scope_panels(const YamlSection& panels, const TrajectorySampler& trajectory);
+
+}  // namespace rotorlab
