@@ -14,16 +14,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int exit_code = -1;
   std::string output;
 };
 
-Run run_compare(const std::string& arguments) {
+CliRun run_compare(const std::string& arguments) {
   const std::string log = ::testing::TempDir() + "compare_cli_output.txt";
   const std::string command = std::string(ROTORLAB_EXE) + " compare " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
-  Run run;
+  CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(log);
   std::stringstream text;
@@ -44,7 +44,7 @@ class CompareCli : public ::testing::Test {
 };
 
 TEST_F(CompareCli, WithinToleranceExitsZero) {
-  const Run r = run_compare(path("base.png") + " " + path("noisy.png"));
+  const CliRun r = run_compare(path("base.png") + " " + path("noisy.png"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("match"), std::string::npos) << r.output;
 }
@@ -52,7 +52,7 @@ TEST_F(CompareCli, WithinToleranceExitsZero) {
 TEST_F(CompareCli, RealChangeExitsOneAndWritesTheDiff) {
   const std::string diff = scratch("diff.png");
   fs::remove(diff);
-  const Run r = run_compare(path("base.png") + " " + path("changed.png") + " --diff " + diff);
+  const CliRun r = run_compare(path("base.png") + " " + path("changed.png") + " --diff " + diff);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   // The 10x10 block differs by 150 > 16: 100 of 1200 pixels = 8.333 %.
   EXPECT_NE(r.output.find("100 pixels (8.333 %)"), std::string::npos) << r.output;
@@ -72,7 +72,7 @@ TEST_F(CompareCli, LooserOptionsAcceptTheChange) {
 }
 
 TEST_F(CompareCli, BadInputExitsTwoWithAMessage) {
-  Run r = run_compare(path("base.png") + " " + path("missing.png"));
+  CliRun r = run_compare(path("base.png") + " " + path("missing.png"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("missing.png"), std::string::npos) << r.output;
   r = run_compare(path("base.png") + " " + path("small.png"));
