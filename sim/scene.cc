@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/input_error.h"
 
@@ -27,7 +30,7 @@ constexpr double kDefaultMinSpeed = 0.0;          // rad/s
 constexpr double kDefaultMaxSpeed = 1500.0;       // rad/s
 constexpr double kDefaultMotorTau = 0.005;        // s
 constexpr double kDefaultGravity = 9.81;          // m/s^2
-constexpr double kDefaultPropRadius = 0.10;       // m (5" props on a 0.17 m arm, RotorPy's rotor_radius)
+constexpr double kDefaultPropRadius = 0.10;       // m (RotorPy rotor_radius: 8-inch propellers)
 
 std::string fmt(double value) {
   std::ostringstream out;
@@ -40,6 +43,27 @@ std::string fmt(double value) {
 YamlSection section_or_empty(const YamlSection& root, const std::string& key) {
   if (root.has(key)) return root.child(key);
   return YamlSection(YAML::Node(), root.file(), key);
+}
+
+// yaml-cpp keeps the first of two equal keys in a map, so a student who edits the second copy would
+// see nothing change: reject duplicates anywhere in the document (controller and render sections too).
+void check_no_duplicate_keys(const YamlSection& s) {
+  if (s.node().IsSequence()) {
+    for (const YamlSection& item : s.elements()) check_no_duplicate_keys(item);
+    return;
+  }
+  if (!s.node().IsMap()) return;
+  std::vector<std::pair<std::string, int>> seen;  // key, 1-based line
+  for (const auto& kv : s.node()) {
+    const std::string key = kv.first.Scalar();
+    for (const auto& [earlier, line] : seen) {
+      if (earlier == key) {
+        s.fail(key, "appears twice (first on line " + std::to_string(line) + "); allowed: each key once");
+      }
+    }
+    seen.emplace_back(key, kv.first.Mark().line + 1);
+    check_no_duplicate_keys(YamlSection(kv.second, s.file(), s.path().empty() ? key : s.path() + "." + key));
+  }
 }
 
 double non_negative(const YamlSection& s, const std::string& key, double fallback) {
@@ -300,6 +324,7 @@ Scene load_scene(const std::string& path) {
     throw InputError(path + ":1: the scene must be a map of sections (model, airframe, controller, "
                             "reference, initial, simulation, render, panels)");
   }
+  check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
                    "render", "panels"});
   Scene scene;

@@ -3,6 +3,7 @@
 // scenes reach every waypoint. Runs with the source directory as cwd (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +27,13 @@ struct ProgramRun {
   std::string output;  // stdout and stderr together
 };
 
+// Per-process names: ctest -j runs these tests in parallel, and other build folders may run them too.
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "simulate_cli_" + std::to_string(getpid()) + "_" + name;
+}
+
 ProgramRun run_simulate(const std::string& arguments) {
-  const std::string log = ::testing::TempDir() + "simulate_cli_output.txt";
+  const std::string log = temp_path("output.txt");
   const std::string command = std::string(ROTORLAB_EXE) + " simulate " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   ProgramRun run;
@@ -36,15 +42,22 @@ ProgramRun run_simulate(const std::string& arguments) {
   std::stringstream text;
   text << in.rdbuf();
   run.output = text.str();
+  fs::remove(log);
   return run;
 }
 
-// A fresh, empty output folder for one test.
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("simulate_cli_" + name);
-  fs::remove_all(dir);
-  return dir.string();
-}
+// A fresh, empty output folder for one test, removed again when the test ends.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name) : path_(temp_path(name)) { fs::remove_all(path_); }
+  ~ScratchDir() { fs::remove_all(path_); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 // The documented schema (README "Trajectory CSV"), written out by hand.
 std::vector<std::string> documented_columns(int n) {
@@ -80,7 +93,8 @@ TEST(SimulateCli, EveryBadSceneExits2WithItsMessageAndWritesNothing) {
   const std::vector<std::string> scenes = yaml_files_in("tests/data/bad_scenes");
   ASSERT_GE(scenes.size(), 10u);
   for (const std::string& scene : scenes) {
-    const std::string dir = fresh_dir("bad");
+    const ScratchDir scratch("bad");
+    const std::string& dir = scratch.path();
     const ProgramRun run = run_simulate(scene + " -o " + dir);
     EXPECT_EQ(run.exit_code, 2) << scene << "\n" << run.output;
     const std::vector<std::string> expected = expectations(scene);
@@ -94,7 +108,8 @@ TEST(SimulateCli, EveryBadSceneExits2WithItsMessageAndWritesNothing) {
 
 TEST(SimulateCli, BadCommandLinesExit2) {
   const std::string scene = "tests/data/scenes/hover_quad_x.yaml";
-  const std::string dir = fresh_dir("bad_args");
+  const ScratchDir scratch("bad_args");
+  const std::string& dir = scratch.path();
   const std::pair<std::string, std::string> cases[] = {
       {scene, "option -o DIR is required"},
       {"-o " + dir, "expected one scene file, got 0"},
@@ -117,7 +132,8 @@ TEST(SimulateCli, BadCommandLinesExit2) {
 // Hover at a waypoint, checked against numbers worked out from the scene's values by hand:
 // m = 1.2 kg, g = 9.81, C_T = 8e-6, position (0.5, -0.5, 2) m, yaw 30 deg.
 void check_hover(const std::string& scene, int n) {
-  const std::string dir = fresh_dir("hover_" + std::to_string(n));
+  const ScratchDir scratch("hover_" + std::to_string(n));
+  const std::string& dir = scratch.path();
   const ProgramRun run = run_simulate(scene + " -o " + dir + "/nested");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string csv = dir + "/nested/trajectory.csv";
@@ -160,7 +176,8 @@ TEST(SimulateCli, HexaHoversAtTheReferenceWithHandWorkedRotorSpeeds) {
 }
 
 TEST(SimulateCli, LogRateAndDurationOverrideTheScene) {
-  const std::string dir = fresh_dir("overrides");
+  const ScratchDir scratch("overrides");
+  const std::string& dir = scratch.path();
   const ProgramRun run = run_simulate("tests/data/scenes/hover_quad_x.yaml -o " + dir + " --log-rate 10 --duration 1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const TrajectoryTable t = TrajectoryTable::read_csv(dir + "/trajectory.csv");
@@ -175,7 +192,8 @@ TEST(SimulateCli, LogRateAndDurationOverrideTheScene) {
 TEST(SimulateCli, FreeFallDivergesAtTheRunawayLimitAndKeepsTheRows) {
   // Rotors stopped from the origin: |z| = g t^2 / 2 reaches the 1e4 m runaway limit at t = sqrt(2e4 / g).
   const double t_limit_s = std::sqrt(2.0e4 / 9.81);  // 45.15 s
-  const std::string dir = fresh_dir("diverge");
+  const ScratchDir scratch("diverge");
+  const std::string& dir = scratch.path();
   const ProgramRun run = run_simulate("tests/data/scenes/free_fall_diverges.yaml -o " + dir);
   EXPECT_EQ(run.exit_code, 3) << run.output;
   const std::string tag = "diverged at t = ";
@@ -197,7 +215,8 @@ TEST(SimulateCli, EveryShippedSceneLoadsAndRuns) {
   ASSERT_GE(scenes.size(), 7u);
   for (const std::string& scene : scenes) {
     EXPECT_NO_THROW(load_scene(scene)) << scene;
-    const std::string dir = fresh_dir("shipped");
+    const ScratchDir scratch("shipped");
+    const std::string& dir = scratch.path();
     const ProgramRun run = run_simulate(scene + " -o " + dir + " --duration 0.2");
     EXPECT_EQ(run.exit_code, 0) << scene << "\n" << run.output;
     EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv")) << scene;
@@ -225,7 +244,8 @@ TEST(SimulateCli, PresetScenesReachEveryWaypointWithinTenCentimetres) {
   for (const char* name : {"default", "quad_plus", "quad_x", "hexa_plus", "hexa_x", "octo_x", "tilted_hexa"}) {
     const std::string scene_file = std::string("scenes/") + name + ".yaml";
     const Scene scene = load_scene(scene_file);
-    const std::string dir = fresh_dir(name);
+    const ScratchDir scratch(name);
+    const std::string& dir = scratch.path();
     const ProgramRun run = run_simulate(scene_file + " -o " + dir);
     ASSERT_EQ(run.exit_code, 0) << scene_file << "\n" << run.output;
     const TrajectoryTable t = TrajectoryTable::read_csv(dir + "/trajectory.csv");

@@ -1,6 +1,7 @@
 // Tests load_scene (sim/scene.cc): defaults, parsing, and every bad-input case with its
 // "FILE:LINE: field '...'" message and what is allowed. Expected numbers are worked out here by hand.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -18,9 +19,18 @@ constexpr double kPi = 3.14159265358979323846;
 // Writes `yaml` to a fresh file and returns its path.
 std::string write_scene(const std::string& yaml) {
   static int counter = 0;
-  const std::string path = ::testing::TempDir() + "scene_loader_" + std::to_string(++counter) + ".yaml";
+  const std::string path = ::testing::TempDir() + "scene_loader_" + std::to_string(getpid()) + "_" +
+                           std::to_string(++counter) + ".yaml";
   std::ofstream(path) << yaml;
   return path;
+}
+
+// Loads `yaml` from a temporary file (removed again).
+Scene load_text(const std::string& yaml) {
+  const std::string path = write_scene(yaml);
+  Scene scene = load_scene(path);
+  std::remove(path.c_str());
+  return scene;
 }
 
 // Loads `yaml`, expecting an InputError; returns its message with the temp path replaced by "S".
@@ -29,6 +39,7 @@ std::string error_of(const std::string& yaml) {
   try {
     load_scene(path);
   } catch (const InputError& e) {
+    std::remove(path.c_str());
     std::string message = e.what();
     for (size_t at = message.find(path); at != std::string::npos; at = message.find(path)) {
       message.replace(at, path.size(), "S");
@@ -42,7 +53,7 @@ std::string error_of(const std::string& yaml) {
 #define EXPECT_HAS(message, text) EXPECT_NE((message).find(text), std::string::npos) << (message)
 
 TEST(SceneLoader, CommentOnlyFileGivesHummingbirdDefaults) {
-  const Scene s = load_scene(write_scene("# nothing but defaults\n"));
+  const Scene s = load_text("# nothing but defaults\n");
   EXPECT_EQ(s.model, ModelKind::kMultirotor);
   EXPECT_EQ(s.airframe.name, "quad_x");
   EXPECT_DOUBLE_EQ(s.airframe.mass_kg, 0.5);
@@ -72,7 +83,7 @@ TEST(SceneLoader, CommentOnlyFileGivesHummingbirdDefaults) {
 }
 
 TEST(SceneLoader, ReadsEverySection) {
-  const Scene s = load_scene(write_scene(R"(
+  const Scene s = load_text(R"(
 model: multirotor
 airframe:
   preset: hexa_plus
@@ -107,7 +118,7 @@ simulation:
   integrator: euler
 render: {anything: goes}
 panels: [whatever]
-)"));
+)");
   EXPECT_EQ(s.airframe.name, "hexa_plus");
   EXPECT_EQ(s.airframe.rotors.size(), 6u);
   EXPECT_DOUBLE_EQ(s.airframe.inertia_kg_m2(0, 1), 0.001);
@@ -138,20 +149,20 @@ TEST(SceneLoader, PresetRotorCounts) {
   const std::pair<const char*, size_t> cases[] = {{"quad_plus", 4}, {"quad_x", 4}, {"hexa_plus", 6},
                                                   {"hexa_x", 6},    {"octo_plus", 8}, {"octo_x", 8}};
   for (const auto& [preset, n] : cases) {
-    const Scene s = load_scene(write_scene(std::string("airframe: {preset: ") + preset + "}\n"));
+    const Scene s = load_text(std::string("airframe: {preset: ") + preset + "}\n");
     EXPECT_EQ(s.airframe.rotors.size(), n) << preset;
   }
 }
 
 TEST(SceneLoader, CustomRotorsAreNormalisedAndKeepPerRotorFactors) {
-  const Scene s = load_scene(write_scene(R"(airframe:
+  const Scene s = load_text(R"(airframe:
   preset: custom
   rotors:
     - {position_m: [0.2, 0, 0], axis: [0, 1, 1], spin: ccw, thrust_factor: 8.0e-6}
     - {position_m: [-0.2, 0, 0], axis: [0, -1, 1], spin: cw, drag_factor: 3.0e-7}
     - {position_m: [0, 0.2, 0], spin: ccw}
     - {position_m: [0, -0.2, 0], spin: cw}
-)"));
+)");
   ASSERT_EQ(s.airframe.rotors.size(), 4u);
   const Rotor& r1 = s.airframe.rotors[0];
   EXPECT_NEAR(r1.axis.y(), std::sqrt(0.5), 1e-12);
@@ -166,7 +177,7 @@ TEST(SceneLoader, CustomRotorsAreNormalisedAndKeepPerRotorFactors) {
 }
 
 TEST(SceneLoader, PlanarModelNeedsNoAirframe) {
-  const Scene s = load_scene(write_scene("model: planar\nplanar:\n  mass_kg: 1\n"));
+  const Scene s = load_text("model: planar\nplanar:\n  mass_kg: 1\n");
   EXPECT_EQ(s.model, ModelKind::kPlanar);
   EXPECT_EQ(s.planar.path(), "planar");
   EXPECT_EQ(s.planar.node()["mass_kg"].as<double>(), 1.0);
