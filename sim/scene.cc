@@ -123,10 +123,16 @@ Eigen::Matrix3d read_inertia(const YamlSection& s) {
   if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
     s.fail(key, "must be symmetric (Ixy = Iyx, ...); allowed: a symmetric positive definite matrix");
   }
-  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues().minCoeff();
-  if (!(smallest > 0.0)) {
-    s.fail(key, "is not positive definite (smallest principal moment " + fmt(smallest) +
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+  if (!(moments.minCoeff() > 0.0)) {
+    s.fail(key, "is not positive definite (smallest principal moment " + fmt(moments.minCoeff()) +
                     " kg m^2); allowed: a symmetric positive definite matrix (all Ixx, Iyy, Izz > 0)");
+  }
+  // Any rigid body has I1 + I2 >= I3 for its principal moments (I3 = integral of x^2 + y^2, and
+  // I1 + I2 adds 2 z^2 to it); a violation is a typo, not a vehicle. Sorted ascending by Eigen.
+  if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-9)) {
+    s.fail(key, "principal moments " + fmt(moments[0]) + ", " + fmt(moments[1]) + ", " + fmt(moments[2]) +
+                    " kg m^2 are not those of a rigid body; allowed: each moment <= the sum of the other two");
   }
   return inertia;
 }

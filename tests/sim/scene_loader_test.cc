@@ -222,6 +222,11 @@ TEST(SceneLoaderErrors, InertiaNotPositiveDefinite) {
   m = error_of("airframe:\n  inertia_kg_m2: [[0.01, 0.001, 0], [0, 0.01, 0], [0, 0, 0.01]]\n");
   EXPECT_HAS(m, "S:2: field 'airframe.inertia_kg_m2': must be symmetric");
   EXPECT_HAS(error_of("airframe:\n  inertia_kg_m2: [0.01, 0.01]\n"), "expected [Ixx, Iyy, Izz] or a 3x3 list of lists");
+  // Izz = 0.03 > Ixx + Iyy = 0.02: no mass distribution gives that.
+  EXPECT_HAS(error_of("airframe:\n  inertia_kg_m2: [0.01, 0.01, 0.03]\n"),
+             "S:2: field 'airframe.inertia_kg_m2': principal moments 0.01, 0.01, 0.03 kg m^2 are not those of a rigid body");
+  // A flat plate sits exactly on the limit (Izz = Ixx + Iyy) and is allowed.
+  EXPECT_DOUBLE_EQ(load_text("airframe:\n  inertia_kg_m2: [0.004, 0.003, 0.007]\n").airframe.inertia_kg_m2(2, 2), 0.007);
 }
 
 // Hover speed sqrt(m g / (N C_T)) for the default Hummingbird quad: 0.5 * 9.81 / (4 * 5.57e-6).
