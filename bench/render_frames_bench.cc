@@ -1,0 +1,82 @@
+// Frames per second of FrameRenderer (3D view only, no encoding) for the demo flight:
+// 1280x720 with/without MSAA and shadows, on each GL backend. Optional: --png DIR writes a few frames.
+//   build/bench/bench_render_frames [--frames N] [--png DIR] [--only osmesa|egl]
+#include <time.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "render/camera.h"
+#include "render/draw_demo_flight.h"
+#include "render/frame_renderer.h"
+#include "render/gl_context.h"
+#include "render/png_io.h"
+
+using namespace rotorlab;
+
+namespace {
+
+// CPU time of the whole process (llvmpipe's rasteriser threads included): meaningful on a busy machine.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+double run(GlBackendKind backend, int msaa, bool shadows, int frames, const std::string& png_dir, int w, int h) {
+  RenderSettings settings;
+  settings.backend = backend;
+  settings.msaa_samples = msaa;
+  settings.shadows = shadows;
+  const TrajectorySampler trajectory(demo_flight_table({}), "demo");
+  const Airframe airframe = demo_airframe("quad_x");
+  CameraSettings cam;
+  const CameraRig rig(cam, trajectory);
+  FrameRenderer renderer(settings, airframe, trajectory);
+  Image image;
+  renderer.render(0.0, rig.at(0.0), w, h, image);  // warm-up (shader compile, buffers)
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
+  for (int f = 0; f < frames; ++f) {
+    const double t = trajectory.end_s() * f / frames;
+    renderer.render(t, rig.at(t), w, h, image);
+    if (!png_dir.empty() && f % (frames / 4 > 0 ? frames / 4 : 1) == 0) {
+      write_png(png_dir + "/bench_" + backend_name(backend) + "_" + std::to_string(f) + ".png", image);
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_ms = 1e3 * (cpu_seconds() - cpu_start) / frames;
+  std::printf("%-7s %4dx%-4d msaa %d shadows %-3s  %6.1f frames/s  %6.1f ms CPU/frame (all threads)  (%s)\n",
+              backend_name(backend).c_str(), w, h, msaa, shadows ? "on" : "off", frames / s, cpu_ms,
+              renderer.backend_description().c_str());
+  return frames / s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 60, w = 1280, h = 720;
+  std::string png_dir, only;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--png")) png_dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
+  }
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  std::printf("LP_NUM_THREADS=%s\n", threads ? threads : "(default)");
+  for (GlBackendKind b : {GlBackendKind::kOsmesa, GlBackendKind::kEgl}) {
+    if (!only.empty() && only != backend_name(b)) continue;
+    try {
+      run(b, 4, true, frames, png_dir, w, h);
+      run(b, 4, false, frames, "", w, h);
+      run(b, 1, true, frames, "", w, h);
+      run(b, 1, false, frames, "", w, h);
+    } catch (const std::exception& e) {
+      std::printf("%s: %s\n", backend_name(b).c_str(), e.what());
+    }
+  }
+  return 0;
+}

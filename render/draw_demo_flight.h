@@ -1,0 +1,24 @@
+#pragma once
+// A synthetic flight for renderer tests and benchmarks (no simulator needed): take-off to 1.5 m, then a
+// circle of radius 2 m, banked into the turn, with rotor speeds and a step reference through waypoints.
+#include <string>
+
+#include "render/trajectory_sampler.h"
+#include "sim/airframe.h"
+
+namespace rotorlab {
+
+struct DemoFlightOptions {
+  double duration_s = 10.0;
+  double log_rate_hz = 100.0;
+  int rotor_count = 4;
+  double rotor_speed_rad_s = 600.0;   // hover-like: blurred discs at 30 fps
+  std::string joint_column;           // "" = none, else a joint angle column sweeping +-0.8 rad
+};
+
+TrajectoryTable demo_flight_table(const DemoFlightOptions& options);
+
+// A preset airframe ("quad_x", ...) with the given arm length and 0.12 m propellers.
+Airframe demo_airframe(const std::string& preset, double arm_length_m = 0.25);
+
+}  // namespace rotorlab

@@ -1,0 +1,247 @@
+#include "render/draw_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+const Eigen::Vector4f kTrailColor{0.98f, 0.76f, 0.08f, 1.0f};
+const Eigen::Vector4f kReferenceColor{0.58f, 0.34f, 0.90f, 1.0f};
+const Eigen::Vector4f kWaypointColor{0.70f, 0.50f, 0.98f, 1.0f};
+const Eigen::Vector4f kGroundColor{0.80f, 0.80f, 0.77f, 1.0f};
+constexpr float kDiscAlpha = 0.55f;
+
+Eigen::Matrix3d rpy_rotation(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Instance instance(const Eigen::Affine3d& world_from_mesh, const Eigen::Vector3f& rgb, float alpha = 1.0f) {
+  Instance i;
+  i.model = world_from_mesh.matrix().cast<float>();
+  i.color_rgba << rgb, alpha;
+  return i;
+}
+
+Batch& batch_for(std::vector<Batch>& batches, int mesh) {
+  for (Batch& b : batches) {
+    if (b.mesh == mesh && b.index_count < 0) return b;
+  }
+  batches.push_back({mesh, -1, {}});
+  return batches.back();
+}
+
+MeshData ground_quad() {
+  MeshData quad;
+  const Eigen::Vector3f up(0, 0, 1);
+  for (const auto& c : {Eigen::Vector3f(-0.5f, -0.5f, 0), Eigen::Vector3f(0.5f, -0.5f, 0),
+                        Eigen::Vector3f(0.5f, 0.5f, 0), Eigen::Vector3f(-0.5f, 0.5f, 0)}) {
+    quad.add_vertex(c, up);
+  }
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  return quad;
+}
+
+// Arrow mesh (+z, 1 m) turned onto `axis` and scaled to `length_m`.
+Eigen::Affine3d arrow_along(const Eigen::Affine3d& frame, const Eigen::Vector3d& axis, double length_m) {
+  Eigen::Affine3d a = frame;
+  a.rotate(rotation_z_to(axis));
+  a.scale(length_m);
+  return a;
+}
+
+}  // namespace
+
+std::string resolve_scene_path(const std::string& path, const std::string& scene_dir) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || scene_dir.empty()) return p.string();
+  return (std::filesystem::path(scene_dir) / p).string();
+}
+
+int DrawScene::mesh_file(const std::string& path) {
+  const auto it = mesh_by_path_.find(path);
+  if (it != mesh_by_path_.end()) return it->second;
+  const int id = add_mesh_(load_mesh(path));
+  mesh_by_path_.emplace(path, id);
+  return id;
+}
+
+DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory,
+                     const AddMesh& add_mesh)
+    : settings_(settings), trajectory_(trajectory), add_mesh_(add_mesh), model_(build_airframe_model(airframe)) {
+  for (int m = 0; m < static_cast<int>(PartMesh::kCount); ++m) {
+    part_mesh_[m] = mesh_file(part_mesh_path(part_mesh_file(static_cast<PartMesh>(m))));
+  }
+  box_ = mesh_file(part_mesh_path("box.obj"));
+  sphere_ = mesh_file(part_mesh_path("sphere.obj"));
+  arrow_ = mesh_file(part_mesh_path("arrow.obj"));
+  ground_ = add_mesh_(ground_quad());
+
+  for (const PartSettings& p : settings.parts) {
+    user_part_mesh_.push_back(mesh_file(resolve_scene_path(p.mesh_file, settings.scene_dir)));
+    if (!p.joint_column.empty() && !trajectory.has(p.joint_column)) {
+      throw InputError("render.parts['" + p.name + "'].joint_column: the trajectory has no column '" +
+                       p.joint_column + "'");
+    }
+  }
+  part_order_ = part_evaluation_order(settings.parts);
+  for (const WorldObject& w : settings.world) {
+    world_mesh_.push_back(w.shape == "mesh" ? mesh_file(resolve_scene_path(w.mesh_file, settings.scene_dir)) : box_);
+    bounds_.extend(w.position_m - 0.5 * w.size_m);
+    bounds_.extend(w.position_m + 0.5 * w.size_m);
+  }
+
+  // Trail and reference tubes, thick enough to read from the back of a lecture hall.
+  const auto& path = trajectory.path_m();
+  for (const auto& p : path) bounds_.extend(p);
+  const auto reference = trajectory.reference_path_m();
+  for (const auto& p : reference) bounds_.extend(p);
+  if (bounds_.isEmpty()) bounds_.extend(Eigen::Vector3d::Zero());
+  const double extent_m = bounds_.diagonal().norm();
+  bounds_.extend(bounds_.min() - Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
+  bounds_.extend(bounds_.max() + Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
+  trail_radius_m_ = std::clamp(0.004 * extent_m, 0.012, 0.10);
+  times_s_ = trajectory.table().column("t");
+  std::vector<Eigen::Vector3f> points;
+  decimate_path(path, times_s_, 0.5 * trail_radius_m_, points, trail_times_s_);
+  if (points.size() >= 2) trail_ = add_mesh_(make_tube(points, static_cast<float>(trail_radius_m_), kTubeSides));
+  if (reference.size() >= 2) {
+    std::vector<Eigen::Vector3f> ref_points;
+    std::vector<double> ref_times;
+    decimate_path(reference, std::vector<double>(times_s_.begin(), times_s_.begin() + long(reference.size())),
+                  0.5 * trail_radius_m_, ref_points, ref_times);
+    if (ref_points.size() >= 2) {
+      reference_ = add_mesh_(make_tube(ref_points, static_cast<float>(0.5 * trail_radius_m_), kTubeSides));
+    }
+  }
+
+  // Propeller angles: trapezoidal integral of each rotor speed column over the table.
+  frame_dt_s_ = settings.playback_speed / settings.fps;
+  have_rotor_speeds_ = !airframe.rotors.empty();
+  for (size_t i = 0; i < airframe.rotors.size(); ++i) {
+    have_rotor_speeds_ = have_rotor_speeds_ && trajectory.has("w" + std::to_string(i + 1));
+  }
+  if (have_rotor_speeds_) {
+    for (size_t i = 0; i < airframe.rotors.size(); ++i) {
+      const auto& w = trajectory.table().column("w" + std::to_string(i + 1));
+      std::vector<double> angle(w.size(), 0.0);
+      for (size_t k = 1; k < w.size(); ++k) angle[k] = angle[k - 1] + 0.5 * (w[k] + w[k - 1]) * (times_s_[k] - times_s_[k - 1]);
+      rotor_angle_.push_back(std::move(angle));
+    }
+  }
+}
+
+double DrawScene::rotor_angle_rad(size_t rotor, double t_s) const {
+  if (!have_rotor_speeds_ || times_s_.empty()) return 0.0;
+  const auto& a = rotor_angle_[rotor];
+  if (t_s <= times_s_.front()) return a.front();
+  if (t_s >= times_s_.back()) return a.back() + trajectory_.at(t_s).rotor_speeds_rad_s[rotor] * (t_s - times_s_.back());
+  const size_t k = static_cast<size_t>(std::upper_bound(times_s_.begin(), times_s_.end(), t_s) - times_s_.begin());
+  const double f = (t_s - times_s_[k - 1]) / (times_s_[k] - times_s_[k - 1]);
+  return a[k - 1] + f * (a[k] - a[k - 1]);
+}
+
+double DrawScene::rotation_per_frame_rad(size_t rotor, double t_s) const {
+  if (!have_rotor_speeds_) return 1e9;  // no speeds logged: assume it flies, draw the disc
+  return std::abs(trajectory_.at(t_s).rotor_speeds_rad_s[rotor]) * frame_dt_s_;
+}
+
+void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
+  for (const PlacedPart& p : model_.parts) {
+    batch_for(out.opaque, part_mesh_[static_cast<int>(p.mesh)]).instances.push_back(
+        instance(world_from_body * p.body_from_part, p.color_rgb));
+  }
+  for (const PropellerPlacement& prop : model_.propellers) {
+    const auto rotor = static_cast<size_t>(prop.rotor);
+    const bool blurred = !have_rotor_speeds_ ||
+                         std::abs(pose.rotor_speeds_rad_s[rotor]) * frame_dt_s_ > kDiscThreshold_rad;
+    Eigen::Affine3d hub = world_from_body * prop.body_from_hub;
+    if (blurred) {
+      batch_for(out.blended, part_mesh_[static_cast<int>(PartMesh::kPropDisc)]).instances.push_back(
+          instance(hub, prop.color_rgb, kDiscAlpha));
+    } else {
+      hub.rotate(propeller_spin_rotation(prop.spin, rotor_angle_rad(rotor, pose.t_s)));
+      const PartMesh mesh = prop.spin == Spin::kCW ? PartMesh::kPropCw : PartMesh::kPropCcw;
+      batch_for(out.opaque, part_mesh_[static_cast<int>(mesh)]).instances.push_back(instance(hub, prop.color_rgb));
+    }
+  }
+}
+
+void DrawScene::add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
+  const auto& parts = settings_.parts;
+  if (parts.empty()) return;
+  std::vector<double> joints(parts.size(), 0.0);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (!parts[i].joint_column.empty()) joints[i] = trajectory_.value(parts[i].joint_column, t_s);
+  }
+  const auto frames = part_frames(parts, part_order_, joints);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    Eigen::Affine3d m = world_from_body * frames[i];
+    m.scale(parts[i].scale);
+    batch_for(out.opaque, user_part_mesh_[i]).instances.push_back(instance(m, parts[i].color_rgb.cast<float>()));
+  }
+}
+
+void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
+  // World axes at the origin (1 m: a metric reference), optional body axes on the airframe.
+  const Eigen::Vector3f red(0.86f, 0.16f, 0.14f), green(0.18f, 0.70f, 0.22f), blue(0.18f, 0.36f, 0.92f);
+  Batch& arrows = batch_for(out.opaque, arrow_);
+  const Eigen::Affine3d origin = Eigen::Affine3d::Identity();
+  arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitX(), 1.0), red));
+  arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitY(), 1.0), green));
+  arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitZ(), 1.0), blue));
+  if (settings_.body_axes) {
+    const double length_m = 1.6 * model_.radius_m;
+    arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitX(), length_m), red));
+    arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitY(), length_m), green));
+    arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitZ(), length_m), blue));
+  }
+  if (settings_.trail && trail_ >= 0) {
+    const auto kept = std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin();
+    if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * 6 * kTubeSides, {instance(origin, kTrailColor.head<3>())}});
+  }
+  if (settings_.reference_path) {
+    if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});
+    Batch& spheres = batch_for(out.opaque, sphere_);
+    const double diameter_m = std::max(0.06, 0.5 * model_.radius_m);
+    for (const auto& w : trajectory_.waypoints_m()) {
+      Eigen::Affine3d m = Eigen::Affine3d::Identity();
+      m.translate(w);
+      m.scale(diameter_m);
+      spheres.instances.push_back(instance(m, kWaypointColor.head<3>()));
+    }
+  }
+}
+
+void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatches& out) const {
+  out.opaque.clear();
+  out.blended.clear();
+  const PoseSample pose = trajectory_.at(t_s);
+  out.airframe_position_m = pose.position_m;
+  Eigen::Affine3d world_from_body = Eigen::Affine3d::Identity();
+  world_from_body.translate(pose.position_m);
+  world_from_body.rotate(pose.attitude);
+  if (!settings_.hide_default_airframe) add_airframe(pose, world_from_body, out);
+  add_parts(t_s, world_from_body, out);
+  for (size_t i = 0; i < settings_.world.size(); ++i) {
+    const WorldObject& w = settings_.world[i];
+    Eigen::Affine3d m = Eigen::Affine3d::Identity();
+    m.translate(w.position_m);
+    m.rotate(rpy_rotation(w.roll_pitch_yaw_rad));
+    m.scale(w.size_m);
+    batch_for(out.opaque, world_mesh_[i]).instances.push_back(instance(m, w.color_rgb.cast<float>()));
+  }
+  add_markers(t_s, world_from_body, out);
+  // Ground: a large square under the camera, wider than the fog distance, so its edge is never seen.
+  Eigen::Affine3d g = Eigen::Affine3d::Identity();
+  g.translate(Eigen::Vector3d(eye_m.x(), eye_m.y(), 0.0));
+  g.scale(Eigen::Vector3d(4000.0, 4000.0, 1.0));
+  out.ground = {ground_, -1, {instance(g, kGroundColor.head<3>())}};
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,74 @@
+#pragma once
+// DrawScene: everything the 3D view shows, as mesh batches at time t. It loads the meshes once (handing
+// them to `add_mesh`, which returns an id: the renderer's MeshBuffer) and, per frame, only places
+// instances: the airframe at the sampled pose with spinning propellers (or blurred discs), scene parts on
+// their joints, world objects, axes, waypoints, and the flown trail up to t. No GL here.
+#include <Eigen/Geometry>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "render/airframe_model.h"
+#include "render/draw_batch.h"
+#include "render/mesh.h"
+#include "render/render_settings.h"
+#include "render/trajectory_sampler.h"
+
+namespace rotorlab {
+
+struct FrameBatches {
+  std::vector<Batch> opaque;   // lit meshes (cast and receive shadows)
+  Batch ground;                // the ground plane (grid shader)
+  std::vector<Batch> blended;  // translucent propeller discs
+  Eigen::Vector3d airframe_position_m = Eigen::Vector3d::Zero();
+};
+
+class DrawScene {
+ public:
+  using AddMesh = std::function<int(const MeshData&)>;
+  DrawScene(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory,
+            const AddMesh& add_mesh);
+
+  // Batches at trajectory time t_s; `eye_m` centres the ground plane under the camera.
+  void batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatches& out) const;
+
+  // Box around the flight, world objects and parts (for the shadow map's extent).
+  const Eigen::AlignedBox3d& bounds() const { return bounds_; }
+  // Accumulated rotor angle (rad) of rotor i at time t: the integral of w_i from the start.
+  double rotor_angle_rad(size_t rotor, double t_s) const;
+  // Rotation of rotor i in one output frame (rad): above about 0.6 rad the blades strobe, so a disc is drawn.
+  double rotation_per_frame_rad(size_t rotor, double t_s) const;
+  const AirframeModel& airframe_model() const { return model_; }
+  double trail_radius_m() const { return trail_radius_m_; }
+
+  static constexpr double kDiscThreshold_rad = 0.6;
+
+ private:
+  int mesh_file(const std::string& path);
+  void add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+  void add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+  void add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+
+  const RenderSettings settings_;
+  const TrajectorySampler& trajectory_;
+  AddMesh add_mesh_;
+  AirframeModel model_;
+  std::map<std::string, int> mesh_by_path_;
+  int part_mesh_[static_cast<int>(PartMesh::kCount)] = {};
+  int box_ = 0, sphere_ = 0, arrow_ = 0, ground_ = 0, trail_ = -1, reference_ = -1;
+  std::vector<int> user_part_mesh_, world_mesh_;
+  std::vector<size_t> part_order_;
+  std::vector<double> trail_times_s_;
+  std::vector<double> times_s_;
+  std::vector<std::vector<double>> rotor_angle_;  // [rotor][row]
+  bool have_rotor_speeds_ = false;
+  double frame_dt_s_ = 1.0 / 30.0;
+  double trail_radius_m_ = 0.02;
+  Eigen::AlignedBox3d bounds_;
+};
+
+// Resolves a mesh path of the scene: absolute as is, else relative to the scene directory.
+std::string resolve_scene_path(const std::string& path, const std::string& scene_dir);
+
+}  // namespace rotorlab

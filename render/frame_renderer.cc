@@ -1,0 +1,263 @@
+#include "render/frame_renderer.h"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "render/draw_scene.h"
+#include "render/gl_context.h"
+#include "render/gl_targets.h"
+#include "render/mesh_buffer.h"
+#include "render/shader.h"
+#include "render/shader_sources.h"
+
+namespace rotorlab {
+namespace {
+
+// Sun from the default camera's side and 60 degrees up: faces are lit, shadows fall behind the airframe.
+const Eigen::Vector3f kTowardsSun = Eigen::Vector3f(-0.53f, -0.23f, 1.0f).normalized();
+const Eigen::Vector3f kHorizon{0.86f, 0.90f, 0.95f};
+const Eigen::Vector3f kZenith{0.34f, 0.54f, 0.84f};
+constexpr int kShadowMapSize_px = 1024;
+constexpr double kMaxShadowRadius_m = 15.0;  // beyond this the map follows the airframe
+constexpr double kFar_m = 3000.0;
+
+Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, const Eigen::Vector3f& up) {
+  const Eigen::Vector3f f = (target - eye).normalized();
+  const Eigen::Vector3f s = f.cross(up).normalized();
+  const Eigen::Vector3f u = s.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Eigen::Matrix4f ortho(float half_width, float near_m, float far_m) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m(0, 0) = 1.0f / half_width;
+  m(1, 1) = 1.0f / half_width;
+  m(2, 2) = -2.0f / (far_m - near_m);
+  m(2, 3) = -(far_m + near_m) / (far_m - near_m);
+  return m;
+}
+
+// Image rows (GL order, [first, last)) in which the view looks above the horizon; empty when none does.
+// The sky is drawn only there: everything below is covered by the ground (and fog matches the horizon).
+std::pair<int, int> sky_rows(const Eigen::Matrix4f& inverse_view_proj, int height_px) {
+  constexpr int kSteps = 48;
+  int lo = height_px, hi = 0;
+  for (int j = 0; j <= kSteps; ++j) {
+    const float y = -1.0f + 2.0f * float(j) / kSteps;
+    for (float x : {-1.0f, 0.0f, 1.0f}) {
+      const Eigen::Vector4f a = inverse_view_proj * Eigen::Vector4f(x, y, -1.0f, 1.0f);
+      const Eigen::Vector4f b = inverse_view_proj * Eigen::Vector4f(x, y, 1.0f, 1.0f);
+      const Eigen::Vector3f dir = (b.head<3>() / b.w() - a.head<3>() / a.w()).normalized();
+      if (dir.z() > -0.02f) {
+        const int row = int((y + 1.0f) * 0.5f * float(height_px));
+        lo = std::min(lo, row - height_px / kSteps - 1);
+        hi = std::max(hi, row + height_px / kSteps + 1);
+      }
+    }
+  }
+  return {std::max(0, lo), std::min(height_px, hi)};
+}
+
+// Light clip-space xy box around the shadow casters (each opaque instance's mesh bounds), so the ground
+// shader looks the shadow map up only where a shadow can fall.
+Eigen::Vector4f caster_box(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes,
+                           const Eigen::Matrix4f& light) {
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(2.0f), hi = Eigen::Vector2f::Constant(-2.0f);
+  for (size_t b = 0; b < end; ++b) {
+    const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
+    for (const Instance& i : batches[b].instances) {
+      const Eigen::Matrix4f m = light * i.model;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector2f p = (m * box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).homogeneous()).head<2>();
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+  }
+  const Eigen::Vector2f margin = Eigen::Vector2f::Constant(0.01f);
+  return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
+}
+
+}  // namespace
+
+struct FrameRenderer::Impl {
+  std::unique_ptr<GlContext> context;  // first member: destroyed last, after every GL object
+  RenderSettings settings;
+  std::optional<MeshBuffer> meshes;
+  std::optional<DrawScene> scene;
+  std::optional<ShaderProgram> mesh_program, ground_program, sky_program, depth_program;
+  std::optional<FrameTargets> targets;
+  std::optional<ShadowMap> shadow_map;
+  FrameBatches frame;
+  std::vector<Batch> all_batches;
+
+  static thread_local const Impl* current;
+
+  void make_current() {
+    if (current != this) {
+      context->make_current();
+      current = this;
+    }
+  }
+
+  Eigen::Matrix4f light_view_proj(const Eigen::Vector3d& airframe_m) const {
+    const Eigen::AlignedBox3d& b = scene->bounds();
+    double radius = 0.5 * b.diagonal().norm() + 0.5;
+    Eigen::Vector3d centre = b.center();
+    if (radius > kMaxShadowRadius_m) {
+      // Large flights: a window around the airframe, snapped to texels so its shadow edge does not crawl.
+      radius = kMaxShadowRadius_m;
+      const double texel = 2.0 * radius / kShadowMapSize_px;
+      centre = (airframe_m / texel).array().round().matrix() * texel;
+    }
+    const Eigen::Vector3f c = centre.cast<float>();
+    const auto r = static_cast<float>(radius);
+    return ortho(r, 0.0f, 4.0f * r) * look_at(c + kTowardsSun * (2.0f * r), c, Eigen::Vector3f::UnitX());
+  }
+};
+
+thread_local const FrameRenderer::Impl* FrameRenderer::Impl::current = nullptr;
+
+FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& airframe,
+                             const TrajectorySampler& trajectory)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.context = create_gl_context(settings.backend);
+  Impl::current = &m;
+  m.settings = settings;
+  m.meshes.emplace();
+  m.scene.emplace(settings, airframe, trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); });
+  m.meshes->upload();
+  m.mesh_program.emplace(shaders::kMeshVertex, std::string(shaders::kLighting) + shaders::kMeshFragment, "mesh");
+  m.ground_program.emplace(shaders::kMeshVertex, std::string(shaders::kLighting) + shaders::kGroundFragment, "ground");
+  m.sky_program.emplace(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
+  m.depth_program.emplace(shaders::kDepthVertex, shaders::kDepthFragment, "depth");
+  m.targets.emplace();
+  if (settings.shadows) m.shadow_map.emplace(kShadowMapSize_px);
+  for (ShaderProgram* p : {&*m.mesh_program, &*m.ground_program}) {
+    p->use();
+    p->set("u_shadow_map", 0);
+  }
+}
+
+FrameRenderer::~FrameRenderer() {
+  impl_->make_current();
+  impl_->shadow_map.reset();
+  impl_->targets.reset();
+  impl_->mesh_program.reset();
+  impl_->ground_program.reset();
+  impl_->sky_program.reset();
+  impl_->depth_program.reset();
+  impl_->meshes.reset();
+  if (Impl::current == impl_.get()) Impl::current = nullptr;
+}
+
+std::string FrameRenderer::backend_description() const {
+  impl_->make_current();
+  return impl_->context->name();
+}
+
+void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out) {
+  Impl& m = *impl_;
+  m.make_current();
+  if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
+  m.targets->ensure(width_px, height_px, m.settings.msaa_samples);
+
+  // One instance upload per frame: opaque batches, then the ground, then the translucent discs.
+  m.scene->batches_at(t_s, camera.eye_m, m.frame);
+  m.all_batches = m.frame.opaque;
+  const size_t opaque_end = m.all_batches.size();
+  m.all_batches.push_back(m.frame.ground);
+  m.all_batches.insert(m.all_batches.end(), m.frame.blended.begin(), m.frame.blended.end());
+  m.meshes->set_batches(m.all_batches);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
+  const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
+  if (m.shadow_map) {
+    m.shadow_map->bind_for_drawing();
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    glFrontFace(GL_CCW);
+    m.depth_program->use();
+    m.depth_program->set("u_light_view_proj", light);
+    m.meshes->draw(0, opaque_end);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
+  // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
+  m.targets->bind_for_drawing();
+  glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glFrontFace(GL_CW);
+  const double distance_m = std::max(1e-3, (camera.eye_m - camera.target_m).norm());
+  const double near_m = std::clamp(0.01 * distance_m, 0.02, 1.0);
+  const Eigen::Matrix4f flip = Eigen::Vector4f(1, -1, 1, 1).asDiagonal();
+  const Eigen::Matrix4f view_proj =
+      flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
+  const auto fog_start_m = static_cast<float>(std::max(30.0, 3.0 * distance_m));
+  const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
+  const float bias = m.shadow_map ? 1.0f / float(m.shadow_map->size()) : 0.0f;
+  if (m.shadow_map) m.shadow_map->bind_texture(GL_TEXTURE0);
+  for (ShaderProgram* p : {&*m.mesh_program, &*m.ground_program}) {
+    p->use();
+    p->set("u_view_proj", view_proj);
+    p->set("u_light_view_proj", light);
+    p->set("u_shadows", m.shadow_map ? 1 : 0);
+    p->set("u_light_dir", kTowardsSun);
+    p->set("u_eye", Eigen::Vector3f(camera.eye_m.cast<float>()));
+    p->set("u_horizon", kHorizon);
+    p->set("u_fog_m", fog);
+    p->set("u_shadow_bias", bias);
+  }
+  // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
+  // every pixel a full-screen pass touches).
+  const Eigen::Matrix4f inverse_view_proj = view_proj.inverse();
+  const auto [sky_lo, sky_hi] = sky_rows(inverse_view_proj, height_px);
+  if (sky_hi > sky_lo) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, sky_lo, width_px, sky_hi - sky_lo);
+    m.sky_program->use();
+    m.sky_program->set("u_inverse_view_proj", inverse_view_proj);
+    m.sky_program->set("u_viewport_px", Eigen::Vector2f(float(width_px), float(height_px)));
+    m.sky_program->set("u_horizon", kHorizon);
+    m.sky_program->set("u_zenith", kZenith);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+  }
+  m.mesh_program->use();
+  m.mesh_program->set("u_disc", 0);
+  m.meshes->draw(0, opaque_end);
+  m.ground_program->use();
+  m.ground_program->set("u_caster_box", m.shadow_map ? caster_box(m.all_batches, opaque_end, *m.meshes, light)
+                                                     : Eigen::Vector4f(2, 2, -2, -2));
+  m.meshes->draw(opaque_end, opaque_end + 1);
+
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  m.mesh_program->use();
+  m.mesh_program->set("u_disc", 1);
+  m.meshes->draw(opaque_end + 1, m.all_batches.size());
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+
+  m.targets->read(out);
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,35 @@
+#pragma once
+// FrameRenderer: the 3D view of a trajectory at any time, drawn off-screen with OpenGL 3.3 core.
+// Static geometry (part meshes, world objects, trail and reference tubes) is uploaded once; each frame
+// uploads only the instance transforms, renders a shadow map and the MSAA scene, resolves and reads back.
+#include <memory>
+
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/render_settings.h"
+#include "render/trajectory_sampler.h"
+#include "sim/airframe.h"
+
+namespace rotorlab {
+
+class FrameRenderer {
+ public:
+  // Creates the GL context of settings.backend (OSMesa default, EGL second) on the calling thread — the pipeline
+  // constructs and uses it on its render thread. Throws std::runtime_error with a clear message if the backend
+  // cannot start (say which backend, why, and to try the other one). Mesh files that cannot be read throw
+  // InputError naming the file.
+  FrameRenderer(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+  // Renders the 3D view at time t_s seen from `camera` into `out` (resized to width x height, RGBA, top row first).
+  void render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out);
+  // The GL backend and renderer in words, e.g. "osmesa (llvmpipe (LLVM 15.0.6, 256 bits))".
+  std::string backend_description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotorlab

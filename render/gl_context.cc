@@ -1,0 +1,31 @@
+#include "render/gl_context.h"
+
+#include <glad/gl.h>
+
+#include <stdexcept>
+
+namespace rotorlab {
+
+std::string backend_name(GlBackendKind kind) { return kind == GlBackendKind::kEgl ? "egl" : "osmesa"; }
+
+std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind) {
+  const std::string other = kind == GlBackendKind::kEgl ? "osmesa" : "egl";
+  try {
+    return kind == GlBackendKind::kEgl ? create_egl_context() : create_osmesa_context();
+  } catch (const std::exception& e) {
+    throw std::runtime_error("OpenGL backend '" + backend_name(kind) + "' could not start: " + e.what() +
+                             " (try the other backend: --gl " + other + ")");
+  }
+}
+
+void load_gl_functions(GlProcLoader get_proc, const std::string& backend) {
+  const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc));
+  if (version == 0) throw std::runtime_error(backend + ": loading the OpenGL functions failed");
+  const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+  if (major * 10 + minor < 33) {
+    throw std::runtime_error(backend + ": got OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
+                             ", need 3.3 core");
+  }
+}
+
+}  // namespace rotorlab

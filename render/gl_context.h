@@ -1,0 +1,37 @@
+#pragma once
+// GlContext: an off-screen OpenGL 3.3 core context, current on the thread that created it.
+// One small file per backend (osmesa_context.cc, egl_context.cc) keeps the windowing-system code away
+// from the renderer, which draws into its own framebuffer objects and never touches a window surface.
+#include <memory>
+#include <string>
+
+#include "render/render_settings.h"
+
+namespace rotorlab {
+
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  // Makes the context current on the calling thread and (re)loads the GL function pointers for it.
+  virtual void make_current() = 0;
+  // "osmesa" or "egl", plus the GL_RENDERER string once current (for messages and benchmarks).
+  virtual std::string name() const = 0;
+};
+
+// Creates and makes current the context of `kind`. Throws std::runtime_error naming the backend,
+// the reason, and the other backend to try.
+std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind);
+
+// Backend factories (each in its own file). Throw std::runtime_error with the reason.
+std::unique_ptr<GlContext> create_osmesa_context();
+std::unique_ptr<GlContext> create_egl_context();
+
+// "osmesa" / "egl".
+std::string backend_name(GlBackendKind kind);
+
+// Loads the GL 3.3 core entry points through `get_proc` (glad) and checks the version; throws
+// std::runtime_error naming `backend` if the context is older than 3.3 or not core.
+using GlProcLoader = void (*(*)(const char*))();
+void load_gl_functions(GlProcLoader get_proc, const std::string& backend);
+
+}  // namespace rotorlab
