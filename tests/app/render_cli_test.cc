@@ -1,0 +1,113 @@
+// Runs the real `rotorlab render` / `rotorlab run` (ROTORLAB_EXE): exit codes and messages for bad
+// input, what a successful render writes, and that Ctrl-C leaves no video under the final name.
+// (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun run(const std::string& arguments, const std::string& prefix = "") {
+  const std::string log = ::testing::TempDir() + "render_cli_output.txt";
+  const std::string command = prefix + std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
+  const int status = std::system(command.c_str());
+  CliRun r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  r.output = text.str();
+  return r;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + name);
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+const std::string kData = "tests/render/data/";
+const std::string kSmall = " --width 64 --height 36 --fps 5 --msaa 0 --quiet";
+
+void expect_error(const CliRun& r, const std::string& text) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(text), std::string::npos) << r.output;
+}
+
+TEST(RenderCli, RendersACsvWithoutASceneAndSaysSo) {
+  const std::string dir = fresh_dir("no_scene");
+  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir + kSmall.substr(0, kSmall.size() - 8));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no --scene given"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("10 frames"), std::string::npos) << r.output;  // 2 s at 5 fps
+  EXPECT_GT(fs::file_size(fs::path(dir) / "video.mp4"), 0u);
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
+}
+
+TEST(RenderCli, StillWritesOnlyTheNamedPng) {
+  const std::string dir = fresh_dir("still");
+  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir + " --still 0.5" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "still_0.500s.png"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.mp4"));
+}
+
+TEST(RenderCli, BadCsvNamesLineAndColumn) {
+  expect_error(run("render --trajectory " + kData + "bad_cell.csv -o " + fresh_dir("bad_csv") + kSmall),
+               "bad_cell.csv:4: column 'z'");
+  expect_error(run("render --trajectory " + kData + "missing_z.csv -o " + fresh_dir("missing") + kSmall),
+               "missing column 'z'");
+  expect_error(run("render --trajectory " + kData + "nope.csv -o " + fresh_dir("nope") + kSmall), "nope.csv");
+}
+
+TEST(RenderCli, BadOptionsExitTwoWithWhatIsAllowed) {
+  const std::string csv = " --trajectory " + kData + "rpy_short.csv";
+  const std::string dir = fresh_dir("bad_options");
+  expect_error(run("render -o " + dir + kSmall), "--trajectory");
+  expect_error(run("render" + csv + kSmall), "-o DIR");
+  expect_error(run("render" + csv + " -o " + dir + " --width 63 --height 36 --quiet"), "even");
+  expect_error(run("render" + csv + " -o " + dir + " --preset warp" + kSmall), "veryfast");
+  expect_error(run("render" + csv + " -o " + dir + " --still 9" + kSmall), "outside the trajectory");
+  expect_error(run("render" + csv + " -o " + dir + " --start 1.5 --end 1" + kSmall), "must be after");
+  expect_error(run("render" + csv + " -o " + dir + " --frobnicate" + kSmall), "unknown option");
+  expect_error(run("render" + csv + " -o " + dir + " --frames --still 1" + kSmall), "--still");
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.mp4"));
+  expect_error(run("run -o " + dir + kSmall), "one scene file");
+  expect_error(run("run tests/render/data/nope.yaml -o " + dir + kSmall), "nope.yaml");
+}
+
+TEST(RenderCli, RunSimulatesThenRenders) {
+  const std::string dir = fresh_dir("run");
+  const CliRun r = run("run scenes/default.yaml -o " + dir + " --duration 1" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "video.mp4"));
+  EXPECT_NE(r.output.find("5 frames"), std::string::npos) << r.output;  // 1 s at 5 fps
+}
+
+TEST(RenderCli, CtrlCLeavesNoVideo) {
+  // A render far longer than the 2 s after which `timeout` sends SIGINT; 130 = interrupted.
+  const std::string dir = fresh_dir("sigint");
+  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir +
+                           " --width 640 --height 360 --fps 240 --speed 0.05 --quiet",
+                       "timeout --preserve-status -s INT 2 ");
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.mp4"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
+}
+
+}  // namespace
+}  // namespace rotorlab
