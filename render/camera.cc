@@ -15,6 +15,9 @@ constexpr double kElevation_rad = 30.0 * kPi / 180.0;
 // frame's aspect (overlays may shrink the 3D view), so it fits the vertical fov in both directions:
 // anything as wide as it is tall, or wider, shows the whole flight.
 constexpr double kMargin = 0.12;
+// Path points are where the airframe's centre goes: framing leaves this much room around each for the
+// airframe itself (a classroom quad with propellers spans ~0.5 m) and the waypoint markers.
+constexpr double kBodyRadius_m = 0.4;
 // Smoothing of follow and chase: critically damped springs (no overshoot; the camera never moves
 // faster than what it follows). Eye ~1 s to settle, target tighter so the airframe stays centred.
 constexpr double kEyeOmega_rad_s = 3.0;
@@ -38,7 +41,11 @@ Box flight_box(const TrajectorySampler& trajectory) {
   for (const auto& p : trajectory.reference_path_m()) add(p);
   for (const auto& p : trajectory.waypoints_m()) add(p);
   if (box.lo.x() > box.hi.x()) add(Eigen::Vector3d::Zero());
-  box.lo.z() = std::min(box.lo.z(), 0.0);
+  // Room for the airframe around its centre; the ground (z = 0) stays the floor unless the path is below.
+  const double floor_m = box.lo.z() >= 0.0 ? 0.0 : box.lo.z() - kBodyRadius_m;
+  box.lo -= Eigen::Vector3d::Constant(kBodyRadius_m);
+  box.hi += Eigen::Vector3d::Constant(kBodyRadius_m);
+  box.lo.z() = floor_m;
   // A hover is a point: give it room for the airframe and some ground around it.
   const Eigen::Vector3d min_half(0.75, 0.75, 0.5);
   const Eigen::Vector3d c = box.centre();
@@ -52,19 +59,21 @@ Eigen::Vector3d view_direction(double azimuth_offset_rad) {
                          std::sin(kElevation_rad));
 }
 
-// Smallest eye distance along `dir` (unit, target to eye) from `centre` that keeps every point inside
-// the shrunk frustum (depth of q is distance - q.dir; it must be >= |q.up| / k, >= |q.side| / k, > 0).
+// Smallest eye distance along `dir` (unit, target to eye) from `centre` that keeps a ball of radius
+// `radius_m` around every point inside the shrunk frustum. With depth z = distance - q.dir, the ball is
+// inside the plane y = k z when (k z - |y|) / sqrt(1 + k^2) >= radius; the same for x; and in front.
 double fit_distance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre,
-                    const Eigen::Vector3d& dir, double fov_deg) {
+                    const Eigen::Vector3d& dir, double fov_deg, double radius_m) {
   const double k = std::tan(0.5 * fov_deg * kPi / 180.0) * (1.0 - kMargin);
+  const double room = radius_m * std::sqrt(1.0 + k * k);
   const Eigen::Vector3d forward = -dir;
   const Eigen::Vector3d side = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d up = side.cross(forward);
   double distance = 0.0;
   for (const auto& p : points) {
     const Eigen::Vector3d q = p - centre;
-    distance = std::max({distance, q.dot(dir) + std::abs(q.dot(up)) / k,
-                         q.dot(dir) + std::abs(q.dot(side)) / k, q.dot(dir) + 0.5});
+    distance = std::max({distance, q.dot(dir) + (std::abs(q.dot(up)) + room) / k,
+                         q.dot(dir) + (std::abs(q.dot(side)) + room) / k, q.dot(dir) + radius_m + 0.5});
   }
   return distance;
 }
@@ -82,7 +91,7 @@ std::vector<Eigen::Vector3d> framing_points(const TrajectorySampler& trajectory,
   std::vector<Eigen::Vector3d> out;
   for (size_t i = 0; i < all.size(); i += stride) {
     out.push_back(all[i]);
-    out.emplace_back(all[i].x(), all[i].y(), box.lo.z());
+    out.emplace_back(all[i].x(), all[i].y(), std::min(0.0, all[i].z()));
   }
   const Eigen::Vector3d c = box.centre(), h = box.half();
   const Eigen::Vector3d min_half(0.75, 0.75, 0.5);
@@ -155,7 +164,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
     case CameraMode::kChase: {
       const Eigen::Vector3d dir = view_direction(0.0);
       static_pose_.eye_m =
-          box.centre() + fit_distance(framing_points(trajectory, box), box.centre(), dir, settings.fov_deg) * dir;
+          box.centre() + fit_distance(framing_points(trajectory, box), box.centre(), dir, settings.fov_deg, kBodyRadius_m) * dir;
       break;
     }
   }
