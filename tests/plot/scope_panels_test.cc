@@ -1,0 +1,111 @@
+// Scope panels: the panels section, the layout split, curves growing up to the time cursor, and a
+// golden frame (tests/render/golden/plot_panels_frame.png).
+#include "plot/scope_panels.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/input_error.h"
+#include "tests/plot/test_trajectory.h"
+#include "tests/render/golden.h"
+
+namespace rotorlab {
+namespace {
+
+YamlSection section(const std::string& yaml) { return YamlSection(YAML::Load(yaml), "scene.yaml", "panels"); }
+
+std::string error_of(const std::string& yaml) {
+  try {
+    read_panel_layout(section(yaml));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Pixels of the first palette colour (Okabe-Ito blue) inside a rectangle.
+long blue_pixels(const Image& image, int x0, int x1) {
+  long n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* p = image.pixel(x, y);
+      if (std::abs(p[0] - 0) < 40 && std::abs(p[1] - 114) < 40 && std::abs(p[2] - 178) < 40) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(ScopePanels, DefaultsAndKeys) {
+  const PanelLayout d = read_panel_layout(section("{}"));
+  EXPECT_EQ(d.side, PanelLayout::Side::kRight);
+  EXPECT_EQ(d.groups, (std::vector<std::string>{"position", "attitude", "rotors"}));
+  const PanelLayout b = read_panel_layout(section("{layout: bottom, groups: [velocity, thrust], fraction: 0.25}"));
+  EXPECT_EQ(b.side, PanelLayout::Side::kBottom);
+  EXPECT_EQ(b.groups.size(), 2u);
+  EXPECT_DOUBLE_EQ(b.fraction, 0.25);
+}
+
+TEST(ScopePanels, BadSectionsNameTheFieldAndWhatIsAllowed) {
+  EXPECT_NE(error_of("{layout: left}").find("panels.layout"), std::string::npos);
+  EXPECT_NE(error_of("{groups: [postion]}").find("did you mean 'position'"), std::string::npos);
+  EXPECT_NE(error_of("{groups: [position, attitude, rotors, rates]}").find("1 to 3"), std::string::npos);
+  EXPECT_NE(error_of("{fraction: 0.9}").find("between 0.15 and 0.6"), std::string::npos);
+  EXPECT_NE(error_of("{widht: 3}").find("widht"), std::string::npos);
+}
+
+TEST(ScopePanels, GroupWithoutColumnsIsAnInputError) {
+  const PanelLayout layout = read_panel_layout(section("{groups: [rotors]}"));
+  EXPECT_THROW(ScopePanels(layout, testing::analytic_trajectory({"w1", "w2", "w3", "w4"}), section("{}")), InputError);
+}
+
+TEST(ScopePanels, ViewRectLeavesRoomForThePanels) {
+  const TrajectoryTable table = testing::analytic_trajectory();
+  const ScopePanels right(read_panel_layout(section("{fraction: 0.35}")), table, section("{}"));
+  const PixelRect v = right.view_rect(1280, 720);
+  EXPECT_EQ(v.width, 1280 - 448);
+  EXPECT_EQ(v.height, 720);
+  const ScopePanels bottom(read_panel_layout(section("{layout: bottom, fraction: 0.3}")), table, section("{}"));
+  EXPECT_EQ(bottom.view_rect(1280, 720).height, 720 - 216);
+  EXPECT_EQ(bottom.view_rect(1280, 720).width, 1280);
+}
+
+TEST(ScopePanels, CurvesGrowWithTimeAndLeaveTheViewAlone) {
+  const ScopePanels panels(read_panel_layout(section("{groups: [position]}")), testing::analytic_trajectory(),
+                           section("{}"));
+  const int view_w = panels.view_rect(640, 360).width;
+  Image early(640, 360), late(640, 360), end(640, 360);
+  panels.draw(0.0, early);
+  panels.draw(2.5, late);
+  panels.draw(5.0, end);
+  // At t = 0 only the legend's line sample is blue; by 2.5 s part of the x curve is drawn, at the end all.
+  const long b0 = blue_pixels(early, view_w, 640), b1 = blue_pixels(late, view_w, 640), b2 = blue_pixels(end, view_w, 640);
+  EXPECT_LT(b0, 60);
+  EXPECT_GT(b1, b0 + 100);
+  EXPECT_GT(b2, b1 + 100);
+  // The 3D view region is not touched.
+  for (int y = 0; y < 360; y += 7) EXPECT_EQ(late.pixel(view_w - 1, y)[3], 0);
+}
+
+TEST(ScopePanels, DisabledSectionGivesNoOverlay) {
+  const TrajectorySampler sampler(testing::analytic_trajectory(), "analytic");
+  EXPECT_EQ(make_scope_panels(section("{enabled: false}"), sampler), nullptr);
+  EXPECT_NE(make_scope_panels(section("{groups: [position]}"), sampler), nullptr);
+}
+
+TEST(ScopePanels, FrameMatchesGolden) {
+  const TrajectorySampler sampler(testing::analytic_trajectory(), "analytic");
+  const auto panels = make_scope_panels(section("{groups: [position, rotors]}"), sampler);
+  Image frame(640, 360);
+  const PixelRect v = panels->view_rect(640, 360);
+  for (int y = 0; y < v.height; ++y) {  // stand-in for the 3D view: mid grey
+    for (int x = 0; x < v.width; ++x) {
+      uint8_t* p = frame.pixel(x, y);
+      p[0] = p[1] = p[2] = 90;
+      p[3] = 255;
+    }
+  }
+  panels->draw(2.0, frame);
+  EXPECT_TRUE(rotorlab::testing::expect_matches_golden(frame, "plot_panels_frame"));
+}
+
+}  // namespace
+}  // namespace rotorlab

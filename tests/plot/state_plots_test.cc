@@ -1,0 +1,110 @@
+// State figures: files per group and the overview sheet, skipped groups, atomic outputs, and a golden
+// image of the overview sheet (tests/render/golden/plot_overview_sheet.png).
+#include "plot/state_plots.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "render/png_io.h"
+#include "tests/plot/test_trajectory.h"
+#include "tests/render/golden.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(ROTORLAB_BINARY_DIR) / "test_out" / "plots" / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+PlotOptions small_options() {
+  PlotOptions o;
+  o.title = "analytic test trajectory";
+  o.figure_width_px = 800;
+  o.figure_height_px = 450;
+  o.rotor_limits.max_rad_s = 600.0;
+  return o;
+}
+
+// Pixels within 40 levels of a colour (curves are antialiased).
+long count_near(const Image& image, int r, int g, int b) {
+  long n = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4) {
+    if (std::abs(image.rgba[i] - r) < 40 && std::abs(image.rgba[i + 1] - g) < 40 && std::abs(image.rgba[i + 2] - b) < 40) ++n;
+  }
+  return n;
+}
+
+TEST(StatePlots, WritesPngAndSvgPerGroupAndTheOverviewSheet) {
+  const fs::path dir = fresh_dir("full");
+  const PlotReport report = write_state_plots(testing::analytic_trajectory(), small_options(), dir.string());
+  EXPECT_EQ(report.groups, (std::vector<std::string>{"position", "attitude", "velocity", "rates", "rotors", "thrust",
+                                                     "torques"}));
+  EXPECT_TRUE(report.skipped.empty());
+  EXPECT_EQ(report.files.size(), 2 * (report.groups.size() + 1));
+  for (const std::string& g : report.groups) {
+    const Image png = read_png((dir / (g + ".png")).string());
+    EXPECT_EQ(png.width, 800);
+    EXPECT_EQ(png.height, 450);
+    EXPECT_GT(fs::file_size(dir / (g + ".svg")), 1000u) << g;
+  }
+  EXPECT_TRUE(fs::exists(dir / "overview.png"));
+  EXPECT_TRUE(fs::exists(dir / "overview.svg"));
+  for (const auto& entry : fs::directory_iterator(dir)) EXPECT_NE(entry.path().extension(), ".tmp");
+  // The x curve (first palette colour, Okabe-Ito blue 0,114,178) is drawn with thick lines.
+  EXPECT_GT(count_near(read_png((dir / "position.png").string()), 0, 114, 178), 1500);
+}
+
+TEST(StatePlots, SkipsGroupsWithoutColumnsAndSaysWhy) {
+  const fs::path dir = fresh_dir("partial");
+  const auto table = testing::analytic_trajectory({"vx", "vy", "vz", "thrust", "tau_x", "tau_y", "tau_z"});
+  PlotOptions o = small_options();
+  o.vector_format = "pdf";
+  const PlotReport report = write_state_plots(table, o, dir.string());
+  ASSERT_EQ(report.skipped.size(), 3u);
+  EXPECT_EQ(report.skipped[0].group, "velocity");
+  EXPECT_EQ(report.skipped[0].reason, "no column vx, vy, vz");
+  EXPECT_FALSE(fs::exists(dir / "velocity.png"));
+  EXPECT_TRUE(fs::exists(dir / "position.pdf"));
+  EXPECT_TRUE(fs::exists(dir / "overview.pdf"));
+}
+
+TEST(StatePlots, NothingToDrawWritesNothing) {
+  const fs::path dir = fresh_dir("none");
+  TrajectoryTable table({"t", "battery_V"});
+  table.append({0.0, 12.0});
+  const PlotReport report = write_state_plots(table, small_options(), dir.string());
+  EXPECT_TRUE(report.groups.empty());
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(StatePlots, RejectsUnknownVectorFormat) {
+  PlotOptions o = small_options();
+  o.vector_format = "eps";
+  EXPECT_THROW(write_state_plots(testing::analytic_trajectory(), o, fresh_dir("bad").string()), std::invalid_argument);
+}
+
+TEST(StatePlots, UnwritableDirectoryFailsWithoutHalfFiles) {
+  // A regular file where the output folder should be.
+  const fs::path dir = fresh_dir("blocked");
+  fs::create_directories(dir.parent_path());
+  { std::ofstream(dir.string()) << "x"; }
+  EXPECT_ANY_THROW(write_state_plots(testing::analytic_trajectory(), small_options(), (dir / "plots").string()));
+  fs::remove(dir);
+}
+
+TEST(StatePlots, OverviewSheetMatchesGolden) {
+  const fs::path dir = fresh_dir("golden");
+  PlotOptions o = small_options();
+  o.vector_format = "";
+  write_state_plots(testing::analytic_trajectory(), o, dir.string());
+  EXPECT_TRUE(rotorlab::testing::expect_matches_golden(read_png((dir / "overview.png").string()), "plot_overview_sheet"));
+}
+
+}  // namespace
+}  // namespace rotorlab
