@@ -200,6 +200,22 @@ TEST(CameraRig, FollowNeverOutrunsTheAirframe) {
   }
 }
 
+TEST(CameraRig, FollowAndChaseKeepTheAirframeInFrame) {
+  // The spiral flies at up to ~1.9 m/s and turns: the smoothed camera lags, but never loses the airframe.
+  const TrajectorySampler traj = spiral();
+  for (CameraMode mode : {CameraMode::kFollow, CameraMode::kChase}) {
+    CameraSettings settings;
+    settings.mode = mode;
+    const CameraRig rig(settings, traj);
+    for (int frame = 0; frame <= 600; ++frame) {
+      const double t = frame / 30.0;
+      const Eigen::Vector3d n = ndc(rig.at(t), traj.at(t).position_m, 16.0 / 9.0);
+      ASSERT_LT(std::abs(n.x()), 0.6) << "mode " << static_cast<int>(mode) << " t " << t;
+      ASSERT_LT(std::abs(n.y()), 0.6) << "mode " << static_cast<int>(mode) << " t " << t;
+    }
+  }
+}
+
 TEST(CameraRig, AStillEqualsTheVideoFrameAtTheSameTime) {
   const TrajectorySampler traj = make_trajectory(12.0, dash_then_hover);
   CameraSettings settings;
