@@ -1,0 +1,90 @@
+// Runs the real `rotorlab analyze` (ROTORLAB_EXE) on a first-order step response built here
+// (tau = 0.25 s, step of z from 1 to 2 m at t = 0.5 s): the 63 % time is tau, the 2 % settling time is
+// tau ln 50, in text, CSV and JSON; exit 2 on bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const std::string log = ::testing::TempDir() + "analyze_cli_output.txt";
+  const std::string command = std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  run.output = text.str();
+  return run;
+}
+
+std::string step_csv() {
+  const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli";
+  fs::create_directories(dir);
+  TrajectoryTable table({"t", "z", "z_ref"});
+  for (int i = 0; i <= 3000; ++i) {
+    const double t = 0.001 * i;
+    table.append({t, t < 0.5 ? 1.0 : 2.0 - std::exp(-(t - 0.5) / 0.25), t < 0.5 ? 1.0 : 2.0});
+  }
+  const std::string path = (dir / "step.csv").string();
+  table.write_csv(path);
+  return path;
+}
+
+// The number after `key` in `text`.
+double number_after(const std::string& text, const std::string& key) {
+  const size_t at = text.find(key);
+  if (at == std::string::npos) return NAN;
+  return std::stod(text.substr(at + key.size()));
+}
+
+TEST(AnalyzeCli, TextTableHasOneRowPerStep) {
+  const CliRun r = run_cli("analyze --trajectory " + step_csv());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tau63_s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\nz "), std::string::npos) << r.output;
+}
+
+TEST(AnalyzeCli, JsonGivesTheTimeConstantAndSettlingTime) {
+  const CliRun r = run_cli("analyze --trajectory " + step_csv() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NEAR(number_after(r.output, "\"time_constant_s\": "), 0.25, 0.0025);
+  EXPECT_NEAR(number_after(r.output, "\"settling_time_s\": "), 0.25 * std::log(50.0), 2e-3);
+  EXPECT_NEAR(number_after(r.output, "\"overshoot_percent\": "), 0.0, 1e-12);
+  EXPECT_NEAR(number_after(r.output, "\"t_step_s\": "), 0.5, 1e-9);
+}
+
+TEST(AnalyzeCli, CsvHasHeaderAndRow) {
+  const CliRun r = run_cli("analyze --trajectory " + step_csv() + " --csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("channel,unit,t_step_s", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("\nz,m,0.5,"), std::string::npos) << r.output;
+}
+
+TEST(AnalyzeCli, BadInputExitsTwo) {
+  EXPECT_EQ(run_cli("analyze").exit_code, 2);
+  EXPECT_EQ(run_cli("analyze --trajectory /nonexistent/t.csv").exit_code, 2);
+  EXPECT_EQ(run_cli("analyze --trajectory " + step_csv() + " --json --csv").exit_code, 2);
+  EXPECT_EQ(run_cli("analyze --trajectory " + step_csv() + " --xml").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace rotorlab

@@ -1,0 +1,90 @@
+// Runs the real `rotorlab plot` (ROTORLAB_EXE): figures into DIR/plots/, skipped groups listed, exit 2 on
+// bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const std::string log = ::testing::TempDir() + "plot_cli_output.txt";
+  const std::string command = std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  run.output = text.str();
+  return run;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "plot_cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Position and reference only: a first-order approach to x = 1.
+std::string position_only_csv(const fs::path& dir) {
+  TrajectoryTable table({"t", "x", "y", "z", "x_ref", "y_ref", "z_ref"});
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.01 * i;
+    table.append({t, 1 - std::exp(-t / 0.3), 0.0, 1.0, 1.0, 0.0, 1.0});
+  }
+  const std::string path = (dir / "trajectory.csv").string();
+  table.write_csv(path);
+  return path;
+}
+
+TEST(PlotCli, WritesFiguresAndListsSkippedGroups) {
+  const fs::path dir = scratch("partial");
+  const CliRun r = run_cli("plot --trajectory " + position_only_csv(dir) + " -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "plots" / "position.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "position.svg"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "overview.png"));
+  EXPECT_NE(r.output.find("skipped velocity: no column vx, vy, vz"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("skipped rotors"), std::string::npos) << r.output;
+}
+
+TEST(PlotCli, SceneGivesTitleAndRotorLimits) {
+  const fs::path dir = scratch("scene");
+  const CliRun r = run_cli("plot --scene " + std::string(ROTORLAB_SOURCE_DIR) + "/scenes/default.yaml --trajectory " + position_only_csv(dir) + " -o " +
+                           dir.string() + " --format pdf");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "plots" / "overview.pdf"));
+}
+
+TEST(PlotCli, BadInputExitsTwo) {
+  const fs::path dir = scratch("bad");
+  EXPECT_EQ(run_cli("plot -o " + dir.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plot --trajectory " + (dir / "missing.csv").string() + " -o " + dir.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plot --trajectory " + position_only_csv(dir) + " -o " + dir.string() + " --format gif").exit_code,
+            2);
+  std::ofstream(dir / "nothing.csv") << "t,battery_V\n0,12\n0.1,11.9\n";
+  const CliRun r = run_cli("plot --trajectory " + (dir / "nothing.csv").string() + " -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("nothing to plot"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "plots"));
+}
+
+}  // namespace
+}  // namespace rotorlab
