@@ -1,0 +1,44 @@
+// Lab exercises B and C: the shipped planar scenes, simulated here, meet the closed-loop time
+// constants the exercises ask for (0.2 s pitch attitude, 1.5 s x position) within 15 %, measured by
+// the step-response analysis as the time to 63.2 % of each step.
+#include <gtest/gtest.h>
+
+#include "plot/step_response.h"
+#include "sim/scene.h"
+#include "sim/simulator.h"
+
+namespace rotorlab {
+namespace {
+
+std::vector<StepMetrics> steps_of(const std::string& scene_file, const std::string& channel) {
+  const Scene scene = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/" + scene_file);
+  const SimulationResult result = simulate(scene);
+  EXPECT_FALSE(result.diverged) << result.message;
+  std::vector<StepMetrics> out;
+  for (const StepMetrics& m : analyze_steps(result.trajectory)) {
+    if (m.channel == channel) out.push_back(m);
+  }
+  return out;
+}
+
+TEST(PlanarExercises, BPitchAttitudeTimeConstantIsTwoTenthsOfASecond) {
+  const auto steps = steps_of("planar_b_pitch.yaml", "theta");
+  ASSERT_FALSE(steps.empty());
+  for (const StepMetrics& m : steps) {
+    ASSERT_TRUE(m.time_constant_s) << "step at " << m.t_step_s;
+    EXPECT_NEAR(*m.time_constant_s, 0.2, 0.15 * 0.2) << "step at " << m.t_step_s;
+    EXPECT_TRUE(m.settling_time_s) << "step at " << m.t_step_s;
+  }
+}
+
+TEST(PlanarExercises, CPositionTimeConstantIsOneAndAHalfSeconds) {
+  const auto steps = steps_of("planar_c_position.yaml", "x");
+  ASSERT_FALSE(steps.empty());
+  for (const StepMetrics& m : steps) {
+    ASSERT_TRUE(m.time_constant_s) << "step at " << m.t_step_s;
+    EXPECT_NEAR(*m.time_constant_s, 1.5, 0.15 * 1.5) << "step at " << m.t_step_s;
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
