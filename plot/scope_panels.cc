@@ -18,6 +18,7 @@ struct ScopePanels::Layers {
     PixelRect plot_area;   // inside the axes, panel coordinates
     Image background;      // static layer
     Image full;            // static layer + whole curves
+    Rgb cursor;            // the style's ink colour
   };
   int frame_w = 0, frame_h = 0;
   std::vector<Panel> panels;
@@ -115,6 +116,7 @@ std::shared_ptr<const ScopePanels::Layers> ScopePanels::layers_for(int frame_w, 
       p.rect = {i * frame_w / n, y, (i + 1) * frame_w / n - i * frame_w / n, h};
     }
     const PlotStyle style = panel_style(p.rect.height);
+    p.cursor = style.ink;
     for (bool curves : {false, true}) {
       Image layer = filled(p.rect.width, p.rect.height, style.background);
       {
@@ -136,7 +138,6 @@ void ScopePanels::draw(double t_s, Image& frame) const {
   const std::shared_ptr<const Layers> layers = layers_for(frame.width, frame.height);
   const double u = std::clamp((t_s - t0_s_) / (t1_s_ - t0_s_), 0.0, 1.0);
   for (const Layers::Panel& p : layers->panels) {
-    const PlotStyle style = panel_style(p.rect.height);
     const int cursor = p.plot_area.x + static_cast<int>(std::lround(u * p.plot_area.width));
     const size_t left = static_cast<size_t>(std::clamp(cursor, 0, p.rect.width)) * 4;
     const size_t row = static_cast<size_t>(p.rect.width) * 4;
@@ -149,9 +150,9 @@ void ScopePanels::draw(double t_s, Image& frame) const {
     for (int y = p.plot_area.y; y < p.plot_area.y + p.plot_area.height; ++y) {
       for (int x = std::max(0, cursor - 1); x <= std::min(p.rect.width - 1, cursor); ++x) {
         uint8_t* px = frame.pixel(p.rect.x + x, p.rect.y + y);
-        px[0] = style.ink.r;
-        px[1] = style.ink.g;
-        px[2] = style.ink.b;
+        px[0] = p.cursor.r;
+        px[1] = p.cursor.g;
+        px[2] = p.cursor.b;
         px[3] = 255;
       }
     }
