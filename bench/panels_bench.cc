@@ -23,7 +23,6 @@ int main(int argc, char** argv) {
   const std::string scene_path = argc > 1 ? argv[1] : "scenes/default.yaml";
   const Scene scene = load_scene(scene_path);
   const TrajectorySampler sampler(simulate(scene).trajectory, scene_path);
-  const YamlSection nowhere(YAML::Node(), scene_path, "panels");
   struct Case {
     const char* name;
     PanelLayout layout;
@@ -39,7 +38,7 @@ int main(int argc, char** argv) {
   std::printf("scope panels on %dx%d frames, %zu trajectory rows, %d frames per case\n", w, h,
               sampler.table().rows(), frames);
   for (const Case& c : cases) {
-    const ScopePanels panels(c.layout, sampler.table(), nowhere);
+    const ScopePanels panels(c.layout, sampler.table(), "bench");
     auto t0 = std::chrono::steady_clock::now();
     panels.prepare(w, h);
     const double prepare_ms = ms_since(t0);

@@ -42,6 +42,20 @@ Image filled(int w, int h, Rgb c) {
   return image;
 }
 
+std::string allowed_groups() {
+  std::string allowed;
+  for (const auto& n : scope_group_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+  return allowed;
+}
+
+// Empty if `name` is a group, else the message (with the closest name).
+std::string group_error(const std::string& name) {
+  const std::vector<std::string> names = scope_group_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return "";
+  return "unknown group '" + name + "' (did you mean '" + closest_name(name, names) + "'?); allowed: " +
+         allowed_groups();
+}
+
 }  // namespace
 
 PanelLayout read_panel_layout(const YamlSection& panels) {
@@ -56,32 +70,71 @@ PanelLayout read_panel_layout(const YamlSection& panels) {
     panels.fail("fraction", "must be between 0.15 and 0.6 (share of the frame given to the panels)");
   }
   if (panels.has("groups")) {
-    const std::vector<std::string> names = scope_group_names();
-    std::string allowed;
-    for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
     const YAML::Node node = panels.node()["groups"];
     if (!node.IsSequence() || node.size() < 1 || node.size() > 3) {
-      panels.fail("groups", "must be a list of 1 to 3 panel groups from: " + allowed);
+      panels.fail("groups", "must be a list of 1 to 3 panel groups from: " + allowed_groups());
     }
     layout.groups.clear();
     for (const YAML::Node& g : node) {
       const std::string name = g.IsScalar() ? g.as<std::string>() : "";
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        const std::string hint = closest_name(name, names);
-        panels.fail("groups", "unknown group '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                                  "; allowed: " + allowed);
-      }
+      const std::string error = group_error(name);
+      if (!error.empty()) panels.fail("groups", error);
       layout.groups.push_back(name);
     }
   }
   return layout;
 }
 
-ScopePanels::ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const YamlSection& where)
+PanelLayout parse_panels_option(const std::string& spec, const std::string& option) {
+  PanelLayout layout;
+  const std::string usage = "; expected none, or LAYOUT[:GROUP,...][@FRACTION] with LAYOUT right or bottom, "
+                            "e.g. right:position,rotors@0.3";
+  if (spec == "none") {
+    layout.enabled = false;
+    return layout;
+  }
+  std::string rest = spec;
+  const size_t at = rest.find('@');
+  if (at != std::string::npos) {
+    const std::string number = rest.substr(at + 1);
+    size_t used = 0;
+    try {
+      layout.fraction = std::stod(number, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != number.size() || !(layout.fraction >= 0.15 && layout.fraction <= 0.6)) {
+      throw InputError("option " + option + " '" + spec + "': the fraction must be a number from 0.15 to 0.6");
+    }
+    rest = rest.substr(0, at);
+  }
+  const size_t colon = rest.find(':');
+  const std::string side = rest.substr(0, colon);
+  if (side != "right" && side != "bottom") throw InputError("option " + option + " '" + spec + "'" + usage);
+  layout.side = side == "right" ? PanelLayout::Side::kRight : PanelLayout::Side::kBottom;
+  if (at == std::string::npos && layout.side == PanelLayout::Side::kBottom) layout.fraction = 0.3;
+  if (colon != std::string::npos) {
+    layout.groups.clear();
+    std::string list = rest.substr(colon + 1) + ",";
+    for (size_t start = 0, comma; (comma = list.find(',', start)) != std::string::npos; start = comma + 1) {
+      const std::string name = list.substr(start, comma - start);
+      const std::string error = group_error(name);
+      if (!error.empty()) throw InputError("option " + option + " '" + spec + "': " + error);
+      layout.groups.push_back(name);
+    }
+    if (layout.groups.size() > 3) throw InputError("option " + option + " '" + spec + "': at most 3 panel groups");
+  }
+  return layout;
+}
+
+ScopePanels::ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const std::string& where)
     : layout_(layout), cache_(std::make_shared<Cache>()) {
+  if (!table.has("t") || table.rows() == 0) throw InputError(where + ": the trajectory has no column t or no rows");
   for (const std::string& name : layout.groups) {
     GroupResult g = build_scope_group(name, table, {});
-    if (!g.data) where.fail("groups", "panel '" + name + "' cannot be drawn from this trajectory: " + g.skipped_reason);
+    if (!g.data) {
+      throw InputError(where + ": panel '" + name + "' cannot be drawn from this trajectory: " + g.skipped_reason);
+    }
     scopes_.push_back(std::move(*g.data));
   }
   const std::vector<double>& t = table.column("t");
@@ -160,9 +213,13 @@ void ScopePanels::draw(double t_s, Image& frame) const {
 }
 
 std::unique_ptr<FrameOverlay> make_scope_panels(const YamlSection& panels, const TrajectorySampler& trajectory) {
-  const PanelLayout layout = read_panel_layout(panels);
+  return make_scope_panels(read_panel_layout(panels), trajectory, panels.where("groups"));
+}
+
+std::unique_ptr<FrameOverlay> make_scope_panels(const PanelLayout& layout, const TrajectorySampler& trajectory,
+                                                const std::string& where) {
   if (!layout.enabled) return nullptr;
-  return std::make_unique<ScopePanels>(layout, trajectory.table(), panels);
+  return std::make_unique<ScopePanels>(layout, trajectory.table(), where);
 }
 
 }  // namespace rotorlab

@@ -36,10 +36,15 @@ struct PanelLayout {
 // Reads and checks the panels section (InputError "FILE:LINE: field 'panels.groups': ..." on bad input).
 PanelLayout read_panel_layout(const YamlSection& panels);
 
+// The same from a command-line option: "none", or LAYOUT[:GROUP,GROUP,...][@FRACTION], e.g. "right",
+// "bottom:position,rotors", "right:attitude@0.3". `option` names the flag in messages ("--panels").
+PanelLayout parse_panels_option(const std::string& spec, const std::string& option);
+
 class ScopePanels : public FrameOverlay {
  public:
-  // Throws InputError (at the groups line of `where`) if a group has none of its columns in the trajectory.
-  ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const YamlSection& where);
+  // Throws InputError "<where>: panel 'rotors' cannot be drawn from this trajectory: ..." if a group has
+  // none of its columns in the table. `where` says where the layout came from (file:line: field, or flag).
+  ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const std::string& where);
   PixelRect view_rect(int frame_w, int frame_h) const override;
   // Thread-safe; the first call for a frame size renders the layers (tens of ms), later calls only copy.
   void draw(double t_s, Image& frame) const override;
@@ -58,5 +63,8 @@ class ScopePanels : public FrameOverlay {
 
 // The scene's `panels:` section as an overlay for the renderer; nullptr when `enabled: false`.
 std::unique_ptr<FrameOverlay> make_scope_panels(const YamlSection& panels, const TrajectorySampler& trajectory);
+// From a layout (e.g. parse_panels_option); nullptr when disabled. `where` as for ScopePanels.
+std::unique_ptr<FrameOverlay> make_scope_panels(const PanelLayout& layout, const TrajectorySampler& trajectory,
+                                                const std::string& where);
 
 }  // namespace rotorlab

@@ -11,6 +11,8 @@
 namespace rotorlab {
 namespace {
 
+const char* const kWhere = "scene.yaml:3: field 'panels.groups'";
+
 YamlSection section(const std::string& yaml) { return YamlSection(YAML::Load(yaml), "scene.yaml", "panels"); }
 
 std::string error_of(const std::string& yaml) {
@@ -52,25 +54,56 @@ TEST(ScopePanels, BadSectionsNameTheFieldAndWhatIsAllowed) {
   EXPECT_NE(error_of("{widht: 3}").find("widht"), std::string::npos);
 }
 
+TEST(ScopePanels, CommandLineForm) {
+  EXPECT_FALSE(parse_panels_option("none", "--panels").enabled);
+  const PanelLayout r = parse_panels_option("right", "--panels");
+  EXPECT_EQ(r.side, PanelLayout::Side::kRight);
+  EXPECT_EQ(r.groups.size(), 3u);
+  const PanelLayout b = parse_panels_option("bottom:position,rotors@0.25", "--panels");
+  EXPECT_EQ(b.side, PanelLayout::Side::kBottom);
+  EXPECT_EQ(b.groups, (std::vector<std::string>{"position", "rotors"}));
+  EXPECT_DOUBLE_EQ(b.fraction, 0.25);
+  EXPECT_DOUBLE_EQ(parse_panels_option("bottom", "--panels").fraction, 0.3);
+  auto error = [](const std::string& spec) {
+    try {
+      parse_panels_option(spec, "--panels");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("left").find("expected none, or LAYOUT"), std::string::npos);
+  EXPECT_NE(error("right:rotor").find("did you mean 'rotors'"), std::string::npos);
+  EXPECT_NE(error("right@2").find("0.15 to 0.6"), std::string::npos);
+  EXPECT_NE(error("right@x").find("0.15 to 0.6"), std::string::npos);
+  EXPECT_NE(error("right:position,attitude,rotors,thrust").find("at most 3"), std::string::npos);
+}
+
 TEST(ScopePanels, GroupWithoutColumnsIsAnInputError) {
   const PanelLayout layout = read_panel_layout(section("{groups: [rotors]}"));
-  EXPECT_THROW(ScopePanels(layout, testing::analytic_trajectory({"w1", "w2", "w3", "w4"}), section("{}")), InputError);
+  try {
+    ScopePanels(layout, testing::analytic_trajectory({"w1", "w2", "w3", "w4"}), kWhere);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.yaml:3: field 'panels.groups': panel 'rotors' cannot be drawn"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ScopePanels, ViewRectLeavesRoomForThePanels) {
   const TrajectoryTable table = testing::analytic_trajectory();
-  const ScopePanels right(read_panel_layout(section("{fraction: 0.35}")), table, section("{}"));
+  const ScopePanels right(read_panel_layout(section("{fraction: 0.35}")), table, kWhere);
   const PixelRect v = right.view_rect(1280, 720);
   EXPECT_EQ(v.width, 1280 - 448);
   EXPECT_EQ(v.height, 720);
-  const ScopePanels bottom(read_panel_layout(section("{layout: bottom, fraction: 0.3}")), table, section("{}"));
+  const ScopePanels bottom(read_panel_layout(section("{layout: bottom, fraction: 0.3}")), table, kWhere);
   EXPECT_EQ(bottom.view_rect(1280, 720).height, 720 - 216);
   EXPECT_EQ(bottom.view_rect(1280, 720).width, 1280);
 }
 
 TEST(ScopePanels, CurvesGrowWithTimeAndLeaveTheViewAlone) {
-  const ScopePanels panels(read_panel_layout(section("{groups: [position]}")), testing::analytic_trajectory(),
-                           section("{}"));
+  const ScopePanels panels(read_panel_layout(section("{groups: [position]}")), testing::analytic_trajectory(), kWhere);
   const int view_w = panels.view_rect(640, 360).width;
   Image early(640, 360), late(640, 360), end(640, 360);
   panels.draw(0.0, early);
