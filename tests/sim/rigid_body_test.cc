@@ -29,7 +29,7 @@ TEST(RigidBody, BodyForceIsRotatedToWorld) {
   const RigidBody body(2.0, Eigen::Matrix3d::Identity(), 0.0);
   RigidBodyState s;
   s.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
-  RigidBodyVector d;
+  RigidBodyVector d = RigidBodyVector::Zero();
   body.derivative(pack(s), Eigen::Vector3d(0, 0, 4.0), Eigen::Vector3d::Zero(), ExternalLoad{}, d);
   EXPECT_NEAR(d[3], 2.0, 1e-12);
   EXPECT_NEAR(d[5], 0.0, 1e-12);
@@ -41,7 +41,7 @@ TEST(RigidBody, ExternalLoadAddsForceAndTorque) {
   ExternalLoad load;
   load.force_world_N = Eigen::Vector3d(0, 0, 2.0 * 9.81);  // cancels gravity
   load.torque_body_N_m = Eigen::Vector3d(0, 0, 2.0);
-  RigidBodyVector d;
+  RigidBodyVector d = RigidBodyVector::Zero();
   body.derivative(pack(RigidBodyState{}), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), load, d);
   EXPECT_NEAR(d[5], 0.0, 1e-12);
   EXPECT_NEAR(d[12], 0.5, 1e-12);
