@@ -8,8 +8,10 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
 #include "sim/input_error.h"
 
@@ -120,6 +122,10 @@ void VideoEncoder::State::open_codec() {
   codec->color_primaries = AVCOL_PRI_BT709;
   codec->color_trc = AVCOL_TRC_BT709;
   codec->color_range = AVCOL_RANGE_MPEG;
+  // x264 keeps several full frames per frame thread (~12 MB each at 1080p) and picks 1.5 threads per core:
+  // 24 on a 16-core machine. Four frame threads outrun the renderer everywhere we measured and bound the
+  // memory (x264 at 1080p: ~160 MB with 1 thread, ~260 MB with 3).
+  codec->thread_count = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
   if (format->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* opts = nullptr;
   av_dict_set(&opts, "preset", options.preset.c_str(), 0);

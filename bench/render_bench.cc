@@ -1,0 +1,126 @@
+// End-to-end recorder benchmark (issue 3 "Speed"): the default scene simulated for 10 s, rendered at
+// 1280x720, 30 fps, MSAA 4x, shadows, HUD, and encoded H.264 CRF 23 preset veryfast — through the
+// same render pipeline as `rotorlab run`. Prints seconds, frames/s and peak memory (RSS), then the
+// x264 encoder alone (swscale + libx264, synthetic frames) for scale.
+// Run from the project root:
+//   build/bench/bench_render [--gl osmesa|egl] [--seconds S] [--width W --height H] [--scene F] [--out DIR]
+// Peak memory for a long render: bench_render --seconds 600 --width 1920 --height 1080 (flat by design).
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/hud_overlay.h"
+#include "render/render_overrides.h"
+#include "render/render_pipeline.h"
+#include "render/video_encoder.h"
+#include "sim/scene.h"
+#include "sim/simulator.h"
+
+using namespace rotorlab;
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double peak_rss_mb() {
+  rusage usage = {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+}
+
+std::string arg(const std::vector<std::string>& args, const std::string& flag, const std::string& fallback) {
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == flag) return args[i + 1];
+  }
+  return fallback;
+}
+
+void end_to_end(const std::vector<std::string>& args, double seconds, const std::string& out_dir) {
+  const double t0 = now_s();
+  const std::string scene_file = arg(args, "--scene", "scenes/default.yaml");
+  Scene scene = load_scene(scene_file);
+  scene.simulation.duration_s = seconds;
+  const SimulationResult sim = simulate(scene);
+  const double t_sim = now_s();
+  const TrajectorySampler trajectory(sim.trajectory, "default.yaml (simulated)");
+
+  RenderJob job;
+  job.settings.scene_dir = std::filesystem::path(scene_file).parent_path().string();
+  job.settings.msaa_samples = 4;
+  job.settings.shadows = true;
+  job.settings.crf = 23;
+  job.settings.x264_preset = "veryfast";
+  std::vector<std::string> overrides = {"--width", arg(args, "--width", "1280"), "--height", arg(args, "--height", "720"),
+                                        "--fps", "30", "--gl", arg(args, "--gl", "osmesa")};
+  apply_render_overrides(job.settings, overrides);
+  job.airframe = scene.airframe;
+  job.trajectory = &trajectory;
+  job.out_dir = out_dir;
+  job.quiet = true;
+  const auto hud = make_hud_overlay(job.settings, trajectory, "default");
+  job.overlays = {hud.get()};
+  const RenderResult r = render_trajectory(job);
+  const double t_end = now_s();
+  std::printf("end to end (simulate %.0f s + render + encode), %dx%d, 30 fps, MSAA 4x, shadows, HUD, CRF 23 veryfast\n",
+              seconds, job.settings.width_px, job.settings.height_px);
+  std::printf("  backend        %s\n", r.backend.c_str());
+  std::printf("  simulate       %.3f s\n", t_sim - t0);
+  std::printf("  render+encode  %.3f s  (%lld frames, %.1f frames/s)\n", t_end - t_sim, static_cast<long long>(r.frames),
+              static_cast<double>(r.frames) / (t_end - t_sim));
+  std::printf("  total          %.3f s  (%.1f frames/s end to end; target <= 3 s, >= 100 frames/s)\n", t_end - t0,
+              static_cast<double>(r.frames) / (t_end - t0));
+  std::printf("  peak RSS       %.1f MB\n", peak_rss_mb());
+}
+
+// A moving gradient: cheap to make, not trivially compressible.
+void fill_frame(Image& image, int k) {
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      uint8_t* p = image.pixel(x, y);
+      p[0] = static_cast<uint8_t>((x + 3 * k) & 255);
+      p[1] = static_cast<uint8_t>((y + k) & 255);
+      p[2] = static_cast<uint8_t>(128 + 60 * std::sin(0.02 * (x - y + 5 * k)));
+      p[3] = 255;
+    }
+  }
+}
+
+void encoder_only(int width, int height, const std::string& out_dir) {
+  constexpr int kFrames = 300;
+  std::vector<Image> frames(30, Image(width, height));
+  for (int k = 0; k < 30; ++k) fill_frame(frames[static_cast<size_t>(k)], k);
+  VideoOptions o;
+  o.width_px = width;
+  o.height_px = height;
+  const double t0 = now_s();
+  VideoEncoder encoder((std::filesystem::path(out_dir) / "encoder_only.mp4").string(), o);
+  for (int k = 0; k < kFrames; ++k) encoder.add_frame(frames[static_cast<size_t>(k % 30)]);
+  encoder.finish();
+  const double dt = now_s() - t0;
+  std::printf("x264 alone (swscale RGBA->yuv420p + libx264 CRF 23 veryfast, %dx%d, %d synthetic frames)\n", width,
+              height, kFrames);
+  std::printf("  %.3f s  (%.1f frames/s)\n", dt, kFrames / dt);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const std::string out_dir = arg(args, "--out", "out/bench_render");
+  std::filesystem::create_directories(out_dir);
+  try {
+    end_to_end(args, std::stod(arg(args, "--seconds", "10")), out_dir);
+    encoder_only(std::stoi(arg(args, "--width", "1280")), std::stoi(arg(args, "--height", "720")), out_dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_render: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
