@@ -30,6 +30,20 @@ TrajectoryTable demo_flight_table(const DemoFlightOptions& o) {
   return table;
 }
 
+TrajectoryTable hover_table(const Eigen::Vector3d& position_m, const Eigen::Vector3d& roll_pitch_yaw_rad,
+                            int rotor_count, double rotor_speed_rad_s, double duration_s) {
+  std::vector<std::string> columns = {"t", "x", "y", "z", "roll", "pitch", "yaw"};
+  for (int i = 1; i <= rotor_count; ++i) columns.push_back("w" + std::to_string(i));
+  TrajectoryTable table(columns);
+  for (double t : {0.0, duration_s}) {
+    std::vector<double> row = {t, position_m.x(), position_m.y(), position_m.z(),
+                               roll_pitch_yaw_rad.x(), roll_pitch_yaw_rad.y(), roll_pitch_yaw_rad.z()};
+    row.resize(columns.size(), rotor_speed_rad_s);
+    table.append(row);
+  }
+  return table;
+}
+
 Airframe demo_airframe(const std::string& preset, double arm_length_m) {
   Airframe a;
   a.name = preset;

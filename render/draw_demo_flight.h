@@ -18,6 +18,10 @@ struct DemoFlightOptions {
 
 TrajectoryTable demo_flight_table(const DemoFlightOptions& options);
 
+// A hover: constant position and attitude (ZYX roll, pitch, yaw) with all rotors at one speed.
+TrajectoryTable hover_table(const Eigen::Vector3d& position_m, const Eigen::Vector3d& roll_pitch_yaw_rad,
+                            int rotor_count, double rotor_speed_rad_s, double duration_s = 2.0);
+
 // A preset airframe ("quad_x", ...) with the given arm length and 0.12 m propellers.
 Airframe demo_airframe(const std::string& preset, double arm_length_m = 0.25);
 

@@ -13,7 +13,7 @@ const Eigen::Vector4f kTrailColor{0.98f, 0.76f, 0.08f, 1.0f};
 const Eigen::Vector4f kReferenceColor{0.58f, 0.34f, 0.90f, 1.0f};
 const Eigen::Vector4f kWaypointColor{0.70f, 0.50f, 0.98f, 1.0f};
 const Eigen::Vector4f kGroundColor{0.80f, 0.80f, 0.77f, 1.0f};
-constexpr float kDiscAlpha = 0.55f;
+constexpr float kDiscAlpha = 0.65f;
 
 Eigen::Matrix3d rpy_rotation(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
@@ -108,13 +108,15 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   trail_radius_m_ = std::clamp(0.004 * extent_m, 0.012, 0.10);
   times_s_ = trajectory.table().column("t");
   std::vector<Eigen::Vector3f> points;
-  decimate_path(path, times_s_, 0.5 * trail_radius_m_, points, trail_times_s_);
+  // Points every few radii: smooth at any viewing distance, and few triangles (each costs on a CPU rasteriser).
+  const double spacing_m = 3.0 * trail_radius_m_;
+  decimate_path(path, times_s_, spacing_m, points, trail_times_s_);
   if (points.size() >= 2) trail_ = add_mesh_(make_tube(points, static_cast<float>(trail_radius_m_), kTubeSides));
   if (reference.size() >= 2) {
     std::vector<Eigen::Vector3f> ref_points;
     std::vector<double> ref_times;
     decimate_path(reference, std::vector<double>(times_s_.begin(), times_s_.begin() + long(reference.size())),
-                  0.5 * trail_radius_m_, ref_points, ref_times);
+                  spacing_m, ref_points, ref_times);
     if (ref_points.size() >= 2) {
       reference_ = add_mesh_(make_tube(ref_points, static_cast<float>(0.5 * trail_radius_m_), kTubeSides));
     }
@@ -208,7 +210,7 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
   if (settings_.reference_path) {
     if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});
     Batch& spheres = batch_for(out.opaque, sphere_);
-    const double diameter_m = std::max(0.06, 0.5 * model_.radius_m);
+    const double diameter_m = std::max(0.06, 0.3 * model_.radius_m);
     for (const auto& w : trajectory_.waypoints_m()) {
       Eigen::Affine3d m = Eigen::Affine3d::Identity();
       m.translate(w);

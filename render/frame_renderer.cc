@@ -124,9 +124,62 @@ struct FrameRenderer::Impl {
     const auto r = static_cast<float>(radius);
     return ortho(r, 0.0f, 4.0f * r) * look_at(c + kTowardsSun * (2.0f * r), c, Eigen::Vector3f::UnitX());
   }
+
+  void shadow_pass(const Eigen::Matrix4f& light, size_t opaque_end) {
+    shadow_map->bind_for_drawing();
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    glFrontFace(GL_CCW);
+    depth_program->use();
+    depth_program->set("u_light_view_proj", light);
+    meshes->draw(0, opaque_end);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  void set_lighting(const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light, const Eigen::Vector3f& eye_m,
+                    double distance_m) {
+    // Fog from well behind the subject to the horizon colour, long before the ground plane ends.
+    const auto fog_start_m = static_cast<float>(std::max(30.0, 3.0 * distance_m));
+    const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
+    const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
+    if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
+    for (ShaderProgram* p : {&*mesh_program, &*ground_program}) {
+      p->use();
+      p->set("u_view_proj", view_proj);
+      p->set("u_light_view_proj", light);
+      p->set("u_shadows", shadow_map ? 1 : 0);
+      p->set("u_light_dir", kTowardsSun);
+      p->set("u_eye", eye_m);
+      p->set("u_horizon", kHorizon);
+      p->set("u_fog_m", fog);
+      p->set("u_shadow_bias", bias);
+    }
+  }
+
+  // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
+  // every pixel a full-screen pass touches).
+  void sky_pass(const Eigen::Matrix4f& view_proj, int width_px, int height_px) {
+    const Eigen::Matrix4f inverse_view_proj = view_proj.inverse();
+    const auto [lo, hi] = sky_rows(inverse_view_proj, height_px);
+    if (hi <= lo) return;
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, lo, width_px, hi - lo);
+    sky_program->use();
+    sky_program->set("u_inverse_view_proj", inverse_view_proj);
+    sky_program->set("u_viewport_px", Eigen::Vector2f(float(width_px), float(height_px)));
+    sky_program->set("u_horizon", kHorizon);
+    sky_program->set("u_zenith", kZenith);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+  }
 };
 
 thread_local const FrameRenderer::Impl* FrameRenderer::Impl::current = nullptr;
+
+Eigen::Vector3d sun_direction() { return kTowardsSun.cast<double>(); }
 
 FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& airframe,
                              const TrajectorySampler& trajectory)
@@ -185,17 +238,7 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
-  if (m.shadow_map) {
-    m.shadow_map->bind_for_drawing();
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.5f, 2.0f);
-    glFrontFace(GL_CCW);
-    m.depth_program->use();
-    m.depth_program->set("u_light_view_proj", light);
-    m.meshes->draw(0, opaque_end);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-  }
+  if (m.shadow_map) m.shadow_pass(light, opaque_end);
 
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
@@ -208,38 +251,8 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   const Eigen::Matrix4f flip = Eigen::Vector4f(1, -1, 1, 1).asDiagonal();
   const Eigen::Matrix4f view_proj =
       flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
-  const auto fog_start_m = static_cast<float>(std::max(30.0, 3.0 * distance_m));
-  const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
-  const float bias = m.shadow_map ? 1.0f / float(m.shadow_map->size()) : 0.0f;
-  if (m.shadow_map) m.shadow_map->bind_texture(GL_TEXTURE0);
-  for (ShaderProgram* p : {&*m.mesh_program, &*m.ground_program}) {
-    p->use();
-    p->set("u_view_proj", view_proj);
-    p->set("u_light_view_proj", light);
-    p->set("u_shadows", m.shadow_map ? 1 : 0);
-    p->set("u_light_dir", kTowardsSun);
-    p->set("u_eye", Eigen::Vector3f(camera.eye_m.cast<float>()));
-    p->set("u_horizon", kHorizon);
-    p->set("u_fog_m", fog);
-    p->set("u_shadow_bias", bias);
-  }
-  // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
-  // every pixel a full-screen pass touches).
-  const Eigen::Matrix4f inverse_view_proj = view_proj.inverse();
-  const auto [sky_lo, sky_hi] = sky_rows(inverse_view_proj, height_px);
-  if (sky_hi > sky_lo) {
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, sky_lo, width_px, sky_hi - sky_lo);
-    m.sky_program->use();
-    m.sky_program->set("u_inverse_view_proj", inverse_view_proj);
-    m.sky_program->set("u_viewport_px", Eigen::Vector2f(float(width_px), float(height_px)));
-    m.sky_program->set("u_horizon", kHorizon);
-    m.sky_program->set("u_zenith", kZenith);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_DEPTH_TEST);
-  }
+  m.set_lighting(view_proj, light, camera.eye_m.cast<float>(), distance_m);
+  m.sky_pass(view_proj, width_px, height_px);
   m.mesh_program->use();
   m.mesh_program->set("u_disc", 0);
   m.meshes->draw(0, opaque_end);
@@ -247,7 +260,7 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   m.ground_program->set("u_caster_box", m.shadow_map ? caster_box(m.all_batches, opaque_end, *m.meshes, light)
                                                      : Eigen::Vector4f(2, 2, -2, -2));
   m.meshes->draw(opaque_end, opaque_end + 1);
-
+  // Translucent discs last, over everything opaque, without writing depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
@@ -256,7 +269,6 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   m.meshes->draw(opaque_end + 1, m.all_batches.size());
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-
   m.targets->read(out);
 }
 

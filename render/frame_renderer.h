@@ -12,6 +12,9 @@
 
 namespace rotorlab {
 
+// Unit vector from the ground towards the sun (world frame): shadows fall along its negative.
+Eigen::Vector3d sun_direction();
+
 class FrameRenderer {
  public:
   // Creates the GL context of settings.backend (OSMesa default, EGL second) on the calling thread — the pipeline

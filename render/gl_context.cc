@@ -18,6 +18,18 @@ std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind) {
   }
 }
 
+GlInfo query_gl_info() {
+  GlInfo info;
+  glGetIntegerv(GL_MAJOR_VERSION, &info.major);
+  glGetIntegerv(GL_MINOR_VERSION, &info.minor);
+  GLint mask = 0;
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  info.core_profile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &info.max_samples);
+  info.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return info;
+}
+
 void load_gl_functions(GlProcLoader get_proc, const std::string& backend) {
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc));
   if (version == 0) throw std::runtime_error(backend + ": loading the OpenGL functions failed");

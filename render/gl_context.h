@@ -29,6 +29,15 @@ std::unique_ptr<GlContext> create_egl_context();
 // "osmesa" / "egl".
 std::string backend_name(GlBackendKind kind);
 
+// What the current context is (for tests, benchmarks and messages).
+struct GlInfo {
+  int major = 0, minor = 0;
+  bool core_profile = false;
+  int max_samples = 0;
+  std::string renderer;
+};
+GlInfo query_gl_info();
+
 // Loads the GL 3.3 core entry points through `get_proc` (glad) and checks the version; throws
 // std::runtime_error naming `backend` if the context is older than 3.3 or not core.
 using GlProcLoader = void (*(*)(const char*))();

@@ -28,7 +28,7 @@ std::string part_mesh_path(const std::string& name);
 // A tube of `radius_m` along a polyline, `sides` vertices per ring (one ring per point, parallel-transport
 // frames so the tube does not twist). Segment i (points i..i+1) is indices [i*6*sides, (i+1)*6*sides).
 MeshData make_tube(const std::vector<Eigen::Vector3f>& points, float radius_m, int sides);
-constexpr int kTubeSides = 8;
+constexpr int kTubeSides = 6;
 
 // Keeps the points of `path` (and their `times_s`) that are at least `min_spacing_m` from the previously
 // kept one, plus the last point: the trail geometry stays small however fine the logging.

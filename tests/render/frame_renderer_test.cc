@@ -1,0 +1,150 @@
+// FrameRenderer: what the image shows, checked against geometry worked out by hand (camera, sun, axes).
+#include "render/frame_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/draw_demo_flight.h"
+#include "render/image_compare.h"
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+constexpr int kW = 160, kH = 120;
+
+RenderSettings small_settings(GlBackendKind backend = GlBackendKind::kOsmesa) {
+  RenderSettings s;
+  s.backend = backend;
+  s.width_px = kW;
+  s.height_px = kH;
+  s.reference_path = false;
+  return s;
+}
+
+CameraPose looking_down_at(const Eigen::Vector3d& p, double height_m) {
+  CameraPose c;
+  c.eye_m = p + Eigen::Vector3d(0, 0, height_m);
+  c.target_m = p;
+  c.up = Eigen::Vector3d::UnitY();  // image up = +y, so image right = +x
+  c.fov_deg = 40.0;
+  return c;
+}
+
+double luminance(const Image& im, int x, int y) {
+  const uint8_t* p = im.pixel(x, y);
+  return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+}
+
+TEST(FrameRenderer, TopRowIsSkyAndBottomRowIsGroundWhenLookingAtTheHorizon) {
+  const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
+  FrameRenderer r(small_settings(), demo_airframe("quad_x"), traj);
+  CameraPose c;
+  c.eye_m = {-6, 0, 1.0};
+  c.target_m = {0, 0, 1.0};  // horizontal view: horizon across the middle
+  Image im;
+  r.render(0.5, c, kW, kH, im);
+  ASSERT_EQ(im.width, kW);
+  ASSERT_EQ(im.height, kH);
+  const uint8_t* sky = im.pixel(5, 2);
+  const uint8_t* ground = im.pixel(5, kH - 3);
+  EXPECT_GT(sky[2], sky[0] + 30) << "sky is blue above";  // zenith-ward colour is blue
+  EXPECT_LT(std::abs(int(ground[0]) - int(ground[2])), 30) << "ground is a neutral grey";
+  EXPECT_EQ(sky[3], 255);
+}
+
+TEST(FrameRenderer, AirframeAppearsWhereTheCameraLooksAndItsShadowWhereTheSunCasts) {
+  const Eigen::Vector3d hover(1.0, 2.0, 1.0);
+  const TrajectorySampler traj(hover_table(hover, {0, 0, 0}, 4, 600.0), "hover");
+  const Airframe airframe = demo_airframe("quad_x");
+  // Shadow of the hub: along -sun from the airframe to z = 0.
+  const Eigen::Vector3d sun = sun_direction();
+  const Eigen::Vector3d shadow = hover - sun * (hover.z() / sun.z());
+  Image lit, unlit, body;
+  RenderSettings s = small_settings();
+  {
+    FrameRenderer r(s, airframe, traj);
+    r.render(0.5, looking_down_at(shadow, 3.0), kW, kH, lit);
+    r.render(0.5, looking_down_at(hover, 2.0), kW, kH, body);
+  }
+  s.shadows = false;
+  FrameRenderer r(s, airframe, traj);
+  r.render(0.5, looking_down_at(shadow, 3.0), kW, kH, unlit);
+  // The body (dark graphite) is in the image centre; the ground around it is light.
+  EXPECT_LT(luminance(body, kW / 2, kH / 2), 90.0);
+  EXPECT_GT(luminance(body, 3, 3), 150.0);
+  // The body's shadow darkens the ground at the computed point; without shadows it stays light.
+  EXPECT_LT(luminance(lit, kW / 2, kH / 2), 0.8 * luminance(unlit, kW / 2, kH / 2));
+  EXPECT_GT(luminance(unlit, kW / 2, kH / 2), 150.0);
+}
+
+TEST(FrameRenderer, WorldXAxisIsRedAndPointsRightWhenSeenFromBelowY) {
+  const TrajectorySampler traj(hover_table({0, 0, 5}, {0, 0, 0}, 4, 600.0), "hover");
+  RenderSettings s = small_settings();
+  s.trail = false;
+  FrameRenderer r(s, demo_airframe("quad_x"), traj);
+  CameraPose c;
+  c.eye_m = {0.5, -3.0, 0.6};  // looking along +y: +x is to the right
+  c.target_m = {0.5, 0, 0.2};
+  Image im;
+  r.render(0.5, c, kW, kH, im);
+  double red_x = 0, red_n = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const uint8_t* p = im.pixel(x, y);
+      if (p[0] > 140 && p[1] < 90 && p[2] < 90) {
+        red_x += x;
+        ++red_n;
+      }
+    }
+  }
+  ASSERT_GT(red_n, 10);
+  // The origin projects left of the image centre (camera is at x = 0.5); the arrow spans x in [0, 1] m,
+  // so its red pixels lie around the centre column, right of the origin's column (about 0.27 kW here).
+  EXPECT_GT(red_x / red_n, 0.35 * kW);
+}
+
+TEST(FrameRenderer, ImagesHaveTheRequestedSizeAndHideDefaultAirframeHidesIt) {
+  // Away from the world axes at the origin.
+  const TrajectorySampler traj(hover_table({3, 3, 1}, {0, 0, 0}, 4, 600.0), "hover");
+  RenderSettings s = small_settings();
+  s.hide_default_airframe = true;
+  FrameRenderer r(s, demo_airframe("quad_x"), traj);
+  Image im;
+  r.render(0.5, looking_down_at({3, 3, 1}, 2.0), 64, 48, im);
+  EXPECT_EQ(im.width, 64);
+  EXPECT_EQ(im.height, 48);
+  EXPECT_GT(luminance(im, 32, 24), 150.0);  // ground, no body
+}
+
+TEST(FrameRenderer, OsmesaAndEglDrawTheSameImage) {
+  const TrajectorySampler traj(demo_flight_table({}), "demo");
+  CameraPose c;
+  c.eye_m = {-5, -6, 4};
+  c.target_m = {-1, 0, 1};
+  Image a, b;
+  FrameRenderer(small_settings(GlBackendKind::kOsmesa), demo_airframe("quad_x"), traj).render(6.0, c, kW, kH, a);
+  FrameRenderer(small_settings(GlBackendKind::kEgl), demo_airframe("quad_x"), traj).render(6.0, c, kW, kH, b);
+  const CompareResult result = compare_images(a, b);
+  EXPECT_TRUE(result.matches) << result.summary();
+}
+
+TEST(FrameRenderer, MissingPartMeshIsAnInputErrorNamingTheFile) {
+  const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
+  RenderSettings s = small_settings();
+  PartSettings p;
+  p.name = "rig";
+  p.mesh_file = "no_such_rig.stl";
+  s.parts.push_back(p);
+  s.scene_dir = "/tmp";
+  try {
+    FrameRenderer r(s, demo_airframe("quad_x"), traj);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp/no_such_rig.stl"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab

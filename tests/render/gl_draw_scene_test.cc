@@ -1,0 +1,129 @@
+// Scene assembly at time t: propeller angles and blur, the trail up to t, parts on joints. No GL needed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/draw_demo_flight.h"
+#include "render/draw_scene.h"
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+struct Fixture {
+  std::vector<MeshData> meshes;
+  DrawScene::AddMesh add() {
+    return [this](const MeshData& m) {
+      meshes.push_back(m);
+      return int(meshes.size()) - 1;
+    };
+  }
+};
+
+int count_instances(const std::vector<Batch>& batches, int mesh) {
+  int n = 0;
+  for (const auto& b : batches) n += b.mesh == mesh ? int(b.instances.size()) : 0;
+  return n;
+}
+
+TEST(DrawScene, RotorAngleIsTheIntegralOfTheSpeed) {
+  const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 50.0, 2.0), "hover");
+  Fixture f;
+  RenderSettings settings;
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+  EXPECT_NEAR(scene.rotor_angle_rad(0, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(scene.rotor_angle_rad(2, 1.3), 50.0 * 1.3, 1e-9);
+  // 50 rad/s at 30 frames/s turns 1.67 rad per frame: too fast to show blades.
+  EXPECT_NEAR(scene.rotation_per_frame_rad(0, 1.0), 50.0 / 30.0, 1e-9);
+}
+
+TEST(DrawScene, SlowRotorsShowBladesFastOnesTranslucentDiscs) {
+  Fixture f;
+  RenderSettings settings;
+  FrameBatches batches;
+  {
+    // 6 rad/s at 30 fps: 0.2 rad per frame, below the strobing limit: blades (CW and CCW meshes).
+    const TrajectorySampler slow(hover_table({0, 0, 1}, {0, 0, 0}, 6, 6.0), "slow");
+    const DrawScene scene(settings, demo_airframe("hexa_x"), slow, f.add());
+    scene.batches_at(0.5, {-3, -3, 2}, batches);
+    EXPECT_EQ(count_instances(batches.opaque, int(PartMesh::kPropCw)), 3);
+    EXPECT_EQ(count_instances(batches.opaque, int(PartMesh::kPropCcw)), 3);
+    EXPECT_TRUE(batches.blended.empty());
+  }
+  f.meshes.clear();
+  const TrajectorySampler fast(hover_table({0, 0, 1}, {0, 0, 0}, 6, 600.0), "fast");
+  const DrawScene scene(settings, demo_airframe("hexa_x"), fast, f.add());
+  scene.batches_at(0.5, {-3, -3, 2}, batches);
+  EXPECT_EQ(count_instances(batches.blended, int(PartMesh::kPropDisc)), 6);
+  EXPECT_LT(batches.blended[0].instances[0].color_rgba.w(), 1.0f);
+  EXPECT_EQ(count_instances(batches.opaque, int(PartMesh::kArm)), 6);
+  // Extreme slow motion (x0.001): 600 rad/s * 0.001 / 30 = 0.02 rad per output frame: the blades show again.
+  settings.playback_speed = 0.001;
+  f.meshes.clear();
+  const DrawScene slow_motion(settings, demo_airframe("hexa_x"), fast, f.add());
+  EXPECT_NEAR(slow_motion.rotation_per_frame_rad(0, 0.5), 600.0 * 0.001 / 30.0, 1e-9);
+  slow_motion.batches_at(0.5, {-3, -3, 2}, batches);
+  EXPECT_TRUE(batches.blended.empty());
+}
+
+TEST(DrawScene, TrailGrowsWithTimeAndHidingTheAirframeLeavesOnlyParts) {
+  Fixture f;
+  RenderSettings settings;
+  PartSettings rig;
+  rig.name = "rig";
+  rig.mesh_file = "examples/arm_link.obj";
+  rig.joint_column = "arm";
+  settings.parts.push_back(rig);
+  settings.scene_dir = ROTORLAB_SOURCE_DIR "/meshes";
+  settings.hide_default_airframe = true;
+  DemoFlightOptions o;
+  o.joint_column = "arm";
+  const TrajectorySampler traj(demo_flight_table(o), "demo");
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+  FrameBatches early, late;
+  scene.batches_at(3.0, {-5, -5, 3}, early);
+  scene.batches_at(9.0, {-5, -5, 3}, late);
+  auto trail_indices = [](const FrameBatches& b) {
+    int n = 0;
+    for (const auto& batch : b.opaque) n = std::max(n, batch.index_count);
+    return n;
+  };
+  EXPECT_GT(trail_indices(late), trail_indices(early));
+  EXPECT_GT(trail_indices(early), 0);
+  EXPECT_EQ(count_instances(early.opaque, int(PartMesh::kBody)), 0);
+  EXPECT_TRUE(early.blended.empty());
+  // The rig part follows its joint column: 0.8 sin(1.5 t) about y, so its x axis tilts by that angle.
+  int rig_mesh = -1;
+  for (size_t i = 0; i < f.meshes.size(); ++i) {
+    if (f.meshes[i].bounds.max().x() > 0.39f && f.meshes[i].bounds.max().x() < 0.41f) rig_mesh = int(i);
+  }
+  ASSERT_GE(rig_mesh, 0);
+  const PoseSample pose = traj.at(3.0);
+  for (const auto& b : early.opaque) {
+    if (b.mesh != rig_mesh) continue;
+    const Eigen::Matrix3d body_from_rig = pose.attitude.toRotationMatrix().transpose() *
+                                          b.instances[0].model.topLeftCorner<3, 3>().cast<double>();
+    const double q = 0.8 * std::sin(1.5 * 3.0);
+    EXPECT_NEAR(body_from_rig(2, 0), -std::sin(q), 1e-4);
+  }
+}
+
+TEST(DrawScene, JointColumnMissingFromTheTrajectoryIsAnInputError) {
+  Fixture f;
+  RenderSettings settings;
+  PartSettings rig;
+  rig.name = "rig";
+  rig.mesh_file = part_mesh_path("box.obj");
+  rig.joint_column = "elbow";
+  settings.parts.push_back(rig);
+  const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
+  try {
+    DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'elbow'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
