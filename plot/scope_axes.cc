@@ -15,31 +15,45 @@ struct LegendEntry {
   bool line = true;  // false: text only (dashed series: pllegend can only draw built-in line styles)
 };
 
+bool has_dashed(const ScopeData& data) {
+  return !data.dashed_label.empty() && std::any_of(data.series.begin(), data.series.end(),
+                                                   [](const Series& s) { return s.kind == LineKind::kDashed; });
+}
+
+// Line entries for the labelled series. Panels (compact) add short text-only entries for the dashed
+// lines ("- - ref"); figures say it on the title line instead (dashed_note), keeping the legend short.
 std::vector<LegendEntry> legend_entries(const ScopeData& data, bool compact) {
   std::vector<LegendEntry> entries;
   for (const Series& s : data.series) {
     if (!s.label.empty()) entries.push_back({s.label, series_color(s.color), true});
   }
-  const bool any_dashed = std::any_of(data.series.begin(), data.series.end(),
-                                      [](const Series& s) { return s.kind == LineKind::kDashed; });
-  // Panels are narrow: short names keep the legend on one or two rows.
-  auto text = [compact](const std::string& label) {
-    if (!compact) return "dashed: " + label;
+  if (!compact) return entries;
+  auto text = [](const std::string& label) {
     if (label == "commanded") return std::string("- - cmd");
     if (label == "limits") return std::string("- - limit");
     return std::string("- - ref");
   };
-  if (any_dashed && !data.dashed_label.empty()) entries.push_back({text(data.dashed_label), kColorInk, false});
+  if (has_dashed(data)) entries.push_back({text(data.dashed_label), kColorInk, false});
   if (!data.limits.empty()) entries.push_back({text(data.limits.front().label), kColorLimit, false});
   return entries;
 }
 
-// Legend columns that fit the plot width (pllegend gives every column the width of the longest entry).
-int legend_columns(const std::vector<LegendEntry>& entries, double width_px, double ch_px) {
+// "dashed: reference", "dashed: commanded, red dashed: limits" (figures only).
+std::string dashed_note(const ScopeData& data) {
+  std::string note;
+  if (has_dashed(data)) note = "dashed: " + data.dashed_label;
+  if (!data.limits.empty()) note += (note.empty() ? "" : ", ") + std::string("red dashed: ") + data.limits.front().label;
+  return note;
+}
+
+// Legend columns that fit the plot width. pllegend gives every column the width of the widest entry:
+// the line sample (plot_width = 5 % of the plot width) plus about 5.4 character heights of offsets and
+// 0.6 per character of text (measured on the cairo output).
+int legend_columns(const std::vector<LegendEntry>& entries, double area_px, double text_ch_px) {
   size_t longest = 1;
   for (const auto& e : entries) longest = std::max(longest, e.text.size());
-  const double entry_px = ch_px * (4.6 + 0.76 * static_cast<double>(longest));
-  const int fit = std::max(1, static_cast<int>(width_px / entry_px));
+  const double entry_px = 0.05 * area_px + text_ch_px * (5.4 + 0.6 * static_cast<double>(longest));
+  const int fit = std::max(1, static_cast<int>(area_px / entry_px));
   return std::min(fit, static_cast<int>(entries.size()));
 }
 
@@ -114,11 +128,11 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   const double ch = style.char_height_px;
   const std::vector<LegendEntry> entries = legend_entries(data, style.compact);
   const double text_scale = style.compact ? 0.85 : 0.9;
-  const int columns = legend_columns(entries, (frame.width - 4.0 * ch) / text_scale, ch);
+  const double left = (style.compact ? 6.0 : 7.6) * ch, right = (style.compact ? 1.2 : 2.2) * ch;
+  const int columns = legend_columns(entries, frame.width - left - right, ch * text_scale);
   const int rows = entries.empty() ? 0 : (static_cast<int>(entries.size()) + columns - 1) / columns;
 
   // Margins in pixels: tick labels and the y label on the left, title and legend rows on top.
-  const double left = (style.compact ? 6.0 : 7.6) * ch, right = (style.compact ? 1.2 : 2.2) * ch;
   const double bottom = (style.compact ? 2.9 : 4.1) * ch;
   const double top = (style.compact ? 0.9 : 2.6) * ch + 1.75 * ch * text_scale * rows;
   PixelRect area;
@@ -160,7 +174,10 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   if (!style.compact) {
     plmtex("b", 3.0, 0.5, 0.5, "time [s]");
     plschr(0.0, 1.2);
-    plmtex("t", 0.8 + 1.55 * text_scale * rows, 0.5, 0.5, data.title.c_str());
+    const double title_disp = 0.8 + 1.55 * text_scale * rows;
+    plmtex("t", title_disp, 0.0, 0.0, data.title.c_str());
+    plschr(0.0, 0.85);
+    plmtex("t", title_disp * 1.2 / 0.85, 1.0, 1.0, dashed_note(data).c_str());
     plschr(0.0, 1.0);
   }
   plmtex("l", style.compact ? 4.6 : 6.4, 0.5, 0.5, data.y_label.c_str());
