@@ -1,8 +1,11 @@
 #include "sim/cascade_pid_controller.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 namespace rotorlab {
 namespace {
@@ -60,7 +63,7 @@ CascadePidConfig default_cascade_pid_config() {
 CascadePidConfig parse_cascade_pid_config(const YamlSection& controller) {
   controller.check_keys({"type", "position", "velocity", "attitude", "rate", "max_tilt_deg",
                          "max_speed_xy_m_s", "max_speed_z_m_s", "max_tilt_rate_rad_s",
-                         "max_yaw_rate_rad_s"});
+                         "max_yaw_rate_rad_s", "fully_actuated"});
   CascadePidConfig c = default_cascade_pid_config();
   c.position = parse_gains(controller, "position", c.position);
   c.velocity = parse_gains(controller, "velocity", c.velocity);
@@ -73,6 +76,7 @@ CascadePidConfig parse_cascade_pid_config(const YamlSection& controller) {
   c.max_speed_z_m_s = controller.positive("max_speed_z_m_s", c.max_speed_z_m_s);
   c.max_tilt_rate_rad_s = controller.positive("max_tilt_rate_rad_s", c.max_tilt_rate_rad_s);
   c.max_yaw_rate_rad_s = controller.positive("max_yaw_rate_rad_s", c.max_yaw_rate_rad_s);
+  c.fully_actuated = controller.boolean("fully_actuated", c.fully_actuated);
   return c;
 }
 
@@ -137,8 +141,9 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
   // heading, so with the desired yaw a large yaw error would rotate the tilt command (the vehicle
   // would fly sideways while it turns). Yaw itself tracks the desired yaw (eq. 4's psi_d).
   const Eigen::Matrix3d r_d = desired_rotation(f_d, s.roll_pitch_yaw_rad.z());
-  const double roll_d = std::atan2(r_d(2, 1), r_d(2, 2));
-  const double pitch_d = std::asin(std::clamp(-r_d(2, 0), -1.0, 1.0));
+  // Fully actuated (tilted rotors): the body stays level and the rotors push sideways instead.
+  const double roll_d = config_.fully_actuated ? 0.0 : std::atan2(r_d(2, 1), r_d(2, 2));
+  const double pitch_d = config_.fully_actuated ? 0.0 : std::asin(std::clamp(-r_d(2, 0), -1.0, 1.0));
   // Attitude loop on Euler angles, then Euler rates -> body rates: w = W(roll, pitch) eta'.
   const double roll = s.roll_pitch_yaw_rad.x(), pitch = s.roll_pitch_yaw_rad.y();
   const double sr = std::sin(roll), cr = std::cos(roll), sp = std::sin(pitch), cp = std::cos(pitch);
@@ -160,9 +165,16 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
   const Eigen::Vector3d alpha_d = rate_pid_.update(w_d - w, w, dt_s);
   const Eigen::Vector3d torque_N_m = inertia_ * alpha_d + w.cross(inertia_ * w);
   ControlOutput out;
-  out.thrust_N = thrust_N;
   out.torque_N_m = torque_N_m;
-  out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(thrust_N, torque_N_m);
+  if (config_.fully_actuated) {
+    Wrench wrench;
+    wrench << s.attitude.conjugate() * f_d, torque_N_m;  // whole F_d in the body frame
+    out.thrust_N = wrench[2];
+    out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(wrench);
+  } else {
+    out.thrust_N = thrust_N;
+    out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(thrust_N, torque_N_m);
+  }
   return out;
 }
 
@@ -171,6 +183,16 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
 namespace rotorlab {
 // Registry factory (controller_registry.cc).
 std::unique_ptr<Controller> make_cascade_pid_controller(const Scene& scene) {
-  return std::make_unique<CascadePidController>(scene.airframe, parse_cascade_pid_config(scene.controller));
+  const CascadePidConfig config = parse_cascade_pid_config(scene.controller);
+  if (config.fully_actuated) {
+    const Eigen::MatrixXd h = mixer_matrix(scene.airframe.rotors);
+    const auto rank = Eigen::FullPivLU<Eigen::MatrixXd>(h).rank();
+    if (rank < 6) {
+      scene.controller.fail("fully_actuated", "needs an airframe whose mixer H has rank 6 (tilted rotors, e.g. "
+                                              "scenes/tilted_hexa.yaml); this one has rank " +
+                                                  std::to_string(rank));
+    }
+  }
+  return std::make_unique<CascadePidController>(scene.airframe, config);
 }
 }  // namespace rotorlab

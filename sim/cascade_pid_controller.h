@@ -9,6 +9,8 @@
 //   attitude PID:  Euler-rate command = PID(eta_d - eta) + [0, 0, yaw_d'], mapped to body rates w_d
 //   rate PID:      alpha_d = PID(w_d - w),   tau_d = J alpha_d + w x J w   (eq. 5)
 //   inverse mixer: rotor speeds from [F_zd, tau_d] (mixer.h, saturation policy there).
+// Roll_d/pitch_d are taken from R_d built with the measured yaw (see update()); with fully_actuated
+// the body is held level and the full force goes to the inverse mixer.
 // Gains are per axis (x, y, z for position/velocity; roll, pitch, yaw for attitude/rate) in SI units:
 // they act on accelerations, so the same gains fly quad, hexa and octo frames of any mass.
 // Derivative terms act on the measurement; integrals are clamped (pid.h).
@@ -31,6 +33,10 @@ struct CascadePidConfig {
   double max_speed_z_m_s = 0.0;    // limit on vertical |v_d|
   double max_tilt_rate_rad_s = 0.0;  // limit on commanded roll/pitch rates
   double max_yaw_rate_rad_s = 0.0;   // limit on commanded yaw rate
+  // Fully-actuated frames (tilted rotors, H of rank 6): keep the body level (roll_d = pitch_d = 0) and
+  // ask the inverse mixer for the whole force F_d (in the body frame) plus tau_d, decoupling position
+  // from attitude as in the paper's fully-actuated hexarotor coursework.
+  bool fully_actuated = false;
 };
 
 // Defaults (fly every preset with Hummingbird-like values; see the README's controller table).

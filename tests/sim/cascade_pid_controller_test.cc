@@ -79,6 +79,34 @@ TEST(CascadePid, MinimumJerkTrackingIsClose) {
   EXPECT_LT(worst, 0.15);
 }
 
+TEST(CascadePid, FullyActuatedTiltedHexaMovesWithoutTilting) {
+  Scene s = test::waypoint_scene("hexa_plus", {waypoint(0, 0, 0, 1), waypoint(0.5, 1, -0.5, 1.5, 0.5)}, 8.0);
+  s.airframe.rotors = test::tilted_hexa_rotors();
+  s.controller = test::yaml_section("{fully_actuated: true}", "controller");
+  const SimulationResult r = simulate(s);
+  ASSERT_FALSE(r.diverged) << r.message;
+  const TrajectoryTable& t = r.trajectory;
+  const size_t last = t.rows() - 1;
+  EXPECT_NEAR(t.column("x")[last], 1.0, 0.03);
+  EXPECT_NEAR(t.column("y")[last], -0.5, 0.03);
+  EXPECT_NEAR(t.column("z")[last], 1.5, 0.03);
+  EXPECT_NEAR(t.column("yaw")[last], 0.5, 0.03);
+  double worst_tilt = 0.0;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    worst_tilt = std::max({worst_tilt, std::abs(t.column("roll")[i]), std::abs(t.column("pitch")[i])});
+  }
+  EXPECT_LT(worst_tilt, 2.0 * M_PI / 180.0);
+  // The same request on an untilted frame is refused with the reason.
+  Scene flat = test::waypoint_scene("hexa_plus", {waypoint(0, 0, 0, 1)}, 1.0);
+  flat.controller = test::yaml_section("{fully_actuated: true}", "controller");
+  try {
+    simulate(flat);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rank 6"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CascadePid, YamlGainsOverrideDefaultsPerAxis) {
   const YamlSection c = test::yaml_section(
       "{type: cascade_pid, position: {kp: [2, 2, 3]}, max_tilt_deg: 20, rate: {derivative_filter_s: 0.01}}",

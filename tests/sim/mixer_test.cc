@@ -86,20 +86,8 @@ TEST(InverseMixer, RoundTripEveryPreset) {
   }
 }
 
-std::vector<Rotor> tilted_hexa() {
-  // Hexa with each rotor tilted 20 degrees sideways, alternately (fully actuated: rank 6).
-  std::vector<Rotor> rotors = hummingbird("hexa_plus").rotors;
-  for (size_t i = 0; i < rotors.size(); ++i) {
-    const Eigen::Vector3d radial = rotors[i].position_m.normalized();
-    const Eigen::Vector3d tangent = Eigen::Vector3d::UnitZ().cross(radial);
-    const double tilt = (i % 2 == 0 ? 1.0 : -1.0) * 20.0 * M_PI / 180.0;
-    rotors[i].axis = (std::cos(tilt) * Eigen::Vector3d::UnitZ() + std::sin(tilt) * tangent).normalized();
-  }
-  return rotors;
-}
-
 TEST(InverseMixer, TiltedHexaIsFullyActuatedAndRoundTrips) {
-  const auto rotors = tilted_hexa();
+  const auto rotors = test::tilted_hexa_rotors();
   const Mixer m(rotors);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd(m.matrix()));
   EXPECT_EQ(lu.rank(), 6);

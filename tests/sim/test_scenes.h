@@ -2,7 +2,10 @@
 // Scenes built in C++ for the sim tests: RotorPy's Hummingbird-like airframe values
 // (m 0.5 kg, I diag(3.65e-3, 3.68e-3, 7.03e-3) kg m^2, L 0.17 m, C_T 5.57e-6 N/(rad/s)^2,
 // C_D 1.36e-7 N m/(rad/s)^2, w_max 1500 rad/s, tau_M 0.005 s).
+#include <cmath>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "sim/airframe.h"
 #include "sim/scene.h"
@@ -32,6 +35,18 @@ inline Airframe hummingbird(const std::string& preset) {
   d.max_speed_rad_s = kMaxSpeed;
   a.rotors = preset_rotors(preset, kArm, d);
   return a;
+}
+
+// Hexa with each rotor tilted 20 degrees about its arm, alternately (fully actuated: H has rank 6).
+inline std::vector<Rotor> tilted_hexa_rotors() {
+  std::vector<Rotor> rotors = hummingbird("hexa_plus").rotors;
+  for (size_t i = 0; i < rotors.size(); ++i) {
+    const Eigen::Vector3d radial = rotors[i].position_m.normalized();
+    const Eigen::Vector3d tangent = Eigen::Vector3d::UnitZ().cross(radial);
+    const double tilt = (i % 2 == 0 ? 1.0 : -1.0) * 20.0 * M_PI / 180.0;
+    rotors[i].axis = (std::cos(tilt) * Eigen::Vector3d::UnitZ() + std::sin(tilt) * tangent).normalized();
+  }
+  return rotors;
 }
 
 // A closed-loop scene with the default cascade PID and the given waypoints.
