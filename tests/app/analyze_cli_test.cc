@@ -23,8 +23,11 @@ struct CliRun {
   std::string output;
 };
 
+std::string current_test() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
 CliRun run_cli(const std::string& arguments) {
-  const std::string log = ::testing::TempDir() + "analyze_cli_output.txt";
+  // ctest runs tests in parallel processes: one log per test.
+  const std::string log = ::testing::TempDir() + "analyze_cli_" + current_test() + ".txt";
   const std::string command = std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   CliRun run;
@@ -44,7 +47,7 @@ std::string step_csv() {
     const double t = 0.001 * i;
     table.append({t, t < 0.5 ? 1.0 : 2.0 - std::exp(-(t - 0.5) / 0.25), t < 0.5 ? 1.0 : 2.0});
   }
-  const std::string path = (dir / "step.csv").string();
+  const std::string path = (dir / (current_test() + ".csv")).string();
   table.write_csv(path);
   return path;
 }

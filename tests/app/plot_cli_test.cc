@@ -22,8 +22,11 @@ struct CliRun {
   std::string output;
 };
 
+std::string current_test() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
 CliRun run_cli(const std::string& arguments) {
-  const std::string log = ::testing::TempDir() + "plot_cli_output.txt";
+  // ctest runs tests in parallel processes: one log per test.
+  const std::string log = ::testing::TempDir() + "plot_cli_" + current_test() + ".txt";
   const std::string command = std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   CliRun run;
