@@ -80,7 +80,6 @@ void PlplotStream::begin(const PlotStyle& style) {
   plinit();
   open_ = true;
   pladv(0);
-  plfontld(1);
   plschr(char_mm(style.char_height_px), 1.0);
 }
 

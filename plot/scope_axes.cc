@@ -140,6 +140,11 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   area.y = frame.y + static_cast<int>(std::lround(top));
   area.width = std::max(1, frame.width - static_cast<int>(std::lround(left + right)));
   area.height = std::max(1, frame.height - static_cast<int>(std::lround(top + bottom)));
+  // A frame too small for the margins still gets an axes box inside it (cramped, but never outside).
+  area.x = std::min(area.x, frame.x + frame.width - 1);
+  area.y = std::min(area.y, frame.y + frame.height - 1);
+  area.width = std::min(area.width, frame.x + frame.width - area.x);
+  area.height = std::min(area.height, frame.y + frame.height - area.y);
 
   const double W = stream.width_px(), H = stream.height_px();
   plvpor(area.x / W, (area.x + area.width) / W, 1.0 - (area.y + area.height) / H, 1.0 - area.y / H);

@@ -200,7 +200,8 @@ void ScopePanels::draw(double t_s, Image& frame) const {
       std::memcpy(dst + left, p.background.pixel(0, y) + left, row - left);
     }
     // Time cursor: a 2-pixel line in the ink colour over the plot area.
-    for (int y = p.plot_area.y; y < p.plot_area.y + p.plot_area.height; ++y) {
+    const int y_end = std::min(p.rect.height, p.plot_area.y + p.plot_area.height);
+    for (int y = std::max(0, p.plot_area.y); y < y_end; ++y) {
       for (int x = std::max(0, cursor - 1); x <= std::min(p.rect.width - 1, cursor); ++x) {
         uint8_t* px = frame.pixel(p.rect.x + x, p.rect.y + y);
         px[0] = p.cursor.r;

@@ -118,6 +118,19 @@ TEST(ScopePanels, CurvesGrowWithTimeAndLeaveTheViewAlone) {
   for (int y = 0; y < 360; y += 7) EXPECT_EQ(late.pixel(view_w - 1, y)[3], 0);
 }
 
+TEST(ScopePanels, TinyFramesStayInsideThePanels) {
+  // Margins larger than a panel must not push the axes (or the cursor) outside it.
+  const ScopePanels panels(PanelLayout{}, testing::analytic_trajectory(), kWhere);
+  for (const auto& [w, h] : {std::pair<int, int>{64, 36}, {320, 180}}) {
+    Image frame(w, h);
+    panels.draw(2.0, frame);
+    const PixelRect v = panels.view_rect(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < v.width; ++x) ASSERT_EQ(frame.pixel(x, y)[3], 0) << w << "x" << h << " at " << x << "," << y;
+    }
+  }
+}
+
 TEST(ScopePanels, DisabledSectionGivesNoOverlay) {
   const TrajectorySampler sampler(testing::analytic_trajectory(), "analytic");
   EXPECT_EQ(make_scope_panels(section("{enabled: false}"), sampler), nullptr);
