@@ -88,6 +88,28 @@ Eigen::Vector4f caster_box(const std::vector<Batch>& batches, size_t end, const 
   return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
 }
 
+// The ground patch (z = 0) under a light clip-space box: its corners traced along the light to the ground.
+// An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
+Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color) {
+  const Eigen::Matrix4f inverse = light.inverse();
+  auto on_ground = [&](float x, float y) {
+    const Eigen::Vector4f a = inverse * Eigen::Vector4f(x, y, -1, 1), b = inverse * Eigen::Vector4f(x, y, 1, 1);
+    const Eigen::Vector3f p = a.head<3>() / a.w(), q = b.head<3>() / b.w();
+    return Eigen::Vector3f(p + (q - p) * (p.z() / (p.z() - q.z())));
+  };
+  const Eigen::Vector3f c00 = on_ground(box.x(), box.y()), c10 = on_ground(box.z(), box.y());
+  const Eigen::Vector3f c01 = on_ground(box.x(), box.w());
+  Instance patch;  // columns: the two edges, z, the centre
+  const Eigen::Vector3f e1 = c10 - c00, e2 = c01 - c00, centre = c00 + 0.5f * (e1 + e2);
+  for (int r = 0; r < 3; ++r) {
+    patch.model(r, 0) = e1[r];
+    patch.model(r, 1) = e2[r];
+    patch.model(r, 3) = centre[r];
+  }
+  patch.color_rgba = color;
+  return patch;
+}
+
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -95,7 +117,7 @@ struct FrameRenderer::Impl {
   RenderSettings settings;
   std::optional<MeshBuffer> meshes;
   std::optional<DrawScene> scene;
-  std::optional<ShaderProgram> mesh_program, ground_program, sky_program, depth_program;
+  std::optional<ShaderProgram> mesh_program, ground_program, plain_ground_program, sky_program, depth_program;
   std::optional<FrameTargets> targets;
   std::optional<ShadowMap> shadow_map;
   FrameBatches frame;
@@ -144,17 +166,38 @@ struct FrameRenderer::Impl {
     const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
     const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
     if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
-    for (ShaderProgram* p : {&*mesh_program, &*ground_program}) {
+    for (ShaderProgram* p : {&*mesh_program, &*ground_program, &*plain_ground_program}) {
       p->use();
       p->set("u_view_proj", view_proj);
       p->set("u_light_view_proj", light);
-      p->set("u_shadows", shadow_map ? 1 : 0);
       p->set("u_light_dir", kTowardsSun);
       p->set("u_eye", eye_m);
       p->set("u_horizon", kHorizon);
       p->set("u_fog_m", fog);
       p->set("u_shadow_bias", bias);
     }
+  }
+
+  // The ground, in two parts: the patch where shadows can fall (under the casters, seen from the sun) with
+  // the shadow lookup, and the rest without it (pushed back in depth so it loses against the patch).
+  // Nothing drawn later can be hidden by the ground, so the rest skips depth writes: with 4x MSAA on a CPU
+  // that saves a quarter of the frame's memory traffic.
+  void ground_pass(const Eigen::Matrix4f& light, size_t opaque_end) {
+    const size_t ground = opaque_end;
+    if (shadow_map) {
+      ground_program->use();
+      const Instance whole = all_batches[ground].instances[0];
+      meshes->set_instance(ground, 0, shadow_patch(caster_box(all_batches, opaque_end, *meshes, light), light,
+                                                  whole.color_rgba));
+      meshes->draw(ground, ground + 1);
+      meshes->set_instance(ground, 0, whole);
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 4.0f);
+    }
+    glDepthMask(GL_FALSE);
+    plain_ground_program->use();
+    meshes->draw(ground, ground + 1);
+    glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
@@ -191,13 +234,17 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& air
   m.meshes.emplace();
   m.scene.emplace(settings, airframe, trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); });
   m.meshes->upload();
-  m.mesh_program.emplace(shaders::kMeshVertex, std::string(shaders::kLighting) + shaders::kMeshFragment, "mesh");
-  m.ground_program.emplace(shaders::kMeshVertex, std::string(shaders::kLighting) + shaders::kGroundFragment, "ground");
+  const std::string lighting =
+      std::string(settings.shadows ? shaders::kShadowsOn : shaders::kShadowsOff) + shaders::kLighting;
+  const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
+  m.mesh_program.emplace(shaders::kMeshVertex, lighting + shaders::kMeshFragment, "mesh");
+  m.ground_program.emplace(shaders::kMeshVertex, lighting + shaders::kGroundFragment, "ground");
+  m.plain_ground_program.emplace(shaders::kMeshVertex, plain_lighting + shaders::kGroundFragment, "ground");
   m.sky_program.emplace(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
   m.depth_program.emplace(shaders::kDepthVertex, shaders::kDepthFragment, "depth");
   m.targets.emplace();
   if (settings.shadows) m.shadow_map.emplace(kShadowMapSize_px);
-  for (ShaderProgram* p : {&*m.mesh_program, &*m.ground_program}) {
+  for (ShaderProgram* p : {&*m.mesh_program, &*m.ground_program, &*m.plain_ground_program}) {
     p->use();
     p->set("u_shadow_map", 0);
   }
@@ -209,6 +256,7 @@ FrameRenderer::~FrameRenderer() {
   impl_->targets.reset();
   impl_->mesh_program.reset();
   impl_->ground_program.reset();
+  impl_->plain_ground_program.reset();
   impl_->sky_program.reset();
   impl_->depth_program.reset();
   impl_->meshes.reset();
@@ -256,14 +304,10 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   m.mesh_program->use();
   m.mesh_program->set("u_disc", 0);
   m.meshes->draw(0, opaque_end);
-  m.ground_program->use();
-  m.ground_program->set("u_caster_box", m.shadow_map ? caster_box(m.all_batches, opaque_end, *m.meshes, light)
-                                                     : Eigen::Vector4f(2, 2, -2, -2));
-  m.meshes->draw(opaque_end, opaque_end + 1);
+  m.ground_pass(light, opaque_end);
   // Translucent discs last, over everything opaque, without writing depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
   m.mesh_program->use();
   m.mesh_program->set("u_disc", 1);
   m.meshes->draw(opaque_end + 1, m.all_batches.size());

@@ -81,6 +81,15 @@ void MeshBuffer::set_batches(const std::vector<Batch>& batches) {
   if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, staging_.data());
 }
 
+void MeshBuffer::set_instance(size_t batch, size_t instance, const Instance& value) {
+  float data[20];
+  std::copy(value.model.data(), value.model.data() + 16, data);
+  std::copy(value.color_rgba.data(), value.color_rgba.data() + 4, data + 16);
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>((first_instance_[batch] + instance) * kInstanceStride),
+                  sizeof data, data);
+}
+
 void MeshBuffer::draw(size_t begin, size_t end) const {
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);

@@ -28,6 +28,8 @@ class MeshBuffer {
 
   // Writes the instances of all batches into the instance buffer (one upload per frame).
   void set_batches(const std::vector<Batch>& batches);
+  // Replaces one instance of the last set_batches (e.g. the ground patch drawn before the whole ground).
+  void set_instance(size_t batch, size_t instance, const Instance& value);
   // Draws batches [begin, end) of the last set_batches.
   void draw(size_t begin, size_t end) const;
 

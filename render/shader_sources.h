@@ -29,15 +29,17 @@ void main() {
 )";
 
 // Shared lighting: sun with PCF shadow, sky/ground hemisphere ambient, a little specular, distance fog.
-inline constexpr const char* kLighting = R"(#version 330 core
+// Prefixed by kShadowsOn or kShadowsOff: a CPU rasteriser runs both sides of a branch, so the shadow
+// lookup is compiled in or out rather than switched by a uniform.
+inline constexpr const char* kShadowsOn = "#version 330 core\n#define ROTORLAB_SHADOWS 1\n";
+inline constexpr const char* kShadowsOff = "#version 330 core\n#define ROTORLAB_SHADOWS 0\n";
+inline constexpr const char* kLighting = R"(
 uniform sampler2DShadow u_shadow_map;
-uniform int u_shadows;
 uniform vec3 u_light_dir;
 uniform vec3 u_eye;
 uniform vec3 u_horizon;
 uniform vec2 u_fog_m;
 uniform float u_shadow_bias;
-uniform vec4 u_caster_box;  // light clip-space xy box of the shadow casters (ground shader)
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
@@ -45,13 +47,20 @@ in vec4 v_light;
 in vec3 v_local;
 out vec4 frag_color;
 float sun_visibility() {
-  if (u_shadows == 0) return 1.0;
+#if !ROTORLAB_SHADOWS
+  return 1.0;
+#else
   vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
   if (p.z >= 1.0) return 1.0;
   vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
   float z = p.z - u_shadow_bias;
   // Four rotated-grid taps of hardware 2x2 PCF: soft edges about three texels wide.
-  return texture(u_shadow_map, vec3(p.xy, z));
+  float s = texture(u_shadow_map, vec3(p.xy + vec2(-0.9, -0.4) * texel, z));
+  s += texture(u_shadow_map, vec3(p.xy + vec2(0.4, -0.9) * texel, z));
+  s += texture(u_shadow_map, vec3(p.xy + vec2(0.9, 0.4) * texel, z));
+  s += texture(u_shadow_map, vec3(p.xy + vec2(-0.4, 0.9) * texel, z));
+  return s * 0.25;
+#endif
 }
 vec3 shade(vec3 srgb, vec3 n, float specular) {
   vec3 base = srgb * srgb;
@@ -102,11 +111,8 @@ void main() {
   color = mix(color, vec3(0.50, 0.52, 0.55), 0.75 * grid(p, footprint, 1.0, 0.010));
   color = mix(color, vec3(0.30, 0.32, 0.36), 0.90 * grid(p, footprint, 5.0, 0.022));
   // Flat ground: the sun term is a constant, no specular (the full shade() is the costliest part on a CPU).
-  // Only the ground under the shadow casters looks the shadow map up.
-  float sun = 1.0;
-  if (all(greaterThan(v_light.xy, u_caster_box.xy)) && all(lessThan(v_light.xy, u_caster_box.zw))) {
-    sun = sun_visibility();
-  }
+  // The renderer draws the ground twice: with shadows only in the patch under the casters, without elsewhere.
+  float sun = sun_visibility();
   vec3 lin = color * color * (vec3(0.36, 0.40, 0.48) + vec3(1.0, 0.96, 0.90) * (0.85 * u_light_dir.z * sun));
   float fog = smoothstep(u_fog_m.x, u_fog_m.y, distance(u_eye, v_world));
   frag_color = vec4(mix(sqrt(lin), u_horizon, fog), 1.0);
