@@ -9,6 +9,7 @@
 #include <cstring>
 #include <string>
 
+#include "plot/plot_groups.h"
 #include "plot/scope_panels.h"
 #include "render/camera.h"
 #include "render/draw_demo_flight.h"
@@ -63,7 +64,12 @@ void with_renderer(int frames) {
   const Airframe airframe = demo_airframe("quad_x");
   const CameraRig rig(CameraSettings{}, trajectory);
   FrameRenderer renderer(RenderSettings{}, airframe, trajectory);
-  const ScopePanels panels(PanelLayout{}, trajectory.table(), "bench");
+  PanelLayout layout;  // the first three groups the demo flight has columns for
+  layout.groups.clear();
+  for (const std::string& g : scope_group_names()) {
+    if (layout.groups.size() < 3 && build_scope_group(g, trajectory.table(), {}).data) layout.groups.push_back(g);
+  }
+  const ScopePanels panels(layout, trajectory.table(), "bench");
   panels.prepare(w, h);
   const PixelRect view = panels.view_rect(w, h);
   Image frame(w, h), view_image;
