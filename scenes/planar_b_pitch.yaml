@@ -2,7 +2,8 @@
 # T = m g / cos(theta) (eq. 11, so z'' = 0). Loops: q_d = PID_pitch(theta_r - theta),
 # theta''_d = PID_pitch_rate(q_d - q), tau = I_yy theta''_d. The default gains give a closed-loop time
 # constant of 0.2 s (63 % of a step in 0.2 s; poles of s^2 + 40 s + 40 * 5.1: -6 and -34 rad/s).
-# Try other references (steps below; ramps via several small steps) and other gains.
+# Try other references: steps (below), ramps with pitch_interpolation: linear, a sine as many linear
+# entries; and other gains.
 model: planar
 planar:
   mode: pitch

@@ -55,10 +55,17 @@ PlanarMode parse_mode(const YamlSection& planar) {
   return PlanarMode::kOpenLoop;
 }
 
+// 0 before the first entry; then steps, or straight lines between entries (ramps; a sine as many entries).
 double pitch_at(const PlanarSetup& setup, double t_s) {
+  const auto& r = setup.pitch_reference;
   double theta = 0.0;
-  for (const auto& step : setup.pitch_reference) {
-    if (t_s >= step.t_s - 1e-12) theta = step.theta_rad;
+  for (size_t i = 0; i < r.size(); ++i) {
+    if (t_s < r[i].t_s - 1e-12) break;
+    theta = r[i].theta_rad;
+    if (setup.pitch_linear && i + 1 < r.size() && t_s < r[i + 1].t_s) {
+      const double s = (t_s - r[i].t_s) / (r[i + 1].t_s - r[i].t_s);
+      theta += s * (r[i + 1].theta_rad - r[i].theta_rad);
+    }
   }
   return theta;
 }
@@ -81,7 +88,8 @@ std::vector<std::string> planar_columns(size_t rotor_count) {
 
 PlanarSetup parse_planar(const Scene& scene) {
   const YamlSection& p = scene.planar;
-  p.check_keys({"mass_kg", "inertia_yy_kg_m2", "gravity_m_s2", "mode", "inputs", "pitch_reference", "gains"});
+  p.check_keys({"mass_kg", "inertia_yy_kg_m2", "gravity_m_s2", "mode", "inputs", "pitch_reference",
+                "pitch_interpolation", "gains"});
   PlanarSetup setup;
   const Airframe& a = scene.airframe;
   setup.parameters.mass_kg = p.positive("mass_kg", a.mass_kg > 0.0 ? a.mass_kg : 0.5);
@@ -106,6 +114,7 @@ PlanarSetup parse_planar(const Scene& scene) {
   if (setup.mode != PlanarMode::kOpenLoop && p.has("inputs")) {
     p.fail("inputs", "is only read in mode open_loop");
   }
+  setup.pitch_linear = p.choice("pitch_interpolation", {"step", "linear"}, "step") == "linear";
   if (p.has("pitch_reference")) {
     for (const YamlSection& e : p.items("pitch_reference")) {
       e.check_keys({"t", "theta", "theta_deg"});

@@ -7,8 +7,9 @@
 //     mode: open_loop | pitch | position | height | full     (A, B, C, D first part, D whole system)
 //     inputs:            # mode open_loop: held from t to the next entry (thrust default m g)
 //       - {t: 0, thrust: 4.905, torque: 0}
-//     pitch_reference:   # modes pitch and height: steps {t, theta} (rad) or {t, theta_deg}
+//     pitch_reference:   # modes pitch and height: {t, theta} (rad) or {t, theta_deg}; 0 before the first
 //       - {t: 0.5, theta_deg: 10}
+//     pitch_interpolation: step | linear   # steps (default) or ramps between the entries
 //     gains: {pitch: {kp, ki, kd, integral_limit}, pitch_rate: {kp, ki, integral_limit},
 //             x: {...}, vx: {...}, height: {...}, vz: {...}, max_pitch_rad, max_speed_m_s}
 // Position and height references (modes position, height, full) come from the scene's reference
@@ -32,6 +33,7 @@ struct PlanarSetup {
   std::vector<Input> inputs;
   struct PitchStep { double t_s; double theta_rad; };
   std::vector<PitchStep> pitch_reference;
+  bool pitch_linear = false;  // pitch_interpolation: linear
 };
 // Reads scene.planar (InputError with file:line for bad keys and values).
 PlanarSetup parse_planar(const Scene& scene);

@@ -67,6 +67,18 @@ TEST(Planar, ExerciseBPitchTimeConstantIs0p2s) {
   EXPECT_NEAR(y, 1.0 - std::exp(-1.0), 0.01);
 }
 
+TEST(Planar, RampPitchReferenceIsTrackedWithTheLoopLag) {
+  // Ramp 0 -> 0.2 rad over 1 s. For a ramp of slope a the type-1 loop of s^2 + Kq s + Kq Kt lags by
+  // a / Kt (steady-state ramp error), here 0.2 / 5.1 = 0.039 rad.
+  const Scene s = planar_scene(
+      "{mode: pitch, pitch_interpolation: linear, pitch_reference: [{t: 0, theta: 0}, {t: 1, theta: 0.2}]}",
+      {waypoint(0, 0, 0, 0)}, 1.5);
+  const TrajectoryTable t = simulate(s).trajectory;
+  EXPECT_NEAR(t.column("theta_ref")[900], 0.18, 1e-9);
+  EXPECT_NEAR(t.column("theta_ref")[900] - t.column("theta")[900], 0.2 / PlanarGains().pitch.kp, 1e-3);
+  EXPECT_NEAR(t.column("theta_ref")[1400], 0.2, 1e-12);
+}
+
 TEST(Planar, ExerciseCPositionTimeConstantIs1p5s) {
   const Scene s = planar_scene("{mode: position}", {waypoint(0, 0, 0, 0), waypoint(1, 1, 0, 0)}, 10.0);
   const SimulationResult r = simulate(s);
