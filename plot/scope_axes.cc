@@ -100,6 +100,30 @@ double tick_step(double span, int max_ticks) {
 
 }  // namespace
 
+void decimate_min_max(const std::vector<double>& t, const std::vector<double>& y, size_t buckets,
+                      std::vector<double>* t_out, std::vector<double>* y_out) {
+  const size_t n = std::min(t.size(), y.size());
+  t_out->clear();
+  y_out->clear();
+  if (buckets == 0 || n <= 2 * buckets) {
+    t_out->assign(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n));
+    y_out->assign(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+    return;
+  }
+  for (size_t b = 0; b < buckets; ++b) {
+    const size_t begin = b * n / buckets, end = (b + 1) * n / buckets;
+    size_t lo = begin, hi = begin;
+    for (size_t k = begin; k < end; ++k) {
+      if (y[k] < y[lo]) lo = k;
+      if (y[k] > y[hi]) hi = k;
+    }
+    for (size_t k : {std::min(lo, hi), std::max(lo, hi)}) {
+      t_out->push_back(t[k]);
+      y_out->push_back(y[k]);
+    }
+  }
+}
+
 void scope_y_range(const ScopeData& data, double* y_min, double* y_max) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Series& s : data.series) {
@@ -168,8 +192,10 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
     for (const Series& s : data.series) {
       plcol0(series_color(s.color));
       set_line(s.kind, style.line_width);
-      const PLINT n = static_cast<PLINT>(std::min(s.y.size(), data.t_s.size()));
-      plline(n, data.t_s.data(), s.y.data());
+      // Two points per pixel column are all a line can show.
+      std::vector<double> t, y;
+      decimate_min_max(data.t_s, s.y, static_cast<size_t>(area.width), &t, &y);
+      plline(static_cast<PLINT>(t.size()), t.data(), y.data());
     }
   }
   pllsty(1);

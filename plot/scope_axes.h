@@ -36,6 +36,12 @@ struct ScopeData {
   std::string dashed_label;
 };
 
+// At most 2 * buckets points of (t, y) that draw the same picture at that resolution: per bucket of
+// consecutive samples, its lowest and highest point in time order (peaks and steps survive).
+// Keeps figures of long 1 kHz logs light (SVG size, draw time). Returns the input when already short.
+void decimate_min_max(const std::vector<double>& t, const std::vector<double>& y, size_t buckets,
+                      std::vector<double>* t_out, std::vector<double>* y_out);
+
 // y range covering every series and limit, padded so curves do not touch the frame.
 void scope_y_range(const ScopeData& data, double* y_min, double* y_max);
 

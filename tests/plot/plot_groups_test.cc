@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/plot/test_trajectory.h"
@@ -77,6 +78,24 @@ TEST(PlotGroups, FlatSignalStillGetsAYRange) {
   scope_y_range(d, &lo, &hi);
   EXPECT_LT(lo, 2.0);
   EXPECT_GT(hi, 2.0);
+}
+
+TEST(PlotGroups, DecimationKeepsPeaksAndOrder) {
+  // 100 000 samples of a flat line with one spike at sample 54 321 and a dip at 70 000.
+  std::vector<double> t(100000), y(100000, 1.0);
+  for (size_t i = 0; i < t.size(); ++i) t[i] = 0.001 * static_cast<double>(i);
+  y[54321] = 9.0;
+  y[70000] = -3.0;
+  std::vector<double> td, yd;
+  decimate_min_max(t, y, 500, &td, &yd);
+  ASSERT_EQ(td.size(), 1000u);
+  EXPECT_EQ(*std::max_element(yd.begin(), yd.end()), 9.0);
+  EXPECT_EQ(*std::min_element(yd.begin(), yd.end()), -3.0);
+  EXPECT_TRUE(std::is_sorted(td.begin(), td.end()));
+  EXPECT_NE(std::find(td.begin(), td.end(), t[54321]), td.end());
+  // Short series are kept as they are.
+  decimate_min_max({0, 1, 2}, {5, 6, 7}, 500, &td, &yd);
+  EXPECT_EQ(yd, (std::vector<double>{5, 6, 7}));
 }
 
 TEST(PlotGroups, UnknownGroupThrows) {
