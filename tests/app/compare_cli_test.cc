@@ -2,7 +2,9 @@
 // compare_fixtures.md) and checks its exit codes: 0 within tolerance, 1 outside, 2 bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,8 @@ struct CliRun {
 };
 
 CliRun run_compare(const std::string& arguments) {
-  const std::string log = ::testing::TempDir() + "compare_cli_output.txt";
+  // One log per process: ctest runs tests in parallel processes.
+  const std::string log = ::testing::TempDir() + "compare_cli_output_" + std::to_string(getpid()) + ".txt";
   const std::string command = std::string(ROTORLAB_EXE) + " compare " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   CliRun run;
@@ -29,6 +32,7 @@ CliRun run_compare(const std::string& arguments) {
   std::stringstream text;
   text << in.rdbuf();
   run.output = text.str();
+  std::remove(log.c_str());
   return run;
 }
 

@@ -3,7 +3,9 @@
 // (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +23,8 @@ struct CliRun {
 };
 
 CliRun run(const std::string& arguments, const std::string& prefix = "") {
-  const std::string log = ::testing::TempDir() + "render_cli_output.txt";
+  // One log per process: ctest runs tests in parallel processes.
+  const std::string log = ::testing::TempDir() + "render_cli_output_" + std::to_string(getpid()) + ".txt";
   const std::string command = prefix + std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   CliRun r;
@@ -30,6 +33,7 @@ CliRun run(const std::string& arguments, const std::string& prefix = "") {
   std::stringstream text;
   text << in.rdbuf();
   r.output = text.str();
+  std::remove(log.c_str());
   return r;
 }
 
