@@ -180,11 +180,12 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
       }
     }
     if (options.log && k % log_every == 0) {
-      const Eigen::Quaterniond q(Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitY()));
+      const double qw = std::cos(0.5 * x[2]), qy = std::sin(0.5 * x[2]);  // rotation by theta about +y
       RotorVector w = RotorVector::Zero(static_cast<Eigen::Index>(n));
       if (mixer) w = mixer->speeds(u.thrust_N, Eigen::Vector3d(0.0, u.torque_N_m, 0.0));
       size_t c = 0;
-      for (double v : {t, x[0], 0.0, -x[1], x[3], 0.0, -x[4], q.w(), q.x(), q.y(), q.z(), 0.0, x[2], 0.0,
+      // 0.0 - v, not -v: no "-0" in the CSV.
+      for (double v : {t, x[0], 0.0, 0.0 - x[1], x[3], 0.0, 0.0 - x[4], qw, 0.0, qy, 0.0, 0.0, x[2], 0.0,
                        0.0, x[5], 0.0}) {
         row[c++] = v;
       }
