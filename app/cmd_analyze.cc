@@ -1,5 +1,6 @@
 // rotorlab analyze: step-response figures (rise, 63 % time constant, overshoot, 2 % settling, steady-state
-// error) of every reference channel in a trajectory CSV, as a text table (default), CSV or JSON.
+// error) of every reference channel in a trajectory CSV, as a text table (default), CSV or JSON; with -o DIR
+// also DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -13,8 +14,8 @@ namespace rotorlab {
 namespace {
 
 int run_analyze(const std::vector<std::string>& args) {
-  check_flags(args, {"--trajectory", "--json", "--csv"});
-  const std::vector<std::string> extra = positionals(args, {"--trajectory"});
+  check_flags(args, {"--trajectory", "--json", "--csv", "-o"});
+  const std::vector<std::string> extra = positionals(args, {"--trajectory", "-o"});
   if (!extra.empty()) throw InputError("unexpected argument '" + extra.front() + "'");
   const std::string csv = flag_value(args, "--trajectory", "");
   if (csv.empty()) throw InputError("analyze needs --trajectory CSV");
@@ -22,6 +23,9 @@ int run_analyze(const std::vector<std::string>& args) {
 
   const TrajectoryTable table = TrajectoryTable::read_csv(csv);
   const std::vector<StepMetrics> steps = analyze_steps(table);
+  // -o DIR: also the report files and one figure per channel, as `run` writes next to its plots.
+  const std::string dir = flag_value(args, "-o", "");
+  if (!dir.empty()) write_step_report(table, dir);
   std::string out;
   if (has_flag(args, "--json")) {
     out = step_report_json(steps);
@@ -35,7 +39,7 @@ int run_analyze(const std::vector<std::string>& args) {
 }
 
 const bool kRegistered =
-    register_command({"analyze", "analyze --trajectory CSV [--json|--csv]", &run_analyze});
+    register_command({"analyze", "analyze --trajectory CSV [--json|--csv] [-o DIR]", &run_analyze});
 
 }  // namespace
 }  // namespace rotorlab

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "plot/step_figures.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -199,6 +200,7 @@ std::vector<StepMetrics> write_step_report(const TrajectoryTable& table, const s
   write_atomically(base.string() + ".txt", step_report_text(steps, step_channels(table)));
   write_atomically(base.string() + ".csv", step_report_csv(steps));
   write_atomically(base.string() + ".json", step_report_json(steps));
+  write_step_figures(table, steps, dir);
   return steps;
 }
 

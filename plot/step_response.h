@@ -49,7 +49,8 @@ std::string step_report_text(const std::vector<StepMetrics>& steps, const std::v
 std::string step_report_csv(const std::vector<StepMetrics>& steps);
 std::string step_report_json(const std::vector<StepMetrics>& steps);
 
-// Writes dir/step_response.txt, .csv and .json (each via a temporary file and rename); creates dir.
+// Writes dir/step_response.txt, .csv and .json (each via a temporary file and rename) and one figure
+// dir/step_<channel>.png per channel with steps (plot/step_figures.h); creates dir.
 // Returns the steps it found. Throws std::runtime_error if a file cannot be written.
 std::vector<StepMetrics> write_step_report(const TrajectoryTable& table, const std::string& dir);
 

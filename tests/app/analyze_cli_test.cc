@@ -82,6 +82,16 @@ TEST(AnalyzeCli, CsvHasHeaderAndRow) {
   EXPECT_NE(r.output.find("\nz,m,0.5,"), std::string::npos) << r.output;
 }
 
+TEST(AnalyzeCli, OutputFolderGetsReportFilesAndFigure) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli" / "report";
+  fs::remove_all(dir);
+  const CliRun r = run_cli("analyze --trajectory " + step_csv() + " -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"step_response.txt", "step_response.csv", "step_response.json", "step_z.png"}) {
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+}
+
 TEST(AnalyzeCli, BadInputExitsTwo) {
   EXPECT_EQ(run_cli("analyze").exit_code, 2);
   EXPECT_EQ(run_cli("analyze --trajectory /nonexistent/t.csv").exit_code, 2);

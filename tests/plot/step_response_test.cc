@@ -181,6 +181,7 @@ TEST(StepResponse, ReportsInTextCsvJsonWithMissingValuesMarked) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("step_response") + ext))) << ext;
     EXPECT_FALSE(std::filesystem::exists(dir / (std::string("step_response") + ext + ".tmp"))) << ext;
   }
+  EXPECT_TRUE(std::filesystem::exists(dir / "step_x.png"));
 }
 
 TEST(StepResponse, TableWithoutTimeIsAnInputError) {

@@ -1,0 +1,91 @@
+#include "plot/step_figures.h"
+
+#include <plplot.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "plot/plplot_stream.h"
+#include "plot/scope_axes.h"
+
+namespace rotorlab {
+namespace {
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+// Band, 63 % point and settling point of one step, in display units (scale: 1 or deg/rad).
+void annotate(const StepMetrics& m, double scale, double char_scale, double label_offset) {
+  const double a = (m.reference - m.start_value) * scale, r = m.reference * scale, y0 = m.start_value * scale;
+  const double band = 0.02 * std::fabs(a);
+  plcol0(kColorInk);
+  plwidth(1.0);
+  pllsty(3);
+  for (double edge : {r - band, r + band}) {
+    PLFLT xs[2] = {m.t_step_s, m.t_end_s}, ys[2] = {edge, edge};
+    plline(2, xs, ys);
+  }
+  pllsty(1);
+  plschr(0.0, char_scale);
+  const double above = a > 0 ? 1.0 : -1.0;  // labels on the side the response comes from
+  if (m.time_constant_s) {
+    const PLFLT x = m.t_step_s + *m.time_constant_s, y = y0 + (1.0 - std::exp(-1.0)) * a;
+    plcol0(kColorLimit);
+    plstring(1, &x, &y, "●");
+    plptex(x + 0.01 * (m.t_end_s - m.t_step_s), y, 1.0, 0.0, 0.0, (" τ63 " + format("%.3f s", *m.time_constant_s)).c_str());
+  }
+  if (m.settling_time_s) {
+    const PLFLT x = m.t_step_s + *m.settling_time_s, y = r - above * band;
+    plcol0(kColorInk);
+    plstring(1, &x, &y, "▲");
+    plptex(x, y - above * label_offset, 1.0, 0.0, 0.5, ("settled " + format("%.2f s", *m.settling_time_s)).c_str());
+  }
+  plschr(0.0, 1.0);
+}
+
+}  // namespace
+
+std::vector<std::string> write_step_figures(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
+                                            const std::string& dir, int width_px, int height_px) {
+  std::vector<std::string> written;
+  for (const std::string& channel : step_channels(table)) {
+    std::vector<const StepMetrics*> mine;
+    for (const StepMetrics& m : steps) {
+      if (m.channel == channel) mine.push_back(&m);
+    }
+    if (mine.empty()) continue;
+    const bool angle = mine.front()->unit == "rad";
+    const double scale = angle ? 180.0 / M_PI : 1.0;
+    ScopeData d;
+    d.name = "step_" + channel;
+    d.title = "Step response: " + channel;
+    d.y_label = channel + (angle ? " [deg]" : " [m]");
+    d.dashed_label = "reference;  dotted: ±2 % band;  ● 63.2 %;  ▲ settled";
+    d.t_s = table.column("t");
+    for (const auto& [column, kind] : {std::pair{channel, LineKind::kSolid}, {channel + "_ref", LineKind::kDashed}}) {
+      Series s{kind == LineKind::kSolid ? channel : "", table.column(column), 0, kind};
+      for (double& v : s.y) v *= scale;
+      d.series.push_back(std::move(s));
+    }
+    std::filesystem::create_directories(dir);
+    const std::string path = (std::filesystem::path(dir) / (d.name + ".png")).string();
+    PlplotStream stream("pngcairo", path, width_px, height_px, figure_style(height_px));
+    const PixelRect area = draw_scope(stream, d, {0, 0, width_px, height_px}, d.t_s.front(), d.t_s.back(), true);
+    // Back to the plot's coordinates (the legend moved the viewport).
+    const double W = width_px, H = height_px;
+    plvpor(area.x / W, (area.x + area.width) / W, 1.0 - (area.y + area.height) / H, 1.0 - area.y / H);
+    double y_min = 0, y_max = 0;
+    scope_y_range(d, &y_min, &y_max);
+    plwind(d.t_s.front(), d.t_s.back(), y_min, y_max);
+    for (const StepMetrics* m : mine) annotate(*m, scale, 0.8, 0.06 * (y_max - y_min));
+    stream.finish();
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace rotorlab
