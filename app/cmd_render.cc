@@ -121,7 +121,27 @@ std::string required_out_dir(const std::vector<std::string>& args, const std::st
   return dir;
 }
 
+constexpr const char* kRenderUsage =
+    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--quiet] "
+    "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
+constexpr const char* kRunUsage =
+    "run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--quiet] [render options as for render]";
+
+// --help: the usage line, the outputs and every render option.
+bool printed_help(const std::vector<std::string>& args, const char* usage, const char* first_output) {
+  if (!has_flag(args, "--help") && !has_flag(args, "-h")) return false;
+  std::printf("usage: rotorlab %s\n"
+              "writes %sDIR/video.mp4 (H.264), with --frames also DIR/frames/NNNNN.png, with --still T only "
+              "DIR/still_T.TTTs.png\n"
+              "  --frames               also write every frame as a PNG\n"
+              "  --still T              write one PNG of trajectory time T seconds instead of the video\n"
+              "  --quiet                no progress bar (it is shown only when stderr is a terminal)\n%s",
+              usage, first_output, render_overrides_help().c_str());
+  return true;
+}
+
 int run_render(const std::vector<std::string>& args) {
+  if (printed_help(args, kRenderUsage, "")) return 0;
   const std::vector<std::string> valued = with_render_flags({"-o", "--scene", "--trajectory", "--still"});
   check_all_flags(args, valued);
   const auto extra = positionals(args, valued);
@@ -146,6 +166,7 @@ int run_render(const std::vector<std::string>& args) {
 }
 
 int run_run(const std::vector<std::string>& args) {
+  if (printed_help(args, kRunUsage, "DIR/trajectory.csv (simulated), then ")) return 0;
   const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--still"});
   check_all_flags(args, valued);
   const auto scenes = positionals(args, valued);
@@ -182,13 +203,8 @@ int run_run(const std::vector<std::string>& args) {
   return code == 0 && sim.diverged ? kExitDiverged : code;
 }
 
-const bool kRenderRegistered = register_command(
-    {"render", "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--quiet] "
-               "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]",
-     &run_render});
-const bool kRunRegistered = register_command(
-    {"run", "run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--quiet] [render options as for render]",
-     &run_run});
+const bool kRenderRegistered = register_command({"render", kRenderUsage, &run_render});
+const bool kRunRegistered = register_command({"run", kRunUsage, &run_run});
 
 }  // namespace
 }  // namespace rotorlab
