@@ -4,4 +4,5 @@ file(GLOB ROTORLAB_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(rotorlab_plot STATIC ${ROTORLAB_PLOT_SOURCES})
 target_include_directories(rotorlab_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorlab_plot PRIVATE ${ROTORLAB_WARNINGS})
-target_link_libraries(rotorlab_plot PUBLIC rotorlab_render rotorlab_sim PRIVATE PkgConfig::PLPLOT)
+# PLplot is public: the stream tests (and any caller drawing into a PlplotStream) call it directly.
+target_link_libraries(rotorlab_plot PUBLIC rotorlab_render rotorlab_sim PkgConfig::PLPLOT)
