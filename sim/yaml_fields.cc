@@ -36,7 +36,9 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
   std::string best;
   size_t best_distance = static_cast<size_t>(-1);
   for (const auto& c : candidates) {
-    const size_t d = edit_distance(word, c);
+    // A key that starts with what was typed ("fov" for "fov_deg") is the likeliest intent.
+    const bool prefix = !word.empty() && c.compare(0, word.size(), word) == 0;
+    const size_t d = prefix ? 0 : edit_distance(word, c) + 1;
     if (d < best_distance) {
       best_distance = d;
       best = c;
