@@ -1,6 +1,7 @@
 // Frames per second of FrameRenderer (3D view only, no encoding) for the demo flight:
 // 1280x720 with/without MSAA and shadows, on each GL backend. Optional: --png DIR writes a few frames.
-//   build/bench/bench_render_frames [--frames N] [--png DIR] [--only osmesa|egl]
+//   build/bench/bench_render_frames_bench [--frames N] [--png DIR] [--only osmesa|egl] [--size WxH]
+//                                         [--trajectory CSV]   (quad_x airframe, auto camera)
 #include <time.h>
 
 #include <chrono>
@@ -25,12 +26,15 @@ double cpu_seconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+std::string g_trajectory_csv;  // --trajectory: a real flight instead of the demo one
+
 double run(GlBackendKind backend, int msaa, bool shadows, int frames, const std::string& png_dir, int w, int h) {
   RenderSettings settings;
   settings.backend = backend;
   settings.msaa_samples = msaa;
   settings.shadows = shadows;
-  const TrajectorySampler trajectory(demo_flight_table({}), "demo");
+  const TrajectorySampler trajectory(
+      g_trajectory_csv.empty() ? demo_flight_table({}) : TrajectoryTable::read_csv(g_trajectory_csv), "flight");
   const Airframe airframe = demo_airframe("quad_x");
   CameraSettings cam;
   const CameraRig rig(cam, trajectory);
@@ -63,6 +67,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--png")) png_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--trajectory")) g_trajectory_csv = argv[i + 1];
     if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
   }
   const char* threads = std::getenv("LP_NUM_THREADS");

@@ -147,7 +147,7 @@ struct FrameRenderer::Impl {
     return ortho(r, 0.0f, 4.0f * r) * look_at(c + kTowardsSun * (2.0f * r), c, Eigen::Vector3f::UnitX());
   }
 
-  void shadow_pass(const Eigen::Matrix4f& light, size_t opaque_end) {
+  void shadow_pass(const Eigen::Matrix4f& light, size_t casters_end) {
     shadow_map->bind_for_drawing();
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -155,7 +155,7 @@ struct FrameRenderer::Impl {
     glFrontFace(GL_CCW);
     depth_program->use();
     depth_program->set("u_light_view_proj", light);
-    meshes->draw(0, opaque_end);
+    meshes->draw(0, casters_end);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
@@ -182,12 +182,11 @@ struct FrameRenderer::Impl {
   // the shadow lookup, and the rest without it (pushed back in depth so it loses against the patch).
   // Nothing drawn later can be hidden by the ground, so the rest skips depth writes: with 4x MSAA on a CPU
   // that saves a quarter of the frame's memory traffic.
-  void ground_pass(const Eigen::Matrix4f& light, size_t opaque_end) {
-    const size_t ground = opaque_end;
+  void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
     if (shadow_map) {
       ground_program->use();
       const Instance whole = all_batches[ground].instances[0];
-      meshes->set_instance(ground, 0, shadow_patch(caster_box(all_batches, opaque_end, *meshes, light), light,
+      meshes->set_instance(ground, 0, shadow_patch(caster_box(all_batches, ground, *meshes, light), light,
                                                   whole.color_rgba));
       meshes->draw(ground, ground + 1);
       meshes->set_instance(ground, 0, whole);
@@ -238,7 +237,9 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& air
       std::string(settings.shadows ? shaders::kShadowsOn : shaders::kShadowsOff) + shaders::kLighting;
   const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
   m.mesh_program.emplace(shaders::kMeshVertex, lighting + shaders::kMeshFragment, "mesh");
-  m.ground_program.emplace(shaders::kMeshVertex, lighting + shaders::kGroundFragment, "ground");
+  m.ground_program.emplace(shaders::kMeshVertex,
+                           std::string(shaders::kSoftShadowsOn) + shaders::kLighting + shaders::kGroundFragment,
+                           "ground");
   m.plain_ground_program.emplace(shaders::kMeshVertex, plain_lighting + shaders::kGroundFragment, "ground");
   m.sky_program.emplace(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
   m.depth_program.emplace(shaders::kDepthVertex, shaders::kDepthFragment, "depth");
@@ -276,17 +277,20 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
 
   // One instance upload per frame: opaque batches, then the ground, then the translucent discs.
   m.scene->batches_at(t_s, camera.eye_m, m.frame);
+  // Order: opaque, translucent discs, ground. Everything before the ground casts shadows: a spinning
+  // propeller's disc shadow is what makes the airframe's shadow readable from the back of the room.
   m.all_batches = m.frame.opaque;
   const size_t opaque_end = m.all_batches.size();
-  m.all_batches.push_back(m.frame.ground);
   m.all_batches.insert(m.all_batches.end(), m.frame.blended.begin(), m.frame.blended.end());
+  const size_t ground = m.all_batches.size();
+  m.all_batches.push_back(m.frame.ground);
   m.meshes->set_batches(m.all_batches);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
-  if (m.shadow_map) m.shadow_pass(light, opaque_end);
+  if (m.shadow_map) m.shadow_pass(light, ground);
 
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
@@ -304,13 +308,13 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   m.mesh_program->use();
   m.mesh_program->set("u_disc", 0);
   m.meshes->draw(0, opaque_end);
-  m.ground_pass(light, opaque_end);
+  m.ground_pass(light, ground);
   // Translucent discs last, over everything opaque, without writing depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   m.mesh_program->use();
   m.mesh_program->set("u_disc", 1);
-  m.meshes->draw(opaque_end + 1, m.all_batches.size());
+  m.meshes->draw(opaque_end, ground);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   m.targets->read(out);

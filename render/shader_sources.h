@@ -31,8 +31,12 @@ void main() {
 // Shared lighting: sun with PCF shadow, sky/ground hemisphere ambient, a little specular, distance fog.
 // Prefixed by kShadowsOn or kShadowsOff: a CPU rasteriser runs both sides of a branch, so the shadow
 // lookup is compiled in or out rather than switched by a uniform.
-inline constexpr const char* kShadowsOn = "#version 330 core\n#define ROTORLAB_SHADOWS 1\n";
-inline constexpr const char* kShadowsOff = "#version 330 core\n#define ROTORLAB_SHADOWS 0\n";
+inline constexpr const char* kShadowsOn =
+    "#version 330 core\n#define ROTORLAB_SHADOWS 1\n#define ROTORLAB_SOFT_SHADOWS 0\n";
+inline constexpr const char* kSoftShadowsOn =
+    "#version 330 core\n#define ROTORLAB_SHADOWS 1\n#define ROTORLAB_SOFT_SHADOWS 1\n";
+inline constexpr const char* kShadowsOff =
+    "#version 330 core\n#define ROTORLAB_SHADOWS 0\n#define ROTORLAB_SOFT_SHADOWS 0\n";
 inline constexpr const char* kLighting = R"(
 uniform sampler2DShadow u_shadow_map;
 uniform vec3 u_light_dir;
@@ -54,12 +58,16 @@ float sun_visibility() {
   if (p.z >= 1.0) return 1.0;
   vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
   float z = p.z - u_shadow_bias;
-  // Four rotated-grid taps of hardware 2x2 PCF: soft edges about three texels wide.
+#if ROTORLAB_SOFT_SHADOWS
+  // Four rotated-grid taps of hardware 2x2 PCF: soft edges about three texels wide (on the ground).
   float s = texture(u_shadow_map, vec3(p.xy + vec2(-0.9, -0.4) * texel, z));
   s += texture(u_shadow_map, vec3(p.xy + vec2(0.4, -0.9) * texel, z));
   s += texture(u_shadow_map, vec3(p.xy + vec2(0.9, 0.4) * texel, z));
   s += texture(u_shadow_map, vec3(p.xy + vec2(-0.4, 0.9) * texel, z));
   return s * 0.25;
+#else
+  return texture(u_shadow_map, vec3(p.xy, z));  // one hardware 2x2 PCF tap (self-shadowing of meshes)
+#endif
 #endif
 }
 vec3 shade(vec3 srgb, vec3 n, float specular) {
