@@ -6,6 +6,7 @@
 
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
+#include "plot/step_response.h"
 
 namespace rotorlab {
 namespace {
@@ -92,6 +93,18 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
     const std::string sheet = (std::filesystem::path(out_dir) / ("overview" + out.extension)).string();
     write_sheet(drawn, options, out, sheet);
     report.files.push_back(sheet);
+  }
+  return report;
+}
+
+PlotReport write_run_plots(const Scene& scene, const TrajectoryTable& table, const std::string& run_dir) {
+  const std::string dir = (std::filesystem::path(run_dir) / "plots").string();
+  PlotReport report = write_state_plots(table, plot_options_for(scene), dir);
+  if (step_channels(table).empty()) return report;
+  write_step_report(table, dir);
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("step_", 0) == 0) report.files.push_back(entry.path().string());
   }
   return report;
 }

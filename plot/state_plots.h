@@ -40,4 +40,9 @@ struct PlotReport {
 // once complete. Throws std::invalid_argument for a bad vector_format, std::runtime_error on write errors.
 PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& options, const std::string& out_dir);
 
+// What `rotorlab run` writes after simulating `scene`: run_dir/plots/ with the state figures (title and
+// rotor limits from the scene) and the step report (step_response.txt/.csv/.json, step_<channel>.png).
+// The report's files list includes the step files.
+PlotReport write_run_plots(const Scene& scene, const TrajectoryTable& table, const std::string& run_dir);
+
 }  // namespace rotorlab

@@ -1,8 +1,12 @@
 // Lab exercises B and C: the shipped planar scenes, simulated here, meet the closed-loop time
 // constants the exercises ask for (0.2 s pitch attitude, 1.5 s x position) within 15 %, measured by
-// the step-response analysis as the time to 63.2 % of each step.
+// the step-response analysis as the time to 63.2 % of each step; and what `run` writes for scene B.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
+#include "plot/state_plots.h"
 #include "plot/step_response.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
@@ -38,6 +42,18 @@ TEST(PlanarExercises, CPositionTimeConstantIsOneAndAHalfSeconds) {
     ASSERT_TRUE(m.time_constant_s) << "step at " << m.t_step_s;
     EXPECT_NEAR(*m.time_constant_s, 1.5, 0.15 * 1.5) << "step at " << m.t_step_s;
   }
+}
+
+TEST(PlanarExercises, RunPlotsHoldFiguresAndTheStepReport) {
+  const Scene scene = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/planar_b_pitch.yaml");
+  const SimulationResult result = simulate(scene);
+  const std::filesystem::path dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_out" / "run_plots_b";
+  std::filesystem::remove_all(dir);
+  const PlotReport report = write_run_plots(scene, result.trajectory, dir.string());
+  for (const char* name : {"overview.png", "planar.png", "attitude.svg", "step_response.txt", "step_theta.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "plots" / name)) << name;
+  }
+  EXPECT_NE(std::find(report.groups.begin(), report.groups.end(), "planar"), report.groups.end());
 }
 
 }  // namespace
