@@ -176,6 +176,15 @@ struct FrameRenderer::Impl {
       p->set("u_fog_m", fog);
       p->set("u_shadow_bias", bias);
     }
+    // The ground's lighting in linear light (as shade() in the mesh shader, with the normal +z).
+    const Eigen::Vector3f ambient(0.36f, 0.40f, 0.48f);
+    const Eigen::Vector3f sun = Eigen::Vector3f(1.0f, 0.96f, 0.90f) * (0.85f * kTowardsSun.z());
+    for (ShaderProgram* p : {&*ground_program, &*plain_ground_program}) {
+      p->use();
+      p->set("u_ground_ambient", ambient);
+      p->set("u_ground_sun", sun);
+      p->set("u_ground_lit", Eigen::Vector3f((ambient + sun).cwiseSqrt()));
+    }
   }
 
   // The ground, in two parts: the patch where shadows can fall (under the casters, seen from the sun) with

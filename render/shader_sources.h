@@ -105,25 +105,34 @@ void main() {
 
 // Ground plane z = 0: metric grid (1 m lines, stronger every 5 m), anti-aliased from screen derivatives.
 inline constexpr const char* kGroundFragment = R"(
-float grid(vec2 p, vec2 footprint, float spacing, float half_width) {
-  vec2 d = abs(fract(p / spacing - 0.5) - 0.5) * spacing;     // metres to the nearest line
-  vec2 hw = max(vec2(half_width), 0.5 * footprint);           // at least a pixel wide...
-  vec2 cover = clamp((hw - d) / footprint + 0.5, 0.0, 1.0) * (half_width / hw);  // ...but fainter then
-  cover *= 1.0 - smoothstep(0.15, 0.45, footprint / spacing);  // fade out before it turns to moire
+uniform vec3 u_ground_ambient;  // linear light: sky ambient
+uniform vec3 u_ground_sun;      // linear light: sun on the flat ground
+uniform vec3 u_ground_lit;      // sqrt(ambient + sun)
+// Coverage of grid lines `spacing` apart and 2 half_width wide, for a pixel of `footprint` metres (1/that in
+// inv_footprint): at least a pixel wide but then fainter, and faded out before it turns to moire.
+float grid(vec2 p, vec2 footprint, vec2 inv_footprint, float spacing, float half_width) {
+  vec2 d = abs(fract(p * (1.0 / spacing) - 0.5) - 0.5) * spacing;  // metres to the nearest line
+  vec2 hw = max(vec2(half_width), 0.5 * footprint);
+  vec2 cover = clamp((hw - d) * inv_footprint + 0.5, 0.0, 1.0) * min(vec2(1.0), 2.0 * half_width * inv_footprint);
+  cover *= clamp(1.5 - footprint * (3.3 / spacing), 0.0, 1.0);
   return max(cover.x, cover.y);
 }
 void main() {
   vec2 p = v_world.xy;
   vec2 footprint = fwidth(p);
+  vec2 inv_footprint = 1.0 / footprint;
   vec3 color = v_color.rgb;
-  color = mix(color, vec3(0.50, 0.52, 0.55), 0.75 * grid(p, footprint, 1.0, 0.010));
-  color = mix(color, vec3(0.30, 0.32, 0.36), 0.90 * grid(p, footprint, 5.0, 0.022));
-  // Flat ground: the sun term is a constant, no specular (the full shade() is the costliest part on a CPU).
-  // The renderer draws the ground twice: with shadows only in the patch under the casters, without elsewhere.
-  float sun = sun_visibility();
-  vec3 lin = color * color * (vec3(0.36, 0.40, 0.48) + vec3(1.0, 0.96, 0.90) * (0.85 * u_light_dir.z * sun));
-  float fog = smoothstep(u_fog_m.x, u_fog_m.y, distance(u_eye, v_world));
-  frag_color = vec4(mix(sqrt(lin), u_horizon, fog), 1.0);
+  color = mix(color, vec3(0.50, 0.52, 0.55), 0.75 * grid(p, footprint, inv_footprint, 1.0, 0.010));
+  color = mix(color, vec3(0.30, 0.32, 0.36), 0.90 * grid(p, footprint, inv_footprint, 5.0, 0.022));
+  // A flat rough surface: sqrt(c^2 (ambient + sun)) = c sqrt(ambient + sun), so outside the shadow patch
+  // the lit ground is the base colour times a constant factor (computed once, on the CPU).
+#if ROTORLAB_SHADOWS
+  color *= sqrt(u_ground_ambient + u_ground_sun * sun_visibility());
+#else
+  color *= u_ground_lit;
+#endif
+  float fog = smoothstep(u_fog_m.x, u_fog_m.y, 1.0 / gl_FragCoord.w);  // view depth: free, unlike distance()
+  frag_color = vec4(mix(color, u_horizon, fog), 1.0);
 }
 )";
 
