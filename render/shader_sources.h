@@ -60,13 +60,14 @@ float sun_visibility() {
   float z = p.z - u_shadow_bias;
 #if ROTORLAB_SOFT_SHADOWS
   // Four rotated-grid taps of hardware 2x2 PCF: soft edges about three texels wide (on the ground).
-  float s = texture(u_shadow_map, vec3(p.xy + vec2(-0.9, -0.4) * texel, z));
-  s += texture(u_shadow_map, vec3(p.xy + vec2(0.4, -0.9) * texel, z));
-  s += texture(u_shadow_map, vec3(p.xy + vec2(0.9, 0.4) * texel, z));
-  s += texture(u_shadow_map, vec3(p.xy + vec2(-0.4, 0.9) * texel, z));
+  // textureLod: the map has one level, and skipping the derivative (LOD) work is faster on llvmpipe.
+  float s = textureLod(u_shadow_map, vec3(p.xy + vec2(-0.9, -0.4) * texel, z), 0.0);
+  s += textureLod(u_shadow_map, vec3(p.xy + vec2(0.4, -0.9) * texel, z), 0.0);
+  s += textureLod(u_shadow_map, vec3(p.xy + vec2(0.9, 0.4) * texel, z), 0.0);
+  s += textureLod(u_shadow_map, vec3(p.xy + vec2(-0.4, 0.9) * texel, z), 0.0);
   return s * 0.25;
 #else
-  return texture(u_shadow_map, vec3(p.xy, z));  // one hardware 2x2 PCF tap (self-shadowing of meshes)
+  return textureLod(u_shadow_map, vec3(p.xy, z), 0.0);  // one hardware 2x2 PCF tap (self-shadowing of meshes)
 #endif
 #endif
 }
