@@ -130,6 +130,56 @@ TEST(FrameRenderer, OsmesaAndEglDrawTheSameImage) {
   EXPECT_TRUE(result.matches) << result.summary();
 }
 
+TEST(FrameRenderer, TwoBladePropellersLookTheSameAfterHalfATurnAndDifferentAfterAQuarter) {
+  // 2 rad/s: 0.07 rad per frame at 30 fps, so blades are drawn. Half a turn takes pi/2 s.
+  const Eigen::Vector3d hover(2, 2, 1);
+  const TrajectorySampler traj(hover_table(hover, {0, 0, 0}, 4, 2.0, 4.0), "hover");
+  RenderSettings s = small_settings();
+  s.trail = false;
+  FrameRenderer r(s, demo_airframe("quad_x"), traj);
+  const CameraPose c = looking_down_at(hover, 1.2);
+  Image a, half_turn, quarter_turn;
+  r.render(0.5, c, kW, kH, a);
+  r.render(0.5 + M_PI / 2, c, kW, kH, half_turn);
+  r.render(0.5 + M_PI / 4, c, kW, kH, quarter_turn);
+  EXPECT_TRUE(compare_images(half_turn, a, {4, 0.0005}).matches) << compare_images(half_turn, a).summary();
+  EXPECT_FALSE(compare_images(quarter_turn, a).matches) << "blades must have moved";
+}
+
+TEST(FrameRenderer, MultisamplingGivesEdgePixelsIntermediateTones) {
+  // A black box rotated 30 degrees, seen from above: with 4 samples its edge pixels blend with the ground.
+  const TrajectorySampler traj(hover_table({-20, -20, 1}, {0, 0, 0}, 4, 600.0), "far away");
+  RenderSettings s = small_settings();
+  s.trail = false;
+  s.shadows = false;
+  WorldObject box;
+  box.position_m = {7.5, 7.5, 0.25};
+  box.size_m = {2.0, 2.0, 0.5};
+  box.roll_pitch_yaw_rad = {0, 0, 0.5};
+  box.color_rgb = {0.02, 0.02, 0.02};
+  s.world = {box};
+  const CameraPose c = looking_down_at({7.5, 7.5, 0.5}, 5.5);
+  auto render = [&](int samples) {
+    s.msaa_samples = samples;
+    Image im;
+    FrameRenderer(s, demo_airframe("quad_x"), traj).render(0.0, c, 320, 240, im);
+    return im;
+  };
+  const Image one = render(1), four = render(4);
+  int blended = 0, hard_in_one = 0;
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      const double l1 = luminance(one, x, y), l4 = luminance(four, x, y);
+      if (std::abs(l1 - l4) < 30) continue;  // same in both: not a geometric edge
+      ++hard_in_one;
+      if (l4 > 40 && l4 < 160) ++blended;
+    }
+  }
+  // The box outline is about 4 x 2 m at 240 px per 4 m: some 480 edge pixels.
+  EXPECT_GT(blended, 150);
+  EXPECT_GT(blended, hard_in_one / 2);
+}
+
 TEST(FrameRenderer, MissingPartMeshIsAnInputErrorNamingTheFile) {
   const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
   RenderSettings s = small_settings();
