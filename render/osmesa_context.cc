@@ -22,8 +22,8 @@ class OsmesaContext final : public GlContext {
                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (context_ == nullptr) {
-      throw std::runtime_error("OSMesaCreateContextAttribs(core profile 3.3) failed (is libOSMesa Mesa >= 17 "
-                               "with the gallium llvmpipe driver?)");
+      throw std::runtime_error("OSMesaCreateContextAttribs gave no OpenGL 3.3 core context (needs Mesa's "
+                               "gallium OSMesa with llvmpipe; check MESA_GL_VERSION_OVERRIDE and GALLIUM_DRIVER)");
     }
     make_current();
   }
