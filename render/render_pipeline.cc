@@ -25,7 +25,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // ---- Ctrl-C: a flag set by the handler, checked by both threads once per frame.
-volatile std::sig_atomic_t g_interrupted = 0;
+// A lock-free atomic: safe to set from a signal handler and to read from every thread (a volatile
+// sig_atomic_t is only the former).
+std::atomic<int> g_interrupted{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal flag must be lock-free");
 
 extern "C" void on_interrupt_signal(int) { g_interrupted = 1; }
 
@@ -55,36 +58,48 @@ struct FrameSlot {
   Image view;   // the 3D view when an overlay gives it less than the whole frame
   int64_t index = 0;
   double t_s = 0.0;
+  int pending = 0;  // consumers still using the frame (guarded by the pool's mutex)
 };
+
+// The threads that take each rendered frame: the video encoder and the PNG writer (with --frames), so
+// PNG compression and H.264 encoding overlap too. A slot returns to the free list when all are done.
+enum Consumer { kVideoConsumer = 0, kPngConsumer = 1, kConsumers = 2 };
 
 class FramePool {
  public:
-  explicit FramePool(int n) : slots_(static_cast<size_t>(n)) {
+  FramePool(int n, std::vector<Consumer> consumers) : slots_(static_cast<size_t>(n)), consumers_(std::move(consumers)) {
     for (auto& s : slots_) free_.push_back(&s);
   }
-  // Blocks until a slot is available; nullptr once cancelled (or, for take_ready, finished and drained).
-  FrameSlot* take_free() { return take(free_); }
-  FrameSlot* take_ready() { return take(ready_); }
-  void put_ready(FrameSlot* s) { put(ready_, s); }
-  void put_free(FrameSlot* s) { put(free_, s); }
+  // Block until a slot is available; nullptr once cancelled (or, for take_ready, finished and drained).
+  FrameSlot* take_free() { return take(free_, false); }
+  FrameSlot* take_ready(Consumer c) { return take(ready_[c], true); }
+  void put_ready(FrameSlot* s) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      s->pending = static_cast<int>(consumers_.size());
+      for (Consumer c : consumers_) ready_[c].push_back(s);
+    }
+    changed_.notify_all();
+  }
+  void put_free(FrameSlot* s) {  // one consumer is done with the slot
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (--s->pending > 0) return;
+      free_.push_back(s);
+    }
+    changed_.notify_all();
+  }
   void finish() { set_flag(finished_); }   // no more frames will be rendered
-  void cancel() { set_flag(cancelled_); }  // stop now, on both sides
+  void cancel() { set_flag(cancelled_); }  // stop now, on every side
 
  private:
-  FrameSlot* take(std::deque<FrameSlot*>& queue) {
+  FrameSlot* take(std::deque<FrameSlot*>& queue, bool drains) {
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [&] { return cancelled_ || !queue.empty() || (finished_ && &queue == &ready_); });
+    changed_.wait(lock, [&] { return cancelled_ || !queue.empty() || (finished_ && drains); });
     if (cancelled_ || queue.empty()) return nullptr;
     FrameSlot* s = queue.front();
     queue.pop_front();
     return s;
-  }
-  void put(std::deque<FrameSlot*>& queue, FrameSlot* s) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      queue.push_back(s);
-    }
-    changed_.notify_all();
   }
   void set_flag(bool& flag) {
     {
@@ -94,7 +109,8 @@ class FramePool {
     changed_.notify_all();
   }
   std::vector<FrameSlot> slots_;
-  std::deque<FrameSlot*> free_, ready_;
+  std::vector<Consumer> consumers_;
+  std::deque<FrameSlot*> free_, ready_[kConsumers];
   std::mutex mutex_;
   std::condition_variable changed_;
   bool finished_ = false, cancelled_ = false;
@@ -149,9 +165,13 @@ void make_dir(const std::string& dir) {
   if (error) throw InputError("-o " + dir + ": cannot create the folder: " + error.message());
 }
 
-std::string frame_file(const fs::path& dir, int64_t index) {
+// 00000.png, 00001.png, ...: five digits, more when a render has more than 100000 frames, so the
+// names always sort in frame order.
+std::string frame_file(const fs::path& dir, int64_t index, int64_t count) {
+  int digits = 5;
+  for (int64_t n = 100000; n < count; n *= 10) ++digits;
   char name[32];
-  std::snprintf(name, sizeof(name), "%05lld.png", static_cast<long long>(index));
+  std::snprintf(name, sizeof(name), "%0*lld.png", digits, static_cast<long long>(index));
   return (dir / name).string();
 }
 
@@ -179,13 +199,22 @@ RenderResult render_still(const RenderJob& job, const ViewSourceFactory& make_vi
 struct Run {
   const RenderJob& job;
   FrameTimes times;
-  FramePool pool{kFrameBuffers};
+  std::vector<Consumer> consumers;
+  FramePool pool;
   std::unique_ptr<VideoEncoder> encoder;
   fs::path frames_tmp, frames_final;
   std::string backend;
-  std::exception_ptr render_error, encode_error;
-  std::atomic<int64_t> encoded{0};
-  explicit Run(const RenderJob& j) : job(j), times(frame_times(j.settings, *j.trajectory)) {}
+  std::exception_ptr render_error, consumer_error[kConsumers];
+  int64_t done[kConsumers] = {0, 0};  // each written by its own thread only, read after join
+  explicit Run(const RenderJob& j)
+      : job(j), times(frame_times(j.settings, *j.trajectory)), consumers(consumers_of(j)),
+        pool(kFrameBuffers, consumers) {}
+  static std::vector<Consumer> consumers_of(const RenderJob& j) {
+    std::vector<Consumer> c;
+    if (j.video) c.push_back(kVideoConsumer);
+    if (j.frames) c.push_back(kPngConsumer);
+    return c;
+  }
 };
 
 void render_loop(Run& run, const ViewSourceFactory& make_view) {
@@ -208,21 +237,30 @@ void render_loop(Run& run, const ViewSourceFactory& make_view) {
   }
 }
 
-void encode_loop(Run& run) {
+// One consumer thread. The first consumer (the video when there is one) drives the progress bar.
+void consume_loop(Run& run, Consumer c) {
   try {
-    ProgressBar progress(run.times.count, !run.job.quiet && stderr_is_terminal() ? stderr : nullptr);
-    while (FrameSlot* slot = run.pool.take_ready()) {
+    const bool shows_progress = c == run.consumers.front() && !run.job.quiet && stderr_is_terminal();
+    ProgressBar progress(run.times.count, shows_progress ? stderr : nullptr);
+    while (FrameSlot* slot = run.pool.take_ready(c)) {
       if (g_interrupted) break;
-      if (run.encoder) run.encoder->add_frame(slot->frame);  // RGBA -> YUV420p (swscale) happens here
-      if (run.job.frames) write_png(frame_file(run.frames_tmp, slot->index), slot->frame, 1);
+      if (c == kVideoConsumer) run.encoder->add_frame(slot->frame);  // RGBA -> YUV420p (swscale) happens here
+      if (c == kPngConsumer) write_png(frame_file(run.frames_tmp, slot->index, run.times.count), slot->frame, 1);
       run.pool.put_free(slot);
-      progress.update(++run.encoded);
+      progress.update(++run.done[c]);
     }
-    if (!g_interrupted && run.encoded == run.times.count) progress.finish();
+    if (!g_interrupted && run.done[c] == run.times.count) progress.finish();
   } catch (...) {
-    run.encode_error = std::current_exception();
+    run.consumer_error[c] = std::current_exception();
   }
-  run.pool.cancel();  // wakes the render thread if it still waits for a buffer
+  if (run.done[c] != run.times.count) run.pool.cancel();  // wakes the others if this one stopped early
+}
+
+bool all_done(const Run& run) {
+  for (Consumer c : run.consumers) {
+    if (run.done[c] != run.times.count) return false;
+  }
+  return true;
 }
 
 void replace_dir(const fs::path& from, const fs::path& to) {
@@ -255,12 +293,15 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
   } cleanup{run.frames_tmp};
   const auto start = std::chrono::steady_clock::now();
   std::thread render_thread(render_loop, std::ref(run), std::cref(make_view));
-  std::thread encode_thread(encode_loop, std::ref(run));
+  std::vector<std::thread> consumer_threads;
+  for (Consumer c : run.consumers) consumer_threads.emplace_back(consume_loop, std::ref(run), c);
   render_thread.join();
-  encode_thread.join();
+  for (auto& t : consumer_threads) t.join();
   if (run.render_error) std::rethrow_exception(run.render_error);
-  if (run.encode_error) std::rethrow_exception(run.encode_error);
-  if (g_interrupted || run.encoded != run.times.count) throw RenderInterrupted();
+  for (const auto& e : run.consumer_error) {
+    if (e) std::rethrow_exception(e);
+  }
+  if (g_interrupted || !all_done(run)) throw RenderInterrupted();
 
   RenderResult result;
   if (run.encoder) {
@@ -271,7 +312,7 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
     replace_dir(run.frames_tmp, run.frames_final);
     result.outputs.push_back(run.frames_final.string());
   }
-  result.frames = run.encoded;
+  result.frames = run.times.count;
   result.backend = run.backend;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

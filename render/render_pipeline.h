@@ -1,10 +1,10 @@
 #pragma once
 // render_trajectory: a trajectory to DIR/video.mp4, DIR/frames/NNNNN.png or one still PNG.
 //
-// Two threads joined by a small pool of reusable frame buffers (kFrameBuffers), so memory stays flat
+// Threads joined by a small pool of reusable frame buffers (kFrameBuffers), so memory stays flat
 // however long the video: the render thread creates the GL context (FrameRenderer), places the camera
-// (CameraRig) and draws the overlays; the encode thread converts and encodes (VideoEncoder) and writes
-// the PNG frames. Each waits only when the other is a whole pool behind.
+// (CameraRig) and draws the overlays; the encode thread converts and encodes (VideoEncoder); with
+// --frames a PNG thread writes the frames. Each waits only when another is a whole pool behind.
 //
 // Frame k of the video shows trajectory time t_k = start + k * playback_speed / fps, for
 // k = 0 .. count-1, count = ceil((end - start) * fps / playback_speed): a 10 s flight at 30 fps is
