@@ -245,6 +245,28 @@ TEST(RenderPipeline, FailureMidwayLeavesNothingUnderTheFinalNames) {
   expect_no_outputs(dir);
 }
 
+TEST(RenderPipeline, PngWriterFailureAlsoStopsTheVideo) {
+  // The frames folder vanishes mid-render (a full or unmounted disk): the PNG thread fails, which must
+  // cancel the video too, and neither output appears.
+  const TrajectorySampler flight = line_flight();
+  const fs::path dir = fresh_dir("png_failure");
+  RenderJob job = small_job(flight, dir);
+  job.frames = true;
+  class VanishingDisk : public ViewSource {
+   public:
+    explicit VanishingDisk(fs::path frames) : frames_(std::move(frames)) {}
+    void render(double t_s, const CameraPose&, int w, int h, Image& out) override {
+      if (t_s >= 0.5) fs::remove_all(frames_);
+      out = synthetic_view(t_s, w, h);
+    }
+   private:
+    fs::path frames_;
+  };
+  EXPECT_THROW(render_trajectory(job, [&](const RenderJob&) { return std::make_unique<VanishingDisk>(dir / "frames.tmp"); }),
+               std::runtime_error);
+  expect_no_outputs(dir);
+}
+
 TEST(RenderPipeline, ViewThatCannotStartLeavesNothing) {
   const TrajectorySampler flight = line_flight();
   const fs::path dir = fresh_dir("no_gl");
