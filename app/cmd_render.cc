@@ -195,8 +195,7 @@ int run_run(const std::vector<std::string>& args) {
   const std::string csv = (fs::path(job.out_dir) / "trajectory.csv").string();
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
-  if (sim.diverged) std::fprintf(stderr, "rotorlab run: the simulation diverged: %s; rendering the rows up to then\n",
-                                 sim.message.c_str());
+  if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
   const TrajectorySampler trajectory(sim.trajectory, csv);
   job.trajectory = &trajectory;
   const int code = render_with(job, args, fs::path(scenes[0]).stem().string());

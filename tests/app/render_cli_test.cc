@@ -102,6 +102,15 @@ TEST(RenderCli, RunSimulatesThenRenders) {
   EXPECT_NE(r.output.find("5 frames"), std::string::npos) << r.output;  // 1 s at 5 fps
 }
 
+TEST(RenderCli, RunOfADivergingSceneRendersWhatThereIsAndExitsThree) {
+  const std::string dir = fresh_dir("diverged");
+  const CliRun r = run("run tests/data/scenes/free_fall_diverges.yaml -o " + dir + " --width 64 --height 36 --fps 2 --quiet");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "video.mp4"));
+}
+
 TEST(RenderCli, CtrlCLeavesNoVideo) {
   // A render far longer than the 2 s after which `timeout` sends SIGINT; 130 = interrupted.
   const std::string dir = fresh_dir("sigint");
