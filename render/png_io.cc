@@ -25,7 +25,12 @@ struct PngError {
 
 void on_error(png_structp png, png_const_charp msg) {
   auto* err = static_cast<PngError*>(png_get_error_ptr(png));
-  std::snprintf(err->message, sizeof(err->message), "%s", msg);
+  const int io_errno = errno;  // set by the failed fwrite behind libpng's "Write Error" (e.g. disk full)
+  if (io_errno != 0) {
+    std::snprintf(err->message, sizeof(err->message), "%s: %s", msg, std::strerror(io_errno));
+  } else {
+    std::snprintf(err->message, sizeof(err->message), "%s", msg);
+  }
   png_longjmp(png, 1);
 }
 
@@ -44,6 +49,7 @@ std::string write_stream(FILE* file, const Image& image, int compression_level) 
   }
   png_init_io(png, file);
   png_set_compression_level(png, compression_level);
+  errno = 0;
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   for (int y = 0; y < image.height; ++y) rows[static_cast<size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
