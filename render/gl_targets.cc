@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "render/shader_sources.h"
-
 namespace rotorlab {
 
 void FrameTargets::release() {
@@ -13,9 +11,7 @@ void FrameTargets::release() {
   glDeleteRenderbuffers(1, &color_rb_);
   glDeleteRenderbuffers(1, &depth_rb_);
   glDeleteRenderbuffers(1, &resolve_rb_);
-  glDeleteTextures(1, &color_texture_);
-  glDeleteVertexArrays(1, &empty_vao_);
-  draw_fbo_ = resolve_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = color_texture_ = empty_vao_ = 0;
+  draw_fbo_ = resolve_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = 0;
 }
 
 namespace {
@@ -52,16 +48,8 @@ void FrameTargets::ensure(int width_px, int height_px, int samples) {
   samples_ = samples;
   glGenFramebuffers(1, &draw_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  if (samples > 1) {
-    // A multisample texture, resolved by our own shader pass (cheaper than glBlitFramebuffer on llvmpipe).
-    glGenTextures(1, &color_texture_);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, color_texture_);
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width_px, height_px, GL_TRUE);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, color_texture_, 0);
-  } else {
-    color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, height_px);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
-  }
+  color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, height_px);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
   depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, width_px, height_px);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   check_complete("scene");
@@ -71,10 +59,6 @@ void FrameTargets::ensure(int width_px, int height_px, int samples) {
     resolve_rb_ = renderbuffer(GL_RGBA8, 1, width_px, height_px);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     check_complete("resolve");
-    glGenVertexArrays(1, &empty_vao_);
-    if (!resolve_program_) {
-      resolve_program_ = std::make_unique<ShaderProgram>(shaders::kSkyVertex, shaders::kResolveFragment, "resolve");
-    }
   }
 }
 
@@ -85,19 +69,10 @@ void FrameTargets::bind_for_drawing() const {
 
 void FrameTargets::read(Image& out) const {
   if (samples_ > 1) {
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    glViewport(0, 0, width_, height_);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
-    resolve_program_->use();
-    resolve_program_->set("u_color", 1);
-    resolve_program_->set("u_samples", samples_);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, color_texture_);
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glActiveTexture(GL_TEXTURE0);
+    // Measured on llvmpipe: the blit resolve is faster than a shader pass averaging texelFetch samples.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);

@@ -3,10 +3,7 @@
 // single-sample one it is resolved to before read-back, and the shadow map (a depth texture).
 #include <glad/gl.h>
 
-#include <memory>
-
 #include "render/image.h"
-#include "render/shader.h"
 
 namespace rotorlab {
 
@@ -27,8 +24,7 @@ class FrameTargets {
  private:
   void release();
   int width_ = 0, height_ = 0, samples_ = -1;
-  GLuint draw_fbo_ = 0, color_rb_ = 0, color_texture_ = 0, depth_rb_ = 0, empty_vao_ = 0;
-  std::unique_ptr<ShaderProgram> resolve_program_;
+  GLuint draw_fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
   GLuint resolve_fbo_ = 0, resolve_rb_ = 0;
 };
 

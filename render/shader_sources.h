@@ -161,19 +161,6 @@ void main() {
 }
 )";
 
-// MSAA resolve: the average of the samples of each pixel (a full-screen triangle).
-inline constexpr const char* kResolveFragment = R"(#version 330 core
-uniform sampler2DMS u_color;
-uniform int u_samples;
-out vec4 frag_color;
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 sum = vec4(0.0);
-  for (int i = 0; i < u_samples; ++i) sum += texelFetch(u_color, p, i);
-  frag_color = sum / float(u_samples);
-}
-)";
-
 inline constexpr const char* kDepthVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 2) in mat4 i_model;
