@@ -20,6 +20,7 @@ namespace {
 const Eigen::Vector3f kTowardsSun = Eigen::Vector3f(-0.53f, -0.23f, 1.0f).normalized();
 const Eigen::Vector3f kHorizon{0.86f, 0.90f, 0.95f};
 const Eigen::Vector3f kZenith{0.34f, 0.54f, 0.84f};
+const Eigen::Vector3f kBelowGround{0.62f, 0.62f, 0.60f};  // the ground seen edge-on (orthographic side view)
 constexpr int kShadowMapSize_px = 1024;
 constexpr double kMaxShadowRadius_m = 15.0;  // beyond this the map follows the airframe
 constexpr double kFar_m = 3000.0;
@@ -222,6 +223,7 @@ struct FrameRenderer::Impl {
     sky_program->set("u_viewport_px", Eigen::Vector2f(float(width_px), float(height_px)));
     sky_program->set("u_horizon", kHorizon);
     sky_program->set("u_zenith", kZenith);
+    sky_program->set("u_below_ground", kBelowGround);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);

@@ -150,6 +150,7 @@ uniform mat4 u_inverse_view_proj;
 uniform vec2 u_viewport_px;
 uniform vec3 u_horizon;
 uniform vec3 u_zenith;
+uniform vec3 u_below_ground;
 out vec4 frag_color;
 void main() {
   vec2 ndc = gl_FragCoord.xy / u_viewport_px * 2.0 - 1.0;
@@ -158,6 +159,8 @@ void main() {
   vec3 dir = normalize(b.xyz / b.w - a.xyz / a.w);
   float up = clamp(dir.z, 0.0, 1.0);
   frag_color = vec4(mix(u_horizon, u_zenith, sqrt(up)), 1.0);
+  // An orthographic side view sees the ground plane edge-on: show what lies below it as ground.
+  if (a.z / a.w < 0.0 && abs(dir.z) < 1e-3) frag_color = vec4(u_below_ground, 1.0);
 }
 )";
 

@@ -81,6 +81,28 @@ TEST(Golden, FlightWithShadowTrailReferenceAndWaypointsEglSameBaseline) {
   EXPECT_TRUE(testing::expect_matches_golden(flight_with_trail(GlBackendKind::kEgl), "flight_trail"));
 }
 
+TEST(Golden, OrthographicTopAndSideViews) {
+  // Top: looking straight down (image up = +y); side: looking along +y from far away (sky above the ground line).
+  const TrajectorySampler traj(demo_flight_table({}), "demo");
+  FrameRenderer r(golden_settings(), demo_airframe("quad_x"), traj);
+  CameraPose top;
+  top.orthographic = true;
+  top.eye_m = {-1.5, 0.5, 30.0};
+  top.target_m = {-1.5, 0.5, 0.0};
+  top.up = Eigen::Vector3d::UnitY();
+  top.ortho_half_height_m = 2.8;
+  CameraPose side = top;
+  side.eye_m = {-1.5, -40.0, 1.2};
+  side.target_m = {-1.5, 0.0, 1.2};
+  side.up = Eigen::Vector3d::UnitZ();
+  side.ortho_half_height_m = 1.6;
+  Image im;
+  r.render(8.0, top, kW, kH, im);
+  EXPECT_TRUE(testing::expect_matches_golden(im, "flight_ortho_top"));
+  r.render(8.0, side, kW, kH, im);
+  EXPECT_TRUE(testing::expect_matches_golden(im, "flight_ortho_side"));
+}
+
 TEST(Golden, WindowCleanerRigOnAJointWithAWall) {
   // The scene's own meshes: an arm link under the body on the joint column "arm", a brush at its end,
   // and a wall (world box) in front of the airframe.
