@@ -1,5 +1,5 @@
-// rotorlab render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--quiet] [render options]
-// rotorlab run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--quiet] [render options]
+// rotorlab render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--panels SPEC] [--quiet] [render options]
+// rotorlab run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] [render options]
 // `render` draws a trajectory CSV (from `simulate` or any other source) to DIR/video.mp4; `run` simulates
 // the scene to DIR/trajectory.csv first. The scene gives the airframe and its `render:` section; the command
 // line overrides it (render/render_overrides.h). Exit codes: 0 done, 2 bad input, 1 render failure,
@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "app/command.h"
+#include "plot/scope_panels.h"
+#include "plot/state_plots.h"
 #include "render/hud_overlay.h"
 #include "render/render_overrides.h"
 #include "render/render_pipeline.h"
@@ -40,6 +42,7 @@ void check_all_flags(const std::vector<std::string>& args, const std::vector<std
   std::vector<std::string> known = valued;
   for (const auto& f : render_override_switches()) known.push_back(f);
   known.push_back("--frames");
+  known.push_back("--no-plots");
   known.push_back("--quiet");
   check_flags(args, known);
 }
@@ -96,13 +99,24 @@ void print_summary(const RenderJob& job, const RenderResult& r) {
 }
 
 // Shared by both commands: overrides, outputs, HUD, then the pipeline.
-int render_with(RenderJob job, const std::vector<std::string>& args, const std::string& title) {
+// The scope panels beside the 3D view: --panels SPEC wins over the scene's `panels:` section.
+std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
+                                         const std::vector<std::string>& args) {
+  const std::string spec = flag_value(args, "--panels", "");
+  if (!spec.empty()) return make_scope_panels(parse_panels_option(spec, "--panels"), trajectory, "--panels");
+  if (scene == nullptr || !scene->root["panels"]) return nullptr;
+  return make_scope_panels(YamlSection(scene->root["panels"], scene->file, "panels"), trajectory);
+}
+
+int render_with(RenderJob job, const std::vector<std::string>& args, const std::string& title, const Scene* scene) {
   apply_render_overrides(job.settings, args);
   job.frames = has_flag(args, "--frames");
   job.still_s = still_time(args);
   job.quiet = has_flag(args, "--quiet");
   if (job.still_s && job.frames) throw InputError("--still writes one PNG only; it cannot be combined with --frames");
-  // HUD last: overlays that reshape the view (plot panels) go before it, the first one decides the view.
+  // Panels first (the first overlay decides where the 3D view goes), the HUD last, inside the view.
+  const std::unique_ptr<FrameOverlay> panels = panels_for(scene, *job.trajectory, args);
+  if (panels) job.overlays.push_back(panels.get());
   const std::unique_ptr<FrameOverlay> hud =
       make_hud_overlay(job.settings, *job.trajectory, job.settings.title.empty() ? title : job.settings.title);
   job.overlays.push_back(hud.get());
@@ -115,6 +129,13 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   return 0;
 }
 
+// DIR/plots/ (state figures) and the step-response report, as `rotorlab plot` and `analyze` write them.
+void write_plots(const Scene& scene, const TrajectoryTable& table, const std::string& out_dir) {
+  const PlotReport report = write_run_plots(scene, table, out_dir);
+  std::printf("wrote %zu plot files in %s\n", report.files.size(), (fs::path(out_dir) / "plots").c_str());
+  for (const auto& s : report.skipped) std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());
+}
+
 std::string required_out_dir(const std::vector<std::string>& args, const std::string& what) {
   const std::string dir = flag_value(args, "-o", "");
   if (dir.empty()) throw InputError("option -o DIR is required (the folder for " + what + ")");
@@ -122,10 +143,11 @@ std::string required_out_dir(const std::vector<std::string>& args, const std::st
 }
 
 constexpr const char* kRenderUsage =
-    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--quiet] "
+    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--panels SPEC] [--quiet] "
     "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
-    "run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--quiet] [render options as for render]";
+    "run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] "
+    "[render options as for render]";
 
 // --help: the usage line, the outputs and every render option.
 bool printed_help(const std::vector<std::string>& args, const char* usage, const char* first_output) {
@@ -135,14 +157,17 @@ bool printed_help(const std::vector<std::string>& args, const char* usage, const
               "DIR/still_T.TTTs.png\n"
               "  --frames               also write every frame as a PNG\n"
               "  --still T              write one PNG of trajectory time T seconds instead of the video\n"
-              "  --quiet                no progress bar (it is shown only when stderr is a terminal)\n%s",
+              "  --quiet                no progress bar (it is shown only when stderr is a terminal)\n"
+              "  --panels SPEC          scope panels beside the view: none | right|bottom[:GROUP,...][@FRACTION]\n"
+              "                         (overrides the scene's panels: section)\n"
+              "  --no-plots             (run) skip DIR/plots/ and the step-response report\n%s",
               usage, first_output, render_overrides_help().c_str());
   return true;
 }
 
 int run_render(const std::vector<std::string>& args) {
   if (printed_help(args, kRenderUsage, "")) return 0;
-  const std::vector<std::string> valued = with_render_flags({"-o", "--scene", "--trajectory", "--still"});
+  const std::vector<std::string> valued = with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels"});
   check_all_flags(args, valued);
   const auto extra = positionals(args, valued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra[0] + "'; the CSV goes after --trajectory");
@@ -154,20 +179,21 @@ int run_render(const std::vector<std::string>& args) {
   job.trajectory = &trajectory;
   const std::string scene_file = flag_value(args, "--scene", "");
   std::string title = fs::path(csv).stem().string();
+  std::optional<Scene> scene;
   if (!scene_file.empty()) {
-    const Scene scene = load_scene(scene_file);
-    job.settings = settings_from_scene(scene);
-    job.airframe = scene.airframe;
+    scene = load_scene(scene_file);
+    job.settings = settings_from_scene(*scene);
+    job.airframe = scene->airframe;
     title = fs::path(scene_file).stem().string();
   } else {
     job.airframe = default_airframe(trajectory, has_flag(args, "--quiet"));
   }
-  return render_with(job, args, title);
+  return render_with(job, args, title, scene ? &*scene : nullptr);
 }
 
 int run_run(const std::vector<std::string>& args) {
   if (printed_help(args, kRunUsage, "DIR/trajectory.csv (simulated), then ")) return 0;
-  const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--still"});
+  const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--still", "--panels"});
   check_all_flags(args, valued);
   const auto scenes = positionals(args, valued);
   if (scenes.size() != 1) {
@@ -196,9 +222,10 @@ int run_run(const std::vector<std::string>& args) {
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
   if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
+  if (!has_flag(args, "--no-plots") && !job.still_s) write_plots(scene, sim.trajectory, job.out_dir);
   const TrajectorySampler trajectory(sim.trajectory, csv);
   job.trajectory = &trajectory;
-  const int code = render_with(job, args, fs::path(scenes[0]).stem().string());
+  const int code = render_with(job, args, fs::path(scenes[0]).stem().string(), &scene);
   return code == 0 && sim.diverged ? kExitDiverged : code;
 }
 

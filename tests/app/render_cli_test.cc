@@ -122,5 +122,25 @@ TEST(RenderCli, CtrlCLeavesNoVideo) {
   EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
 }
 
+TEST(RenderCli, RunWritesPlotsAndTheStepReport) {
+  const std::string dir = fresh_dir("run_plots");
+  const CliRun r = run("run scenes/quad_x.yaml -o " + dir + " --duration 5" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"plots/overview.png", "plots/position.png", "plots/rotors.png", "plots/step_response.txt"}) {
+    EXPECT_TRUE(fs::exists(fs::path(dir) / file)) << file << "\n" << r.output;
+  }
+  const CliRun skipped = run("run scenes/quad_x.yaml -o " + dir + "_none --duration 1 --no-plots" + kSmall);
+  ASSERT_EQ(skipped.exit_code, 0) << skipped.output;
+  EXPECT_FALSE(fs::exists(fs::path(dir + "_none") / "plots"));
+}
+
+TEST(RenderCli, PanelsOptionIsCheckedAndRendersAStill) {
+  const std::string dir = fresh_dir("panels");
+  expect_error(run("run scenes/quad_x.yaml -o " + dir + " --duration 1 --panels sideways" + kSmall), "--panels");
+  const CliRun r = run("run scenes/quad_x.yaml -o " + dir + " --duration 1 --no-plots --still 0.5 --panels right" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "still_0.500s.png")) << r.output;
+}
+
 }  // namespace
 }  // namespace rotorlab
