@@ -39,10 +39,13 @@ Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& targe
   return m;
 }
 
-Eigen::Matrix4f ortho(float half_width, float near_m, float far_m) {
+// Orthographic projection of the view-space box [left, right] x [bottom, top] x [-far, -near].
+Eigen::Matrix4f ortho(float left, float right, float bottom, float top, float near_m, float far_m) {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-  m(0, 0) = 1.0f / half_width;
-  m(1, 1) = 1.0f / half_width;
+  m(0, 0) = 2.0f / (right - left);
+  m(0, 3) = -(right + left) / (right - left);
+  m(1, 1) = 2.0f / (top - bottom);
+  m(1, 3) = -(top + bottom) / (top - bottom);
   m(2, 2) = -2.0f / (far_m - near_m);
   m(2, 3) = -(far_m + near_m) / (far_m - near_m);
   return m;
@@ -133,19 +136,35 @@ struct FrameRenderer::Impl {
     }
   }
 
+  // The sun's orthographic view: fitted tightly around the scene's bounds (and their shadows on the ground)
+  // seen from the sun, so the shadow
+  // map's texels are as small as they can be (thin trails keep solid shadows).
   Eigen::Matrix4f light_view_proj(const Eigen::Vector3d& airframe_m) const {
     const Eigen::AlignedBox3d& b = scene->bounds();
-    double radius = 0.5 * b.diagonal().norm() + 0.5;
-    Eigen::Vector3d centre = b.center();
+    const double radius = 0.5 * b.diagonal().norm() + 0.5;
     if (radius > kMaxShadowRadius_m) {
       // Large flights: a window around the airframe, snapped to texels so its shadow edge does not crawl.
-      radius = kMaxShadowRadius_m;
-      const double texel = 2.0 * radius / kShadowMapSize_px;
-      centre = (airframe_m / texel).array().round().matrix() * texel;
+      const double texel = 2.0 * kMaxShadowRadius_m / kShadowMapSize_px;
+      const Eigen::Vector3f c = ((airframe_m / texel).array().round().matrix() * texel).cast<float>();
+      const auto r = static_cast<float>(kMaxShadowRadius_m);
+      return ortho(-r, r, -r, r, 0.0f, 4.0f * r) * look_at(c + kTowardsSun * (2.0f * r), c, Eigen::Vector3f::UnitX());
     }
-    const Eigen::Vector3f c = centre.cast<float>();
+    const Eigen::Vector3f c = b.center().cast<float>();
     const auto r = static_cast<float>(radius);
-    return ortho(r, 0.0f, 4.0f * r) * look_at(c + kTowardsSun * (2.0f * r), c, Eigen::Vector3f::UnitX());
+    const Eigen::Matrix4f view = look_at(c + kTowardsSun * (2.0f * r), c, Eigen::Vector3f::UnitX());
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
+    for (int k = 0; k < 8; ++k) {
+      // Each corner and where its shadow falls on the ground (the receivers must be inside the depth range).
+      const Eigen::Vector3f corner = b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)).cast<float>();
+      const Eigen::Vector3f on_ground = corner - kTowardsSun * (corner.z() / kTowardsSun.z());
+      for (const Eigen::Vector3f& p : {corner, on_ground}) {
+        const Eigen::Vector3f v = (view * p.homogeneous()).head<3>();
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+    }
+    const float m = 0.1f;  // metres of margin
+    return ortho(lo.x() - m, hi.x() + m, lo.y() - m, hi.y() + m, -hi.z() - m, -lo.z() + m) * view;
   }
 
   void shadow_pass(const Eigen::Matrix4f& light, size_t casters_end) {
