@@ -2,6 +2,7 @@
 """Generates the airframe part meshes in meshes/ as Wavefront OBJ (metres, with normals).
 
 Run from anywhere:  python3 meshes/generate_meshes.py   (pure Python 3, no dependencies)
+Triangle counts are kept low on purpose: every triangle costs set-up time on a CPU rasteriser (llvmpipe).
 
 Axes convention for every part (the renderer relies on it):
   * Body-frame FLU: +x forward, +y left, +z up (the rotor thrust axis for motor and propellers).
@@ -219,15 +220,15 @@ def body():
     plate = lathe([(0.0, -0.022), (0.070, -0.022), (0.078, -0.016), (0.078, -0.004), (0.070, 0.0),
                    (0.0, 0.0)], 8, smooth=False)
     plate = rotate_z(plate, math.pi / 8)
-    canopy = ellipsoid(0.058, 0.034, 0.0, 28, 10, upper_only=True)
+    canopy = ellipsoid(0.058, 0.034, 0.0, 20, 6, upper_only=True)
     canopy = canopy.transformed(lambda p: (p[0] * 1.15, p[1], p[2]), lambda n: (n[0] / 1.15, n[1], n[2]))
     nose = box(0.055, 0.075, -0.012, 0.012, 0.002, 0.016)  # camera pod shows where +x (forward) is
     return plate.merge(canopy).merge(nose)
 
 
 def motor():
-    bell = lathe([(0.0, 0.0), (0.017, 0.0), (0.017, 0.0), (0.017, 0.020), (0.014, 0.025), (0.0, 0.025)], 24)
-    shaft = cylinder(0.003, 0.025, MOTOR_TOP_M, 12)
+    bell = lathe([(0.0, 0.0), (0.017, 0.0), (0.017, 0.0), (0.017, 0.020), (0.014, 0.025), (0.0, 0.025)], 16)
+    shaft = cylinder(0.003, 0.025, MOTOR_TOP_M, 8)
     return bell.merge(shaft)
 
 
@@ -258,7 +259,7 @@ def arm():
 
 def arrow():
     return lathe([(0.0, 0.0), (0.025, 0.0), (0.025, 0.0), (0.025, 0.78), (0.025, 0.78), (0.065, 0.78),
-                  (0.065, 0.78), (0.0, 1.0)], 20)
+                  (0.065, 0.78), (0.0, 1.0)], 12)
 
 
 def arm_link():
@@ -284,7 +285,7 @@ def main():
     lathe([(0.0, 0.0), (0.12, 0.0)], 48).write("prop_disc.obj", "disc radius 0.12 m in the z=0 plane, facing +z")
     gear().write("gear.obj", "landing gear: legs and skids below the origin (skid bottom z=-0.093)")
     box(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5).write("box.obj", "unit cube centred on the origin")
-    ellipsoid(0.5, 0.5, 0.0, 24, 12).write("sphere.obj", "sphere radius 0.5 m centred on the origin")
+    ellipsoid(0.5, 0.5, 0.0, 16, 8).write("sphere.obj", "sphere radius 0.5 m centred on the origin")
     arrow().write("arrow.obj", "arrow along +z from z=0 to z=1 m")
     arm_link().write("examples/arm_link.obj", "manipulator link 0.40 m along +x, joint (about y) at the origin")
     brush().write("examples/brush.obj", "window-cleaning brush head at the origin, bristles towards +x")
