@@ -58,10 +58,11 @@ class EglContext final : public GlContext {
     if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext(OpenGL 3.3 core) failed");
     make_current();
   }
+  // The display is not terminated: every context of this platform shares the one EGLDisplay, and
+  // eglTerminate would pull it from under another renderer still alive in the process.
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
   }
 
   void make_current() override {
@@ -77,7 +78,6 @@ class EglContext final : public GlContext {
   [[noreturn]] void fail(const std::string& why) {
     const EGLint error = eglGetError();
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
     throw std::runtime_error(why + " (EGL error 0x" + to_hex(error) + ")");
   }
   static std::string to_hex(EGLint v) {

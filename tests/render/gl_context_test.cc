@@ -27,5 +27,15 @@ TEST(GlContext, ContextsCanBeCreatedOneAfterTheOtherOnOneThread) {
   }
 }
 
+TEST(GlContext, TwoEglContextsAliveTogetherBothKeepWorking) {
+  auto a = create_gl_context(GlBackendKind::kEgl);
+  {
+    auto b = create_gl_context(GlBackendKind::kEgl);
+    EXPECT_GE(query_gl_info().major, 3);
+  }  // b gone: a's display must still be usable
+  a->make_current();
+  EXPECT_GE(query_gl_info().major * 10 + query_gl_info().minor, 33);
+}
+
 }  // namespace
 }  // namespace rotorlab
