@@ -16,23 +16,6 @@ namespace {
 
 constexpr const char* kUsage = "compare A.png B.png [--tolerance T] [--fraction F] [--diff D.png]";
 
-double number_option(const std::vector<std::string>& args, const std::string& flag, double fallback, double lo,
-                     double hi, const std::string& allowed) {
-  const std::string text = flag_value(args, flag, "");
-  if (text.empty()) return fallback;
-  size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value) || value < lo || value > hi) {
-    throw InputError("option " + flag + " '" + text + "': allowed: " + allowed);
-  }
-  return value;
-}
-
 int run_compare(const std::vector<std::string>& args) {
   const std::vector<std::string> valued = {"--tolerance", "--fraction", "--diff"};
   check_flags(args, valued);
@@ -41,12 +24,14 @@ int run_compare(const std::vector<std::string>& args) {
     throw InputError("expected two PNG files, got " + std::to_string(files.size()) + "; usage: rotorlab " + kUsage);
   }
   CompareOptions options;
-  const double tolerance = number_option(args, "--tolerance", options.tolerance, 0, 255,
-                                         "an integer 0..255 (largest per-channel difference a pixel may have)");
+  const double tolerance = number_flag(args, "--tolerance", 0, 255,
+                                       "an integer 0..255 (largest per-channel difference a pixel may have)")
+                                 .value_or(options.tolerance);
   if (tolerance != std::floor(tolerance)) throw InputError("option --tolerance: allowed: an integer 0..255");
   options.tolerance = static_cast<int>(tolerance);
-  options.max_fraction = number_option(args, "--fraction", options.max_fraction, 0, 1,
-                                       "a number 0..1 (fraction of pixels allowed beyond the tolerance)");
+  options.max_fraction = number_flag(args, "--fraction", 0, 1,
+                                     "a number 0..1 (fraction of pixels allowed beyond the tolerance)")
+                             .value_or(options.max_fraction);
   const Image a = read_png(files[0]);
   const Image b = read_png(files[1]);
   if (a.width != b.width || a.height != b.height) {

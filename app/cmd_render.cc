@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
+#include "app/simulation_overrides.h"
 #include "plot/scope_panels.h"
 #include "plot/state_plots.h"
 #include "render/hud_overlay.h"
@@ -72,22 +74,6 @@ Airframe default_airframe(const TrajectorySampler& trajectory, bool quiet) {
   return a;
 }
 
-std::optional<double> still_time(const std::vector<std::string>& args) {
-  const std::string text = flag_value(args, "--still", "");
-  if (text.empty()) return std::nullopt;
-  size_t used = 0;
-  double t = 0.0;
-  try {
-    t = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(t)) {
-    throw InputError("option --still '" + text + "': allowed: a trajectory time in seconds");
-  }
-  return t;
-}
-
 void print_summary(const RenderJob& job, const RenderResult& r) {
   for (const auto& out : r.outputs) std::printf("wrote %s\n", out.c_str());
   if (job.still_s) return;
@@ -111,7 +97,8 @@ std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySam
 int render_with(RenderJob job, const std::vector<std::string>& args, const std::string& title, const Scene* scene) {
   apply_render_overrides(job.settings, args);
   job.frames = has_flag(args, "--frames");
-  job.still_s = still_time(args);
+  job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),
+                            std::numeric_limits<double>::max(), "a trajectory time in seconds");
   job.quiet = has_flag(args, "--quiet");
   if (job.still_s && job.frames) throw InputError("--still writes one PNG only; it cannot be combined with --frames");
   // Panels first (the first overlay decides where the 3D view goes), the HUD last, inside the view.
@@ -146,7 +133,7 @@ constexpr const char* kRenderUsage =
     "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--panels SPEC] [--quiet] "
     "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
-    "run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] "
+    "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] "
     "[render options as for render]";
 
 // --help: the usage line, the outputs and every render option.
@@ -193,7 +180,7 @@ int run_render(const std::vector<std::string>& args) {
 
 int run_run(const std::vector<std::string>& args) {
   if (printed_help(args, kRunUsage, "DIR/trajectory.csv (simulated), then ")) return 0;
-  const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--still", "--panels"});
+  const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
   check_all_flags(args, valued);
   const auto scenes = positionals(args, valued);
   if (scenes.size() != 1) {
@@ -203,14 +190,7 @@ int run_run(const std::vector<std::string>& args) {
   RenderJob job;
   job.out_dir = required_out_dir(args, "trajectory.csv and video.mp4");
   Scene scene = load_scene(scenes[0]);
-  const std::string duration = flag_value(args, "--duration", "");
-  if (!duration.empty()) {
-    char* end = nullptr;
-    scene.simulation.duration_s = std::strtod(duration.c_str(), &end);
-    if (*end != '\0' || !(scene.simulation.duration_s > 0.0) || !std::isfinite(scene.simulation.duration_s)) {
-      throw InputError("option --duration '" + duration + "': allowed: a number of seconds > 0");
-    }
-  }
+  apply_simulation_overrides(args, scene);
   job.settings = settings_from_scene(scene);  // bad render options fail before simulating
   apply_render_overrides(job.settings, args);
   job.airframe = scene.airframe;

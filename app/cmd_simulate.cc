@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/simulation_overrides.h"
 #include "sim/input_error.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
@@ -17,41 +18,12 @@ namespace {
 
 constexpr int kExitDiverged = 3;
 
-// A strictly positive finite number from the command line, or InputError naming the option.
-double positive_option(const std::string& flag, const std::string& text) {
-  size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value) || !(value > 0.0)) {
-    throw InputError("option " + flag + " '" + text + "': allowed: a number > 0");
-  }
-  return value;
-}
-
 // The simulator's message may repeat "... diverged at t = ... s: " before the reason; say it once.
 std::string divergence_reason_only(const std::string& message) {
   const size_t diverged = message.find("diverged at");
   const size_t colon = message.find(": ", diverged == std::string::npos ? 0 : diverged);
   if (diverged == std::string::npos || colon == std::string::npos) return message;
   return message.substr(colon + 2);
-}
-
-// Command-line overrides of the scene's simulation section.
-void apply_overrides(const std::vector<std::string>& args, Scene& scene) {
-  const std::string rate = flag_value(args, "--log-rate", "");
-  if (!rate.empty()) scene.simulation.log_period_s = 1.0 / positive_option("--log-rate", rate);
-  const std::string duration = flag_value(args, "--duration", "");
-  if (!duration.empty()) {
-    scene.simulation.duration_s = positive_option("--duration", duration);
-    if (scene.simulation.duration_s < scene.simulation.dynamics_step_s) {
-      throw InputError("option --duration " + duration + ": allowed: at least the scene's dynamics step (" +
-                       std::to_string(scene.simulation.dynamics_step_s) + " s)");
-    }
-  }
 }
 
 int run_simulate(const std::vector<std::string>& args) {
@@ -66,7 +38,7 @@ int run_simulate(const std::vector<std::string>& args) {
   if (out_dir.empty()) throw InputError("option -o DIR is required (the folder for trajectory.csv)");
 
   Scene scene = load_scene(scenes[0]);
-  apply_overrides(args, scene);
+  apply_simulation_overrides(args, scene);
   const SimulationResult result = simulate(scene);
 
   std::error_code error;

@@ -1,6 +1,8 @@
 #include "app/command.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "sim/input_error.h"
 
@@ -48,6 +50,23 @@ std::vector<std::string> positionals(const std::vector<std::string>& args,
     }
   }
   return out;
+}
+
+std::optional<double> number_flag(const std::vector<std::string>& args, const std::string& flag, double lo, double hi,
+                                  const std::string& allowed, bool positive) {
+  const std::string text = flag_value(args, flag, "");
+  if (text.empty()) return std::nullopt;
+  size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value) || value < lo || value > hi || (positive && value == 0.0)) {
+    throw InputError("option " + flag + " '" + text + "': allowed: " + allowed);
+  }
+  return value;
 }
 
 void check_flags(const std::vector<std::string>& args, const std::vector<std::string>& known_flags) {
