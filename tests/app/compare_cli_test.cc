@@ -1,6 +1,8 @@
 // Runs the real `rotorlab compare` (ROTORLAB_EXE) on the PNG fixtures in tests/app/data (described in
 // compare_fixtures.md) and checks its exit codes: 0 within tolerance, 1 outside, 2 bad input.
 #include <gtest/gtest.h>
+
+#include "tests/app/cli_run.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,26 +17,10 @@ namespace rotorlab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliRun;
+using testing::run_rotorlab;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CliRun run_compare(const std::string& arguments) {
-  // One log per process: ctest runs tests in parallel processes.
-  const std::string log = ::testing::TempDir() + "compare_cli_output_" + std::to_string(getpid()) + ".txt";
-  const std::string command = std::string(ROTORLAB_EXE) + " compare " + arguments + " > " + log + " 2>&1";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  run.output = text.str();
-  std::remove(log.c_str());
-  return run;
-}
+CliRun run_compare(const std::string& arguments) { return run_rotorlab("compare " + arguments); }
 
 class CompareCli : public ::testing::Test {
  protected:

@@ -1,6 +1,8 @@
 // Runs the real `rotorlab plot` (ROTORLAB_EXE): figures into DIR/plots/, skipped groups listed, exit 2 on
 // bad input.
 #include <gtest/gtest.h>
+
+#include "tests/app/cli_run.h"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -16,27 +18,11 @@ namespace rotorlab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliRun;
+using testing::run_rotorlab;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
+CliRun run_cli(const std::string& arguments) { return run_rotorlab(arguments); }
 
-std::string current_test() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
-
-CliRun run_cli(const std::string& arguments) {
-  // ctest runs tests in parallel processes: one log per test.
-  const std::string log = ::testing::TempDir() + "plot_cli_" + current_test() + ".txt";
-  const std::string command = std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  run.output = text.str();
-  return run;
-}
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / "plot_cli" / name;

@@ -2,6 +2,8 @@
 // input, what a successful render writes, and that Ctrl-C leaves no video under the final name.
 // (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
 #include <gtest/gtest.h>
+
+#include "tests/app/cli_run.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,26 +18,10 @@ namespace rotorlab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliRun;
+using testing::run_rotorlab;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CliRun run(const std::string& arguments, const std::string& prefix = "") {
-  // One log per process: ctest runs tests in parallel processes.
-  const std::string log = ::testing::TempDir() + "render_cli_output_" + std::to_string(getpid()) + ".txt";
-  const std::string command = prefix + std::string(ROTORLAB_EXE) + " " + arguments + " > " + log + " 2>&1";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  r.output = text.str();
-  std::remove(log.c_str());
-  return r;
-}
+CliRun run(const std::string& arguments, const std::string& prefix = "") { return run_rotorlab(arguments, prefix); }
 
 std::string fresh_dir(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + name);

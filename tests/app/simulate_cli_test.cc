@@ -2,6 +2,8 @@
 // trajectory CSV schema, hover physics worked out by hand, divergence, and that the shipped preset
 // scenes reach every waypoint. Runs with the source directory as cwd (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
+
+#include "tests/app/cli_run.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,29 +24,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
 // Per-process names: ctest -j runs these tests in parallel, and other build folders may run them too.
 std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "simulate_cli_" + std::to_string(getpid()) + "_" + name;
 }
 
-ProgramRun run_simulate(const std::string& arguments) {
-  const std::string log = temp_path("output.txt");
-  const std::string command = std::string(ROTORLAB_EXE) + " simulate " + arguments + " > " + log + " 2>&1";
-  const int status = std::system(command.c_str());
-  ProgramRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  run.output = text.str();
-  fs::remove(log);
-  return run;
-}
+testing::CliRun run_simulate(const std::string& arguments) { return testing::run_rotorlab("simulate " + arguments); }
 
 // A fresh, empty output folder for one test, removed again when the test ends.
 class ScratchDir {
@@ -95,7 +80,7 @@ TEST(SimulateCli, EveryBadSceneExits2WithItsMessageAndWritesNothing) {
   for (const std::string& scene : scenes) {
     const ScratchDir scratch("bad");
     const std::string& dir = scratch.path();
-    const ProgramRun run = run_simulate(scene + " -o " + dir);
+    const testing::CliRun run = run_simulate(scene + " -o " + dir);
     EXPECT_EQ(run.exit_code, 2) << scene << "\n" << run.output;
     const std::vector<std::string> expected = expectations(scene);
     EXPECT_FALSE(expected.empty()) << scene << " has no '# expect:' line";
@@ -122,7 +107,7 @@ TEST(SimulateCli, BadCommandLinesExit2) {
       {"tests/data/scenes/no_such_scene.yaml -o " + dir, "no_such_scene.yaml: cannot open scene file"},
   };
   for (const auto& [arguments, message] : cases) {
-    const ProgramRun run = run_simulate(arguments);
+    const testing::CliRun run = run_simulate(arguments);
     EXPECT_EQ(run.exit_code, 2) << arguments << "\n" << run.output;
     EXPECT_NE(run.output.find(message), std::string::npos) << arguments << "\n" << run.output;
   }
@@ -134,7 +119,7 @@ TEST(SimulateCli, BadCommandLinesExit2) {
 void check_hover(const std::string& scene, int n) {
   const ScratchDir scratch("hover_" + std::to_string(n));
   const std::string& dir = scratch.path();
-  const ProgramRun run = run_simulate(scene + " -o " + dir + "/nested");
+  const testing::CliRun run = run_simulate(scene + " -o " + dir + "/nested");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string csv = dir + "/nested/trajectory.csv";
   EXPECT_FALSE(fs::exists(csv + ".tmp"));
@@ -178,7 +163,7 @@ TEST(SimulateCli, HexaHoversAtTheReferenceWithHandWorkedRotorSpeeds) {
 TEST(SimulateCli, LogRateAndDurationOverrideTheScene) {
   const ScratchDir scratch("overrides");
   const std::string& dir = scratch.path();
-  const ProgramRun run = run_simulate("tests/data/scenes/hover_quad_x.yaml -o " + dir + " --log-rate 10 --duration 1");
+  const testing::CliRun run = run_simulate("tests/data/scenes/hover_quad_x.yaml -o " + dir + " --log-rate 10 --duration 1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const TrajectoryTable t = TrajectoryTable::read_csv(dir + "/trajectory.csv");
   const std::vector<double>& time = t.column("t");
@@ -194,7 +179,7 @@ TEST(SimulateCli, FreeFallDivergesAtTheRunawayLimitAndKeepsTheRows) {
   const double t_limit_s = std::sqrt(2.0e4 / 9.81);  // 45.15 s
   const ScratchDir scratch("diverge");
   const std::string& dir = scratch.path();
-  const ProgramRun run = run_simulate("tests/data/scenes/free_fall_diverges.yaml -o " + dir);
+  const testing::CliRun run = run_simulate("tests/data/scenes/free_fall_diverges.yaml -o " + dir);
   EXPECT_EQ(run.exit_code, 3) << run.output;
   const std::string tag = "diverged at t = ";
   const size_t at = run.output.find(tag);
@@ -217,7 +202,7 @@ TEST(SimulateCli, EveryShippedSceneLoadsAndRuns) {
     EXPECT_NO_THROW(load_scene(scene)) << scene;
     const ScratchDir scratch("shipped");
     const std::string& dir = scratch.path();
-    const ProgramRun run = run_simulate(scene + " -o " + dir + " --duration 0.2");
+    const testing::CliRun run = run_simulate(scene + " -o " + dir + " --duration 0.2");
     EXPECT_EQ(run.exit_code, 0) << scene << "\n" << run.output;
     EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv")) << scene;
   }
@@ -246,7 +231,7 @@ TEST(SimulateCli, PresetScenesReachEveryWaypointWithinTenCentimetres) {
     const Scene scene = load_scene(scene_file);
     const ScratchDir scratch(name);
     const std::string& dir = scratch.path();
-    const ProgramRun run = run_simulate(scene_file + " -o " + dir);
+    const testing::CliRun run = run_simulate(scene_file + " -o " + dir);
     ASSERT_EQ(run.exit_code, 0) << scene_file << "\n" << run.output;
     const TrajectoryTable t = TrajectoryTable::read_csv(dir + "/trajectory.csv");
     ASSERT_GE(scene.reference.waypoints.size(), 4u) << scene_file;
