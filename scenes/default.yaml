@@ -61,4 +61,14 @@ simulation:
   log_rate_hz: 100             # trajectory.csv rows per second (or log_period_s; 0 = every step)
   integrator: rk4
 
-# render: the renderer's section (camera, video) goes here; see README ("Rendering").
+# The renderer's section (README "Rendering"): a lecture video at 720p, 30 fps.
+render:
+  title: "quad_x waypoint flight"
+  camera: {mode: follow, distance_m: 2.5, height_m: 1.0}   # keeps the airframe large on a slide
+  msaa: 4
+  shadows: true
+
+# Scopes beside the 3D view, growing with the flight (README "Scopes").
+panels:
+  layout: right
+  groups: [position, attitude, rotors]
