@@ -122,14 +122,17 @@ void VideoEncoder::State::open_codec() {
   codec->color_primaries = AVCOL_PRI_BT709;
   codec->color_trc = AVCOL_TRC_BT709;
   codec->color_range = AVCOL_RANGE_MPEG;
-  // x264 keeps several full frames per frame thread (~12 MB each at 1080p) and picks 1.5 threads per core:
-  // 24 on a 16-core machine. Four frame threads outrun the renderer everywhere we measured and bound the
-  // memory (x264 at 1080p: ~160 MB with 1 thread, ~260 MB with 3).
+  // At most four (slice) threads: x264 would pick 1.5 per core, 24 on a 16-core machine, each with its own
+  // buffers; four outrun the renderer everywhere we measured.
   codec->thread_count = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
   if (format->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* opts = nullptr;
   av_dict_set(&opts, "preset", options.preset.c_str(), 0);
   av_dict_set(&opts, "crf", std::to_string(options.crf).c_str(), 0);
+  // Slice threads and a short lookahead: x264 then holds a few frames instead of a set per frame thread
+  // (peak RSS of a whole render, bench_render_bench: 1080p 433 -> 351 MB, 720p 266 -> 230 MB). x264 alone
+  // gets slower (720p 125 -> 95 frames/s) but the renderer is the bottleneck: end to end is unchanged.
+  av_dict_set(&opts, "x264-params", "sliced-threads=1:rc-lookahead=4", 0);
   const int rc = avcodec_open2(codec, h264, &opts);
   av_dict_free(&opts);
   check(rc, "cannot open the libx264 encoder");
