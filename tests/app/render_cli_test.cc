@@ -128,5 +128,20 @@ TEST(RenderCli, PanelsOptionIsCheckedAndRendersAStill) {
   EXPECT_TRUE(fs::exists(fs::path(dir) / "still_0.500s.png")) << r.output;
 }
 
+TEST(RenderCli, EveryShippedSceneWithARenderOrPanelsSectionRenders) {
+  int rendered = 0;
+  for (const auto& entry : fs::directory_iterator("scenes")) {
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str().find("\nrender:") == std::string::npos && text.str().find("\npanels:") == std::string::npos) continue;
+    const std::string dir = fresh_dir("shipped_" + entry.path().stem().string());
+    const CliRun r = run("run " + entry.path().string() + " -o " + dir + " --duration 0.5 --no-plots --still 0.25" + kSmall);
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+    ++rendered;
+  }
+  EXPECT_GE(rendered, 2);  // default.yaml and window_cleaner.yaml at least
+}
+
 }  // namespace
 }  // namespace rotorlab
