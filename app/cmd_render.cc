@@ -202,7 +202,7 @@ int run_run(const std::vector<std::string>& args) {
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
   if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
-  if (!has_flag(args, "--no-plots") && !job.still_s) write_plots(scene, sim.trajectory, job.out_dir);
+  if (!has_flag(args, "--no-plots")) write_plots(scene, sim.trajectory, job.out_dir);
   const TrajectorySampler trajectory(sim.trajectory, csv);
   job.trajectory = &trajectory;
   const int code = render_with(job, args, fs::path(scenes[0]).stem().string(), &scene);

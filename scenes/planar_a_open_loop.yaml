@@ -19,3 +19,10 @@ simulation:
   duration_s: 6
   dynamics_step_s: 0.001
   log_rate_hz: 100
+
+# Video: the camera follows the airframe; scopes of the planar states (x_p, z_p, theta, T, tau) and position.
+render:
+  camera: {mode: follow, distance_m: 2.5, height_m: 0.4}
+panels:
+  layout: right
+  groups: [planar, position]
