@@ -236,8 +236,7 @@ def gear():
     m = Mesh()
     for side in (-1, 1):
         y = side * 0.055
-        m.merge(box(-0.006, 0.006, y - 0.004, y + 0.004, -0.085, -0.022).transformed(
-            lambda p: p, lambda n: n))
+        m.merge(box(-0.006, 0.006, y - 0.004, y + 0.004, -0.085, -0.022))
         skid = rotate_y_cylinder(0.005, -0.075, 0.075, 12)
         m.merge(translate(skid, (0.0, y, -0.088)))
     return m
@@ -245,16 +244,13 @@ def gear():
 
 def rotate_y_cylinder(r, x0, x1, segments):
     """Cylinder along +x from x0 to x1 (a cylinder about z rotated onto x)."""
-    c = cylinder(r, x0, x1, segments)
     swap = lambda p: (p[2], p[1], -p[0])
-    m = c.transformed(swap, swap)
-    return m
+    return cylinder(r, x0, x1, segments).transformed(swap, swap)
 
 
 def arm():
     # Octagonal tube along +x, 18 mm across, from 0 to 1 m.
-    prof = rotate_y_cylinder(0.009, 0.0, 1.0, 8)
-    return prof
+    return rotate_y_cylinder(0.009, 0.0, 1.0, 8)
 
 
 def arrow():
