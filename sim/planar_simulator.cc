@@ -1,7 +1,6 @@
 #include "sim/planar_simulator.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "sim/integrator.h"
 #include "sim/mixer.h"
@@ -143,9 +142,7 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
   std::vector<double> row(result.trajectory.columns().size());
   const SimulationConfig& cfg = scene.simulation;
   const double h = cfg.dynamics_step_s;
-  const long long total = std::llround(cfg.duration_s / h);
-  const long long control_every = std::max(1LL, std::llround(cfg.controller_period_s / h));
-  const long long log_every = cfg.log_period_s > 0.0 ? std::max(1LL, std::llround(cfg.log_period_s / h)) : 1;
+  const StepGrid grid = step_grid(cfg);
 
   PlanarState x;
   const InitialState& init = scene.initial;
@@ -160,14 +157,10 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
     const std::string why = divergence_reason(Eigen::Vector3d(x[0], 0.0, x[1]), Eigen::Vector3d(x[3], 0.0, x[4]),
                                               Eigen::Vector3d(0.0, x[5], 0.0), x.allFinite());
     if (!why.empty()) {
-      std::ostringstream msg;
-      msg << "simulation diverged at t = " << t << " s: " << why;
-      result.diverged = true;
-      result.diverged_at_s = t;
-      result.message = msg.str();
+      mark_diverged(result, t, why);
       return result;
     }
-    if (k % control_every == 0) {
+    if (k % grid.control_every == 0) {
       const ReferenceSample r = reference.at(t);
       ref.x_m = r.position_m.x();
       ref.height_m = r.position_m.z();
@@ -176,10 +169,10 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
         u = input_at(setup, t);
         theta_ref = 0.0;
       } else {
-        u = controller.update(x, ref, static_cast<double>(control_every) * h, theta_ref);
+        u = controller.update(x, ref, static_cast<double>(grid.control_every) * h, theta_ref);
       }
     }
-    if (options.log && k % log_every == 0) {
+    if (options.log && k % grid.log_every == 0) {
       const double qw = std::cos(0.5 * x[2]), qy = std::sin(0.5 * x[2]);  // rotation by theta about +y
       RotorVector w = RotorVector::Zero(static_cast<Eigen::Index>(n));
       if (mixer) w = mixer->speeds(u.thrust_N, Eigen::Vector3d(0.0, u.torque_N_m, 0.0));
@@ -198,7 +191,7 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
       }
       result.trajectory.append(row);
     }
-    if (k >= total) break;
+    if (k >= grid.total_steps) break;
     integrate_step(cfg.integrator, f, t, h, x);
   }
   return result;

@@ -1,5 +1,6 @@
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -12,10 +13,6 @@
 
 namespace rotorlab {
 namespace {
-
-long long steps_in(double interval_s, double step_s) {
-  return std::max(1LL, std::llround(interval_s / step_s));
-}
 
 State state_of(const PlantVector& x, double t_s) {
   State s;
@@ -49,12 +46,6 @@ void fill_row(const State& s, const RotorVector& command, const ReferenceSample&
   for (int i = 0; i < 3; ++i) row[k++] = out.torque_N_m[i];
 }
 
-std::string format_time(double t_s) {
-  std::ostringstream out;
-  out << "t = " << t_s << " s";
-  return out.str();
-}
-
 SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& options) {
   const Airframe& airframe = scene.airframe;
   const SimulationConfig& cfg = scene.simulation;
@@ -68,10 +59,8 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
   std::vector<double> row(result.trajectory.columns().size());
 
   const double h = cfg.dynamics_step_s;
-  const long long total_steps = std::llround(cfg.duration_s / h);
-  const long long control_every = steps_in(cfg.controller_period_s, h);
-  const long long log_every = cfg.log_period_s > 0.0 ? steps_in(cfg.log_period_s, h) : 1;
-  const double control_dt = static_cast<double>(control_every) * h;
+  const StepGrid grid = step_grid(cfg);
+  const double control_dt = static_cast<double>(grid.control_every) * h;
 
   PlantVector x = plant.initial_state(scene.initial, std::min(hover_speed_rad_s(airframe),
                                                               airframe.rotors[0].max_speed_rad_s));
@@ -84,16 +73,14 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
   };
   for (long long k = 0;; ++k) {
     const double t_s = static_cast<double>(k) * h;
-    const bool control_tick = (k % control_every) == 0;
-    const bool log_tick = options.log && (k % log_every) == 0;
-    if (control_tick || log_tick || k >= total_steps) {
+    const bool control_tick = (k % grid.control_every) == 0;
+    const bool log_tick = options.log && (k % grid.log_every) == 0;
+    if (control_tick || log_tick || k >= grid.total_steps) {
       const State s = state_of(x, t_s);
       const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s,
                                                 x.allFinite());
       if (!why.empty()) {
-        result.diverged = true;
-        result.diverged_at_s = t_s;
-        result.message = "simulation diverged at " + format_time(t_s) + ": " + why;
+        mark_diverged(result, t_s, why);
         return result;
       }
       if (control_tick) {
@@ -107,7 +94,7 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
         result.trajectory.append(row);
       }
     }
-    if (k >= total_steps) break;
+    if (k >= grid.total_steps) break;
     integrate_step(cfg.integrator, f, t_s, h, x);
     MultirotorPlant::normalize(x);
   }
@@ -132,6 +119,24 @@ std::string divergence_reason(const Eigen::Vector3d& position_m, const Eigen::Ve
     out << "|body rate| = " << rates_rad_s.norm() << " rad/s > 1e3 rad/s";
   }
   return out.str();
+}
+
+void mark_diverged(SimulationResult& result, double t_s, const std::string& reason) {
+  std::ostringstream out;
+  out << "simulation diverged at t = " << t_s << " s: " << reason;
+  result.diverged = true;
+  result.diverged_at_s = t_s;
+  result.message = out.str();
+}
+
+StepGrid step_grid(const SimulationConfig& config) {
+  const double h = config.dynamics_step_s;
+  const auto whole_steps = [h](double interval_s) { return std::max(1LL, std::llround(interval_s / h)); };
+  StepGrid grid;
+  grid.total_steps = std::llround(config.duration_s / h);
+  grid.control_every = whole_steps(config.controller_period_s);
+  grid.log_every = config.log_period_s > 0.0 ? whole_steps(config.log_period_s) : 1;
+  return grid;
 }
 
 std::vector<std::string> trajectory_columns(size_t rotor_count) {

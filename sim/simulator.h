@@ -40,5 +40,16 @@ std::vector<std::string> trajectory_columns(size_t rotor_count);
 // Divergence check used by both models: empty if fine, else the reason.
 std::string divergence_reason(const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_s,
                               const Eigen::Vector3d& rates_rad_s, bool all_finite);
+// Stops `result` as diverged at t_s: message "simulation diverged at t = T s: REASON".
+void mark_diverged(SimulationResult& result, double t_s, const std::string& reason);
+
+// The time grid of a run in dynamics steps, used by both models: the controller and log periods are
+// rounded to whole steps (at least one; log_period_s = 0 logs every step).
+struct StepGrid {
+  long long total_steps = 0;    // duration_s / dynamics_step_s
+  long long control_every = 1;  // controller tick every this many steps
+  long long log_every = 1;      // log row every this many steps
+};
+StepGrid step_grid(const SimulationConfig& config);
 
 }  // namespace rotorlab
