@@ -18,14 +18,6 @@ namespace {
 
 constexpr int kExitDiverged = 3;
 
-// The simulator's message may repeat "... diverged at t = ... s: " before the reason; say it once.
-std::string divergence_reason_only(const std::string& message) {
-  const size_t diverged = message.find("diverged at");
-  const size_t colon = message.find(": ", diverged == std::string::npos ? 0 : diverged);
-  if (diverged == std::string::npos || colon == std::string::npos) return message;
-  return message.substr(colon + 2);
-}
-
 int run_simulate(const std::vector<std::string>& args) {
   const std::vector<std::string> valued = {"-o", "--log-rate", "--duration"};
   check_flags(args, valued);
@@ -48,8 +40,8 @@ int run_simulate(const std::vector<std::string>& args) {
   result.trajectory.write_csv(csv);
 
   if (result.diverged) {
-    std::fprintf(stderr, "rotorlab simulate: diverged at t = %.6g s: %s\n", result.diverged_at_s,
-                 divergence_reason_only(result.message).c_str());
+    // "simulation diverged at t = T s: REASON" (sim/simulator.h).
+    std::fprintf(stderr, "rotorlab simulate: %s\n", result.message.c_str());
     std::fprintf(stderr, "rotorlab simulate: wrote the %zu rows up to then to %s\n", result.trajectory.rows(),
                  csv.c_str());
     return kExitDiverged;
