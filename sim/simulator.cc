@@ -76,7 +76,7 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
     const bool control_tick = (k % grid.control_every) == 0;
     const bool log_tick = options.log && (k % grid.log_every) == 0;
     if (control_tick || log_tick || k >= grid.total_steps) {
-      const State s = state_of(x, t_s);
+      State s = state_of(x, t_s);
       const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s,
                                                 x.allFinite());
       if (!why.empty()) {
@@ -88,9 +88,10 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
         out = controller->update(s, ref, control_dt);
         command = plant.motors().saturate(out.rotor_speed_cmd_rad_s);
         plant.settle_ideal_motors(x, command);
+        s.rotor_speeds_rad_s = x.tail(n);  // ideal motors jump to the command; nothing else moved
       }
       if (log_tick) {
-        fill_row(state_of(x, t_s), command, ref, out, row);
+        fill_row(s, command, ref, out, row);
         result.trajectory.append(row);
       }
     }
