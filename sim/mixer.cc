@@ -60,10 +60,14 @@ MixerMatrix mixer_matrix(const std::vector<Rotor>& rotors) {
   return h;
 }
 
+double lift_factor_N_s2(const std::vector<Rotor>& rotors) {
+  double lift = 0.0;
+  for (const Rotor& r : rotors) lift += r.thrust_factor_N_s2 * r.axis.z();
+  return lift;
+}
+
 double hover_speed_rad_s(const Airframe& airframe) {
-  double lift_per_w2 = 0.0;
-  for (const Rotor& r : airframe.rotors) lift_per_w2 += r.thrust_factor_N_s2 * r.axis.z();
-  return std::sqrt(airframe.mass_kg * airframe.gravity_m_s2 / lift_per_w2);
+  return std::sqrt(airframe.mass_kg * airframe.gravity_m_s2 / lift_factor_N_s2(airframe.rotors));
 }
 
 Mixer::Mixer(const std::vector<Rotor>& rotors) : h_(mixer_matrix(rotors)) {}

@@ -33,7 +33,9 @@ using Wrench = Eigen::Matrix<double, 6, 1>;  // [F_x F_y F_z tau_x tau_y tau_z],
 // H (6 x N) from the rotor geometry. Throws InputError for more than kMaxRotors rotors or none.
 MixerMatrix mixer_matrix(const std::vector<Rotor>& rotors);
 
-// Hover speed with all rotors equal: sqrt(m g / sum_i C_T,i a_i,z)  [rad/s].
+// Upward thrust per squared speed with all rotors equal: sum_i C_T,i a_i,z  [N/(rad/s)^2].
+double lift_factor_N_s2(const std::vector<Rotor>& rotors);
+// Hover speed with all rotors equal: sqrt(m g / lift_factor_N_s2)  [rad/s].
 double hover_speed_rad_s(const Airframe& airframe);
 
 class Mixer {

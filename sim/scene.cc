@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/input_error.h"
+#include "sim/mixer.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
 // "FILE:LINE: field 'a.b'" and what is allowed. Values are validated here, once, so the blocks
@@ -181,14 +182,12 @@ RotorDefaults read_rotor_defaults(const YamlSection& s) {
 
 // The airframe must be able to hover: w_hover = sqrt(m g / sum_i C_T,i axis_z,i) within [min, max].
 void check_hover(const YamlSection& s, const Airframe& a) {
-  double lift_per_w2 = 0.0;  // N/(rad/s)^2 upward at equal rotor speeds
-  for (const Rotor& r : a.rotors) lift_per_w2 += r.thrust_factor_N_s2 * r.axis.z();
-  const double weight_N = a.mass_kg * a.gravity_m_s2;
+  const double lift_per_w2 = lift_factor_N_s2(a.rotors);  // N/(rad/s)^2 upward at equal rotor speeds
   if (!(lift_per_w2 > 0.0)) {
     s.fail("rotors", "the rotors give no upward thrust (sum of C_T * axis_z is " + fmt(lift_per_w2) +
                          "); allowed: axes with a positive z component");
   }
-  const double hover = std::sqrt(weight_N / lift_per_w2);
+  const double hover = hover_speed_rad_s(a);
   const double max_speed = a.rotors.front().max_speed_rad_s;
   const double min_speed = a.rotors.front().min_speed_rad_s;
   const std::string formula = " (sqrt(m g / sum C_T axis_z) = sqrt(" + fmt(a.mass_kg) + " * " +
