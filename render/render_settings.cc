@@ -44,7 +44,9 @@ Eigen::Vector3d rotation(const YamlSection& s) {
   return s.vec3("roll_pitch_yaw", Eigen::Vector3d::Zero());
 }
 
-// A mesh file: absolute, or relative to the scene's folder, or one of the project's meshes/.
+// A mesh file: absolute, or relative to the scene's folder, or one of the project's meshes/. Returned
+// absolute: DrawScene resolves relative paths against scene_dir again, so a relative result from a scene
+// in a relative folder ("scenes/my.obj" for scene_dir "scenes") would be looked up as "scenes/scenes/my.obj".
 std::string mesh_path(const YamlSection& s, const std::string& scene_dir) {
   const std::string name = s.text("mesh");
   const fs::path given(name);
@@ -57,7 +59,7 @@ std::string mesh_path(const YamlSection& s, const std::string& scene_dir) {
   }
   for (const auto& p : tried) {
     std::error_code ec;
-    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+    if (fs::is_regular_file(p, ec)) return fs::absolute(p).lexically_normal().string();
   }
   std::string list;
   for (const auto& p : tried) list += (list.empty() ? "" : ", ") + p.lexically_normal().string();

@@ -125,5 +125,18 @@ TEST(DrawScene, JointColumnMissingFromTheTrajectoryIsAnInputError) {
   }
 }
 
+TEST(DrawScene, SceneInARelativeFolderFindsItsOwnMeshes) {
+  // `rotorlab render tests/data/render_scenes/scene.yaml` from the source folder (the tests' cwd): the
+  // scene folder is relative, and its meshes must be looked up there once, not under that folder twice.
+  const std::string dir = "tests/data/render_scenes";
+  const YamlSection root(YAML::Load("render:\n  world:\n    - {mesh: cube.obj}\n"
+                                    "  parts:\n    - {name: base, mesh: cube.obj}\n"),
+                         dir + "/scene.yaml", "");
+  const RenderSettings settings = parse_render_settings(root.child("render"), dir);
+  const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
+  Fixture f;
+  EXPECT_NO_THROW(DrawScene(settings, demo_airframe("quad_x"), traj, f.add()));
+}
+
 }  // namespace
 }  // namespace rotorlab
