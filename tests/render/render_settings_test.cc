@@ -85,6 +85,9 @@ TEST(RenderSettings, ReadsEveryKey) {
 }
 
 TEST(RenderSettings, MeshesAlsoResolveFromTheProjectMeshFolder) {
+  // A name the scene's folder does not have comes from the project's meshes/.
+  const RenderSettings from_project = parse_text("render:\n  world:\n    - {mesh: box.obj}\n");
+  EXPECT_TRUE(std::filesystem::equivalent(from_project.world[0].mesh_file, ROTORLAB_SOURCE_DIR "/meshes/box.obj"));
   // An absolute path is taken as is.
   const std::string abs = kDataDir + "/cube.obj";
   const RenderSettings r = parse_text("render:\n  world:\n    - {mesh: \"" + abs + "\"}\n");
