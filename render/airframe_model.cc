@@ -4,6 +4,7 @@
 #include <map>
 
 #include "sim/input_error.h"
+#include "sim/rigid_body.h"
 
 namespace rotorlab {
 
@@ -138,10 +139,7 @@ std::vector<Eigen::Affine3d> part_frames(const std::vector<PartSettings>& parts,
     const PartSettings& p = parts[i];
     Eigen::Affine3d parent = Eigen::Affine3d::Identity();
     if (!p.parent.empty()) parent = frames[by_name.at(p.parent)];
-    const Eigen::Vector3d& rpy = p.roll_pitch_yaw_rad;
-    const Eigen::Matrix3d fixed = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                                   Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    const Eigen::Matrix3d fixed = quaternion_from_roll_pitch_yaw(p.roll_pitch_yaw_rad).toRotationMatrix();
     Eigen::Affine3d local = Eigen::Affine3d::Identity();
     local.translate(p.position_m);
     local.rotate(fixed);

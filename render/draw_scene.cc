@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "sim/input_error.h"
+#include "sim/rigid_body.h"
 
 namespace rotorlab {
 namespace {
@@ -14,12 +15,6 @@ const Eigen::Vector4f kReferenceColor{0.58f, 0.34f, 0.90f, 1.0f};
 const Eigen::Vector4f kWaypointColor{0.70f, 0.50f, 0.98f, 1.0f};
 const Eigen::Vector4f kGroundColor{0.80f, 0.80f, 0.77f, 1.0f};
 constexpr float kDiscAlpha = 0.65f;
-
-Eigen::Matrix3d rpy_rotation(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
 
 Instance instance(const Eigen::Affine3d& world_from_mesh, const Eigen::Vector3f& rgb, float alpha = 1.0f) {
   Instance i;
@@ -234,7 +229,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
     const WorldObject& w = settings_.world[i];
     Eigen::Affine3d m = Eigen::Affine3d::Identity();
     m.translate(w.position_m);
-    m.rotate(rpy_rotation(w.roll_pitch_yaw_rad));
+    m.rotate(quaternion_from_roll_pitch_yaw(w.roll_pitch_yaw_rad).toRotationMatrix());
     m.scale(w.size_m);
     batch_for(out.opaque, world_mesh_[i]).instances.push_back(instance(m, w.color_rgb.cast<float>()));
   }

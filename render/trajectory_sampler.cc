@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/input_error.h"
+#include "sim/rigid_body.h"
 
 namespace rotorlab {
 namespace {
@@ -12,12 +13,6 @@ const char* const kAllowedColumns =
     "required: t, x, y, z and either qw, qx, qy, qz (unit quaternion, body to world) or roll, pitch, yaw "
     "(ZYX Euler angles, rad); optional: vx, vy, vz, w1..wN (rotor speeds, rad/s), x_ref, y_ref, z_ref, "
     "joint angle columns; other columns are ignored";
-
-Eigen::Quaterniond from_roll_pitch_yaw(double roll, double pitch, double yaw) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
-}
 
 void require(const TrajectoryTable& table, const std::string& source, const std::vector<std::string>& names) {
   for (const auto& n : names) {
@@ -99,7 +94,8 @@ TrajectorySampler::TrajectorySampler(TrajectoryTable table, std::string source)
     path_m_.emplace_back(x[i], y[i], z[i]);
     Eigen::Quaterniond q = quaternion
         ? Eigen::Quaterniond(table_.column("qw")[i], table_.column("qx")[i], table_.column("qy")[i], table_.column("qz")[i])
-        : from_roll_pitch_yaw(table_.column("roll")[i], table_.column("pitch")[i], table_.column("yaw")[i]);
+        : quaternion_from_roll_pitch_yaw(
+              {table_.column("roll")[i], table_.column("pitch")[i], table_.column("yaw")[i]});
     if (!(q.norm() > 1e-9)) {
       throw InputError(source_ + ": row " + std::to_string(i + 1) + ": quaternion qw,qx,qy,qz is zero");
     }
