@@ -96,6 +96,7 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   for (const auto& p : path) bounds_.extend(p);
   const auto reference = trajectory.reference_path_m();
   for (const auto& p : reference) bounds_.extend(p);
+  waypoints_m_ = trajectory.waypoints_m();
   if (bounds_.isEmpty()) bounds_.extend(Eigen::Vector3d::Zero());
   const double extent_m = bounds_.diagonal().norm();
   bounds_.extend(bounds_.min() - Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
@@ -206,7 +207,7 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
     if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});
     Batch& spheres = batch_for(out.opaque, sphere_);
     const double diameter_m = std::max(0.06, 0.3 * model_.radius_m);
-    for (const auto& w : trajectory_.waypoints_m()) {
+    for (const auto& w : waypoints_m_) {
       Eigen::Affine3d m = Eigen::Affine3d::Identity();
       m.translate(w);
       m.scale(diameter_m);

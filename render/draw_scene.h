@@ -60,6 +60,7 @@ class DrawScene {
   std::vector<int> user_part_mesh_, world_mesh_;
   std::vector<size_t> part_order_;
   std::vector<double> trail_times_s_;
+  std::vector<Eigen::Vector3d> waypoints_m_;     // found once: each search copies the reference columns
   std::vector<double> times_s_;
   std::vector<std::vector<double>> rotor_angle_;  // [rotor][row]
   bool have_rotor_speeds_ = false;
