@@ -305,10 +305,10 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
   m.targets->ensure(width_px, height_px, m.settings.msaa_samples);
 
-  // One instance upload per frame: opaque batches, then the ground, then the translucent discs.
+  // One instance upload per frame, in buffer order: opaque, translucent discs, ground (the draw order differs:
+  // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
+  // is what makes the airframe's shadow readable from the back of the room.
   m.scene->batches_at(t_s, camera.eye_m, m.frame);
-  // Order: opaque, translucent discs, ground. Everything before the ground casts shadows: a spinning
-  // propeller's disc shadow is what makes the airframe's shadow readable from the back of the room.
   m.all_batches = m.frame.opaque;
   const size_t opaque_end = m.all_batches.size();
   m.all_batches.insert(m.all_batches.end(), m.frame.blended.begin(), m.frame.blended.end());
