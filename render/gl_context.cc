@@ -4,12 +4,14 @@
 
 #include <stdexcept>
 
+#include "render/render_overrides.h"
+
 namespace rotorlab {
 
-std::string backend_name(GlBackendKind kind) { return kind == GlBackendKind::kEgl ? "egl" : "osmesa"; }
+std::string backend_name(GlBackendKind kind) { return gl_backend_names()[static_cast<size_t>(kind)]; }
 
 std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind) {
-  const std::string other = kind == GlBackendKind::kEgl ? "osmesa" : "egl";
+  const std::string other = backend_name(kind == GlBackendKind::kEgl ? GlBackendKind::kOsmesa : GlBackendKind::kEgl);
   try {
     return kind == GlBackendKind::kEgl ? create_egl_context() : create_osmesa_context();
   } catch (const std::exception& e) {

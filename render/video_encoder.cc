@@ -13,13 +13,11 @@ extern "C" {
 #include <stdexcept>
 #include <thread>
 
+#include "render/render_overrides.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
 namespace {
-
-const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
-                                "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
 std::string av_error(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
@@ -66,13 +64,12 @@ void check_video_options(const VideoOptions& o) {
   if (o.crf < 0 || o.crf > 51) {
     throw InputError("crf " + std::to_string(o.crf) + ": must be 0 (lossless) .. 51 (smallest); 23 is the default");
   }
-  bool known = false;
-  std::string list;
-  for (const char* p : kPresets) {
-    known = known || o.preset == p;
-    list += std::string(list.empty() ? "" : ", ") + p;
+  const std::vector<std::string>& presets = x264_presets();
+  if (std::find(presets.begin(), presets.end(), o.preset) == presets.end()) {
+    std::string list;
+    for (const auto& p : presets) list += (list.empty() ? "" : ", ") + p;
+    throw InputError("x264 preset '" + o.preset + "': allowed: " + list);
   }
-  if (!known) throw InputError("x264 preset '" + o.preset + "': allowed: " + list);
 }
 
 struct VideoEncoder::State {
