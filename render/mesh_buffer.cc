@@ -8,6 +8,12 @@ namespace {
 constexpr GLsizei kVertexStride = 6 * sizeof(float);
 constexpr GLsizei kInstanceStride = sizeof(float) * 20;
 static_assert(sizeof(Instance) == sizeof(float) * 20, "Instance is 20 tightly packed floats");
+
+// The instance's 20 floats in attribute order: model matrix (column-major), then colour.
+void pack(const Instance& i, float* out) {
+  std::copy(i.model.data(), i.model.data() + 16, out);
+  std::copy(i.color_rgba.data(), i.color_rgba.data() + 4, out + 16);
+}
 }  // namespace
 
 MeshBuffer::MeshBuffer() {
@@ -57,19 +63,19 @@ void MeshBuffer::upload() {
 }
 
 void MeshBuffer::set_batches(const std::vector<Batch>& batches) {
-  batches_.clear();
-  first_instance_.clear();
-  staging_.clear();
+  drawn_.clear();
   size_t count = 0;
   for (const Batch& b : batches) {
-    first_instance_.push_back(count);
-    batches_.push_back({b.mesh, b.index_count, {}});
-    batches_.back().instances.resize(b.instances.size());  // only the count is kept
-    for (const Instance& i : b.instances) {
-      staging_.insert(staging_.end(), i.model.data(), i.model.data() + 16);
-      staging_.insert(staging_.end(), i.color_rgba.data(), i.color_rgba.data() + 4);
-    }
+    drawn_.push_back({b.mesh, b.index_count, count, b.instances.size()});
     count += b.instances.size();
+  }
+  staging_.resize(count * 20);
+  float* out = staging_.data();
+  for (const Batch& b : batches) {
+    for (const Instance& i : b.instances) {
+      pack(i, out);
+      out += 20;
+    }
   }
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
   const auto bytes = static_cast<GLsizeiptr>(staging_.size() * sizeof(float));
@@ -83,30 +89,29 @@ void MeshBuffer::set_batches(const std::vector<Batch>& batches) {
 
 void MeshBuffer::set_instance(size_t batch, size_t instance, const Instance& value) {
   float data[20];
-  std::copy(value.model.data(), value.model.data() + 16, data);
-  std::copy(value.color_rgba.data(), value.color_rgba.data() + 4, data + 16);
+  pack(value, data);
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>((first_instance_[batch] + instance) * kInstanceStride),
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>((drawn_[batch].first_instance + instance) * kInstanceStride),
                   sizeof data, data);
 }
 
 void MeshBuffer::draw(size_t begin, size_t end) const {
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-  for (size_t b = begin; b < end && b < batches_.size(); ++b) {
-    const Batch& batch = batches_[b];
+  for (size_t b = begin; b < end && b < drawn_.size(); ++b) {
+    const Drawn& batch = drawn_[b];
     const Entry& e = entries_[static_cast<size_t>(batch.mesh)];
     const int count = batch.index_count < 0 ? e.index_count : std::min(batch.index_count, e.index_count);
-    if (batch.instances.empty() || count <= 0) continue;
+    if (batch.instance_count == 0 || count <= 0) continue;
     // GL 3.3 has no base instance: point the instance attributes at this batch's first instance.
-    const size_t offset = first_instance_[b] * kInstanceStride;
+    const size_t offset = batch.first_instance * kInstanceStride;
     for (GLuint c = 0; c < 5; ++c) {
       glVertexAttribPointer(2 + c, 4, GL_FLOAT, GL_FALSE, kInstanceStride,
                             reinterpret_cast<void*>(offset + c * 4 * sizeof(float)));
     }
     glDrawElementsInstancedBaseVertex(GL_TRIANGLES, count, GL_UNSIGNED_INT,
                                       reinterpret_cast<void*>(e.first_index * sizeof(uint32_t)),
-                                      static_cast<GLsizei>(batch.instances.size()), e.base_vertex);
+                                      static_cast<GLsizei>(batch.instance_count), e.base_vertex);
   }
 }
 

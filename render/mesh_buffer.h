@@ -45,8 +45,13 @@ class MeshBuffer {
   std::vector<uint32_t> indices_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, instance_vbo_ = 0;
   size_t instance_capacity_ = 0;
-  std::vector<Batch> batches_;      // what set_batches saw (mesh and count only are used)
-  std::vector<size_t> first_instance_;
+  struct Drawn {  // one batch of the last set_batches, its instances at first_instance in the buffer
+    int mesh = 0;
+    int index_count = -1;
+    size_t first_instance = 0;
+    size_t instance_count = 0;
+  };
+  std::vector<Drawn> drawn_;
   std::vector<float> staging_;
 };
 
