@@ -64,7 +64,7 @@ inline void blend_span(uint8_t* __restrict dst, int count, Rgba color) {
   const uint16_t a = color.a, keep = static_cast<uint16_t>(255 - a);
   const uint16_t add_r = static_cast<uint16_t>(color.r * a + 127), add_g = static_cast<uint16_t>(color.g * a + 127),
                  add_b = static_cast<uint16_t>(color.b * a + 127);
-  auto div = [](unsigned x) { return static_cast<uint8_t>((x + 1 + (x >> 8)) >> 8); };
+  auto div = [](unsigned x) { return static_cast<uint8_t>(div255(x)); };
   for (int i = 0; i < count; ++i) {
     uint8_t* p = dst + 4 * i;
     const uint16_t r = static_cast<uint16_t>(p[0] * keep + add_r), g = static_cast<uint16_t>(p[1] * keep + add_g),
