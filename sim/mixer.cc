@@ -86,11 +86,6 @@ InverseMixer::InverseMixer(const std::vector<Rotor>& rotors) : h_(mixer_matrix(r
   }
 }
 
-RotorVector InverseMixer::squared_speeds_unsaturated(double thrust_N,
-                                                     const Eigen::Vector3d& torque_N_m) const {
-  return a4_.col(0) * thrust_N + a4_.rightCols<3>() * torque_N_m;
-}
-
 RotorVector InverseMixer::speeds(double thrust_N, const Eigen::Vector3d& torque_N_m) const {
   const RotorVector thrust_part = a4_.col(0) * thrust_N;
   const RotorVector roll_pitch_part = a4_.col(1) * torque_N_m.x() + a4_.col(2) * torque_N_m.y();

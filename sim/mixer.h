@@ -62,8 +62,6 @@ class InverseMixer {
   // Rotor speeds for a full body wrench (fully-actuated frames); force and roll/pitch first, yaw
   // sacrificed, then clipped.
   RotorVector speeds(const Wrench& wrench) const;
-  // Unsaturated squared speeds [rad^2/s^2] (may be negative): pinv(H_4) [F_z tau]^T.
-  RotorVector squared_speeds_unsaturated(double thrust_N, const Eigen::Vector3d& torque_N_m) const;
 
   using Allocation4 = Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxRotors, 4>;
   using Allocation6 = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRotors, 6>;

@@ -1,6 +1,5 @@
 #include "sim/planar_model.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace rotorlab {
@@ -15,10 +14,6 @@ PlanarState PlanarModel::derivative(const PlanarState& s, const PlanarInput& u) 
   d[4] = p_.gravity_m_s2 - std::cos(theta) * u.thrust_N / p_.mass_kg;
   d[5] = u.torque_N_m / p_.inertia_yy_kg_m2;
   return d;
-}
-
-double PlanarModel::level_thrust_N(double theta_rad) const {
-  return p_.mass_kg * p_.gravity_m_s2 / std::max(0.1, std::cos(theta_rad));
 }
 
 }  // namespace rotorlab

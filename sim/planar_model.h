@@ -28,8 +28,6 @@ class PlanarModel {
   explicit PlanarModel(const PlanarParameters& p) : p_(p) {}
   const PlanarParameters& parameters() const { return p_; }
   PlanarState derivative(const PlanarState& s, const PlanarInput& u) const;
-  // Thrust that keeps z'' = 0 at pitch theta (eq. 11): m g / cos(theta) (cos clamped at 0.1).
-  double level_thrust_N(double theta_rad) const;
 
  private:
   PlanarParameters p_;
