@@ -25,18 +25,13 @@ constexpr int kShadowMapSize_px = 1024;
 constexpr double kMaxShadowRadius_m = 15.0;  // beyond this the map follows the airframe
 constexpr double kFar_m = 3000.0;
 
+// The sun's view (gluLookAt), through the camera's own view matrix.
 Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, const Eigen::Vector3f& up) {
-  const Eigen::Vector3f f = (target - eye).normalized();
-  const Eigen::Vector3f s = f.cross(up).normalized();
-  const Eigen::Vector3f u = s.cross(f);
-  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-  m.block<1, 3>(0, 0) = s.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -s.dot(eye);
-  m(1, 3) = -u.dot(eye);
-  m(2, 3) = f.dot(eye);
-  return m;
+  CameraPose pose;
+  pose.eye_m = eye.cast<double>();
+  pose.target_m = target.cast<double>();
+  pose.up = up.cast<double>();
+  return view_matrix(pose);
 }
 
 // Orthographic projection of the view-space box [left, right] x [bottom, top] x [-far, -near].
