@@ -24,6 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Inside the trajectory's time span, to 1 ns (a time typed in seconds may miss an end by rounding).
+bool within_flight(double t_s, const TrajectorySampler& trajectory) {
+  return t_s >= trajectory.start_s() - 1e-9 && t_s <= trajectory.end_s() + 1e-9;
+}
+
 // ---- Ctrl-C: a flag set by the handler, checked by both threads once per frame.
 // A lock-free atomic: safe to set from a signal handler and to read from every thread (a volatile
 // sig_atomic_t is only the former).
@@ -178,7 +183,7 @@ std::string frame_file(const fs::path& dir, int64_t index, int64_t count) {
 RenderResult render_still(const RenderJob& job, const ViewSourceFactory& make_view) {
   const TrajectorySampler& trajectory = *job.trajectory;
   const double t = *job.still_s;
-  if (!(t >= trajectory.start_s() - 1e-9 && t <= trajectory.end_s() + 1e-9)) {
+  if (!within_flight(t, trajectory)) {
     throw InputError("--still " + std::to_string(t) + ": outside the trajectory, which covers " +
                      std::to_string(trajectory.start_s()) + " .. " + std::to_string(trajectory.end_s()) + " s");
   }
@@ -325,8 +330,8 @@ FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& 
   const double start = std::isnan(settings.start_s) ? t0 : settings.start_s;
   const double end = std::isnan(settings.end_s) ? t1 : settings.end_s;
   const std::string span = "the trajectory covers " + std::to_string(t0) + " .. " + std::to_string(t1) + " s";
-  if (start < t0 - 1e-9 || start > t1 + 1e-9) throw InputError("start time " + std::to_string(start) + " s: " + span);
-  if (end < t0 - 1e-9 || end > t1 + 1e-9) throw InputError("end time " + std::to_string(end) + " s: " + span);
+  if (!within_flight(start, trajectory)) throw InputError("start time " + std::to_string(start) + " s: " + span);
+  if (!within_flight(end, trajectory)) throw InputError("end time " + std::to_string(end) + " s: " + span);
   if (!(settings.fps > 0.0) || !(settings.playback_speed > 0.0)) {
     throw InputError("fps and playback speed must be > 0");
   }
