@@ -35,7 +35,7 @@ int to_integer(const std::string& flag, const std::string& value) {
 
 int frame_side(const std::string& flag, const std::string& value) {
   const int px = to_integer(flag, value);
-  if (px < 2 || px > kMaxFrameSide_px || px % 2 != 0) {
+  if (!is_valid_frame_side(px)) {
     bad(flag, value, "expected an even number of pixels between 2 and " + std::to_string(kMaxFrameSide_px) +
                          " (H.264 yuv420p needs even sizes)");
   }
@@ -71,6 +71,8 @@ const std::vector<std::string>& gl_backend_names() {
   static const std::vector<std::string> names = {"osmesa", "egl"};
   return names;
 }
+
+bool is_valid_frame_side(int px) { return px >= 2 && px <= kMaxFrameSide_px && px % 2 == 0; }
 
 bool is_valid_msaa(int samples) {
   return samples == 0 || samples == 1 || samples == 2 || samples == 4 || samples == 8;

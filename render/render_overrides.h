@@ -30,5 +30,6 @@ const std::vector<std::string>& camera_mode_names();  // in CameraMode order
 const std::vector<std::string>& gl_backend_names();   // in GlBackendKind order
 bool is_valid_msaa(int samples);                       // 0, 1, 2, 4 or 8
 constexpr int kMaxFrameSide_px = 8192;
+bool is_valid_frame_side(int px);                      // even, 2 .. kMaxFrameSide_px (H.264 yuv420p)
 
 }  // namespace rotorlab

@@ -20,7 +20,7 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 
 int frame_side(const YamlSection& s, const std::string& key, int fallback) {
   const int px = s.integer(key, fallback);
-  if (px < 2 || px > kMaxFrameSide_px || px % 2 != 0) {
+  if (!is_valid_frame_side(px)) {
     s.fail(key, "must be an even number of pixels between 2 and " + std::to_string(kMaxFrameSide_px) +
                     " (H.264 yuv420p needs even sizes), got " + std::to_string(px));
   }
