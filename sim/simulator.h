@@ -8,6 +8,8 @@
 // add planar columns, see planar_simulator.h).
 // Divergence: a non-finite state, |position| > 1e4 m, |velocity| > 1e3 m/s or |body rate| > 1e3 rad/s stops
 // the run with diverged = true, diverged_at_s and a message naming the time; rows logged so far are kept.
+// The multirotor loop checks at every controller tick, log row and the last step (so diverged_at_s is on
+// that grid); the planar loop checks every dynamics step.
 // Bad controller or planar sections throw InputError (file:line, field).
 #include <string>
 #include <vector>
