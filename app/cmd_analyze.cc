@@ -25,7 +25,7 @@ int run_analyze(const std::vector<std::string>& args) {
   const std::vector<StepMetrics> steps = analyze_steps(table);
   // -o DIR: also the report files and one figure per channel, as `run` writes next to its plots.
   const std::string dir = flag_value(args, "-o", "");
-  if (!dir.empty()) write_step_report(table, dir);
+  if (!dir.empty()) write_step_report(table, steps, dir);
   std::string out;
   if (has_flag(args, "--json")) {
     out = step_report_json(steps);

@@ -101,11 +101,7 @@ PlotReport write_run_plots(const Scene& scene, const TrajectoryTable& table, con
   const std::string dir = (std::filesystem::path(run_dir) / "plots").string();
   PlotReport report = write_state_plots(table, plot_options_for(scene), dir);
   if (step_channels(table).empty()) return report;
-  write_step_report(table, dir);
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("step_", 0) == 0) report.files.push_back(entry.path().string());
-  }
+  for (std::string& file : write_step_report(table, analyze_steps(table), dir)) report.files.push_back(std::move(file));
   return report;
 }
 

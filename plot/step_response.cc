@@ -193,15 +193,16 @@ std::string step_report_json(const std::vector<StepMetrics>& steps) {
   return out + (steps.empty() ? "]\n" : "\n]\n");
 }
 
-std::vector<StepMetrics> write_step_report(const TrajectoryTable& table, const std::string& dir) {
-  const std::vector<StepMetrics> steps = analyze_steps(table);
+std::vector<std::string> write_step_report(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
+                                           const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const std::filesystem::path base = std::filesystem::path(dir) / "step_response";
-  write_atomically(base.string() + ".txt", step_report_text(steps, step_channels(table)));
-  write_atomically(base.string() + ".csv", step_report_csv(steps));
-  write_atomically(base.string() + ".json", step_report_json(steps));
-  write_step_figures(table, steps, dir);
-  return steps;
+  const std::string base = (std::filesystem::path(dir) / "step_response").string();
+  std::vector<std::string> written = {base + ".txt", base + ".csv", base + ".json"};
+  write_atomically(written[0], step_report_text(steps, step_channels(table)));
+  write_atomically(written[1], step_report_csv(steps));
+  write_atomically(written[2], step_report_json(steps));
+  for (std::string& figure : write_step_figures(table, steps, dir)) written.push_back(std::move(figure));
+  return written;
 }
 
 }  // namespace rotorlab

@@ -49,9 +49,11 @@ std::string step_report_text(const std::vector<StepMetrics>& steps, const std::v
 std::string step_report_csv(const std::vector<StepMetrics>& steps);
 std::string step_report_json(const std::vector<StepMetrics>& steps);
 
-// Writes dir/step_response.txt, .csv and .json (each via a temporary file and rename) and one figure
-// dir/step_<channel>.png per channel with steps (plot/step_figures.h); creates dir.
-// Returns the steps it found. Throws std::runtime_error if a file cannot be written.
-std::vector<StepMetrics> write_step_report(const TrajectoryTable& table, const std::string& dir);
+// Writes the report of `steps` (from analyze_steps(table)): dir/step_response.txt, .csv and .json (each via
+// a temporary file and rename) and one figure dir/step_<channel>.png per channel with steps
+// (plot/step_figures.h); creates dir. Returns the paths written, in that order. Throws
+// std::runtime_error if a file cannot be written.
+std::vector<std::string> write_step_report(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
+                                           const std::string& dir);
 
 }  // namespace rotorlab

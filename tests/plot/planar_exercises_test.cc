@@ -52,6 +52,8 @@ TEST(PlanarExercises, RunPlotsHoldFiguresAndTheStepReport) {
   const PlotReport report = write_run_plots(scene, result.trajectory, dir.string());
   for (const char* name : {"overview.png", "planar.png", "attitude.svg", "step_response.txt", "step_theta.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "plots" / name)) << name;
+    const std::string path = (dir / "plots" / name).string();
+    EXPECT_NE(std::find(report.files.begin(), report.files.end(), path), report.files.end()) << name;
   }
   EXPECT_NE(std::find(report.groups.begin(), report.groups.end(), "planar"), report.groups.end());
 }

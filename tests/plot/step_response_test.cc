@@ -176,7 +176,7 @@ TEST(StepResponse, ReportsInTextCsvJsonWithMissingValuesMarked) {
 
   const auto dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_out" / "step_report";
   std::filesystem::remove_all(dir);
-  write_step_report(table, dir.string());
+  write_step_report(table, steps, dir.string());
   for (const char* ext : {".txt", ".csv", ".json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("step_response") + ext))) << ext;
     EXPECT_FALSE(std::filesystem::exists(dir / (std::string("step_response") + ext + ".tmp"))) << ext;
