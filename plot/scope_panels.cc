@@ -42,6 +42,15 @@ Image filled(int w, int h, Rgb c) {
   return image;
 }
 
+// Share of the frame the panels may take, and how many fit (both forms of the layout check these).
+constexpr double kMinFraction = 0.15, kMaxFraction = 0.6;
+constexpr size_t kMaxGroups = 3;
+
+bool fraction_allowed(double fraction) { return fraction >= kMinFraction && fraction <= kMaxFraction; }
+
+// A column beside the view gets a bit more than a row under it (the view is wider than tall).
+double default_fraction(PanelLayout::Side side) { return side == PanelLayout::Side::kRight ? 0.35 : 0.3; }
+
 std::string allowed_groups() {
   std::string allowed;
   for (const auto& n : scope_group_names()) allowed += (allowed.empty() ? "" : ", ") + n;
@@ -65,13 +74,13 @@ PanelLayout read_panel_layout(const YamlSection& panels) {
   layout.enabled = panels.boolean("enabled", true);
   layout.side = panels.choice("layout", {"right", "bottom"}, "right") == "right" ? PanelLayout::Side::kRight
                                                                                  : PanelLayout::Side::kBottom;
-  layout.fraction = panels.number("fraction", layout.side == PanelLayout::Side::kRight ? 0.35 : 0.3);
-  if (!(layout.fraction >= 0.15 && layout.fraction <= 0.6)) {
+  layout.fraction = panels.number("fraction", default_fraction(layout.side));
+  if (!fraction_allowed(layout.fraction)) {
     panels.fail("fraction", "must be between 0.15 and 0.6 (share of the frame given to the panels)");
   }
   if (panels.has("groups")) {
     const YAML::Node node = panels.node()["groups"];
-    if (!node.IsSequence() || node.size() < 1 || node.size() > 3) {
+    if (!node.IsSequence() || node.size() < 1 || node.size() > kMaxGroups) {
       panels.fail("groups", "must be a list of 1 to 3 panel groups from: " + allowed_groups());
     }
     layout.groups.clear();
@@ -103,7 +112,7 @@ PanelLayout parse_panels_option(const std::string& spec, const std::string& opti
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != number.size() || !(layout.fraction >= 0.15 && layout.fraction <= 0.6)) {
+    if (used == 0 || used != number.size() || !fraction_allowed(layout.fraction)) {
       throw InputError("option " + option + " '" + spec + "': the fraction must be a number from 0.15 to 0.6");
     }
     rest = rest.substr(0, at);
@@ -112,7 +121,7 @@ PanelLayout parse_panels_option(const std::string& spec, const std::string& opti
   const std::string side = rest.substr(0, colon);
   if (side != "right" && side != "bottom") throw InputError("option " + option + " '" + spec + "'" + usage);
   layout.side = side == "right" ? PanelLayout::Side::kRight : PanelLayout::Side::kBottom;
-  if (at == std::string::npos && layout.side == PanelLayout::Side::kBottom) layout.fraction = 0.3;
+  if (at == std::string::npos) layout.fraction = default_fraction(layout.side);
   if (colon != std::string::npos) {
     layout.groups.clear();
     std::string list = rest.substr(colon + 1) + ",";
@@ -122,7 +131,7 @@ PanelLayout parse_panels_option(const std::string& spec, const std::string& opti
       if (!error.empty()) throw InputError("option " + option + " '" + spec + "': " + error);
       layout.groups.push_back(name);
     }
-    if (layout.groups.size() > 3) throw InputError("option " + option + " '" + spec + "': at most 3 panel groups");
+    if (layout.groups.size() > kMaxGroups) throw InputError("option " + option + " '" + spec + "': at most 3 panel groups");
   }
   return layout;
 }

@@ -13,6 +13,7 @@
 //     layout: right            # right (a column beside the view) or bottom (a row under it)
 //     groups: [position, attitude, rotors]   # 1 to 3 of: position attitude velocity rates rotors thrust torques planar
 //     fraction: 0.35           # share of the frame width (right) or height (bottom): 0.15 .. 0.6
+//                              # (default 0.35 right, 0.3 bottom)
 //     enabled: true
 #include <memory>
 #include <string>
