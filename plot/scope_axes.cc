@@ -98,6 +98,14 @@ double tick_step(double span, int max_ticks) {
   return 10.0 * decade;
 }
 
+// Viewport on `area` (pixels, top-left origin) with world coordinates t x y.
+void set_plot_window(const PlplotStream& stream, const PixelRect& area, double t0_s, double t1_s, double y_min,
+                     double y_max) {
+  const double W = stream.width_px(), H = stream.height_px();
+  plvpor(area.x / W, (area.x + area.width) / W, 1.0 - (area.y + area.height) / H, 1.0 - area.y / H);
+  plwind(t0_s, t1_s, y_min, y_max);
+}
+
 }  // namespace
 
 void decimate_min_max(const std::vector<double>& t, const std::vector<double>& y, size_t buckets,
@@ -170,11 +178,9 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   area.width = std::min(area.width, frame.x + frame.width - area.x);
   area.height = std::min(area.height, frame.y + frame.height - area.y);
 
-  const double W = stream.width_px(), H = stream.height_px();
-  plvpor(area.x / W, (area.x + area.width) / W, 1.0 - (area.y + area.height) / H, 1.0 - area.y / H);
   double y_min = 0, y_max = 0;
   scope_y_range(data, &y_min, &y_max);
-  plwind(t0_s, t1_s, y_min, y_max);
+  set_plot_window(stream, area, t0_s, t1_s, y_min, y_max);
   const double x_tick = tick_step(t1_s - t0_s, static_cast<int>(area.width / (4.5 * ch)));
   const double y_tick = tick_step(y_max - y_min, static_cast<int>(area.height / (2.2 * ch)));
 
@@ -213,6 +219,8 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   }
   plmtex("l", style.compact ? 4.6 : 6.4, 0.5, 0.5, data.y_label.c_str());
   if (!entries.empty()) draw_legend(entries, columns, style.line_width, text_scale);
+  // Back to the data coordinates (the legend may move the viewport), for callers' annotations.
+  set_plot_window(stream, area, t0_s, t1_s, y_min, y_max);
   return area;
 }
 

@@ -48,7 +48,8 @@ void scope_y_range(const ScopeData& data, double* y_min, double* y_max);
 // Draws `data` on the current page of `stream` inside `frame` (pixels, top-left origin; the whole
 // scope including title, legend and tick labels), with the time axis [t0_s, t1_s]. Without curves,
 // draws only the static layer (frame, grid, ticks, labels, legend, limit lines). Returns the
-// plot area (the region inside the axes box) in pixels.
+// plot area (the region inside the axes box) in pixels, and leaves PLplot's viewport on it with the
+// world coordinates of the data (time [t0_s, t1_s], scope_y_range), so callers can annotate in them.
 PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const PixelRect& frame, double t0_s,
                      double t1_s, bool with_curves);
 

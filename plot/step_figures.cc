@@ -74,13 +74,9 @@ std::vector<std::string> write_step_figures(const TrajectoryTable& table, const 
     std::filesystem::create_directories(dir);
     const std::string path = (std::filesystem::path(dir) / (d.name + ".png")).string();
     PlplotStream stream("pngcairo", path, width_px, height_px, figure_style(height_px));
-    const PixelRect area = draw_scope(stream, d, {0, 0, width_px, height_px}, d.t_s.front(), d.t_s.back(), true);
-    // Back to the plot's coordinates (the legend moved the viewport).
-    const double W = width_px, H = height_px;
-    plvpor(area.x / W, (area.x + area.width) / W, 1.0 - (area.y + area.height) / H, 1.0 - area.y / H);
+    draw_scope(stream, d, {0, 0, width_px, height_px}, d.t_s.front(), d.t_s.back(), true);  // leaves the data window
     double y_min = 0, y_max = 0;
     scope_y_range(d, &y_min, &y_max);
-    plwind(d.t_s.front(), d.t_s.back(), y_min, y_max);
     for (const StepMetrics* m : mine) annotate(*m, scale, 0.8, 0.06 * (y_max - y_min));
     stream.finish();
     written.push_back(path);
