@@ -41,9 +41,9 @@ void set_colors(const PlotStyle& style) {
 
 }  // namespace
 
-int series_color(int i) {
-  // Palette size is fixed by figure_style/panel_style (12 colours).
-  return kColorFirstSeries + i % 12;
+int series_color(const PlotStyle& style, int i) {
+  const int n = static_cast<int>(style.series.size());  // the stream's cmap0 holds exactly these after the fixed slots
+  return n == 0 ? kColorInk : kColorFirstSeries + i % n;
 }
 
 PlplotStream::PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,

@@ -16,7 +16,7 @@ namespace rotorlab {
 
 // cmap0 slots set up by every stream (see PlotStyle).
 enum PlotColor : int { kColorBackground = 0, kColorInk = 1, kColorGrid = 2, kColorLimit = 3, kColorFirstSeries = 4 };
-int series_color(int i);  // cmap0 index for the i-th series colour (cycled)
+int series_color(const PlotStyle& style, int i);  // cmap0 index for the i-th of style.series (cycled)
 
 class PlplotStream {
  public:

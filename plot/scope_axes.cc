@@ -22,12 +22,12 @@ bool has_dashed(const ScopeData& data) {
 
 // Line entries for the labelled series. Panels (compact) add short text-only entries for the dashed
 // lines ("- - ref"); figures say it on the title line instead (dashed_note), keeping the legend short.
-std::vector<LegendEntry> legend_entries(const ScopeData& data, bool compact) {
+std::vector<LegendEntry> legend_entries(const ScopeData& data, const PlotStyle& style) {
   std::vector<LegendEntry> entries;
   for (const Series& s : data.series) {
-    if (!s.label.empty()) entries.push_back({s.label, series_color(s.color), true});
+    if (!s.label.empty()) entries.push_back({s.label, series_color(style, s.color), true});
   }
-  if (!compact) return entries;
+  if (!style.compact) return entries;
   auto text = [](const std::string& label) {
     if (label == "commanded") return std::string("- - cmd");
     if (label == "limits") return std::string("- - limit");
@@ -158,7 +158,7 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
                      double t1_s, bool with_curves) {
   const PlotStyle& style = stream.style();
   const double ch = style.char_height_px;
-  const std::vector<LegendEntry> entries = legend_entries(data, style.compact);
+  const std::vector<LegendEntry> entries = legend_entries(data, style);
   const double text_scale = style.compact ? 0.85 : 0.9;
   const double left = (style.compact ? 6.0 : 7.6) * ch, right = (style.compact ? 1.2 : 2.2) * ch;
   const int columns = legend_columns(entries, frame.width - left - right, ch * text_scale);
@@ -196,7 +196,7 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   }
   if (with_curves) {
     for (const Series& s : data.series) {
-      plcol0(series_color(s.color));
+      plcol0(series_color(style, s.color));
       set_line(s.kind, style.line_width);
       // Two points per pixel column are all a line can show.
       std::vector<double> t, y;
