@@ -18,10 +18,11 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
-// Band, 63 % point and settling point of one step, in display units (scale: 1 or deg/rad).
+// Band, 63 % point and settling point of one step, in display units (scale: 1 or deg/rad). The band is
+// the one analyze_steps measures settling against by default (write_step_report uses the defaults).
 void annotate(const StepMetrics& m, double scale, double char_scale, double label_offset) {
   const double a = (m.reference - m.start_value) * scale, r = m.reference * scale, y0 = m.start_value * scale;
-  const double band = 0.02 * std::fabs(a);
+  const double band = StepOptions{}.settle_band * std::fabs(a);
   plcol0(kColorInk);
   plwidth(1.0);
   pllsty(3);
