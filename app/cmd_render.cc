@@ -84,7 +84,6 @@ void print_summary(const RenderJob& job, const RenderResult& r) {
               r.backend.c_str());
 }
 
-// Shared by both commands: overrides, outputs, HUD, then the pipeline.
 // The scope panels beside the 3D view: --panels SPEC wins over the scene's `panels:` section.
 std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
                                          const std::vector<std::string>& args) {
@@ -94,8 +93,9 @@ std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySam
   return make_scope_panels(YamlSection(scene->root["panels"], scene->file, "panels"), trajectory);
 }
 
+// Shared by both commands, once job.settings holds the command-line overrides: outputs, panels, HUD, then
+// the pipeline.
 int render_with(RenderJob job, const std::vector<std::string>& args, const std::string& title, const Scene* scene) {
-  apply_render_overrides(job.settings, args);
   job.frames = has_flag(args, "--frames");
   job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),
                             std::numeric_limits<double>::max(), "a trajectory time in seconds");
@@ -175,6 +175,7 @@ int run_render(const std::vector<std::string>& args) {
   } else {
     job.airframe = default_airframe(trajectory, has_flag(args, "--quiet"));
   }
+  apply_render_overrides(job.settings, args);
   return render_with(job, args, title, scene ? &*scene : nullptr);
 }
 
