@@ -14,8 +14,9 @@ namespace rotorlab {
 namespace {
 
 int run_plot(const std::vector<std::string>& args) {
-  check_flags(args, {"--scene", "--trajectory", "-o", "--format"});
-  const std::vector<std::string> extra = positionals(args, {"--scene", "--trajectory", "-o", "--format"});
+  const std::vector<std::string> valued = {"--scene", "--trajectory", "-o", "--format"};
+  check_flags(args, valued);
+  const std::vector<std::string> extra = positionals(args, valued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra.front() + "'");
   const std::string csv = flag_value(args, "--trajectory", "");
   const std::string out = flag_value(args, "-o", "");
