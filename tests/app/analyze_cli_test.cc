@@ -4,13 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/app/cli_run.h"
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "sim/trajectory_table.h"

@@ -3,14 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/app/cli_run.h"
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace rotorlab {

@@ -4,11 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/app/cli_run.h"
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,7 +26,9 @@ std::string fresh_dir(const std::string& name) {
 }
 
 const std::string kData = "tests/render/data/";
-const std::string kSmall = " --width 64 --height 36 --fps 5 --msaa 0 --quiet";
+// A tiny, fast render; kSmall also silences the progress bar and the no-scene notice.
+const std::string kSmallVerbose = " --width 64 --height 36 --fps 5 --msaa 0";
+const std::string kSmall = kSmallVerbose + " --quiet";
 
 void expect_error(const CliRun& r, const std::string& text) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -39,7 +37,7 @@ void expect_error(const CliRun& r, const std::string& text) {
 
 TEST(RenderCli, RendersACsvWithoutASceneAndSaysSo) {
   const std::string dir = fresh_dir("no_scene");
-  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir + kSmall.substr(0, kSmall.size() - 8));
+  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir + kSmallVerbose);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no --scene given"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("10 frames"), std::string::npos) << r.output;  // 2 s at 5 fps
