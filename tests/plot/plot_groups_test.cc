@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "tests/plot/test_trajectory.h"
@@ -69,33 +68,6 @@ TEST(PlotGroups, MissingColumnsSkipTheGroupWithTheReason) {
   const GroupResult p = build_scope_group("position", testing::analytic_trajectory({"y", "z", "y_ref", "z_ref"}), {});
   ASSERT_TRUE(p.data);
   EXPECT_EQ(p.data->series.size(), 2u);
-}
-
-TEST(PlotGroups, FlatSignalStillGetsAYRange) {
-  ScopeData d;
-  d.series.push_back({"x", {2.0, 2.0}, 0, LineKind::kSolid});
-  double lo = 0, hi = 0;
-  scope_y_range(d, &lo, &hi);
-  EXPECT_LT(lo, 2.0);
-  EXPECT_GT(hi, 2.0);
-}
-
-TEST(PlotGroups, DecimationKeepsPeaksAndOrder) {
-  // 100 000 samples of a flat line with one spike at sample 54 321 and a dip at 70 000.
-  std::vector<double> t(100000), y(100000, 1.0);
-  for (size_t i = 0; i < t.size(); ++i) t[i] = 0.001 * static_cast<double>(i);
-  y[54321] = 9.0;
-  y[70000] = -3.0;
-  std::vector<double> td, yd;
-  decimate_min_max(t, y, 500, &td, &yd);
-  ASSERT_EQ(td.size(), 1000u);
-  EXPECT_EQ(*std::max_element(yd.begin(), yd.end()), 9.0);
-  EXPECT_EQ(*std::min_element(yd.begin(), yd.end()), -3.0);
-  EXPECT_TRUE(std::is_sorted(td.begin(), td.end()));
-  EXPECT_NE(std::find(td.begin(), td.end(), t[54321]), td.end());
-  // Short series are kept as they are.
-  decimate_min_max({0, 1, 2}, {5, 6, 7}, 500, &td, &yd);
-  EXPECT_EQ(yd, (std::vector<double>{5, 6, 7}));
 }
 
 TEST(PlotGroups, UnknownGroupThrows) {

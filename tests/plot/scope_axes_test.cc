@@ -1,8 +1,11 @@
-// draw_scope: the plot area sits inside the given frame with room for labels, the curves land inside
-// the plot area at the right place, and the static layer has no curves.
+// decimate_min_max keeps peaks, scope_y_range pads flat signals; draw_scope: the plot area sits inside the
+// given frame with room for labels, the curves land inside the plot area at the right place, and the
+// static layer has no curves.
 #include "plot/scope_axes.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "plot/plplot_stream.h"
 
@@ -29,6 +32,33 @@ Image draw(bool curves, PixelRect* area) {
   *area = draw_scope(stream, diagonal(), {0, 0, 600, 400}, 0.0, 1.0, curves);
   stream.finish();
   return image;
+}
+
+TEST(ScopeAxes, FlatSignalStillGetsAYRange) {
+  ScopeData d;
+  d.series.push_back({"x", {2.0, 2.0}, 0, LineKind::kSolid});
+  double lo = 0, hi = 0;
+  scope_y_range(d, &lo, &hi);
+  EXPECT_LT(lo, 2.0);
+  EXPECT_GT(hi, 2.0);
+}
+
+TEST(ScopeAxes, DecimationKeepsPeaksAndOrder) {
+  // 100 000 samples of a flat line with one spike at sample 54 321 and a dip at 70 000.
+  std::vector<double> t(100000), y(100000, 1.0);
+  for (size_t i = 0; i < t.size(); ++i) t[i] = 0.001 * static_cast<double>(i);
+  y[54321] = 9.0;
+  y[70000] = -3.0;
+  std::vector<double> td, yd;
+  decimate_min_max(t, y, 500, &td, &yd);
+  ASSERT_EQ(td.size(), 1000u);
+  EXPECT_EQ(*std::max_element(yd.begin(), yd.end()), 9.0);
+  EXPECT_EQ(*std::min_element(yd.begin(), yd.end()), -3.0);
+  EXPECT_TRUE(std::is_sorted(td.begin(), td.end()));
+  EXPECT_NE(std::find(td.begin(), td.end(), t[54321]), td.end());
+  // Short series are kept as they are.
+  decimate_min_max({0, 1, 2}, {5, 6, 7}, 500, &td, &yd);
+  EXPECT_EQ(yd, (std::vector<double>{5, 6, 7}));
 }
 
 TEST(ScopeAxes, PlotAreaLeavesRoomForLabels) {
