@@ -89,8 +89,9 @@ void with_renderer(int frames) {
       panels.draw(t, frame);
     }
     const double ms = ms_since(t0) / frames;
-    std::printf("  %s: %.1f ms per frame, %.1f frames/s\n",
-                with_panels ? "3D view 832x720 + 3 panels" : "3D view 1280x720 alone   ", ms, 1000.0 / ms);
+    const int view_w = with_panels ? view.width : w, view_h = with_panels ? view.height : h;
+    std::printf("  3D view %dx%d %s: %.1f ms per frame, %.1f frames/s\n", view_w, view_h,
+                with_panels ? "+ 3 panels" : "alone     ", ms, 1000.0 / ms);
   }
   std::printf("  (%s; the panels draw into the width the 3D view gives up)\n", renderer.backend_description().c_str());
 }
