@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <functional>
 
+#include "sim/input_error.h"
+
 namespace rotorlab {
 namespace {
 
@@ -186,7 +188,7 @@ TEST(StepResponse, ReportsInTextCsvJsonWithMissingValuesMarked) {
 
 TEST(StepResponse, TableWithoutTimeIsAnInputError) {
   TrajectoryTable table({"x", "x_ref"});
-  EXPECT_THROW(analyze_steps(table), std::exception);
+  EXPECT_THROW(analyze_steps(table), InputError);
 }
 
 }  // namespace
