@@ -145,8 +145,12 @@ double DrawScene::rotor_angle_rad(size_t rotor, double t_s) const {
 }
 
 double DrawScene::rotation_per_frame_rad(size_t rotor, double t_s) const {
+  return rotation_per_frame_rad(rotor, trajectory_.at(t_s));
+}
+
+double DrawScene::rotation_per_frame_rad(size_t rotor, const PoseSample& pose) const {
   if (!have_rotor_speeds_) return 1e9;  // no speeds logged: assume it flies, draw the disc
-  return std::abs(trajectory_.at(t_s).rotor_speeds_rad_s[rotor]) * frame_dt_s_;
+  return std::abs(pose.rotor_speeds_rad_s[rotor]) * frame_dt_s_;
 }
 
 void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
@@ -156,8 +160,7 @@ void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& worl
   }
   for (const PropellerPlacement& prop : model_.propellers) {
     const auto rotor = static_cast<size_t>(prop.rotor);
-    const bool blurred = !have_rotor_speeds_ ||
-                         std::abs(pose.rotor_speeds_rad_s[rotor]) * frame_dt_s_ > kDiscThreshold_rad;
+    const bool blurred = rotation_per_frame_rad(rotor, pose) > kDiscThreshold_rad;
     Eigen::Affine3d hub = world_from_body * prop.body_from_hub;
     if (blurred) {
       batch_for(out.blended, part_mesh_[static_cast<int>(PartMesh::kPropDisc)]).instances.push_back(

@@ -46,6 +46,7 @@ class DrawScene {
 
  private:
   int mesh_file(const std::string& path);
+  double rotation_per_frame_rad(size_t rotor, const PoseSample& pose) const;
   void add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
