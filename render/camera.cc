@@ -18,6 +18,8 @@ constexpr double kMargin = 0.12;
 // Path points are where the airframe's centre goes: framing leaves this much room around each for the
 // airframe itself (a classroom quad with propellers spans ~0.5 m) and the waypoint markers.
 constexpr double kBodyRadius_m = 0.4;
+// A hover is a point: the framed box is at least this big (half extents), for the airframe and some ground.
+const Eigen::Vector3d kMinHalfExtent_m(0.75, 0.75, 0.5);
 // Smoothing of follow and chase: critically damped springs (no overshoot; the camera never moves
 // faster than what it follows). Eye ~1 s to settle, target tighter so the airframe stays centred.
 constexpr double kEyeOmega_rad_s = 3.0;
@@ -46,10 +48,8 @@ Box flight_box(const TrajectorySampler& trajectory) {
   box.lo -= Eigen::Vector3d::Constant(kBodyRadius_m);
   box.hi += Eigen::Vector3d::Constant(kBodyRadius_m);
   box.lo.z() = floor_m;
-  // A hover is a point: give it room for the airframe and some ground around it.
-  const Eigen::Vector3d min_half(0.75, 0.75, 0.5);
   const Eigen::Vector3d c = box.centre();
-  const Eigen::Vector3d h = box.half().cwiseMax(min_half);
+  const Eigen::Vector3d h = box.half().cwiseMax(kMinHalfExtent_m);
   return Box{c - h, c + h};
 }
 
@@ -94,8 +94,7 @@ std::vector<Eigen::Vector3d> framing_points(const TrajectorySampler& trajectory,
     out.emplace_back(all[i].x(), all[i].y(), std::min(0.0, all[i].z()));
   }
   const Eigen::Vector3d c = box.centre(), h = box.half();
-  const Eigen::Vector3d min_half(0.75, 0.75, 0.5);
-  if ((h - min_half).minCoeff() <= 1e-9) {
+  if ((h - kMinHalfExtent_m).minCoeff() <= 1e-9) {
     for (int i = 0; i < 8; ++i) {
       out.push_back(c + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
     }
