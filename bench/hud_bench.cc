@@ -1,5 +1,5 @@
 // HUD cost per frame at 720p and 1080p (microseconds), and sample PNGs to look at:
-//   bench_hud [OUT_DIR]   writes OUT_DIR/hud_{320x180,1280x720,1920x1080}.png when given.
+//   build/bench/bench_hud_bench [OUT_DIR]   writes OUT_DIR/hud_{320x180,1280x720,1920x1080}.png when given.
 #include <chrono>
 #include <ctime>
 #include <cstdio>

@@ -3,8 +3,8 @@
 // same render pipeline as `rotorlab run`. Prints seconds, frames/s and peak memory (RSS), then the
 // x264 encoder alone (swscale + libx264, synthetic frames) for scale.
 // Run from the project root:
-//   build/bench/bench_render [--gl osmesa|egl] [--seconds S] [--width W --height H] [--scene F] [--out DIR]
-// Peak memory for a long render: bench_render --seconds 600 --width 1920 --height 1080 (flat by design).
+//   build/bench/bench_render_bench [--gl osmesa|egl] [--seconds S] [--width W --height H] [--scene F] [--out DIR]
+// Peak memory for a long render: bench_render_bench --seconds 600 --width 1920 --height 1080 (flat by design).
 #include <sys/resource.h>
 
 #include <chrono>
