@@ -9,7 +9,7 @@ PACKAGES=(
   libgtest-dev             # tests
   libassimp-dev            # mesh loading (render/)
   libosmesa6-dev           # off-screen OpenGL on the CPU (default backend)
-  libegl-dev libegl-mesa0 libgl-dev mesa-common-dev  # EGL backend and GL headers
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev mesa-common-dev  # EGL backend (llvmpipe DRI driver) and GL headers
   python3-glad             # generates the OpenGL 3.3 core function loader at build time
   libpng-dev               # PNG frames
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 (libx264 inside libavcodec)
