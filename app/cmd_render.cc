@@ -47,6 +47,10 @@ void check_all_flags(const std::vector<std::string>& args, const std::vector<std
   known.push_back("--no-plots");
   known.push_back("--quiet");
   check_flags(args, known);
+  // Before anything is simulated or rendered: a bad combination costs the user nothing.
+  if (has_flag(args, "--still") && has_flag(args, "--frames")) {
+    throw InputError("--still writes one PNG only; it cannot be combined with --frames");
+  }
 }
 
 RenderSettings settings_from_scene(const Scene& scene) {
@@ -100,7 +104,6 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),
                             std::numeric_limits<double>::max(), "a trajectory time in seconds");
   job.quiet = has_flag(args, "--quiet");
-  if (job.still_s && job.frames) throw InputError("--still writes one PNG only; it cannot be combined with --frames");
   // Panels first (the first overlay decides where the 3D view goes), the HUD last, inside the view.
   const std::unique_ptr<FrameOverlay> panels = panels_for(scene, *job.trajectory, args);
   if (panels) job.overlays.push_back(panels.get());

@@ -141,5 +141,11 @@ TEST(RenderCli, EveryShippedSceneWithARenderOrPanelsSectionRenders) {
   EXPECT_GE(rendered, 2);  // default.yaml and window_cleaner.yaml at least
 }
 
+TEST(RenderCli, StillWithFramesIsRefusedBeforeSimulating) {
+  const std::string dir = fresh_dir("still_frames");
+  expect_error(run("run scenes/quad_x.yaml -o " + dir + " --still 1 --frames" + kSmall), "cannot be combined with --frames");
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "trajectory.csv"));
+}
+
 }  // namespace
 }  // namespace rotorlab
