@@ -22,6 +22,22 @@ std::vector<double> scaled(const std::vector<double>& v, double factor) {
   return out;
 }
 
+// Yaw is logged wrapped to (-pi, pi]; drawn as is, a turn through 180 deg becomes a vertical line across the
+// figure. Undo each jump of more than pi between samples (as MATLAB's unwrap), so the curve stays continuous.
+std::vector<double> unwrapped_rad(const std::vector<double>& v) {
+  std::vector<double> out(v);
+  double offset = 0.0;
+  for (size_t i = 1; i < out.size(); ++i) {
+    const double jump = v[i] - v[i - 1];
+    if (jump > M_PI) offset -= 2.0 * M_PI;
+    if (jump < -M_PI) offset += 2.0 * M_PI;
+    out[i] = v[i] + offset;
+  }
+  return out;
+}
+
+bool wraps(const std::string& column) { return column == "yaw" || column == "yaw_ref"; }
+
 GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::vector<ColumnSpec>& specs,
                        double factor) {
   std::string wanted;
@@ -30,7 +46,8 @@ GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::
     if (c.kind == LineKind::kSolid) wanted += (wanted.empty() ? "" : ", ") + c.column;
     if (!table.has(c.column)) continue;
     if (c.kind == LineKind::kSolid) any_state = true;
-    data.series.push_back({c.label, scaled(table.column(c.column), factor), c.color, c.kind});
+    const std::vector<double>& values = table.column(c.column);
+    data.series.push_back({c.label, scaled(wraps(c.column) ? unwrapped_rad(values) : values, factor), c.color, c.kind});
   }
   GroupResult r;
   if (!table.has("t")) {

@@ -46,6 +46,21 @@ TEST(PlotGroups, AnglesAndRatesAreShownInDegrees) {
   EXPECT_EQ(rates.data->y_label, "rate [deg/s]");
 }
 
+TEST(PlotGroups, YawTurningThroughHalfATurnStaysContinuous) {
+  // A steady yaw rate of 1 rad/s from 3 rad: the log wraps at pi (t = 0.1416 s) to -pi.
+  TrajectoryTable table({"t", "yaw", "yaw_ref"});
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 0.05 * i;
+    const double yaw = std::remainder(3.0 + t, 2.0 * M_PI);  // wrapped to [-pi, pi]
+    table.append({t, yaw, yaw});
+  }
+  const GroupResult att = build_scope_group("attitude", table, {});
+  ASSERT_TRUE(att.data);
+  for (const Series& s : att.data->series) {
+    for (int i = 0; i <= 10; ++i) EXPECT_NEAR(s.y[i], (3.0 + 0.05 * i) * 180.0 / M_PI, 1e-9) << s.label << " " << i;
+  }
+}
+
 TEST(PlotGroups, RotorsDrawRealAndCommandedWithLimits) {
   RotorLimits limits;
   limits.min_rad_s = 100.0;
