@@ -90,19 +90,21 @@ RotorVector InverseMixer::speeds(double thrust_N, const Eigen::Vector3d& torque_
   const RotorVector thrust_part = a4_.col(0) * thrust_N;
   const RotorVector roll_pitch_part = a4_.col(1) * torque_N_m.x() + a4_.col(2) * torque_N_m.y();
   const RotorVector yaw_part = a4_.col(3) * torque_N_m.z();
-  return saturate(thrust_part, roll_pitch_part, yaw_part);
+  return saturate(thrust_part, roll_pitch_part, RotorVector::Zero(thrust_part.size()), yaw_part);
 }
 
 RotorVector InverseMixer::speeds(const Wrench& wrench) const {
-  const RotorVector force_part = a6_.leftCols<3>() * wrench.head<3>();
+  // Priorities as for the 4-vector request, with the sideways force between roll/pitch and yaw: a tilted
+  // frame's lateral force moves it slowly, losing thrust or attitude drops or flips it.
+  const RotorVector thrust_part = a6_.col(2) * wrench[2];
   const RotorVector roll_pitch_part = a6_.col(3) * wrench[3] + a6_.col(4) * wrench[4];
+  const RotorVector lateral_part = a6_.col(0) * wrench[0] + a6_.col(1) * wrench[1];
   const RotorVector yaw_part = a6_.col(5) * wrench[5];
-  return saturate(force_part, roll_pitch_part, yaw_part);
+  return saturate(thrust_part, roll_pitch_part, lateral_part, yaw_part);
 }
 
-RotorVector InverseMixer::saturate(const RotorVector& thrust_part,
-                                   const RotorVector& roll_pitch_part,
-                                   const RotorVector& yaw_part) const {
+RotorVector InverseMixer::saturate(const RotorVector& thrust_part, const RotorVector& roll_pitch_part,
+                                   const RotorVector& lateral_part, const RotorVector& yaw_part) const {
   RotorVector base = thrust_part + roll_pitch_part;
   const bool base_fits = ((base - low_sq_).minCoeff() >= 0.0) && ((high_sq_ - base).minCoeff() >= 0.0);
   if (!base_fits) {
@@ -123,6 +125,7 @@ RotorVector InverseMixer::saturate(const RotorVector& thrust_part,
     const double k = std::clamp(1.0, k_lo, std::max(k_lo, k_hi));
     base = thrust_part * k + roll_pitch_part * s;
   }
+  base += largest_fraction(base, lateral_part, low_sq_, high_sq_) * lateral_part;
   const double yaw_fraction = largest_fraction(base, yaw_part, low_sq_, high_sq_);
   const RotorVector squared = (base + yaw_fraction * yaw_part).cwiseMax(low_sq_).cwiseMin(high_sq_);
   return squared.cwiseSqrt();

@@ -11,7 +11,8 @@
 // pseudo-inverse of H's rows 3..6 is used; tilted / fully-actuated frames may ask for the full 6-vector.
 //
 // Saturation policy (when some w_i^2 falls outside [w_min,i^2, w_max,i^2]):
-//   1. yaw torque is sacrificed first: it is scaled down (towards 0) until the command fits;
+//   1. yaw torque is sacrificed first: it is scaled down (towards 0) until the command fits; for a full
+//      6-vector request (fully actuated frames) the sideways force F_x, F_y goes next, the same way;
 //   2. if thrust + roll/pitch alone do not fit, the collective thrust is moved (up or down, as little as
 //      possible) so that the full roll/pitch torque fits: attitude keeps the vehicle upright, thrust
 //      errors only cost height for a moment;
@@ -59,8 +60,8 @@ class InverseMixer {
 
   // Rotor speeds [rad/s] for thrust along body z [N] and body torques [N m], saturated by the policy above.
   RotorVector speeds(double thrust_N, const Eigen::Vector3d& torque_N_m) const;
-  // Rotor speeds for a full body wrench (fully-actuated frames); force and roll/pitch first, yaw
-  // sacrificed, then clipped.
+  // Rotor speeds for a full body wrench (fully-actuated frames): the same policy, with the sideways force
+  // F_x, F_y given up (scaled towards 0) after yaw and before roll/pitch and thrust.
   RotorVector speeds(const Wrench& wrench) const;
 
   using Allocation4 = Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxRotors, 4>;
@@ -70,7 +71,7 @@ class InverseMixer {
 
  private:
   RotorVector saturate(const RotorVector& thrust_part, const RotorVector& roll_pitch_part,
-                       const RotorVector& yaw_part) const;
+                       const RotorVector& lateral_part, const RotorVector& yaw_part) const;
   MixerMatrix h_;
   Allocation4 a4_;  // pinv of H rows [F_z, tau_x, tau_y, tau_z]
   Allocation6 a6_;  // pinv of H

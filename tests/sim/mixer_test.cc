@@ -98,6 +98,69 @@ TEST(InverseMixer, TiltedHexaIsFullyActuatedAndRoundTrips) {
   EXPECT_TRUE(back.isApprox(desired, 1e-9)) << back.transpose();
 }
 
+// What the tilted hexarotor's policy must deliver: F_z and roll/pitch torque in full, the sideways force
+// and yaw torque scaled towards 0 along their own directions (never reversed), speeds inside the limits.
+void expect_thrust_first(const Wrench& desired, const Wrench& back, const RotorVector& w, double max_rad_s) {
+  EXPECT_NEAR(back[2], desired[2], 1e-6) << back.transpose();
+  EXPECT_NEAR(back[3], desired[3], 1e-9) << back.transpose();
+  EXPECT_NEAR(back[4], desired[4], 1e-9) << back.transpose();
+  const Eigen::Vector2d lateral = desired.head<2>(), got = back.head<2>();
+  const double fraction = got.dot(lateral) / lateral.squaredNorm();
+  EXPECT_GE(fraction, -1e-9);
+  EXPECT_LE(fraction, 1.0 + 1e-9);
+  EXPECT_NEAR((got - fraction * lateral).norm(), 0.0, 1e-6) << "sideways force turned";
+  EXPECT_GE(back[5] * desired[5], 0.0) << "yaw reversed";
+  EXPECT_LE(std::abs(back[5]), std::abs(desired[5]) + 1e-9);
+  EXPECT_LE(w.maxCoeff(), max_rad_s + 1e-9);
+  EXPECT_GE(w.minCoeff(), 0.0);
+}
+
+TEST(InverseMixer, TiltedHexaKeepsThrustWhenSidewaysForceAndYawSaturate) {
+  // The request of scenes/tilted_hexa_fully_actuated.yaml at its 8 s yaw + y step: 5-6 N with a
+  // sideways push and 0.169 N m of yaw. It used to come out as every rotor at 0 (the vehicle fell 21 cm).
+  const auto rotors = test::tilted_hexa_rotors();
+  const Mixer m(rotors);
+  const InverseMixer inv(rotors);
+  Wrench desired;
+  desired << 0.8, 1.5, 5.5, 0.0, 0.0, 0.169;
+  const RotorVector w = inv.speeds(desired);
+  expect_thrust_first(desired, m.wrench(w), w, rotors[0].max_speed_rad_s);  // 5.5 N: not all cut
+}
+
+TEST(InverseMixer, TiltedHexaGivesUpYawBeforeSidewaysForce) {
+  // Sideways force alone fits; with a yaw torque far beyond the frame's authority on top, the force is
+  // delivered in full and only yaw is scaled.
+  const auto rotors = test::tilted_hexa_rotors();
+  const Mixer m(rotors);
+  const InverseMixer inv(rotors);
+  Wrench lateral_only;
+  lateral_only << 0.5, 0.0, 4.905, 0.0, 0.0, 0.0;
+  ASSERT_TRUE(m.wrench(inv.speeds(lateral_only)).isApprox(lateral_only, 1e-9));
+  Wrench desired = lateral_only;
+  desired[5] = 5.0;
+  const RotorVector w = inv.speeds(desired);
+  const Wrench back = m.wrench(w);
+  expect_thrust_first(desired, back, w, rotors[0].max_speed_rad_s);
+  EXPECT_NEAR(back[0], 0.5, 1e-6);
+  EXPECT_LT(back[5], 5.0);
+  EXPECT_GT(back[5], 0.0);
+}
+
+TEST(InverseMixer, TiltedHexaScalesAnImpossibleSidewaysForce) {
+  // 5 N sideways at hover is far beyond what +-20 deg tilts give (about sin 20 deg of the total thrust):
+  // hover thrust and level attitude are kept, the push is what the rotors have left.
+  const auto rotors = test::tilted_hexa_rotors();
+  const Mixer m(rotors);
+  const InverseMixer inv(rotors);
+  Wrench desired;
+  desired << 5.0, -2.0, 4.905, 0.01, -0.01, 0.0;
+  const RotorVector w = inv.speeds(desired);
+  const Wrench back = m.wrench(w);
+  expect_thrust_first(desired, back, w, rotors[0].max_speed_rad_s);
+  EXPECT_GT(back.head<2>().norm(), 0.1);
+  EXPECT_LT(back.head<2>().norm(), desired.head<2>().norm());
+}
+
 TEST(InverseMixer, SaturationSacrificesYawFirst) {
   const Airframe a = hummingbird("quad_x");
   const Mixer m(a.rotors);

@@ -1,7 +1,9 @@
 // The scenes this block ships (planar exercises A-D, open loop, student controller) load and behave.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "sim/simulator.h"
 
@@ -63,6 +65,24 @@ TEST(ShippedScenes, StudentControllerFliesItsWaypoints) {
   EXPECT_NEAR(at(t, "z", 12.0), 1.0, 0.03);
   EXPECT_NEAR(at(t, "x", 5.99), 1.0, 0.05);
   EXPECT_NEAR(at(t, "yaw", 6.0), M_PI / 2, 0.1);  // minimum-jerk yaw arrives at 90 deg at t = 6 s
+}
+
+TEST(ShippedScenes, FullyActuatedTiltedHexaHoldsHeightThroughItsYawSteps) {
+  // At 8 s (yaw 0 -> 90 deg with a 1 m step in y at z = 1.5 m) the yaw and sideways demands saturate the
+  // rotors; thrust must be kept (the planar-rotor hexa loses 3 mm in the same manoeuvre). No rotor is
+  // commanded to 0 on every arm while the controller asks for thrust.
+  const TrajectoryTable t = run("tilted_hexa_fully_actuated.yaml").trajectory;
+  const auto& ts = t.column("t");
+  double z_min_m = INFINITY;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (ts[i] >= 8.0 && ts[i] < 12.0) z_min_m = std::min(z_min_m, t.column("z")[i]);
+    double highest_cmd = 0.0;
+    for (int k = 1; k <= 6; ++k) highest_cmd = std::max(highest_cmd, t.column("w" + std::to_string(k) + "_cmd")[i]);
+    ASSERT_GT(highest_cmd, 100.0) << "every rotor cut at t = " << ts[i];
+  }
+  EXPECT_GT(z_min_m, 1.5 - 0.01);
+  EXPECT_NEAR(at(t, "y", 19.99), 1.0, 0.005);
+  EXPECT_NEAR(at(t, "z", 19.99), 1.0, 0.005);
 }
 
 }  // namespace
