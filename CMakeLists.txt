@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(rotorlab LANGUAGES C CXX)
+project(rotorlab VERSION 0.4.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,8 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-# Warnings on for our own code; ROTORLAB_WERROR (on in tests and CI) makes any warning fail the build.
-option(ROTORLAB_WERROR "Treat warnings as errors" ON)
+# Warnings on for our own code. ROTORLAB_WERROR makes any warning fail the build: a developer and CI
+# switch (.ci/run turns it on), off by default so a student's unused debug variable is only a warning.
+option(ROTORLAB_WERROR "Treat warnings as errors (developers and CI)" OFF)
 set(ROTORLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ROTORLAB_WERROR)
   list(APPEND ROTORLAB_WARNINGS -Werror)
@@ -17,12 +18,15 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 
-enable_testing()
-include(GoogleTest)
+include(CTest)  # BUILD_TESTING (default ON): OFF builds the program alone, without GoogleTest
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+include(GNUInstallDirs)
 
 # rotorlab_test(NAME SOURCES... LIBS ...) : one GoogleTest binary registered with CTest.
 function(rotorlab_test name)
@@ -43,7 +47,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
 endif()
 add_subdirectory(app)
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

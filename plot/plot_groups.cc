@@ -1,13 +1,14 @@
 #include "plot/plot_groups.h"
 
+#include "sim/angles.h"
+#include "sim/trajectory_schema.h"
+
 #include <cmath>
 #include <regex>
 #include <stdexcept>
 
 namespace rotorlab {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / M_PI;
 
 struct ColumnSpec {
   std::string column;
@@ -29,17 +30,23 @@ std::vector<double> unwrapped_rad(const std::vector<double>& v) {
   double offset = 0.0;
   for (size_t i = 1; i < out.size(); ++i) {
     const double jump = v[i] - v[i - 1];
-    if (jump > M_PI) offset -= 2.0 * M_PI;
-    if (jump < -M_PI) offset += 2.0 * M_PI;
+    if (jump > kPi) offset -= 2.0 * kPi;
+    if (jump < -kPi) offset += 2.0 * kPi;
     out[i] = v[i] + offset;
   }
   return out;
 }
 
-bool wraps(const std::string& column) { return column == "yaw" || column == "yaw_ref"; }
+// What a column holds comes from the trajectory schema, not from its name here: angles (wrapped, in rad)
+// are unwrapped and shown in degrees, angular rates in deg/s, everything else in its SI unit.
+std::vector<double> display_values(const std::string& column, const std::vector<double>& values) {
+  const ChannelKind kind = known_channel(column).kind;
+  if (kind == ChannelKind::kAngle) return scaled(unwrapped_rad(values), kDegPerRad);
+  if (kind == ChannelKind::kRate) return scaled(values, kDegPerRad);
+  return values;
+}
 
-GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::vector<ColumnSpec>& specs,
-                       double factor) {
+GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::vector<ColumnSpec>& specs) {
   std::string wanted;
   bool any_state = false;
   for (const ColumnSpec& c : specs) {
@@ -47,7 +54,7 @@ GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::
     if (!table.has(c.column)) continue;
     if (c.kind == LineKind::kSolid) any_state = true;
     const std::vector<double>& values = table.column(c.column);
-    data.series.push_back({c.label, scaled(wraps(c.column) ? unwrapped_rad(values) : values, factor), c.color, c.kind});
+    data.series.push_back({c.label, display_values(c.column, values), c.color, c.kind});
   }
   GroupResult r;
   if (!table.has("t")) {
@@ -86,7 +93,7 @@ GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
   ScopeData d{"rotors", "Rotor speeds", "speed [rad/s]", {}, {}, {}, "commanded"};
   if (limits.min_rad_s && *limits.min_rad_s > 0) d.limits.push_back({"limits", *limits.min_rad_s});
   if (limits.max_rad_s) d.limits.push_back({"limits", *limits.max_rad_s});
-  GroupResult r = from_specs(table, d, specs, 1.0);
+  GroupResult r = from_specs(table, d, specs);
   if (specs.empty()) r.skipped_reason = "no rotor speed columns w1..wN";
   return r;
 }
@@ -102,32 +109,32 @@ bool scope_group_is_optional(const std::string& name) { return name == "planar";
 GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
   if (name == "position") {
     return from_specs(table, {name, "Position", "position [m]", {}, {}, {}, "reference"},
-                      triple({"x", "y", "z"}, {"x", "y", "z"}, true), 1.0);
+                      triple({"x", "y", "z"}, {"x", "y", "z"}, true));
   }
   if (name == "attitude") {
     return from_specs(table, {name, "Attitude (ZYX Euler)", "angle [deg]", {}, {}, {}, "desired"},
-                      triple({"roll", "pitch", "yaw"}, {"roll", "pitch", "yaw"}, true), kDegPerRad);
+                      triple({"roll", "pitch", "yaw"}, {"roll", "pitch", "yaw"}, true));
   }
   if (name == "velocity") {
     return from_specs(table, {name, "Velocity (world)", "velocity [m/s]", {}, {}, {}, ""},
-                      triple({"vx", "vy", "vz"}, {"vx", "vy", "vz"}, false), 1.0);
+                      triple({"vx", "vy", "vz"}, {"vx", "vy", "vz"}, false));
   }
   if (name == "rates") {
     return from_specs(table, {name, "Body rates", "rate [deg/s]", {}, {}, {}, ""},
-                      triple({"p", "q", "r"}, {"p", "q", "r"}, false), kDegPerRad);
+                      triple({"p", "q", "r"}, {"p", "q", "r"}, false));
   }
   if (name == "rotors") return rotors(table, limits);
   if (name == "thrust") {
     return from_specs(table, {name, "Total thrust", "thrust [N]", {}, {}, {}, ""},
-                      {{"thrust", "thrust", 0, LineKind::kSolid}}, 1.0);
+                      {{"thrust", "thrust", 0, LineKind::kSolid}});
   }
   if (name == "torques") {
     return from_specs(table, {name, "Torques (body)", "torque [N m]", {}, {}, {}, ""},
-                      triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false), 1.0);
+                      triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false));
   }
   if (name == "planar") {
     return from_specs(table, {name, "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
-                      triple({"theta"}, {"theta"}, true), kDegPerRad);
+                      triple({"theta"}, {"theta"}, true));
   }
   throw std::invalid_argument("unknown scope group '" + name + "'");
 }

@@ -8,6 +8,7 @@
 
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
+#include "sim/angles.h"
 
 namespace rotorlab {
 namespace {
@@ -60,7 +61,7 @@ std::vector<std::string> write_step_figures(const TrajectoryTable& table, const 
     }
     if (mine.empty()) continue;
     const bool angle = mine.front()->unit == "rad";
-    const double scale = angle ? 180.0 / M_PI : 1.0;
+    const double scale = angle ? kDegPerRad : 1.0;
     ScopeData d;
     d.name = "step_" + channel;
     d.title = "Step response: " + channel;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "plot/step_figures.h"
+#include "sim/angles.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -20,12 +21,11 @@ bool is_angle(const std::string& channel) {
   return false;
 }
 
-double wrap_pi(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 // Indices where a step starts: the first sample holding a new reference value.
 std::vector<size_t> step_starts(const std::vector<double>& ref, const std::vector<double>& y, bool angle,
                                 const StepOptions& o) {
-  auto diff = [&](double a, double b) { return angle ? wrap_pi(a - b) : a - b; };
+  auto diff = [&](double a, double b) { return angle ? wrap_angle_rad(a - b) : a - b; };
   auto holds = [&](size_t i) {  // reference constant for the next two samples (or to the end)
     for (size_t k = i + 1; k < std::min(ref.size(), i + 3); ++k) {
       if (std::fabs(ref[k] - ref[i]) > 1e-9 * (1.0 + std::fabs(ref[i]))) return false;
@@ -60,7 +60,7 @@ StepMetrics measure(const std::string& channel, const std::vector<double>& t, co
   // Angles: the state as seen from the new reference (short way round).
   std::vector<double> y(y_raw);
   if (angle) {
-    for (size_t k = begin; k < end; ++k) y[k] = r + wrap_pi(y_raw[k] - r);
+    for (size_t k = begin; k < end; ++k) y[k] = r + wrap_angle_rad(y_raw[k] - r);
   }
   m.t_step_s = t[begin];
   m.t_end_s = t[end - 1];
@@ -134,7 +134,7 @@ std::vector<StepMetrics> analyze_steps(const TrajectoryTable& table, const StepO
     const std::vector<size_t> starts = step_starts(ref, y, angle, options);
     for (size_t s = 0; s < starts.size(); ++s) {
       const size_t begin = starts[s], end = s + 1 < starts.size() ? starts[s + 1] : t.size();
-      const double jump = angle ? wrap_pi(ref[begin] - y[begin]) : ref[begin] - y[begin];
+      const double jump = angle ? wrap_angle_rad(ref[begin] - y[begin]) : ref[begin] - y[begin];
       if (end - begin < 2 || std::fabs(jump) < options.min_step_size) continue;  // already there
       all.push_back(measure(channel, t, ref, y, begin, end, angle, options));
     }

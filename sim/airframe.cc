@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/angles.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -30,7 +31,7 @@ std::vector<Rotor> preset_rotors(const std::string& preset, double arm_length_m,
                                  const RotorDefaults& defaults) {
   for (const auto& p : kPresets) {
     if (preset != p.name) continue;
-    const double sector_rad = 2.0 * M_PI / p.rotor_count;
+    const double sector_rad = 2.0 * kPi / p.rotor_count;
     std::vector<Rotor> rotors;
     for (int i = 0; i < p.rotor_count; ++i) {
       // Rotor i+1 at (i * 360/N [+ 180/N for x]) degrees counter-clockwise from +x (body FLU).

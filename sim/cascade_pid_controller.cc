@@ -1,5 +1,7 @@
 #include "sim/cascade_pid_controller.h"
 
+#include "sim/angles.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
@@ -39,7 +41,7 @@ PidGains parse_gains(const YamlSection& controller, const std::string& key, cons
   return g;
 }
 
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDegToRad = kRadPerDeg;
 
 }  // namespace
 

@@ -1,14 +1,19 @@
 #include "sim/multirotor_plant.h"
 
+#include <memory>
 #include <utility>
+
+#include "sim/rotor_forces.h"
 
 namespace rotorlab {
 
-MultirotorPlant::MultirotorPlant(const Airframe& airframe, ExternalWrenchList external)
-    : body_(airframe.mass_kg, airframe.inertia_kg_m2, airframe.gravity_m_s2),
-      motors_(airframe.rotors, airframe.motor_time_constant_s),
-      mixer_(airframe.rotors),
-      external_(std::move(external)) {}
+MultirotorPlant::MultirotorPlant(const Airframe& airframe, ForceElementList extra)
+    : model_(airframe),
+      body_(model_.base().mass_kg, model_.base().inertia_kg_m2, model_.gravity_m_s2()),
+      motors_(model_.rotors(), model_.motor_time_constant_s()),
+      elements_{std::make_shared<RotorForces>()} {
+  elements_.insert(elements_.end(), extra.begin(), extra.end());
+}
 
 PlantVector MultirotorPlant::initial_state(const InitialState& initial, double hover_speed_rad_s) const {
   RigidBodyState s;
@@ -16,42 +21,34 @@ PlantVector MultirotorPlant::initial_state(const InitialState& initial, double h
   s.velocity_m_s = initial.velocity_m_s;
   s.attitude = quaternion_from_roll_pitch_yaw(initial.roll_pitch_yaw_rad);
   s.body_rates_rad_s = initial.body_rates_rad_s;
-  PlantVector x(kRigidBodyStates + rotor_count());
-  x.head<kRigidBodyStates>() = pack(s);
+  PlantVector x = PlantVector::Zero(layout().size());
+  StateLayout::base(x) = pack(s);
+  auto speeds = layout().rotor_speeds(x);
   for (Eigen::Index i = 0; i < rotor_count(); ++i) {
     const auto k = static_cast<size_t>(i);
-    x[kRigidBodyStates + i] =
-        initial.rotor_speeds_rad_s.empty() ? hover_speed_rad_s : initial.rotor_speeds_rad_s[k];
+    speeds[i] = initial.rotor_speeds_rad_s.empty() ? hover_speed_rad_s : initial.rotor_speeds_rad_s[k];
   }
   return x;
 }
 
 void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s,
                                  PlantVector& xdot) const {
-  const Eigen::Index n = rotor_count();
-  const bool ideal = motors_.ideal();
-  const Wrench w = ideal ? mixer_.wrench(command_rad_s)
-                         : Wrench(mixer_.matrix() * x.tail(n).cwiseAbs2());
-  ExternalLoad load;
-  for (const auto& e : external_) {
-    // Only reached when hooks are installed; unpacking costs nothing otherwise.
-    const ExternalLoad l = e->at(t_s, unpack(x.head<kRigidBodyStates>()));
-    load.force_world_N += l.force_world_N;
-    load.torque_body_N_m += l.torque_body_N_m;
-  }
-  body_.derivative(x.head<kRigidBodyStates>(), w.head<3>(), w.tail<3>(), load,
-                   xdot.head<kRigidBodyStates>());
-  if (ideal) {
-    xdot.tail(n).setZero();
+  ForceAccumulator acc;
+  accumulate_forces(elements_, ForceInput{model_, t_s, x}, acc);
+  body_.derivative(StateLayout::base(x), acc.force_body_N, acc.torque_body_N_m,
+                   ExternalLoad{acc.force_world_N, Eigen::Vector3d::Zero()}, StateLayout::base(xdot));
+  auto speeds_dot = layout().rotor_speeds(xdot);
+  if (motors_.ideal()) {
+    speeds_dot.setZero();
   } else {
-    xdot.tail(n) = motors_.derivative(x.tail(n), command_rad_s);
+    speeds_dot = motors_.derivative(layout().rotor_speeds(x), command_rad_s);
   }
 }
 
-void MultirotorPlant::normalize(PlantVector& x) { x.segment<4>(6).normalize(); }
+void MultirotorPlant::normalize(PlantVector& x) { StateLayout::quaternion_coeffs(x).normalize(); }
 
 void MultirotorPlant::settle_ideal_motors(PlantVector& x, const RotorVector& command_rad_s) const {
-  if (motors_.ideal()) x.tail(rotor_count()) = command_rad_s;
+  if (motors_.ideal()) layout().rotor_speeds(x) = command_rad_s;
 }
 
 }  // namespace rotorlab

@@ -1,9 +1,12 @@
 #include "sim/planar_simulator.h"
 
 #include <cmath>
+#include <utility>
 
+#include "sim/angles.h"
 #include "sim/integrator.h"
 #include "sim/mixer.h"
+#include "sim/multirotor_channels.h"
 #include "sim/reference.h"
 #include "sim/rigid_body.h"
 
@@ -77,10 +80,30 @@ PlanarInput input_at(const PlanarSetup& setup, double t_s) {
   return u;
 }
 
-std::vector<std::string> planar_columns(size_t rotor_count) {
-  std::vector<std::string> c = trajectory_columns(rotor_count);
-  for (const char* name : {"x_p", "z_p", "theta", "theta_ref", "T", "tau"}) c.emplace_back(name);
-  return c;
+// The planar model's own channels, after the multirotor ones.
+struct PlanarChannels {
+  TrajectorySchema::Handle x_p, z_p, theta, theta_ref, thrust, torque;
+  explicit PlanarChannels(TrajectorySchema& s)
+      : x_p(s.add({"x_p", "m", ChannelKind::kPosition, "planar"})),
+        z_p(s.add({"z_p", "m", ChannelKind::kPosition, "planar"})),
+        theta(s.add({"theta", "rad", ChannelKind::kAngle, "planar"})),
+        theta_ref(s.add({"theta_ref", "rad", ChannelKind::kAngle, "planar"})),
+        thrust(s.add({"T", "N", ChannelKind::kForce, "planar"})),
+        torque(s.add({"tau", "N m", ChannelKind::kTorque, "planar"})) {}
+};
+
+// The planar state as the 6-DoF State the multirotor channels log: x, z up (z_p is down), pitch theta.
+// 0.0 - v, not -v: no "-0" in the CSV.
+State logged_state(const PlanarState& x, double t_s, const RotorVector& speeds_rad_s) {
+  State s;
+  s.t_s = t_s;
+  s.position_m = Eigen::Vector3d(x[0], 0.0, 0.0 - x[1]);
+  s.velocity_m_s = Eigen::Vector3d(x[3], 0.0, 0.0 - x[4]);
+  s.attitude = Eigen::Quaterniond(std::cos(0.5 * x[2]), 0.0, std::sin(0.5 * x[2]), 0.0);  // theta about +y
+  s.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, x[2], 0.0);
+  s.body_rates_rad_s = Eigen::Vector3d(0.0, x[5], 0.0);
+  s.rotor_speeds_rad_s = speeds_rad_s;
+  return s;
 }
 
 }  // namespace
@@ -118,7 +141,7 @@ PlanarSetup parse_planar(const Scene& scene) {
     for (const YamlSection& e : p.items("pitch_reference")) {
       e.check_keys({"t", "theta", "theta_deg"});
       if (e.has("theta") == e.has("theta_deg")) e.fail("", "give one of theta [rad] or theta_deg");
-      const double theta = e.has("theta") ? e.number("theta") : e.number("theta_deg") * M_PI / 180.0;
+      const double theta = e.has("theta") ? e.number("theta") : e.number("theta_deg") * kRadPerDeg;
       if (!setup.pitch_reference.empty() && !(e.number("t") > setup.pitch_reference.back().t_s)) {
         e.fail("t", "times must increase");
       }
@@ -138,8 +161,11 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
   if (n > 0) mixer = std::make_unique<InverseMixer>(scene.airframe.rotors);
 
   SimulationResult result;
-  result.trajectory = TrajectoryTable(planar_columns(n));
-  std::vector<double> row(result.trajectory.columns().size());
+  TrajectorySchema schema;
+  const MultirotorChannels channels(schema, static_cast<Eigen::Index>(n));
+  const PlanarChannels planar(schema);
+  result.trajectory = TrajectoryTable(schema.column_names());
+  RowWriter row(schema);
   const SimulationConfig& cfg = scene.simulation;
   const double h = cfg.dynamics_step_s;
   const StepGrid grid = step_grid(cfg);
@@ -173,23 +199,21 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
       }
     }
     if (options.log && k % grid.log_every == 0) {
-      const double qw = std::cos(0.5 * x[2]), qy = std::sin(0.5 * x[2]);  // rotation by theta about +y
       RotorVector w = RotorVector::Zero(static_cast<Eigen::Index>(n));
       if (mixer) w = mixer->speeds(u.thrust_N, Eigen::Vector3d(0.0, u.torque_N_m, 0.0));
-      size_t c = 0;
-      // 0.0 - v, not -v: no "-0" in the CSV.
-      for (double v : {t, x[0], 0.0, 0.0 - x[1], x[3], 0.0, 0.0 - x[4], qw, 0.0, qy, 0.0, 0.0, x[2], 0.0,
-                       0.0, x[5], 0.0}) {
-        row[c++] = v;
+      ReferenceSample logged_ref;
+      logged_ref.position_m = Eigen::Vector3d(ref.x_m, 0.0, ref.height_m);
+      ControlOutput logged_out;
+      logged_out.thrust_N = u.thrust_N;
+      logged_out.torque_N_m = Eigen::Vector3d(0.0, u.torque_N_m, 0.0);
+      channels.write(logged_state(x, t, w), w, logged_ref, logged_out, row);  // real = commanded (no motors)
+      using Value = std::pair<TrajectorySchema::Handle, double>;
+      for (const Value& hv : {Value{planar.x_p, x[0]}, Value{planar.z_p, x[1]}, Value{planar.theta, x[2]},
+                              Value{planar.theta_ref, theta_ref}, Value{planar.thrust, u.thrust_N},
+                              Value{planar.torque, u.torque_N_m}}) {
+        row.set(hv.first, hv.second);
       }
-      for (int rep = 0; rep < 2; ++rep) {
-        for (Eigen::Index i = 0; i < w.size(); ++i) row[c++] = w[i];  // real = commanded (no motor model)
-      }
-      for (double v : {ref.x_m, 0.0, ref.height_m, 0.0, u.thrust_N, 0.0, u.torque_N_m, 0.0, x[0], x[1], x[2],
-                       theta_ref, u.thrust_N, u.torque_N_m}) {
-        row[c++] = v;
-      }
-      result.trajectory.append(row);
+      result.trajectory.append(row.row());
     }
     if (k >= grid.total_steps) break;
     integrate_step(cfg.integrator, f, t, h, x);

@@ -7,12 +7,6 @@
 
 namespace rotorlab {
 
-double wrap_angle_rad(double angle_rad) {
-  double a = std::fmod(angle_rad + M_PI, 2.0 * M_PI);
-  if (a <= 0.0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
-
 Reference::Reference(ReferenceConfig config) : config_(std::move(config)) {
   if (config_.waypoints.empty()) throw InputError("reference: at least one waypoint is required");
   double yaw = config_.waypoints[0].yaw_rad;

@@ -9,6 +9,7 @@
 // wrapped to (-pi, pi].
 #include <Eigen/Core>
 
+#include "sim/angles.h"
 #include "sim/scene.h"
 
 namespace rotorlab {
@@ -21,8 +22,6 @@ struct ReferenceSample {
   double yaw_rate_rad_s = 0.0;
 };
 
-// Angle wrapped to (-pi, pi].
-double wrap_angle_rad(double angle_rad);
 
 class Reference {
  public:

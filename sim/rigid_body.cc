@@ -7,17 +7,19 @@ namespace rotorlab {
 
 RigidBodyVector pack(const RigidBodyState& s) {
   RigidBodyVector x;
-  x << s.position_m, s.velocity_m_s, s.attitude.w(), s.attitude.x(), s.attitude.y(), s.attitude.z(),
-      s.body_rates_rad_s;
+  StateLayout::position(x) = s.position_m;
+  StateLayout::velocity(x) = s.velocity_m_s;
+  StateLayout::set_quaternion(x, s.attitude);
+  StateLayout::body_rates(x) = s.body_rates_rad_s;
   return x;
 }
 
 RigidBodyState unpack(const RigidBodyVector& x) {
   RigidBodyState s;
-  s.position_m = x.segment<3>(0);
-  s.velocity_m_s = x.segment<3>(3);
-  s.attitude = Eigen::Quaterniond(x[6], x[7], x[8], x[9]);
-  s.body_rates_rad_s = x.segment<3>(10);
+  s.position_m = StateLayout::position(x);
+  s.velocity_m_s = StateLayout::velocity(x);
+  s.attitude = StateLayout::quaternion(x);
+  s.body_rates_rad_s = StateLayout::body_rates(x);
   return s;
 }
 

@@ -4,11 +4,11 @@
 //   q' = 1/2 q (x) [0, w],   J w' = tau - w x J w + tau_ext   (w body rates, tau and tau_ext body frame)
 // q is the unit quaternion body -> world (renormalised after each step by the simulator); roll/pitch/yaw
 // are the ZYX Euler angles of R = Rz(yaw) Ry(pitch) Rx(roll).
-// ExternalWrench is the hook for later effects (wall contact, ground effect, an arm's reaction).
+// The forces come from the force elements (force_element.h): rotors, contact, aerodynamics, ...
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <memory>
-#include <vector>
+
+#include "sim/state_layout.h"
 
 namespace rotorlab {
 
@@ -19,21 +19,14 @@ struct RigidBodyState {
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();    // p, q, r
 };
 
-// Extra force/torque acting on the body.
+// Extra force/torque acting on the body, besides the body-frame force and torque.
 struct ExternalLoad {
   Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_body_N_m = Eigen::Vector3d::Zero();
 };
 
-class ExternalWrench {
- public:
-  virtual ~ExternalWrench() = default;
-  virtual ExternalLoad at(double t_s, const RigidBodyState& state) const = 0;
-};
-using ExternalWrenchList = std::vector<std::shared_ptr<const ExternalWrench>>;
-
-// Packed rigid-body state: [p(3) v(3) q(w x y z)(4) w(3)].
-using RigidBodyVector = Eigen::Matrix<double, 13, 1>;
+// Packed rigid-body state: the base slots of StateLayout, [p(3) v(3) q(w x y z)(4) w(3)].
+using RigidBodyVector = Eigen::Matrix<double, StateLayout::kBaseSize, 1>;
 RigidBodyVector pack(const RigidBodyState& s);
 RigidBodyState unpack(const RigidBodyVector& x);
 
@@ -68,19 +61,15 @@ void RigidBody::derivative(const Eigen::MatrixBase<In>& x, const Eigen::Vector3d
                            const Eigen::Vector3d& torque_body_N_m, const ExternalLoad& external,
                            Eigen::MatrixBase<Out> const& xdot_out) const {
   auto& xdot = const_cast<Eigen::MatrixBase<Out>&>(xdot_out);
-  const Eigen::Quaterniond q(x[6], x[7], x[8], x[9]);
-  const Eigen::Vector3d w = x.template segment<3>(10);
-  xdot.template segment<3>(0) = x.template segment<3>(3);
-  xdot.template segment<3>(3) =
-      (q * force_body_N + external.force_world_N) / mass_kg_ + gravity_m_s2_;
+  using L = StateLayout;
+  const Eigen::Quaterniond q = L::quaternion(x);
+  const Eigen::Vector3d w = L::body_rates(x);
+  L::position(xdot) = L::velocity(x);
+  L::velocity(xdot) = (q * force_body_N + external.force_world_N) / mass_kg_ + gravity_m_s2_;
   // q' = 1/2 q (x) [0, w]
   const Eigen::Quaterniond qw = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
-  xdot[6] = 0.5 * qw.w();
-  xdot[7] = 0.5 * qw.x();
-  xdot[8] = 0.5 * qw.y();
-  xdot[9] = 0.5 * qw.z();
-  xdot.template segment<3>(10) =
-      inertia_inverse_ * (torque_body_N_m + external.torque_body_N_m - w.cross(inertia_ * w));
+  L::quaternion_coeffs(xdot) << 0.5 * qw.w(), 0.5 * qw.x(), 0.5 * qw.y(), 0.5 * qw.z();
+  L::body_rates(xdot) = inertia_inverse_ * (torque_body_N_m + external.torque_body_N_m - w.cross(inertia_ * w));
 }
 
 }  // namespace rotorlab

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/angles.h"
 #include "sim/input_error.h"
 #include "sim/mixer.h"
 
@@ -17,8 +18,7 @@
 namespace rotorlab {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+constexpr double kDegToRad = kRadPerDeg;
 
 // Defaults: the AscTec Hummingbird as parameterised in RotorPy (Folk et al. 2023,
 // rotorpy/vehicles/hummingbird_params.py). scenes/default.yaml repeats them with the source.

@@ -7,6 +7,7 @@
 
 #include "sim/controller_registry.h"
 #include "sim/integrator.h"
+#include "sim/multirotor_channels.h"
 #include "sim/multirotor_plant.h"
 #include "sim/planar_simulator.h"
 #include "sim/reference.h"
@@ -14,49 +15,31 @@
 namespace rotorlab {
 namespace {
 
-State state_of(const PlantVector& x, double t_s) {
+State state_of(const StateLayout& layout, const PlantVector& x, double t_s) {
   State s;
   s.t_s = t_s;
-  s.position_m = x.segment<3>(0);
-  s.velocity_m_s = x.segment<3>(3);
-  s.attitude = Eigen::Quaterniond(x[6], x[7], x[8], x[9]);
+  s.position_m = StateLayout::position(x);
+  s.velocity_m_s = StateLayout::velocity(x);
+  s.attitude = StateLayout::quaternion(x);
   s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
-  s.body_rates_rad_s = x.segment<3>(10);
-  s.rotor_speeds_rad_s = x.tail(x.size() - kRigidBodyStates);
+  s.body_rates_rad_s = StateLayout::body_rates(x);
+  s.rotor_speeds_rad_s = layout.rotor_speeds(x);
   return s;
-}
-
-void fill_row(const State& s, const RotorVector& command, const ReferenceSample& ref,
-              const ControlOutput& out, std::vector<double>& row) {
-  size_t k = 0;
-  row[k++] = s.t_s;
-  for (int i = 0; i < 3; ++i) row[k++] = s.position_m[i];
-  for (int i = 0; i < 3; ++i) row[k++] = s.velocity_m_s[i];
-  row[k++] = s.attitude.w();
-  row[k++] = s.attitude.x();
-  row[k++] = s.attitude.y();
-  row[k++] = s.attitude.z();
-  for (int i = 0; i < 3; ++i) row[k++] = s.roll_pitch_yaw_rad[i];
-  for (int i = 0; i < 3; ++i) row[k++] = s.body_rates_rad_s[i];
-  for (Eigen::Index i = 0; i < s.rotor_speeds_rad_s.size(); ++i) row[k++] = s.rotor_speeds_rad_s[i];
-  for (Eigen::Index i = 0; i < command.size(); ++i) row[k++] = command[i];
-  for (int i = 0; i < 3; ++i) row[k++] = ref.position_m[i];
-  row[k++] = ref.yaw_rad;
-  row[k++] = out.thrust_N;
-  for (int i = 0; i < 3; ++i) row[k++] = out.torque_N_m[i];
 }
 
 SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& options) {
   const Airframe& airframe = scene.airframe;
   const SimulationConfig& cfg = scene.simulation;
-  const MultirotorPlant plant(airframe, options.external_wrenches);
+  const MultirotorPlant plant(airframe, options.force_elements);
   const Reference reference(scene.reference);
   const std::unique_ptr<Controller> controller = make_controller(scene);
   const Eigen::Index n = plant.rotor_count();
 
   SimulationResult result;
-  result.trajectory = TrajectoryTable(trajectory_columns(static_cast<size_t>(n)));
-  std::vector<double> row(result.trajectory.columns().size());
+  TrajectorySchema schema;
+  const MultirotorChannels channels(schema, n);
+  result.trajectory = TrajectoryTable(schema.column_names());
+  RowWriter row(schema);
 
   const double h = cfg.dynamics_step_s;
   const StepGrid grid = step_grid(cfg);
@@ -64,7 +47,7 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
 
   PlantVector x = plant.initial_state(scene.initial, std::min(hover_speed_rad_s(airframe),
                                                               airframe.rotors[0].max_speed_rad_s));
-  controller->reset(state_of(x, 0.0));
+  controller->reset(state_of(plant.layout(), x, 0.0));
   ControlOutput out;
   RotorVector command(n);
   ReferenceSample ref;
@@ -76,7 +59,7 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
     const bool control_tick = (k % grid.control_every) == 0;
     const bool log_tick = options.log && (k % grid.log_every) == 0;
     if (control_tick || log_tick || k >= grid.total_steps) {
-      State s = state_of(x, t_s);
+      State s = state_of(plant.layout(), x, t_s);
       const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s,
                                                 x.allFinite());
       if (!why.empty()) {
@@ -88,11 +71,11 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
         out = controller->update(s, ref, control_dt);
         command = plant.motors().saturate(out.rotor_speed_cmd_rad_s);
         plant.settle_ideal_motors(x, command);
-        s.rotor_speeds_rad_s = x.tail(n);  // ideal motors jump to the command; nothing else moved
+        s.rotor_speeds_rad_s = plant.layout().rotor_speeds(x);  // ideal motors jump to the command; nothing else moved
       }
       if (log_tick) {
-        fill_row(s, command, ref, out, row);
-        result.trajectory.append(row);
+        channels.write(s, command, ref, out, row);
+        result.trajectory.append(row.row());
       }
     }
     if (k >= grid.total_steps) break;
@@ -141,14 +124,9 @@ StepGrid step_grid(const SimulationConfig& config) {
 }
 
 std::vector<std::string> trajectory_columns(size_t rotor_count) {
-  std::vector<std::string> c = {"t",  "x",  "y",  "z",  "vx",   "vy",    "vz",  "qw", "qx",
-                                "qy", "qz", "roll", "pitch", "yaw", "p", "q",  "r"};
-  for (size_t i = 1; i <= rotor_count; ++i) c.push_back("w" + std::to_string(i));
-  for (size_t i = 1; i <= rotor_count; ++i) c.push_back("w" + std::to_string(i) + "_cmd");
-  for (const char* name : {"x_ref", "y_ref", "z_ref", "yaw_ref", "thrust", "tau_x", "tau_y", "tau_z"}) {
-    c.emplace_back(name);
-  }
-  return c;
+  TrajectorySchema schema;
+  const MultirotorChannels channels(schema, static_cast<Eigen::Index>(rotor_count));
+  return schema.column_names();
 }
 
 SimulationResult simulate(const Scene& scene, const SimulateOptions& options) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/force_element.h"
 #include "sim/rigid_body.h"
 #include "sim/scene.h"
 #include "sim/trajectory_table.h"
@@ -29,8 +30,8 @@ struct SimulationResult {
 
 struct SimulateOptions {
   bool log = true;
-  // Extra forces/torques on the body (wall contact, ground effect, ...); multirotor model only.
-  ExternalWrenchList external_wrenches;
+  // Force elements acting after the rotors' (contact, ground effect, pushes in tests); multirotor only.
+  ForceElementList force_elements;
 };
 
 SimulationResult simulate(const Scene& scene, const SimulateOptions& options = {});

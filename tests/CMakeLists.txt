@@ -5,9 +5,13 @@ function(rotorlab_tests_in dir)
   foreach(src ${sources})
     get_filename_component(name ${src} NAME_WE)
     rotorlab_test(${dir}_${name} SOURCES ${src} LIBS ${ARGN})
-    # CLI tests run the real program: build it first and tell the test where it is.
-    add_dependencies(${dir}_${name} rotorlab)
-    target_compile_definitions(${dir}_${name} PRIVATE ROTORLAB_EXE="$<TARGET_FILE:rotorlab>")
+    # Tests that run the real program build it first and are told where it is; the others (all of sim/)
+    # do not wait for the GL and plot libraries the program links.
+    file(STRINGS ${src} uses_exe REGEX "ROTORLAB_EXE|cli_run\\.h")
+    if(uses_exe)
+      add_dependencies(${dir}_${name} rotorlab)
+      target_compile_definitions(${dir}_${name} PRIVATE ROTORLAB_EXE="$<TARGET_FILE:rotorlab>")
+    endif()
   endforeach()
 endfunction()
 

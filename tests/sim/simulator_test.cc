@@ -89,19 +89,18 @@ TEST(Simulator, NanInitialStateIsDivergedAtZero) {
   EXPECT_NE(r.message.find("not finite"), std::string::npos);
 }
 
-TEST(Simulator, ExternalWrenchHookPushesTheBody) {
-  struct Push : ExternalWrench {
-    ExternalLoad at(double, const RigidBodyState&) const override {
-      ExternalLoad l;
-      l.force_world_N = Eigen::Vector3d(0, 0, 0.5 * 9.81);  // carries the whole weight
-      return l;
+TEST(Simulator, ForceElementPushesTheBody) {
+  struct Push : ForceElement {
+    const char* name() const override { return "push"; }
+    void add_forces(const ForceInput&, ForceAccumulator& acc) const override {
+      acc.force_world_N += Eigen::Vector3d(0, 0, 0.5 * 9.81);  // carries the whole weight
     }
   };
   Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 0)}, 1.0);
   s.initial.position_m = Eigen::Vector3d(0, 0, 5);
   s.controller = test::yaml_section("{type: open_loop, schedule: [{t: 0, thrust: 0}]}", "controller");
   SimulateOptions o;
-  o.external_wrenches.push_back(std::make_shared<Push>());
+  o.force_elements.push_back(std::make_shared<Push>());
   const SimulationResult r = simulate(s, o);
   // Thrust decays from hover to 0 (impulse g tau/2 per unit mass up), the push cancels gravity.
   EXPECT_NEAR(r.trajectory.column("vz").back(), 9.81 * 0.0025, 1e-4);

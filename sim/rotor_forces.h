@@ -1,0 +1,18 @@
+#pragma once
+// RotorForces: the mixer (eq. 8) as the first force element. Each rotor i pushes along its axis with
+// thrust_scale_i C_T,i w_i^2 and reacts with its drag torque, so the body wrench is
+//   [F; tau] = H * (thrust_scale o w^2)
+// with w the real (lagged) rotor speeds of the state. In free air (scale 1) this is exactly Mixer::wrench.
+// The scale multiplies the whole column (thrust and its moment, and the drag torque, which ground effect
+// barely changes: kept together so the column stays that of one rotor).
+#include "sim/force_element.h"
+
+namespace rotorlab {
+
+class RotorForces final : public ForceElement {
+ public:
+  const char* name() const override { return "rotors"; }
+  void add_forces(const ForceInput& in, ForceAccumulator& acc) const override;
+};
+
+}  // namespace rotorlab

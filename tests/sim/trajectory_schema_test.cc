@@ -1,0 +1,66 @@
+#include "sim/trajectory_schema.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "sim/multirotor_channels.h"
+#include "sim/simulator.h"
+
+namespace rotorlab {
+namespace {
+
+TEST(TrajectorySchema, MultirotorChannelsAreTheCsvContractInOrder) {
+  TrajectorySchema s;
+  const MultirotorChannels channels(s, 2);
+  const std::vector<std::string> contract = {"t",  "x",  "y",  "z",    "vx",    "vy",    "vz",    "qw",     "qx",
+                                             "qy", "qz", "roll", "pitch", "yaw", "p",  "q",  "r",  "w1",
+                                             "w2", "w1_cmd", "w2_cmd", "x_ref", "y_ref", "z_ref", "yaw_ref",
+                                             "thrust", "tau_x", "tau_y", "tau_z"};
+  EXPECT_EQ(s.column_names(), contract);
+}
+
+TEST(TrajectorySchema, RegisteredChannelsCarryKindAndUnit) {
+  TrajectorySchema s;
+  const MultirotorChannels channels(s, 4);
+  EXPECT_EQ(s.channel("yaw")->kind, ChannelKind::kAngle);
+  EXPECT_EQ(s.channel("yaw")->unit, "rad");
+  EXPECT_EQ(s.channel("q")->kind, ChannelKind::kRate);  // the pitch rate, not a quaternion part
+  EXPECT_EQ(s.channel("qy")->kind, ChannelKind::kQuaternion);
+  EXPECT_EQ(s.channel("w3_cmd")->kind, ChannelKind::kRotorSpeed);
+  EXPECT_EQ(s.channel("tau_z")->unit, "N m");
+  EXPECT_EQ(s.channel("missing"), nullptr);
+}
+
+TEST(TrajectorySchema, KnownChannelsOfAnyCsvAgreeWithWhatTheLoggersRegister) {
+  // A CSV read back carries only names: the kinds it gets must be the ones the loggers registered.
+  TrajectorySchema logged;
+  const MultirotorChannels channels(logged, 8);
+  for (const Channel& c : logged.channels()) {
+    const Channel k = known_channel(c.name);
+    EXPECT_EQ(k.kind, c.kind) << c.name;
+    EXPECT_EQ(k.unit, c.unit) << c.name;
+  }
+  EXPECT_EQ(known_channel("theta").kind, ChannelKind::kAngle);
+  EXPECT_EQ(known_channel("joint2_q").kind, ChannelKind::kAngle);
+  EXPECT_EQ(known_channel("brush_force").kind, ChannelKind::kScalar);
+}
+
+TEST(TrajectorySchema, AChannelRegisteredTwiceIsALoggerBug) {
+  TrajectorySchema s;
+  s.add({"x", "m", ChannelKind::kPosition, "state"});
+  EXPECT_THROW(s.add({"x", "m", ChannelKind::kPosition, "state"}), std::invalid_argument);
+}
+
+TEST(RowWriter, WritesThroughHandlesInAnyOrder) {
+  TrajectorySchema s;
+  const auto a = s.add({"a", "", ChannelKind::kScalar, ""});
+  const auto xyz = s.add3({"x", "y", "z"}, "m", ChannelKind::kPosition, "state");
+  RowWriter row(s);
+  row.set_vector(xyz, Eigen::Vector3d(1, 2, 3));
+  row.set(a, 9);
+  EXPECT_EQ(row.row(), (std::vector<double>{9, 1, 2, 3}));
+}
+
+}  // namespace
+}  // namespace rotorlab
