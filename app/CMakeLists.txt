@@ -1,12 +1,20 @@
-# The rotorlab command-line program. Subcommands are app/cmd_*.cc and register themselves, so they are
-# compiled straight into the executable (not a static library, whose unused objects the linker drops).
+# The rotorlab command-line program. Subcommands are app/cmd_*.cc and register themselves, so they form an
+# OBJECT library (a static library's linker would drop their unreferenced objects): the executable and the
+# in-process tests in tests/app link every command.
 file(GLOB ROTORLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_executable(rotorlab ${ROTORLAB_APP_SOURCES})
-set_target_properties(rotorlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_options(rotorlab PRIVATE ${ROTORLAB_WARNINGS})
-target_link_libraries(rotorlab PRIVATE rotorlab_sim)
+list(REMOVE_ITEM ROTORLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
+add_library(rotorlab_app OBJECT ${ROTORLAB_APP_SOURCES})
+target_compile_options(rotorlab_app PRIVATE ${ROTORLAB_WARNINGS})
+target_compile_definitions(rotorlab_app PRIVATE ROTORLAB_VERSION="${PROJECT_VERSION}")
+target_include_directories(rotorlab_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotorlab_app PUBLIC rotorlab_sim)
 foreach(lib rotorlab_render rotorlab_plot)
   if(TARGET ${lib})
-    target_link_libraries(rotorlab PRIVATE ${lib})
+    target_link_libraries(rotorlab_app PUBLIC ${lib})
   endif()
 endforeach()
+
+add_executable(rotorlab main.cc)
+set_target_properties(rotorlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_options(rotorlab PRIVATE ${ROTORLAB_WARNINGS})
+target_link_libraries(rotorlab PRIVATE rotorlab_app)

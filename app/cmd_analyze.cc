@@ -13,9 +13,20 @@
 namespace rotorlab {
 namespace {
 
+constexpr const char* kUsage = "analyze --trajectory CSV [--json|--csv] [-o DIR]";
+const std::vector<std::string> kValued = {"--trajectory", "-o"};
+const std::vector<std::string> kSwitches = {"--json", "--csv"};
+constexpr const char* kHelp =
+    "Step-response figures of every reference channel (x, y, z, yaw) of a trajectory CSV: rise time (s), 63 %\n"
+    "time constant (s), overshoot (%), 2 % settling time (s), steady-state error (m, or rad for yaw).\n"
+    "  --trajectory CSV       the trajectory table to analyse (required)\n"
+    "  --json                 print JSON instead of the text table (default: text)\n"
+    "  --csv                  print CSV instead of the text table\n"
+    "  -o DIR                 also write DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png\n"
+    "                         (default: print only)\n";
+
 int run_analyze(const std::vector<std::string>& args) {
-  check_flags(args, {"--trajectory", "--json", "--csv", "-o"});
-  const std::vector<std::string> extra = positionals(args, {"--trajectory", "-o"});
+  const std::vector<std::string> extra = positionals(args, kValued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra.front() + "'");
   const std::string csv = flag_value(args, "--trajectory", "");
   if (csv.empty()) throw InputError("analyze needs --trajectory CSV");
@@ -38,8 +49,7 @@ int run_analyze(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool kRegistered =
-    register_command({"analyze", "analyze --trajectory CSV [--json|--csv] [-o DIR]", &run_analyze});
+const bool kRegistered = register_command({"analyze", kUsage, kValued, kSwitches, kHelp, &run_analyze});
 
 }  // namespace
 }  // namespace rotorlab

@@ -13,10 +13,18 @@
 namespace rotorlab {
 namespace {
 
+constexpr const char* kUsage = "plot --trajectory CSV -o DIR [--scene SCENE.yaml] [--format svg|pdf|none]";
+const std::vector<std::string> kValued = {"--scene", "--trajectory", "-o", "--format"};
+constexpr const char* kHelp =
+    "The state figures of a trajectory CSV (position, attitude, velocity, rates, rotors, thrust, torques and an\n"
+    "overview) as PNG plus a vector copy, into DIR/plots/; groups whose columns are missing are skipped.\n"
+    "  --trajectory CSV       the trajectory table to plot (required)\n"
+    "  -o DIR                 output folder; figures go to DIR/plots/ (required)\n"
+    "  --scene SCENE.yaml     title and rotor speed limits from the scene (default: title = the CSV's name)\n"
+    "  --format svg|pdf|none  vector copy of each figure beside the PNG (default svg)\n";
+
 int run_plot(const std::vector<std::string>& args) {
-  const std::vector<std::string> valued = {"--scene", "--trajectory", "-o", "--format"};
-  check_flags(args, valued);
-  const std::vector<std::string> extra = positionals(args, valued);
+  const std::vector<std::string> extra = positionals(args, kValued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra.front() + "'");
   const std::string csv = flag_value(args, "--trajectory", "");
   const std::string out = flag_value(args, "-o", "");
@@ -33,6 +41,9 @@ int run_plot(const std::vector<std::string>& args) {
   options.vector_format = format == "none" ? "" : format;
 
   const TrajectoryTable table = TrajectoryTable::read_csv(csv);
+  if (table.rows() == 0) {
+    throw InputError(csv + ": the trajectory has a header but no data rows; plot needs at least one row of numbers");
+  }
   const std::string dir = (std::filesystem::path(out) / "plots").string();
   const PlotReport report = write_state_plots(table, options, dir);
   for (const SkippedGroup& s : report.skipped) {
@@ -44,8 +55,7 @@ int run_plot(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool kRegistered = register_command(
-    {"plot", "plot --trajectory CSV -o DIR [--scene SCENE.yaml] [--format svg|pdf|none]", &run_plot});
+const bool kRegistered = register_command({"plot", kUsage, kValued, {}, kHelp, &run_plot});
 
 }  // namespace
 }  // namespace rotorlab

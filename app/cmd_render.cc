@@ -1,4 +1,4 @@
-// rotorlab render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--panels SPEC] [--quiet] [render options]
+// rotorlab render --trajectory CSV -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] [render options]
 // rotorlab run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] [render options]
 // `render` draws a trajectory CSV (from `simulate` or any other source) to DIR/video.mp4; `run` simulates
 // the scene to DIR/trajectory.csv first. The scene gives the airframe and its `render:` section; the command
@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/render_setup.h"
 #include "app/simulation_overrides.h"
+#include "app/trajectory_import.h"
 #include "plot/scope_panels.h"
 #include "plot/state_plots.h"
 #include "render/hud_overlay.h"
@@ -40,24 +42,21 @@ std::vector<std::string> with_render_flags(std::vector<std::string> valued) {
   return valued;
 }
 
-void check_all_flags(const std::vector<std::string>& args, const std::vector<std::string>& valued) {
-  std::vector<std::string> known = valued;
-  for (const auto& f : render_override_switches()) known.push_back(f);
-  known.push_back("--frames");
-  known.push_back("--no-plots");
-  known.push_back("--quiet");
-  check_flags(args, known);
-  // Before anything is simulated or rendered: a bad combination costs the user nothing.
+std::vector<std::string> with_render_switches(std::vector<std::string> switches) {
+  for (const auto& f : render_override_switches()) switches.push_back(f);
+  return switches;
+}
+
+const std::vector<std::string> kRenderValued = with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels"});
+const std::vector<std::string> kRenderSwitches = with_render_switches({"--frames", "--quiet", "--ned"});
+const std::vector<std::string> kRunValued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
+const std::vector<std::string> kRunSwitches = with_render_switches({"--frames", "--quiet", "--no-plots"});
+
+// Before anything is simulated or rendered: a bad combination costs the user nothing.
+void check_combinations(const std::vector<std::string>& args) {
   if (has_flag(args, "--still") && has_flag(args, "--frames")) {
     throw InputError("--still writes one PNG only; it cannot be combined with --frames");
   }
-}
-
-RenderSettings settings_from_scene(const Scene& scene) {
-  const YAML::Node section = scene.root["render"];
-  const std::string dir = fs::path(scene.file).parent_path().string();
-  return parse_render_settings(YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"),
-                               dir.empty() ? "." : dir);
 }
 
 // Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x).
@@ -88,15 +87,6 @@ void print_summary(const RenderJob& job, const RenderResult& r) {
               r.backend.c_str());
 }
 
-// The scope panels beside the 3D view: --panels SPEC wins over the scene's `panels:` section.
-std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
-                                         const std::vector<std::string>& args) {
-  const std::string spec = flag_value(args, "--panels", "");
-  if (!spec.empty()) return make_scope_panels(parse_panels_option(spec, "--panels"), trajectory, "--panels");
-  if (scene == nullptr || !scene->root["panels"]) return nullptr;
-  return make_scope_panels(YamlSection(scene->root["panels"], scene->file, "panels"), trajectory);
-}
-
 // Shared by both commands, once job.settings holds the command-line overrides: outputs, panels, HUD, then
 // the pipeline.
 int render_with(RenderJob job, const std::vector<std::string>& args, const std::string& title, const Scene* scene) {
@@ -108,7 +98,7 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   const std::unique_ptr<FrameOverlay> panels = panels_for(scene, *job.trajectory, args);
   if (panels) job.overlays.push_back(panels.get());
   const std::unique_ptr<FrameOverlay> hud =
-      make_hud_overlay(job.settings, *job.trajectory, job.settings.title.empty() ? title : job.settings.title);
+      make_hud_overlay(job.settings, *job.trajectory, title);
   job.overlays.push_back(hud.get());
   try {
     print_summary(job, render_trajectory(job));
@@ -133,60 +123,70 @@ std::string required_out_dir(const std::vector<std::string>& args, const std::st
 }
 
 constexpr const char* kRenderUsage =
-    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--frames] [--still T] [--panels SPEC] [--quiet] "
+    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
     "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
     "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] "
     "[render options as for render]";
 
-// --help: the usage line, the outputs and every render option.
-bool printed_help(const std::vector<std::string>& args, const char* usage, const char* first_output) {
-  if (!has_flag(args, "--help") && !has_flag(args, "-h")) return false;
-  std::printf("usage: rotorlab %s\n"
-              "writes %sDIR/video.mp4 (H.264), with --frames also DIR/frames/NNNNN.png, with --still T only "
-              "DIR/still_T.TTTs.png\n"
-              "  --frames               also write every frame as a PNG\n"
-              "  --still T              write one PNG of trajectory time T seconds instead of the video\n"
-              "  --quiet                no progress bar (it is shown only when stderr is a terminal)\n"
-              "  --panels SPEC          scope panels beside the view: none | right|bottom[:GROUP,...][@FRACTION]\n"
-              "                         (overrides the scene's panels: section)\n"
-              "  --no-plots             (run) skip DIR/plots/ and the step-response report\n%s",
-              usage, first_output, render_overrides_help().c_str());
-  return true;
+// The options both commands share, then the render overrides (render/render_overrides.h).
+std::string shared_help() {
+  return "  --frames               also write every frame as a PNG (default: video only)\n"
+         "  --still T              write one PNG of trajectory time T, seconds, instead of the video\n"
+         "  --quiet                no progress bar (default: shown only when stderr is a terminal)\n"
+         "  --panels SPEC          scope panels beside the view: none | right|bottom[:GROUP,...][@FRACTION]\n"
+         "                         (default: the scene's panels: section, else none)\n" +
+         render_overrides_help();
+}
+
+std::string render_help() {
+  return "Draws a trajectory CSV to DIR/video.mp4 (H.264); with --frames also DIR/frames/NNNNN.png, with --still T\n"
+         "only DIR/still_T.TTTs.png. Exit codes: 0 done, 2 bad input, 1 render failure, 130 interrupted.\n"
+         "  --trajectory CSV       the trajectory table (required; README \"Trajectory CSV\" lists the columns)\n"
+         "  -o DIR                 output folder (required)\n"
+         "  --scene SCENE.yaml     airframe and render: section (default: a quad_x/hexa_x/octo_x by rotor columns)\n"
+         "  --ned                  the CSV is NED (x north, y east, z down; body FRD), as PX4 and MATLAB's UAV\n"
+         "                         Toolbox write it: converted to rotorlab's z-up world (default: z-up, ENU)\n" +
+         shared_help();
+}
+
+std::string run_help() {
+  return "Simulates SCENE.yaml to DIR/trajectory.csv, writes DIR/plots/ and the step report, then renders\n"
+         "DIR/video.mp4 as render does. Exit codes: 0 done, 2 bad input, 1 render failure, 3 the simulation\n"
+         "diverged (the rows up to then are rendered), 130 interrupted.\n"
+         "  -o DIR                 output folder (required)\n"
+         "  --duration S           simulated time, seconds (default: the scene's simulation.duration_s)\n"
+         "  --log-rate HZ          trajectory rows per second, Hz (default: 1 / simulation.log_period_s)\n"
+         "  --no-plots             skip DIR/plots/ and the step-response report (default: written)\n" +
+         shared_help();
 }
 
 int run_render(const std::vector<std::string>& args) {
-  if (printed_help(args, kRenderUsage, "")) return 0;
-  const std::vector<std::string> valued = with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels"});
-  check_all_flags(args, valued);
-  const auto extra = positionals(args, valued);
+  check_combinations(args);
+  const auto extra = positionals(args, kRenderValued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra[0] + "'; the CSV goes after --trajectory");
   const std::string csv = flag_value(args, "--trajectory", "");
   if (csv.empty()) throw InputError("option --trajectory CSV is required (a trajectory table, e.g. from simulate)");
   RenderJob job;
   job.out_dir = required_out_dir(args, "video.mp4");
-  const TrajectorySampler trajectory(TrajectoryTable::read_csv(csv), csv);
+  const TrajectorySampler trajectory(import_for_drawing(csv, has_flag(args, "--ned")), csv);
   job.trajectory = &trajectory;
   const std::string scene_file = flag_value(args, "--scene", "");
-  std::string title = fs::path(csv).stem().string();
   std::optional<Scene> scene;
   if (!scene_file.empty()) {
     scene = load_scene(scene_file);
     job.settings = settings_from_scene(*scene);
     job.airframe = scene->airframe;
-    title = fs::path(scene_file).stem().string();
   } else {
     job.airframe = default_airframe(trajectory, has_flag(args, "--quiet"));
   }
   apply_render_overrides(job.settings, args);
-  return render_with(job, args, title, scene ? &*scene : nullptr);
+  return render_with(job, args, hud_title(job.settings, scene_file, csv), scene ? &*scene : nullptr);
 }
 
 int run_run(const std::vector<std::string>& args) {
-  if (printed_help(args, kRunUsage, "DIR/trajectory.csv (simulated), then ")) return 0;
-  const std::vector<std::string> valued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
-  check_all_flags(args, valued);
-  const auto scenes = positionals(args, valued);
+  check_combinations(args);
+  const auto scenes = positionals(args, kRunValued);
   if (scenes.size() != 1) {
     throw InputError("expected one scene file, got " + std::to_string(scenes.size()) +
                      "; usage: rotorlab run SCENE.yaml -o DIR [options]");
@@ -209,12 +209,13 @@ int run_run(const std::vector<std::string>& args) {
   if (!has_flag(args, "--no-plots")) write_plots(scene, sim.trajectory, job.out_dir);
   const TrajectorySampler trajectory(sim.trajectory, csv);
   job.trajectory = &trajectory;
-  const int code = render_with(job, args, fs::path(scenes[0]).stem().string(), &scene);
+  const int code = render_with(job, args, hud_title(job.settings, scenes[0], csv), &scene);
   return code == 0 && sim.diverged ? kExitDiverged : code;
 }
 
-const bool kRenderRegistered = register_command({"render", kRenderUsage, &run_render});
-const bool kRunRegistered = register_command({"run", kRunUsage, &run_run});
+const bool kRenderRegistered =
+    register_command({"render", kRenderUsage, kRenderValued, kRenderSwitches, render_help(), &run_render});
+const bool kRunRegistered = register_command({"run", kRunUsage, kRunValued, kRunSwitches, run_help(), &run_run});
 
 }  // namespace
 }  // namespace rotorlab

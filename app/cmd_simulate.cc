@@ -17,14 +17,20 @@ namespace rotorlab {
 namespace {
 
 constexpr int kExitDiverged = 3;
+constexpr const char* kUsage = "simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]";
+const std::vector<std::string> kValued = {"-o", "--log-rate", "--duration"};
+constexpr const char* kHelp =
+    "Simulates the scene and writes DIR/trajectory.csv (the folder is created; README \"Trajectory CSV\").\n"
+    "Exit codes: 0 done, 2 bad input, 3 the state diverged (the rows up to then are written), 1 other failure.\n"
+    "  -o DIR                 output folder (required)\n"
+    "  --log-rate HZ          trajectory rows per second, Hz, > 0 (default: 1 / the scene's simulation.log_period_s)\n"
+    "  --duration S           simulated time, seconds, at least one dynamics step (default: the scene's\n"
+    "                         simulation.duration_s)\n";
 
 int run_simulate(const std::vector<std::string>& args) {
-  const std::vector<std::string> valued = {"-o", "--log-rate", "--duration"};
-  check_flags(args, valued);
-  const std::vector<std::string> scenes = positionals(args, valued);
+  const std::vector<std::string> scenes = positionals(args, kValued);
   if (scenes.size() != 1) {
-    throw InputError("expected one scene file, got " + std::to_string(scenes.size()) +
-                     "; usage: rotorlab simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]");
+    throw InputError("expected one scene file, got " + std::to_string(scenes.size()) + "; usage: rotorlab " + kUsage);
   }
   const std::string out_dir = flag_value(args, "-o", "");
   if (out_dir.empty()) throw InputError("option -o DIR is required (the folder for trajectory.csv)");
@@ -50,8 +56,7 @@ int run_simulate(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool kRegistered = register_command(
-    {"simulate", "simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]", &run_simulate});
+const bool kRegistered = register_command({"simulate", kUsage, kValued, {}, kHelp, &run_simulate});
 
 }  // namespace
 }  // namespace rotorlab

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <exception>
 #include <limits>
 
 #include "sim/input_error.h"
@@ -25,6 +27,67 @@ bool register_command(const Command& command) {
 
 const std::vector<Command>& commands() { return registry(); }
 
+const Command* find_command(const std::string& name) {
+  for (const auto& c : registry()) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+std::string command_help(const Command& command) {
+  return "usage: rotorlab " + command.usage + "\n" + command.help + "  -h, --help             print this help and exit\n";
+}
+
+std::string version_text() { return std::string("rotorlab ") + ROTORLAB_VERSION; }
+
+namespace {
+
+std::string program_usage() {
+  std::string text = "usage: rotorlab COMMAND ...   (rotorlab COMMAND --help for its options; rotorlab --version)\n"
+                     "commands:\n";
+  for (const auto& c : commands()) text += "  rotorlab " + c.usage + "\n";
+  return text;
+}
+
+bool asks_for_help(const std::vector<std::string>& args) { return has_flag(args, "--help") || has_flag(args, "-h"); }
+
+int run_checked(const Command& command, const std::vector<std::string>& args) {
+  if (asks_for_help(args)) {
+    std::fputs(command_help(command).c_str(), stdout);
+    return 0;
+  }
+  try {
+    check_flags(args, command.valued, command.switches);
+    return command.run(args);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "rotorlab %s: error: %s\n", command.name.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorlab %s: error: %s\n", command.name.c_str(), e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int run_command_line(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    std::fputs(program_usage().c_str(), stderr);
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h") {
+    std::fputs(program_usage().c_str(), stdout);
+    return 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("%s\n", version_text().c_str());
+    return 0;
+  }
+  if (const Command* c = find_command(args[0])) return run_checked(*c, {args.begin() + 1, args.end()});
+  std::fprintf(stderr, "rotorlab: unknown command '%s'\n%s", args[0].c_str(), program_usage().c_str());
+  return 2;
+}
+
 std::string flag_value(const std::vector<std::string>& args, const std::string& flag,
                        const std::string& fallback) {
   for (size_t i = 0; i < args.size(); ++i) {
@@ -33,6 +96,16 @@ std::string flag_value(const std::vector<std::string>& args, const std::string& 
     return args[i + 1];
   }
   return fallback;
+}
+
+std::vector<std::string> flag_values(const std::vector<std::string>& args, const std::string& flag) {
+  std::vector<std::string> values;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != flag) continue;
+    if (i + 1 >= args.size()) throw InputError("option " + flag + " needs a value");
+    values.push_back(args[++i]);
+  }
+  return values;
 }
 
 bool has_flag(const std::vector<std::string>& args, const std::string& flag) {
@@ -69,12 +142,20 @@ std::optional<double> number_flag(const std::vector<std::string>& args, const st
   return value;
 }
 
-void check_flags(const std::vector<std::string>& args, const std::vector<std::string>& known_flags) {
-  for (const auto& a : args) {
-    if (a.size() > 1 && a[0] == '-' && std::find(known_flags.begin(), known_flags.end(), a) == known_flags.end()) {
+void check_flags(const std::vector<std::string>& args, const std::vector<std::string>& valued,
+                 const std::vector<std::string>& switches) {
+  auto listed = [](const std::vector<std::string>& list, const std::string& a) {
+    return std::find(list.begin(), list.end(), a) != list.end();
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (listed(valued, a)) {
+      ++i;  // its value may start with '-' (a negative time)
+    } else if (a.size() > 1 && a[0] == '-' && !listed(switches, a)) {
       std::string allowed;
-      for (const auto& f : known_flags) allowed += " " + f;
-      throw InputError("unknown option '" + a + "'; allowed:" + allowed);
+      for (const auto& f : valued) allowed += " " + f;
+      for (const auto& f : switches) allowed += " " + f;
+      throw InputError("unknown option '" + a + "'; allowed:" + allowed + " (--help explains them)");
     }
   }
 }

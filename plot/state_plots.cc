@@ -7,6 +7,7 @@
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
 #include "plot/step_response.h"
+#include "sim/input_error.h"
 
 namespace rotorlab {
 namespace {
@@ -69,6 +70,8 @@ PlotOptions plot_options_for(const Scene& scene) {
 }
 
 PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& options, const std::string& out_dir) {
+  // Checked before any file is opened: the figures' time axes need a first and a last row.
+  if (table.rows() == 0) throw InputError("the trajectory has a header but no rows: nothing to plot");
   const std::vector<Output> outs = outputs(options.vector_format);
   PlotReport report;
   std::vector<ScopeData> drawn;

@@ -93,13 +93,13 @@ std::string render_overrides_help() {
   return "  --width N --height N   frame size in pixels, even (default 1280x720)\n"
          "  --fps F                output frames per second (default 30)\n"
          "  --speed F              playback speed: 2 = time-lapse x2, 0.5 = slow motion (default 1)\n"
-         "  --start S --end S      time span of the trajectory to render, seconds\n"
+         "  --start S --end S      time span of the trajectory to render, seconds (default: all of it)\n"
          "  --crf N                H.264 quality 0..51, lower is better (default 23)\n"
          "  --preset P             x264 preset: " + join(x264_presets()) + " (default veryfast)\n"
          "  --gl osmesa|egl        OpenGL backend (default osmesa)\n"
          "  --msaa N               multisampling: 0, 1, 2, 4 or 8 (default 4)\n"
-         "  --camera MODE          " + join(camera_mode_names()) + "\n"
-         "  --no-shadows --no-hud --no-trail\n";
+         "  --camera MODE          " + join(camera_mode_names()) + " (default auto)\n"
+         "  --no-shadows --no-hud --no-trail   leave out shadows, the HUD box, the flown trail (default: drawn)\n";
 }
 
 void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& args) {

@@ -1,5 +1,7 @@
 #include "sim/trajectory_table.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -19,13 +21,94 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> split_cells(const std::string& line) {
+// One CSV record (RFC 4180 quoting, as spreadsheets and MATLAB's writetable write it): a cell may be
+// "quoted", with "" for a quote inside; the separator is ',' or ';'. Cells are trimmed.
+std::vector<std::string> split_cells(const std::string& line, char separator, const std::string& where) {
   std::vector<std::string> cells;
   std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.push_back("");
+  bool quoted = false, was_quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cell += '"';
+      ++i;
+    } else if (c == '"' && (quoted || trim(cell).empty())) {
+      if (!quoted) cell.clear();  // spaces before the opening quote are not part of the cell
+      quoted = !quoted;
+      was_quoted = true;
+    } else if (c == separator && !quoted) {
+      cells.push_back(was_quoted ? cell : trim(cell));
+      cell.clear();
+      was_quoted = false;
+    } else if (!(was_quoted && !quoted && (c == ' ' || c == '\t' || c == '\r'))) {
+      cell += c;  // (blanks after a closing quote are dropped)
+    }
+  }
+  if (quoted) throw InputError(where + "a quoted cell has no closing '\"'");
+  cells.push_back(was_quoted ? cell : trim(cell));
   return cells;
+}
+
+// ';' when the header uses it between names (European spreadsheets, whose numbers then use a decimal
+// comma), else ','.
+char separator_of(const std::string& header) {
+  size_t commas = 0, semicolons = 0;
+  bool quoted = false;
+  for (char c : header) {
+    if (c == '"') quoted = !quoted;
+    if (!quoted && c == ',') ++commas;
+    if (!quoted && c == ';') ++semicolons;
+  }
+  return semicolons > commas ? ';' : ',';
+}
+
+struct Alias {
+  const char* name;       // as other tools write it (compared ignoring case)
+  const char* canonical;  // rotorlab's column
+};
+
+// The documented aliases (README "Trajectory CSV"): names other tools write for rotorlab's columns.
+constexpr Alias kAliases[] = {
+    {"time", "t"},   {"time_s", "t"}, {"t_s", "t"},     {"x_m", "x"},     {"y_m", "y"},       {"z_m", "z"},
+    {"q0", "qw"},    {"q1", "qx"},    {"q2", "qy"},     {"q3", "qz"},     {"phi", "roll"},    {"theta", "pitch"},
+    {"psi", "yaw"},
+};
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string canonical_name(const std::string& name) {
+  const std::string l = lower(name);
+  for (const Alias& a : kAliases) {
+    if (l == a.name || l == a.canonical) return a.canonical;
+  }
+  return name;
+}
+
+// Header names with aliases replaced; a column given twice (also as an alias) is refused.
+std::vector<std::string> header_columns(const std::string& line, char separator, const std::string& where) {
+  std::vector<std::string> header = split_cells(line, separator, where);
+  for (size_t c = 0; c < header.size(); ++c) {
+    if (header[c].empty()) throw InputError(where + "header column " + std::to_string(c + 1) + " has no name");
+    const std::string given = header[c];
+    header[c] = canonical_name(given);
+    for (size_t earlier = 0; earlier < c; ++earlier) {
+      if (header[earlier] == header[c]) {
+        throw InputError(where + "header column " + std::to_string(c + 1) + " '" + given + "' repeats column " +
+                         std::to_string(earlier + 1) + " ('" + header[c] + "'); each column may appear once");
+      }
+    }
+  }
+  return header;
+}
+
+// A cell as a finite number; ';' files may use a decimal comma.
+bool parse_number(std::string cell, char separator, double& value) {
+  if (separator == ';') std::replace(cell.begin(), cell.end(), ',', '.');
+  const auto result = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  return !cell.empty() && result.ec == std::errc() && result.ptr == cell.data() + cell.size() && std::isfinite(value);
 }
 
 }  // namespace
@@ -60,34 +143,24 @@ TrajectoryTable TrajectoryTable::read_csv(const std::string& path) {
     if (!trim(line).empty()) break;
   }
   if (trim(line).empty()) throw InputError(path + ": empty file; expected a header row like t,x,y,z,...");
-  std::vector<std::string> header = split_cells(line);
-  for (size_t c = 0; c < header.size(); ++c) {
-    if (header[c].empty()) {
-      throw InputError(path + ":" + std::to_string(line_no) + ": header column " +
-                       std::to_string(c + 1) + " has no name");
-    }
-  }
+  const char separator = separator_of(line);
+  const std::vector<std::string> header = header_columns(line, separator, path + ":" + std::to_string(line_no) + ": ");
   TrajectoryTable table(header);
   const auto t_index = table.index("t");
   std::vector<double> row(header.size());
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = split_cells(line);
     const std::string where = path + ":" + std::to_string(line_no) + ": ";
+    const std::vector<std::string> cells = split_cells(line, separator, where);
     if (cells.size() != header.size()) {
       throw InputError(where + "expected " + std::to_string(header.size()) + " values (one per header column), got " +
                        std::to_string(cells.size()));
     }
     for (size_t c = 0; c < cells.size(); ++c) {
-      const std::string& cell = cells[c];
-      double value = 0.0;
-      const auto result = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-      if (cell.empty() || result.ec != std::errc() || result.ptr != cell.data() + cell.size() ||
-          !std::isfinite(value)) {
-        throw InputError(where + "column '" + header[c] + "': '" + cell + "' is not a finite number");
+      if (!parse_number(cells[c], separator, row[c])) {
+        throw InputError(where + "column '" + header[c] + "': '" + cells[c] + "' is not a finite number");
       }
-      row[c] = value;
     }
     if (t_index && table.rows() > 0 && !(row[*t_index] > table.data_[*t_index].back())) {
       throw InputError(where + "column 't': time " + cells[*t_index] +

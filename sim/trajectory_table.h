@@ -27,7 +27,10 @@ class TrajectoryTable {
   void append(const std::vector<double>& values);
 
   // Reads a CSV: header row, numbers only, same count per row, t strictly increasing when present.
-  // Errors name "FILE:LINE: column 'name': ..." and throw InputError. Empty cells are not allowed.
+  // Separator ',' or ';' (chosen by the header; ';' files may use decimal commas); cells may be "quoted".
+  // Header aliases other tools write become rotorlab's names (time -> t, q0..q3 -> qw..qz, README lists
+  // them); a column given twice is refused. Errors name "FILE:LINE: column 'name': ..." and throw
+  // InputError. Empty cells are not allowed.
   static TrajectoryTable read_csv(const std::string& path);
   // Writes to PATH.tmp then renames to PATH, so a failed write never leaves a half file at PATH.
   void write_csv(const std::string& path) const;

@@ -9,6 +9,9 @@
 #include <fstream>
 #include <string>
 
+#include "app/command.h"
+#include "plot/state_plots.h"
+#include "sim/input_error.h"
 #include "sim/trajectory_table.h"
 
 namespace rotorlab {
@@ -69,6 +72,26 @@ TEST(PlotCli, BadInputExitsTwo) {
   const CliRun r = run_cli("plot --trajectory " + (dir / "nothing.csv").string() + " -o " + dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("nothing to plot"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "plots"));
+}
+
+// Issue 9: a header without rows crashed in the figure code and left position.png.tmp behind.
+TEST(PlotCli, HeaderOnlyTrajectoryExitsTwoAndLeavesNothing) {
+  const fs::path dir = scratch("header_only");
+  const fs::path csv = dir / "header_only.csv";
+  std::ofstream(csv) << "t,x,y,z,qw,qx,qy,qz\n";
+  ::testing::internal::CaptureStderr();
+  const int code = run_command_line({"plot", "--trajectory", csv.string(), "-o", (dir / "out").string()});
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(csv.string() + ": the trajectory has a header but no data rows"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(PlotCli, TheFigureCodeRefusesAnEmptyTableBeforeWriting) {
+  const fs::path dir = scratch("empty_table");
+  EXPECT_THROW(write_state_plots(TrajectoryTable({"t", "x", "y", "z"}), PlotOptions{}, (dir / "plots").string()),
+               InputError);
   EXPECT_FALSE(fs::exists(dir / "plots"));
 }
 

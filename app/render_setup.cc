@@ -1,0 +1,30 @@
+#include "app/render_setup.h"
+
+#include <filesystem>
+
+#include "app/command.h"
+#include "plot/scope_panels.h"
+
+namespace rotorlab {
+
+RenderSettings settings_from_scene(const Scene& scene) {
+  const YAML::Node section = scene.root["render"];
+  const std::string dir = std::filesystem::path(scene.file).parent_path().string();
+  return parse_render_settings(YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"),
+                               dir.empty() ? "." : dir);
+}
+
+std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
+                                         const std::vector<std::string>& args) {
+  const std::string spec = flag_value(args, "--panels", "");
+  if (!spec.empty()) return make_scope_panels(parse_panels_option(spec, "--panels"), trajectory, "--panels");
+  if (scene == nullptr || !scene->root["panels"]) return nullptr;
+  return make_scope_panels(YamlSection(scene->root["panels"], scene->file, "panels"), trajectory);
+}
+
+std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv) {
+  if (!settings.title.empty()) return settings.title;
+  return std::filesystem::path(scene_file.empty() ? csv : scene_file).stem().string();
+}
+
+}  // namespace rotorlab

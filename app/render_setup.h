@@ -1,0 +1,23 @@
+#pragma once
+// What `render`, `run` and `compare --view-only` build alike from a scene and the command line: the render
+// settings, the scope panels and the HUD title, so the three lay a frame out the same way.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/frame_overlay.h"
+#include "render/render_settings.h"
+#include "render/trajectory_sampler.h"
+#include "sim/scene.h"
+
+namespace rotorlab {
+
+// The scene's render: section (defaults when it has none); paths in it are relative to the scene file.
+RenderSettings settings_from_scene(const Scene& scene);
+// The scope panels beside the 3D view: --panels SPEC wins over the scene's `panels:` section; nullptr for none.
+std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
+                                         const std::vector<std::string>& args);
+// The HUD title: render.title when set, else the scene file's stem, else the trajectory file's stem.
+std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv);
+
+}  // namespace rotorlab
