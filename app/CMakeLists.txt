@@ -18,3 +18,9 @@ add_executable(rotorlab main.cc)
 set_target_properties(rotorlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_options(rotorlab PRIVATE ${ROTORLAB_WARNINGS})
 target_link_libraries(rotorlab PRIVATE rotorlab_app)
+
+# cmake --install: the program under bin/, what it reads at run time under share/rotorlab/ (it finds them
+# relative to itself, render/data_paths.h), the example scenes beside them.
+install(TARGETS rotorlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorlab/meshes)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorlab/scenes)

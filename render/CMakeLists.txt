@@ -22,12 +22,14 @@ file(GLOB ROTORLAB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(rotorlab_render STATIC ${ROTORLAB_RENDER_SOURCES})
 target_include_directories(rotorlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorlab_render PRIVATE ${ROTORLAB_WARNINGS})
-target_compile_definitions(rotorlab_render PUBLIC
-  ROTORLAB_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes"
-  ROTORLAB_FONT_FILE="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+# Meshes are found at run time (render/data_paths.h): in the build tree through this link, installed
+# under share/rotorlab.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/rotorlab)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/meshes ${PROJECT_BINARY_DIR}/share/rotorlab/meshes SYMBOLIC)
 target_link_libraries(rotorlab_render
   PUBLIC rotorlab_sim
-  PRIVATE rotorlab_glad assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::OSMESA PkgConfig::EGL
+  PRIVATE rotorlab_glad assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::FONTCONFIG PkgConfig::OSMESA PkgConfig::EGL
           PkgConfig::LIBAV Threads::Threads ${CMAKE_DL_LIBS})
 # Tests decode MP4s and read PNGs directly.
 target_link_libraries(rotorlab_render INTERFACE PkgConfig::LIBAV PNG::PNG)

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "render/data_paths.h"
+
 namespace rotorlab {
 namespace {
 
@@ -18,15 +20,7 @@ std::string fixed2(double value, const char* unit) {
   return text;
 }
 
-// The title in bold when the font package has it (fonts-dejavu-core ships DejaVuSans-Bold.ttf).
-std::string bold_font_file() {
-  std::string file = ROTORLAB_FONT_FILE;
-  const auto dot = file.rfind(".ttf");
-  if (dot == std::string::npos) return file;
-  const std::string bold = file.substr(0, dot) + "-Bold.ttf";
-  std::error_code ec;
-  return std::filesystem::exists(bold, ec) ? bold : file;
-}
+constexpr const char* kHudFontFamily = "DejaVu Sans";  // fonts-dejavu-core; the title in its bold face
 
 // Coverage 0..255 of pixel (x, y) by a quarter disc of `radius` centred at (cx, cy): anti-aliased corners.
 unsigned corner_coverage(int x, int y, double cx, double cy, int radius) {
@@ -101,8 +95,8 @@ std::shared_ptr<const HudOverlay::Layout> HudOverlay::layout(int frame_w, int fr
   l->frame_w = frame_w;
   l->frame_h = frame_h;
   const int fs = hud_font_px(frame_h);
-  l->text = std::make_unique<TextRenderer>(ROTORLAB_FONT_FILE, fs);
-  l->title_font = std::make_unique<TextRenderer>(bold_font_file(), static_cast<int>(std::lround(1.15 * fs)));
+  l->text = std::make_unique<TextRenderer>(font_file(kHudFontFamily, false), fs);
+  l->title_font = std::make_unique<TextRenderer>(font_file(kHudFontFamily, true), static_cast<int>(std::lround(1.15 * fs)));
   const TextRenderer& t = *l->text;
   const int margin = std::max(4, static_cast<int>(std::lround(0.025 * frame_h)));
   const int pad = std::max(3, fs / 2);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "render/data_paths.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -60,7 +61,7 @@ MeshData load_mesh(const std::string& path) {
   return out;
 }
 
-std::string part_mesh_path(const std::string& name) { return std::string(ROTORLAB_MESH_DIR) + "/" + name; }
+std::string part_mesh_path(const std::string& name) { return shipped_mesh_path(name); }
 
 MeshData make_tube(const std::vector<Eigen::Vector3f>& points, float radius_m, int sides) {
   MeshData out;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "render/data_paths.h"
 #include "render/render_overrides.h"
 #include "sim/input_error.h"
 
@@ -55,7 +56,7 @@ std::string mesh_path(const YamlSection& s, const std::string& scene_dir) {
     tried.push_back(given);
   } else {
     tried.push_back(fs::path(scene_dir.empty() ? "." : scene_dir) / given);
-    tried.push_back(fs::path(ROTORLAB_MESH_DIR) / given);
+    tried.push_back(fs::path(data_dir()) / "meshes" / given);
   }
   for (const auto& p : tried) {
     std::error_code ec;

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "render/data_paths.h"
+
 namespace rotorlab {
 namespace {
 
@@ -31,7 +33,7 @@ Ink find_ink(const Image& image) {
 }
 
 TEST(TextRenderer, InkStaysInsideTheMeasuredBox) {
-  const TextRenderer font(ROTORLAB_FONT_FILE, 24);
+  const TextRenderer font(font_file("DejaVu Sans", false), 24);
   for (const std::string text : {"Altitude 12.5 m", "speed 0.85 m/s", "gjpqy|", "t = 3.20 s", "90° ²"}) {
     Image image(400, 100);
     font.draw(image, 30, 60, text, Rgba{255, 255, 255, 255});
@@ -52,7 +54,7 @@ TEST(TextRenderer, InkStaysInsideTheMeasuredBox) {
 }
 
 TEST(TextRenderer, WidthGrowsWithLength) {
-  const TextRenderer font(ROTORLAB_FONT_FILE, 20);
+  const TextRenderer font(font_file("DejaVu Sans", false), 20);
   const std::string sentence = "Hover at 1.5 m";
   int previous_advance = 0, previous_width = 0;
   for (size_t n = 1; n <= sentence.size(); ++n) {
@@ -68,7 +70,7 @@ TEST(TextRenderer, WidthGrowsWithLength) {
 TEST(TextRenderer, CapHeightMatchesTheFontDesign) {
   // DejaVu Sans: cap height 1493 of 2048 font units (0.729 em), so an 'H' at 40 px is about 29 px tall
   // and sits on the baseline.
-  const TextRenderer font(ROTORLAB_FONT_FILE, 40);
+  const TextRenderer font(font_file("DejaVu Sans", false), 40);
   const PixelRect h = font.measure("H");
   EXPECT_NEAR(h.height, 0.729 * 40, 1.5);
   EXPECT_EQ(h.y + h.height, 0);
@@ -78,7 +80,7 @@ TEST(TextRenderer, CapHeightMatchesTheFontDesign) {
 
 TEST(TextRenderer, BlendsWithTheColourAlpha) {
   // Half-transparent red over black: fully covered pixels become (128, 0, 0) with alpha 128.
-  const TextRenderer font(ROTORLAB_FONT_FILE, 48);
+  const TextRenderer font(font_file("DejaVu Sans", false), 48);
   Image image(200, 100);
   font.draw(image, 10, 80, "IH", Rgba{255, 0, 0, 128});
   EXPECT_EQ(find_ink(image).max_red, 128);
@@ -97,7 +99,7 @@ TEST(TextRenderer, BlendsWithTheColourAlpha) {
 }
 
 TEST(TextRenderer, ClipsAtTheImageEdges) {
-  const TextRenderer font(ROTORLAB_FONT_FILE, 30);
+  const TextRenderer font(font_file("DejaVu Sans", false), 30);
   Image image(40, 20);
   font.draw(image, -15, 10, "Wide text here", Rgba{});
   font.draw(image, 30, 35, "below", Rgba{});
