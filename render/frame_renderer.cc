@@ -202,25 +202,24 @@ struct FrameRenderer::Impl {
     }
   }
 
-  // The ground, in two parts: the patch where shadows can fall (under the casters, seen from the sun) with
-  // the shadow lookup, and the rest without it (pushed back in depth so it loses against the patch).
-  // Nothing drawn later can be hidden by the ground, so the rest skips depth writes: with 4x MSAA on a CPU
-  // that saves a quarter of the frame's memory traffic.
+  // The ground, in two parts: all of it without the shadow lookup, then the patch where shadows can fall
+  // (under the casters, seen from the sun) with it, over the first. Neither writes depth, so the patch
+  // never has to win a depth test against the coplanar ground: the rasteriser interpolates the huge,
+  // near-clipped ground quad's depth with errors larger than any polygon offset on some camera poses,
+  // and whole triangles of it then hid the patch (shadows flickered off for a frame).
+  // Nothing drawn later can be hidden by the ground, so it needs no depth: with 4x MSAA on a CPU that
+  // saves a quarter of the frame's memory traffic.
   void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
-    if (shadow_map) {
-      ground_program->use();
-      const Instance whole = all_batches[ground].instances[0];
-      meshes->set_instance(ground, 0, shadow_patch(caster_box(all_batches, ground, *meshes, light), light,
-                                                  whole.color_rgba));
-      meshes->draw(ground, ground + 1);
-      meshes->set_instance(ground, 0, whole);
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 4.0f);
-    }
     glDepthMask(GL_FALSE);
     plain_ground_program->use();
     meshes->draw(ground, ground + 1);
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    if (!shadow_map) return;
+    ground_program->use();
+    const Instance whole = all_batches[ground].instances[0];
+    meshes->set_instance(ground, 0,
+                         shadow_patch(caster_box(all_batches, ground, *meshes, light), light, whole.color_rgba));
+    meshes->draw(ground, ground + 1);
+    meshes->set_instance(ground, 0, whole);
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "render/draw_demo_flight.h"
 #include "render/image_compare.h"
@@ -77,6 +79,52 @@ TEST(FrameRenderer, AirframeAppearsWhereTheCameraLooksAndItsShadowWhereTheSunCas
   // The body's shadow darkens the ground at the computed point; without shadows it stays light.
   EXPECT_LT(luminance(lit, kW / 2, kH / 2), 0.8 * luminance(unlit, kW / 2, kH / 2));
   EXPECT_GT(luminance(unlit, kW / 2, kH / 2), 150.0);
+}
+
+// How much darker the shadowed image is than the unshadowed one: the sum over pixels of the fraction of
+// light taken away (a soft edge counts in part), so it changes smoothly as the view moves.
+double shadow_mass_px(const Image& shadowed, const Image& unshadowed) {
+  double mass = 0.0;
+  for (int y = 0; y < shadowed.height; ++y) {
+    for (int x = 0; x < shadowed.width; ++x) {
+      const double lit = luminance(unshadowed, x, y);
+      if (lit > 1.0) mass += std::clamp(1.0 - luminance(shadowed, x, y) / lit, 0.0, 1.0);
+    }
+  }
+  return mass;
+}
+
+TEST(FrameRenderer, ShadowUnderAHoverStaysOnEveryFrameOfAMovingCamera) {
+  // A hover seen by a camera circling the shadow slowly (0.6 degrees a frame, like a follow or orbit camera):
+  // the shadow's footprint in the image hardly changes between frames, so it may not flicker. Away from
+  // the world axes so that only the airframe casts.
+  const Eigen::Vector3d hover(3.0, 3.0, 1.0);
+  const TrajectorySampler traj(hover_table(hover, {0, 0, 0}, 4, 600.0), "hover");
+  const Eigen::Vector3d sun = sun_direction();
+  const Eigen::Vector3d shadow = hover - sun * (hover.z() / sun.z());
+  RenderSettings s = small_settings();
+  s.trail = false;
+  constexpr int kWide = 320, kTall = 240, kFrames = 60;
+  FrameRenderer with(s, demo_airframe("quad_x"), traj);
+  s.shadows = false;
+  FrameRenderer without(s, demo_airframe("quad_x"), traj);
+  Image lit, unlit;
+  std::vector<double> mass_px;
+  for (int k = 0; k < kFrames; ++k) {
+    const double azimuth_rad = (200.0 + 0.6 * k) * M_PI / 180.0;
+    CameraPose c;
+    c.eye_m = shadow + Eigen::Vector3d(3.0 * std::cos(azimuth_rad), 3.0 * std::sin(azimuth_rad), 2.0);
+    c.target_m = shadow;
+    const double t_s = 0.5 + k / 30.0;
+    with.render(t_s, c, kWide, kTall, lit);
+    without.render(t_s, c, kWide, kTall, unlit);
+    mass_px.push_back(shadow_mass_px(lit, unlit));
+  }
+  // Four arms, a body and four propeller discs about 0.5 m across, 3.6 m away: hundreds of pixels.
+  for (int k = 0; k < kFrames; ++k) EXPECT_GT(mass_px[k], 200.0) << "frame " << k;
+  for (int k = 1; k < kFrames; ++k) {
+    EXPECT_NEAR(mass_px[k], mass_px[k - 1], 0.03 * mass_px[k - 1]) << "frame " << k;
+  }
 }
 
 TEST(FrameRenderer, WorldXAxisIsRedAndPointsRightWhenSeenFromBelowY) {
