@@ -189,13 +189,16 @@ void DrawScene::add_parts(double t_s, const Eigen::Affine3d& world_from_body, Fr
 }
 
 void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
-  // World axes at the origin (1 m: a metric reference), optional body axes on the airframe.
+  // World axes at the origin (a metric reference, 1 m unless the scene says), optional body axes on the airframe.
   const Eigen::Vector3f red(0.86f, 0.16f, 0.14f), green(0.18f, 0.70f, 0.22f), blue(0.18f, 0.36f, 0.92f);
   Batch& arrows = batch_for(out.opaque, arrow_);
   const Eigen::Affine3d origin = Eigen::Affine3d::Identity();
-  arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitX(), 1.0), red));
-  arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitY(), 1.0), green));
-  arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitZ(), 1.0), blue));
+  if (settings_.world_axes) {
+    const double length_m = settings_.world_axes_length_m;
+    arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitX(), length_m), red));
+    arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitY(), length_m), green));
+    arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitZ(), length_m), blue));
+  }
   if (settings_.body_axes) {
     const double length_m = 1.6 * model_.radius_m;
     arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitX(), length_m), red));

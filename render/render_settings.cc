@@ -151,7 +151,7 @@ void check_part_tree(const std::vector<YamlSection>& items, const std::vector<Pa
 
 RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
   s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "shadows",
-                "hud", "title", "trail", "reference_path", "body_axes", "hide_default_airframe", "camera",
+                "hud", "title", "trail", "reference_path", "body_axes", "world_axes", "hide_default_airframe", "camera",
                 "world", "parts"});
   RenderSettings r;
   r.scene_dir = scene_dir;
@@ -175,6 +175,12 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.trail = s.boolean("trail", r.trail);
   r.reference_path = s.boolean("reference_path", r.reference_path);
   r.body_axes = s.boolean("body_axes", r.body_axes);
+  if (s.has("world_axes")) {
+    const YamlSection axes = s.child("world_axes");
+    axes.check_keys({"show", "length_m"});
+    r.world_axes = axes.boolean("show", r.world_axes);
+    r.world_axes_length_m = axes.positive("length_m", r.world_axes_length_m);
+  }
   r.hide_default_airframe = s.boolean("hide_default_airframe", r.hide_default_airframe);
   if (s.has("camera")) r.camera = parse_camera(s.child("camera"));
   if (s.has("world")) {

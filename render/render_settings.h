@@ -64,6 +64,8 @@ struct RenderSettings {
   bool trail = true;
   bool reference_path = true;
   bool body_axes = false;
+  bool world_axes = true;                       // x, y, z arrows at the origin: a metric reference
+  double world_axes_length_m = 1.0;
   CameraSettings camera;
   std::vector<WorldObject> world;
   std::vector<PartSettings> parts;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "render/draw_demo_flight.h"
 #include "render/draw_scene.h"
@@ -24,6 +25,35 @@ int count_instances(const std::vector<Batch>& batches, int mesh) {
   int n = 0;
   for (const auto& b : batches) n += b.mesh == mesh ? int(b.instances.size()) : 0;
   return n;
+}
+
+// The world x axis: the red arrow whose base is the origin; its tip is the arrow mesh's +z unit, scaled.
+std::vector<Eigen::Vector3f> world_x_axis_tips_m(const FrameBatches& batches) {
+  std::vector<Eigen::Vector3f> tips;
+  for (const auto& b : batches.opaque) {
+    for (const auto& i : b.instances) {
+      const bool red = i.color_rgba.x() > 0.8f && i.color_rgba.y() < 0.3f;
+      if (red && i.model.col(3).head<3>().norm() < 1e-6f) tips.push_back(i.model.col(2).head<3>());
+    }
+  }
+  return tips;
+}
+
+TEST(DrawScene, WorldAxesFollowTheirLengthAndCanBeHidden) {
+  const TrajectorySampler traj(hover_table({3, 3, 1}, {0, 0, 0}, 4, 600.0), "hover");
+  Fixture f;
+  RenderSettings settings;
+  settings.trail = false;
+  settings.reference_path = false;
+  FrameBatches batches;
+  settings.world_axes_length_m = 2.5;
+  DrawScene(settings, demo_airframe("quad_x"), traj, f.add()).batches_at(0.5, {-3, -3, 2}, batches);
+  const auto tips = world_x_axis_tips_m(batches);
+  ASSERT_EQ(tips.size(), 1u);
+  EXPECT_TRUE(tips[0].isApprox(Eigen::Vector3f(2.5f, 0, 0), 1e-5f)) << tips[0].transpose();
+  settings.world_axes = false;
+  DrawScene(settings, demo_airframe("quad_x"), traj, f.add()).batches_at(0.5, {-3, -3, 2}, batches);
+  EXPECT_TRUE(world_x_axis_tips_m(batches).empty());
 }
 
 TEST(DrawScene, RotorAngleIsTheIntegralOfTheSpeed) {

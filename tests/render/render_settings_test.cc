@@ -38,6 +38,8 @@ TEST(RenderSettings, AbsentSectionGivesDefaults) {
   EXPECT_EQ(r.msaa_samples, 4);
   EXPECT_TRUE(r.shadows && r.hud && r.trail && r.reference_path);
   EXPECT_TRUE(std::isnan(r.start_s) && std::isnan(r.end_s));
+  EXPECT_TRUE(r.world_axes);
+  EXPECT_EQ(r.world_axes_length_m, 1.0);
   EXPECT_EQ(r.camera.mode, CameraMode::kAuto);
   EXPECT_EQ(r.scene_dir, kDataDir);
 }
@@ -94,6 +96,13 @@ TEST(RenderSettings, MeshesAlsoResolveFromTheProjectMeshFolder) {
   EXPECT_EQ(r.world[0].mesh_file, abs);
 }
 
+TEST(RenderSettings, WorldAxesCanBeHiddenOrResized) {
+  EXPECT_FALSE(parse_text("render:\n  world_axes: {show: false}\n").world_axes);
+  const RenderSettings r = parse_text("render:\n  world_axes: {length_m: 0.25}\n");
+  EXPECT_TRUE(r.world_axes);
+  EXPECT_EQ(r.world_axes_length_m, 0.25);
+}
+
 struct BadCase {
   std::string yaml;
   std::vector<std::string> expected;  // substrings of the message
@@ -121,6 +130,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"render:\n  gl: opengl\n", {"field 'render.gl'", "osmesa, egl"}},
         BadCase{"render:\n  msaa: 3\n", {"field 'render.msaa'", "0, 1, 2, 4, 8"}},
         BadCase{"render:\n  hud: maybe\n", {"field 'render.hud'", "true or false"}},
+        BadCase{"render:\n  world_axes:\n    lenght_m: 2\n",
+                {"scene.yaml:3: field 'render.world_axes.lenght_m'", "did you mean 'length_m'"}},
+        BadCase{"render:\n  world_axes: {length_m: 0}\n", {"field 'render.world_axes.length_m'", "> 0"}},
+        BadCase{"render:\n  world_axes: {show: no_thanks}\n", {"field 'render.world_axes.show'", "true or false"}},
         BadCase{"render:\n  camera:\n    mode: folow\n", {"scene.yaml:3: field 'render.camera.mode'",
                                                         "did you mean 'follow'", "orbit"}},
         BadCase{"render:\n  camera:\n    fov_dg: 40\n", {"field 'render.camera.fov_dg'", "did you mean 'fov_deg'"}},
