@@ -108,7 +108,8 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   const std::unique_ptr<FrameOverlay> panels = panels_for(scene, *job.trajectory, args);
   if (panels) job.overlays.push_back(panels.get());
   const std::unique_ptr<FrameOverlay> hud =
-      make_hud_overlay(job.settings, *job.trajectory, job.settings.title.empty() ? title : job.settings.title);
+      make_hud_overlay(job.settings, *job.trajectory, job.settings.title.empty() ? title : job.settings.title,
+                       panels.get());
   job.overlays.push_back(hud.get());
   try {
     print_summary(job, render_trajectory(job));

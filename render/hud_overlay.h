@@ -1,12 +1,13 @@
 #pragma once
 // The HUD: title, time (s), altitude (m) and speed (m/s) on a translucent rounded panel in the top-left
 // corner of each frame, drawn with FreeType (DejaVu Sans from fonts-dejavu-core).
-// Sizes follow the frame height (text ~4% of it, at least 10 px): readable from the back of a lecture
-// hall at 720p and 1080p, still legible at 320x180. The panel keeps one width for the whole video
+// Sizes follow the 3D view's height (text ~4% of it, at least 10 px; less in a view narrowed by panels):
+// readable from the back of a lecture hall at 720p and 1080p, still legible at 320x180. The panel keeps one width for the whole video
 // (sized for the widest value the flight reaches), so it never jitters.
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "render/frame_overlay.h"
 #include "render/render_settings.h"
@@ -17,14 +18,28 @@ namespace rotorlab {
 
 // Value text size in pixels for a frame `frame_height_px` tall.
 int hud_font_px(int frame_height_px);
+// The same, no larger than a view `frame_width_px` wide allows (the 3D view beside panels is narrow).
+int hud_font_px(int frame_width_px, int frame_height_px);
+
+// The HUD title as drawn: its lines and their (bold) font.
+struct HudTitle {
+  std::vector<std::string> lines;
+  std::shared_ptr<const TextRenderer> font;
+};
+// Wraps `title` at spaces into at most three lines of at most max_width_px, shrinking the font from 1.15x
+// the value size down to the value size if needed; only a title that still does not fit is cut ("…").
+HudTitle fit_hud_title(const std::string& title, int value_font_px, int max_width_px);
 
 class HudOverlay : public FrameOverlay {
  public:
-  // `trajectory` must outlive the overlay. An empty title leaves the title row out.
-  HudOverlay(const TrajectorySampler& trajectory, std::string title);
+  // `trajectory` must outlive the overlay. An empty title leaves the title row out. `view` (may be null: the
+  // whole frame) is the overlay that places the 3D view, e.g. the scope panels; the HUD goes in its corner.
+  HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view = nullptr);
   void draw(double t_s, Image& frame) const override;
   // The only pixels draw() changes in a frame of that size.
   PixelRect panel_rect(int frame_w, int frame_h) const;
+  // The title lines drawn in a frame of that size.
+  std::vector<std::string> title_lines(int frame_w, int frame_h) const;
 
  private:
   struct Layout;
@@ -32,6 +47,7 @@ class HudOverlay : public FrameOverlay {
 
   const TrajectorySampler& trajectory_;
   std::string title_;
+  const FrameOverlay* view_ = nullptr;
   std::string widest_time_, widest_altitude_, widest_speed_;  // for the fixed panel width
   mutable std::mutex mutex_;
   mutable std::shared_ptr<const Layout> layout_;
@@ -39,6 +55,6 @@ class HudOverlay : public FrameOverlay {
 
 // The HUD for a render: draws nothing when settings.hud is false (so callers need no special case).
 std::unique_ptr<FrameOverlay> make_hud_overlay(const RenderSettings& settings, const TrajectorySampler& trajectory,
-                                               const std::string& title);
+                                               const std::string& title, const FrameOverlay* view = nullptr);
 
 }  // namespace rotorlab

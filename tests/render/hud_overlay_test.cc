@@ -106,6 +106,41 @@ TEST(HudOverlay, LongTitlesAreShortenedToFit) {
   EXPECT_EQ(compare(before, after, r).outside, 0);
 }
 
+// Panels on the right (35 %): the 3D view is the left 65 % of the frame.
+class PanelsOnTheRight : public FrameOverlay {
+ public:
+  PixelRect view_rect(int w, int h) const override { return {0, 0, static_cast<int>(0.65 * w), h}; }
+  void draw(double, Image&) const override {}
+};
+
+TEST(HudOverlay, TitlesWrapWithinAThirdOfANarrowViewInsteadOfBeingCut) {
+  // 1920x1080 with panels: the 3D view the HUD sits in is 1248 px wide.
+  const TrajectorySampler traj = climb();
+  const std::string title = "Hexarotor square (cascade PID, 1 m/s legs)";
+  const PanelsOnTheRight panels;
+  const HudOverlay hud(traj, title, &panels);
+  const std::vector<std::string> lines = hud.title_lines(1920, 1080);
+  ASSERT_GE(lines.size(), 2u);
+  ASSERT_LE(lines.size(), 3u);
+  std::string joined = lines[0];
+  for (size_t i = 1; i < lines.size(); ++i) joined += " " + lines[i];
+  EXPECT_EQ(joined, title) << "every word shown, none cut";
+  const PixelRect r = hud.panel_rect(1920, 1080);
+  EXPECT_LE(r.width, 0.36 * 1248) << "the box leaves most of the view to the flight";
+  Image before = sky(1920, 1080), after = before;
+  hud.draw(0.0, after);
+  EXPECT_EQ(compare(before, after, r).outside, 0) << "both title lines inside the box";
+}
+
+TEST(HudOverlay, ShortTitlesKeepOneLineAndTheBoxFitsTheValues) {
+  const TrajectorySampler traj = climb();
+  const HudOverlay titled(traj, "Hover"), untitled(traj, "");
+  EXPECT_EQ(titled.title_lines(1280, 720), std::vector<std::string>{"Hover"});
+  // "Hover" is narrower than the value rows: the box is exactly as wide as without a title.
+  EXPECT_EQ(titled.panel_rect(1280, 720).width, untitled.panel_rect(1280, 720).width);
+  EXPECT_LT(untitled.panel_rect(1280, 720).width, 0.3 * 1280);
+}
+
 TEST(HudOverlay, TooSmallFramesAreLeftAlone) {
   const TrajectorySampler traj = climb();
   const HudOverlay hud(traj, "x");
