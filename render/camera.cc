@@ -25,6 +25,10 @@ const Eigen::Vector3d kMinHalfExtent_m(0.75, 0.75, 0.5);
 constexpr double kEyeOmega_rad_s = 3.0;
 constexpr double kTargetOmega_rad_s = 6.0;
 constexpr double kHeadingRate_1_s = 2.0;  // chase: first-order smoothing of the heading angle
+// Auto following a large flight: the eye nearer than the readable limit by this factor (the springs lag a
+// moving vehicle), and the target ahead of the vehicle by its velocity times this (where it is going).
+constexpr double kAutoFollowShare = 0.8;
+constexpr double kAutoLookAhead_s = 0.5;
 
 struct Box {
   Eigen::Vector3d lo, hi;
@@ -127,8 +131,11 @@ std::optional<double> heading_rad(const PoseSample& s) {
 
 }  // namespace
 
-CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory)
+CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m)
     : settings_(settings), start_s_(trajectory.start_s()), end_s_(trajectory.end_s()) {
+  bool auto_follows = false;
+  Eigen::Vector3d follow_offset(settings.distance_m * kViewAzimuth.x(), settings.distance_m * kViewAzimuth.y(),
+                                settings.height_m);
   const Box box = flight_box(trajectory);
   static_pose_.fov_deg = settings.fov_deg;
   static_pose_.up = Eigen::Vector3d::UnitZ();
@@ -162,16 +169,20 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
     case CameraMode::kFollow:
     case CameraMode::kChase: {
       const Eigen::Vector3d dir = view_direction(0.0);
-      static_pose_.eye_m =
-          box.centre() + fit_distance(framing_points(trajectory, box), box.centre(), dir, settings.fov_deg, kBodyRadius_m) * dir;
+      const double fit_m =
+          fit_distance(framing_points(trajectory, box), box.centre(), dir, settings.fov_deg, kBodyRadius_m);
+      static_pose_.eye_m = box.centre() + fit_m * dir;
+      // Vehicle span 2 r over the frame height 2 d tan(fov / 2): readable up to this distance.
+      const double readable_m =
+          vehicle_radius_m / (kAutoMinVehicleShare * std::tan(0.5 * settings.fov_deg * kPi / 180.0));
+      auto_follows = settings.mode == CameraMode::kAuto && vehicle_radius_m > 0.0 && fit_m > readable_m;
+      if (auto_follows) follow_offset = kAutoFollowShare * readable_m * dir;
       break;
     }
   }
-  if (settings.mode != CameraMode::kFollow && settings.mode != CameraMode::kChase) return;
+  if (settings.mode != CameraMode::kFollow && settings.mode != CameraMode::kChase && !auto_follows) return;
 
   // Goal eye and target at time t, then the springs run over the whole flight once.
-  const Eigen::Vector3d follow_offset(settings.distance_m * kViewAzimuth.x(),
-                                      settings.distance_m * kViewAzimuth.y(), settings.height_m);
   const bool chase = settings.mode == CameraMode::kChase;
   const double duration_s = std::max(0.0, end_s_ - start_s_);
   track_.start_s = start_s_;
@@ -193,12 +204,14 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
       goal_eye = s.position_m + Eigen::Vector3d(-settings.distance_m * std::cos(heading),
                                                 -settings.distance_m * std::sin(heading), settings.height_m);
     }
+    const double look_ahead_s = auto_follows ? kAutoLookAhead_s : 0.0;
+    const Eigen::Vector3d goal_target = s.position_m + look_ahead_s * s.velocity_m_s;
     if (i == 0) {
       eye = goal_eye;
-      target = s.position_m;
+      target = goal_target;
     } else {
       spring_step(eye, eye_v, goal_eye, kEyeOmega_rad_s, track_.step_s);
-      spring_step(target, target_v, s.position_m, kTargetOmega_rad_s, track_.step_s);
+      spring_step(target, target_v, goal_target, kTargetOmega_rad_s, track_.step_s);
     }
     track_.eye_m.push_back(eye);
     track_.target_m.push_back(target);

@@ -20,7 +20,8 @@ struct CameraPose {
 
 class CameraRig {
  public:
-  CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory);
+  // vehicle_radius_m (CoG to the furthest propeller tip; 0: unknown) lets auto keep the vehicle readable.
+  CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m = 0.0);
   // Camera at frame time t_s. Follow and chase are smoothed, so call with increasing t_s for a video;
   // a single still is computed as if the video had played up to t_s.
   CameraPose at(double t_s) const;
@@ -43,6 +44,10 @@ class CameraRig {
   double orbit_radius_m_ = 0.0;            // eye distance from the centre
   Track track_;
 };
+
+// Auto camera rule: the vehicle spans at least this share of the frame height. A flight too large to be
+// shown whole at that size is followed instead, from the same 3/4 view.
+constexpr double kAutoMinVehicleShare = 0.08;
 
 Eigen::Matrix4f view_matrix(const CameraPose& pose);
 Eigen::Matrix4f projection_matrix(const CameraPose& pose, double aspect, double near_m, double far_m);

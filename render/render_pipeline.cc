@@ -13,6 +13,7 @@
 #include <mutex>
 #include <thread>
 
+#include "render/airframe_model.h"
 #include "render/frame_renderer.h"
 #include "render/png_io.h"
 #include "render/progress_bar.h"
@@ -189,7 +190,7 @@ RenderResult render_still(const RenderJob& job, const ViewSourceFactory& make_vi
   }
   make_dir(job.out_dir);
   std::unique_ptr<ViewSource> view = make_view(job);
-  const CameraRig rig(job.settings.camera, trajectory);
+  const CameraRig rig(job.settings.camera, trajectory, build_airframe_model(job.airframe).radius_m);
   FrameSlot slot;
   compose_frame(job, *view, rig.at(t), t, slot);
   RenderResult result;
@@ -226,7 +227,7 @@ void render_loop(Run& run, const ViewSourceFactory& make_view) {
   try {
     std::unique_ptr<ViewSource> view = make_view(run.job);
     run.backend = view->description();
-    const CameraRig rig(run.job.settings.camera, *run.job.trajectory);
+    const CameraRig rig(run.job.settings.camera, *run.job.trajectory, build_airframe_model(run.job.airframe).radius_m);
     for (int64_t k = 0; k < run.times.count && !g_interrupted; ++k) {
       FrameSlot* slot = run.pool.take_free();
       if (!slot) return;

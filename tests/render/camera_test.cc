@@ -117,6 +117,40 @@ TEST(CameraRig, AutoFramesEveryPathAndReferencePoint) {
   EXPECT_EQ(rig.at(0.0).eye_m, rig.at(19.0).eye_m);
 }
 
+// A square of side 16 m at 1 m/s, 2 m up: too large to show whole with a 0.3 m vehicle readable.
+Eigen::Vector3d square_m(double t) {
+  const double side = 16.0, u = std::fmod(t, 4.0 * side);
+  const int leg = static_cast<int>(u / side);
+  const double f = u - leg * side;
+  const Eigen::Vector2d corners[5] = {{0, 0}, {side, 0}, {side, side}, {0, side}, {0, 0}};
+  const Eigen::Vector2d xy = corners[leg] + (corners[leg + 1] - corners[leg]).normalized() * f;
+  return Eigen::Vector3d(xy.x(), xy.y(), 2.0);
+}
+
+TEST(CameraRig, AutoKeepsTheVehicleAtLeastTheRuleShareOfTheFrameHeight) {
+  const double radius_m = 0.3;
+  const TrajectorySampler traj = make_trajectory(60.0, square_m);
+  CameraSettings settings;
+  settings.mode = CameraMode::kAuto;
+  const CameraRig rig(settings, traj, radius_m);
+  const double tan_half_fov = std::tan(0.5 * settings.fov_deg * kPi / 180.0);
+  for (double t = 0.0; t <= 60.0; t += 0.1) {
+    const CameraPose pose = rig.at(t);
+    const Eigen::Vector3d p = traj.at(t).position_m;
+    // The vehicle's span 2 r over the frame height 2 |eye - p| tan(fov / 2) at its distance.
+    const double share = radius_m / ((pose.eye_m - p).norm() * tan_half_fov);
+    ASSERT_GE(share, kAutoMinVehicleShare) << "t = " << t;
+    const Eigen::Vector3d q = ndc(pose, p, 16.0 / 9.0);
+    ASSERT_LT(q.head<2>().cwiseAbs().maxCoeff(), 0.8) << "t = " << t << ": well inside the frame";
+  }
+  // A flight that fits at that size keeps the still, whole-flight view.
+  const TrajectorySampler hop = make_trajectory(4.0, [](double t) { return Eigen::Vector3d(0.2 * t, 0, 1); });
+  const CameraRig still(settings, hop, radius_m);
+  EXPECT_EQ(still.at(0.0).eye_m, still.at(4.0).eye_m);
+  const double hop_share = radius_m / ((still.at(2.0).eye_m - hop.at(2.0).position_m).norm() * tan_half_fov);
+  EXPECT_GE(hop_share, kAutoMinVehicleShare);
+}
+
 TEST(CameraRig, TopAndSideAreOrthographicAndFitTheFlight) {
   const TrajectorySampler traj = spiral();
   for (CameraMode mode : {CameraMode::kTop, CameraMode::kSide}) {
