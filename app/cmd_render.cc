@@ -98,7 +98,7 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   const std::unique_ptr<FrameOverlay> panels = panels_for(scene, *job.trajectory, args);
   if (panels) job.overlays.push_back(panels.get());
   const std::unique_ptr<FrameOverlay> hud =
-      make_hud_overlay(job.settings, *job.trajectory, title);
+      make_hud_overlay(job.settings, *job.trajectory, title, panels.get());
   job.overlays.push_back(hud.get());
   try {
     print_summary(job, render_trajectory(job));
