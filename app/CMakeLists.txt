@@ -20,7 +20,7 @@ target_compile_options(rotorlab PRIVATE ${ROTORLAB_WARNINGS})
 target_link_libraries(rotorlab PRIVATE rotorlab_app)
 
 # cmake --install: the program under bin/, what it reads at run time under share/rotorlab/ (it finds them
-# relative to itself, render/data_paths.h), the example scenes beside them.
+# relative to itself, sim/data_dir.h), the example scenes beside them.
 install(TARGETS rotorlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorlab/meshes)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorlab/scenes)

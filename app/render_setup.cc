@@ -10,8 +10,10 @@ namespace rotorlab {
 RenderSettings settings_from_scene(const Scene& scene) {
   const YAML::Node section = scene.root["render"];
   const std::string dir = std::filesystem::path(scene.file).parent_path().string();
-  return parse_render_settings(YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"),
-                               dir.empty() ? "." : dir);
+  RenderSettings r = parse_render_settings(
+      YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"), dir.empty() ? "." : dir);
+  r.world = scene.world.obstacles;  // drawn from the model's world, the one the vehicle flies in
+  return r;
 }
 
 std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,

@@ -18,17 +18,23 @@ add_library(rotorlab_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(rotorlab_glad PUBLIC ${GLAD_DIR}/include)
 set_target_properties(rotorlab_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# rotorlab_core: the numeric part that plots, `analyze` and `compare` need without GL, assimp or libav:
+# images and PNG files, image comparison, the trajectory sampler (the table itself is in sim/).
+set(ROTORLAB_CORE_SOURCES image.cc png_io.cc image_compare.cc trajectory_sampler.cc)
+list(TRANSFORM ROTORLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_library(rotorlab_core STATIC ${ROTORLAB_CORE_SOURCES})
+target_include_directories(rotorlab_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorlab_core PRIVATE ${ROTORLAB_WARNINGS})
+target_link_libraries(rotorlab_core PUBLIC rotorlab_sim PNG::PNG)
+
 file(GLOB ROTORLAB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(REMOVE_ITEM ROTORLAB_RENDER_SOURCES ${ROTORLAB_CORE_SOURCES})
 add_library(rotorlab_render STATIC ${ROTORLAB_RENDER_SOURCES})
 target_include_directories(rotorlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorlab_render PRIVATE ${ROTORLAB_WARNINGS})
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
-# Meshes are found at run time (render/data_paths.h): in the build tree through this link, installed
-# under share/rotorlab.
-file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/rotorlab)
-file(CREATE_LINK ${PROJECT_SOURCE_DIR}/meshes ${PROJECT_BINARY_DIR}/share/rotorlab/meshes SYMBOLIC)
 target_link_libraries(rotorlab_render
-  PUBLIC rotorlab_sim
+  PUBLIC rotorlab_core rotorlab_sim
   PRIVATE rotorlab_glad assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::FONTCONFIG PkgConfig::OSMESA PkgConfig::EGL
           PkgConfig::LIBAV Threads::Threads ${CMAKE_DL_LIBS})
 # Tests decode MP4s and read PNGs directly.

@@ -85,8 +85,8 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
     }
   }
   part_order_ = part_evaluation_order(settings.parts);
-  for (const WorldObject& w : settings.world) {
-    world_mesh_.push_back(w.shape == "mesh" ? mesh_file(resolve_scene_path(w.mesh_file, settings.scene_dir)) : box_);
+  for (const Obstacle& w : settings.world) {
+    world_mesh_.push_back(w.shape == Obstacle::Shape::kMesh ? mesh_file(resolve_scene_path(w.mesh_file, settings.scene_dir)) : box_);
     bounds_.extend(w.position_m - 0.5 * w.size_m);
     bounds_.extend(w.position_m + 0.5 * w.size_m);
   }
@@ -233,7 +233,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
   if (!settings_.hide_default_airframe) add_airframe(pose, world_from_body, out);
   add_parts(t_s, world_from_body, out);
   for (size_t i = 0; i < settings_.world.size(); ++i) {
-    const WorldObject& w = settings_.world[i];
+    const Obstacle& w = settings_.world[i];
     Eigen::Affine3d m = Eigen::Affine3d::Identity();
     m.translate(w.position_m);
     m.rotate(quaternion_from_roll_pitch_yaw(w.roll_pitch_yaw_rad).toRotationMatrix());

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "render/data_paths.h"
+#include "render/font_file.h"
 
 namespace rotorlab {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "render/data_paths.h"
+#include "sim/data_dir.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {

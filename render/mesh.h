@@ -22,7 +22,7 @@ struct MeshData {
 // has none. Throws InputError naming the file (missing, unreadable, no triangles).
 MeshData load_mesh(const std::string& path);
 
-// The part mesh meshes/NAME in the data folder (render/data_paths.h).
+// The part mesh meshes/NAME in the data folder (sim/data_dir.h).
 std::string part_mesh_path(const std::string& name);
 
 // A tube of `radius_m` along a polyline, `sides` vertices per ring (one ring per point, parallel-transport

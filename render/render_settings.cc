@@ -2,18 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 
-#include "render/data_paths.h"
 #include "render/render_overrides.h"
 #include "sim/input_error.h"
+#include "sim/scene_world.h"
 
 namespace rotorlab {
 namespace {
 
-namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 int index_of(const std::vector<std::string>& names, const std::string& name) {
   return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
@@ -26,45 +23,6 @@ int frame_side(const YamlSection& s, const std::string& key, int fallback) {
                     " (H.264 yuv420p needs even sizes), got " + std::to_string(px));
   }
   return px;
-}
-
-Eigen::Vector3d color(const YamlSection& s, const Eigen::Vector3d& fallback) {
-  const Eigen::Vector3d c = s.vec3("color", fallback);
-  if (c.minCoeff() < 0.0 || c.maxCoeff() > 1.0) {
-    s.fail("color", "components must be in [0, 1] ([r, g, b], e.g. [0.8, 0.2, 0.1])");
-  }
-  return c;
-}
-
-// roll_pitch_yaw (rad) or roll_pitch_yaw_deg (not both), ZYX, as in the scene's initial section.
-Eigen::Vector3d rotation(const YamlSection& s) {
-  if (s.has("roll_pitch_yaw") && s.has("roll_pitch_yaw_deg")) {
-    s.fail("roll_pitch_yaw_deg", "give roll_pitch_yaw or roll_pitch_yaw_deg, not both");
-  }
-  if (s.has("roll_pitch_yaw_deg")) return s.vec3("roll_pitch_yaw_deg") * (kPi / 180.0);
-  return s.vec3("roll_pitch_yaw", Eigen::Vector3d::Zero());
-}
-
-// A mesh file: absolute, or relative to the scene's folder, or one of the project's meshes/. Returned
-// absolute: DrawScene resolves relative paths against scene_dir again, so a relative result from a scene
-// in a relative folder ("scenes/my.obj" for scene_dir "scenes") would be looked up as "scenes/scenes/my.obj".
-std::string mesh_path(const YamlSection& s, const std::string& scene_dir) {
-  const std::string name = s.text("mesh");
-  const fs::path given(name);
-  std::vector<fs::path> tried;
-  if (given.is_absolute()) {
-    tried.push_back(given);
-  } else {
-    tried.push_back(fs::path(scene_dir.empty() ? "." : scene_dir) / given);
-    tried.push_back(fs::path(data_dir()) / "meshes" / given);
-  }
-  for (const auto& p : tried) {
-    std::error_code ec;
-    if (fs::is_regular_file(p, ec)) return fs::absolute(p).lexically_normal().string();
-  }
-  std::string list;
-  for (const auto& p : tried) list += (list.empty() ? "" : ", ") + p.lexically_normal().string();
-  s.fail("mesh", "mesh file not found (tried " + list + ")");
 }
 
 CameraSettings parse_camera(const YamlSection& s) {
@@ -86,34 +44,17 @@ CameraSettings parse_camera(const YamlSection& s) {
   return c;
 }
 
-WorldObject parse_world_object(const YamlSection& s, const std::string& scene_dir) {
-  WorldObject w;
-  w.shape = s.choice("shape", {"box", "mesh"}, s.has("mesh") ? "mesh" : "box");
-  if (w.shape == "box") {
-    s.check_keys({"shape", "position_m", "size_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "color"});
-    w.size_m = s.vec3("size_m", w.size_m);
-    if (w.size_m.minCoeff() <= 0.0) s.fail("size_m", "box extents must all be > 0 metres");
-  } else {
-    s.check_keys({"shape", "mesh", "position_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "color"});
-    w.mesh_file = mesh_path(s, scene_dir);
-  }
-  w.position_m = s.vec3("position_m", w.position_m);
-  w.roll_pitch_yaw_rad = rotation(s);
-  w.color_rgb = color(s, w.color_rgb);
-  return w;
-}
-
 PartSettings parse_part(const YamlSection& s, const std::string& scene_dir) {
   s.check_keys({"name", "mesh", "position_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "scale", "color",
                 "parent", "joint", "joint_axis"});
   PartSettings p;
   p.name = s.text("name");
   if (p.name.empty()) s.fail("name", "must not be empty");
-  p.mesh_file = mesh_path(s, scene_dir);
+  p.mesh_file = read_mesh_file(s, scene_dir);
   p.position_m = s.vec3("position_m", p.position_m);
-  p.roll_pitch_yaw_rad = rotation(s);
+  p.roll_pitch_yaw_rad = read_rotation(s);
   p.scale = s.positive("scale", p.scale);
-  p.color_rgb = color(s, p.color_rgb);
+  p.color_rgb = read_color(s, p.color_rgb);
   p.parent = s.text("parent", "");
   p.joint_column = s.text("joint", "");
   p.joint_axis = s.vec3("joint_axis", p.joint_axis);
@@ -184,9 +125,6 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   }
   r.hide_default_airframe = s.boolean("hide_default_airframe", r.hide_default_airframe);
   if (s.has("camera")) r.camera = parse_camera(s.child("camera"));
-  if (s.has("world")) {
-    for (const auto& item : s.items("world")) r.world.push_back(parse_world_object(item, scene_dir));
-  }
   if (s.has("parts")) {
     const std::vector<YamlSection> items = s.items("parts");
     for (const auto& item : items) r.parts.push_back(parse_part(item, scene_dir));

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/world.h"
 #include "sim/yaml_fields.h"
 
 namespace rotorlab {
@@ -20,16 +21,6 @@ struct CameraSettings {
   double distance_m = 4.0;                      // follow, orbit, chase
   double orbit_period_s = 20.0;
   double height_m = 1.5;                        // follow/chase elevation above the airframe
-};
-
-// A world object from the scene: walls, boxes, obstacles.
-struct WorldObject {
-  std::string shape = "box";                    // box | mesh
-  std::string mesh_file;                        // shape: mesh (path relative to the scene file)
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d size_m{1.0, 1.0, 1.0};         // box extents
-  Eigen::Vector3d roll_pitch_yaw_rad = Eigen::Vector3d::Zero();
-  Eigen::Vector3d color_rgb{0.7, 0.7, 0.7};
 };
 
 // A mesh part attached to the airframe body, optionally through a chain of named joints.
@@ -67,13 +58,14 @@ struct RenderSettings {
   bool world_axes = true;                       // x, y, z arrows at the origin: a metric reference
   double world_axes_length_m = 1.0;
   CameraSettings camera;
-  std::vector<WorldObject> world;
+  std::vector<Obstacle> world;                 // the scene's world (Scene::world), drawn
   std::vector<PartSettings> parts;
   bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe
   std::string scene_dir;                        // for resolving relative mesh paths
 };
 
-// Reads the `render:` section (absent section: defaults). Errors are InputError with file:line.
+// Reads the `render:` section (absent section: defaults). Errors are InputError with file:line. Its
+// `world` list belongs to the scene's world (sim/scene_world.h reads it); `world` here stays empty.
 RenderSettings parse_render_settings(const YamlSection& render_section, const std::string& scene_dir);
 
 }  // namespace rotorlab

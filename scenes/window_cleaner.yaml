@@ -22,11 +22,13 @@ initial:
 simulation:
   duration_s: 16
 
+world:  # the model's surroundings: sim/ and the renderer read the same list
+  objects:
+    - {shape: box, position_m: [1.12, 0.0, 1.5], size_m: [0.06, 4.0, 3.0], color: [0.62, 0.78, 0.88], friction: 0.3}  # the window
+
 render:
   title: "window cleaner"
   camera: {mode: follow, distance_m: 1.6, height_m: 0.5}
-  world:
-    - {shape: box, position_m: [1.12, 0.0, 1.5], size_m: [0.06, 4.0, 3.0], color: [0.62, 0.78, 0.88]}  # the window
   parts:
     # meshes/examples: arm_link.obj is a 0.40 m boom along +x with its joint at the origin,
     # brush.obj a cleaning head with its bristles towards +x.

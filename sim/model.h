@@ -1,6 +1,6 @@
 #pragma once
 // Model: what stays fixed during a run, as MuJoCo's mjModel: the body tree, the rotors and their motors,
-// gravity and the state layout. Blocks take it by const reference; what changes (time, state, commands)
+// gravity, the world around the vehicle (ground and obstacles) and the state layout. Blocks take it by const reference; what changes (time, state, commands)
 // lives in the state vector and the blocks' own data, never here.
 #include <Eigen/Core>
 #include <string>
@@ -9,6 +9,7 @@
 #include "sim/airframe.h"
 #include "sim/mixer.h"
 #include "sim/state_layout.h"
+#include "sim/world.h"
 
 namespace rotorlab {
 
@@ -30,7 +31,7 @@ class Model {
  public:
   // The base-only tree of an airframe. Throws InputError for a rotor count outside 1..kMaxRotors, before
   // anything is sized by it.
-  explicit Model(const Airframe& airframe);
+  explicit Model(const Airframe& airframe, World world = {});
 
   const std::vector<Body>& bodies() const { return bodies_; }
   const Body& base() const { return bodies_.front(); }
@@ -38,6 +39,7 @@ class Model {
   Eigen::Index rotor_count() const { return static_cast<Eigen::Index>(rotors_.size()); }
   double motor_time_constant_s() const { return motor_time_constant_s_; }
   double gravity_m_s2() const { return gravity_m_s2_; }
+  const World& world() const { return world_; }
   const StateLayout& layout() const { return layout_; }
   // H of eq. 8 (6 x N): body wrench per squared rotor speed.
   const MixerMatrix& mixer_matrix() const { return mixer_matrix_; }
@@ -47,6 +49,7 @@ class Model {
   std::vector<Rotor> rotors_;
   double motor_time_constant_s_;
   double gravity_m_s2_;
+  World world_;
   StateLayout layout_;
   MixerMatrix mixer_matrix_;
 };

@@ -7,8 +7,8 @@
 
 namespace rotorlab {
 
-MultirotorPlant::MultirotorPlant(const Airframe& airframe, ForceElementList extra)
-    : model_(airframe),
+MultirotorPlant::MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra)
+    : model_(airframe, std::move(world)),
       body_(model_.base().mass_kg, model_.base().inertia_kg_m2, model_.gravity_m_s2()),
       motors_(model_.rotors(), model_.motor_time_constant_s()),
       elements_{std::make_shared<RotorForces>()} {

@@ -16,7 +16,7 @@ namespace rotorlab {
 class MultirotorPlant {
  public:
   // `extra` elements act after the rotors (contact, aerodynamics, pushes from tests).
-  MultirotorPlant(const Airframe& airframe, ForceElementList extra);
+  MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra);
 
   const Model& model() const { return model_; }
   const StateLayout& layout() const { return model_.layout(); }

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -11,6 +12,7 @@
 #include "sim/angles.h"
 #include "sim/input_error.h"
 #include "sim/mixer.h"
+#include "sim/scene_world.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
 // "FILE:LINE: field 'a.b'" and what is allowed. Values are validated here, once, so the blocks
@@ -316,6 +318,13 @@ SimulationConfig read_simulation(const YamlSection& s) {
 }
 
 // Default airframe for scenes without an airframe section (planar scenes draw it in the renderer).
+// Radius of the sphere around the CoG that holds every rotor disc [m].
+double vehicle_radius_m(const Airframe& a) {
+  double r = 0.0;
+  for (const Rotor& rotor : a.rotors) r = std::max(r, rotor.position_m.norm() + rotor.propeller_radius_m);
+  return r;
+}
+
 Airframe default_airframe(const std::string& file) {
   return read_airframe(YamlSection(YAML::Node(), file, "airframe"));
 }
@@ -331,7 +340,7 @@ Scene load_scene(const std::string& path) {
   }
   check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "render", "panels"});
+                   "world", "render", "panels"});
   Scene scene;
   scene.file = path;
   scene.root = root.node();
@@ -346,6 +355,11 @@ Scene load_scene(const std::string& path) {
   scene.simulation = read_simulation(section_or_empty(root, "simulation"));
   scene.initial = read_initial(section_or_empty(root, "initial"), scene.airframe);
   scene.reference = read_reference(section_or_empty(root, "reference"), scene.initial);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  scene.world = read_world(root, dir.empty() ? "." : dir);
+  const YamlSection initial = section_or_empty(root, "initial");
+  check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
+                           initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");
   return scene;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/airframe.h"
+#include "sim/world.h"
 #include "sim/yaml_fields.h"
 
 namespace rotorlab {
@@ -53,6 +54,7 @@ struct Scene {
   ReferenceConfig reference;
   InitialState initial;
   SimulationConfig simulation;
+  World world;                      // `world.objects` (or the older `render.world`), drawn and simulated
   YAML::Node root;                  // the whole document (render/ and plot/ read their sections)
 };
 

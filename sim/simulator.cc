@@ -30,7 +30,7 @@ State state_of(const StateLayout& layout, const PlantVector& x, double t_s) {
 SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& options) {
   const Airframe& airframe = scene.airframe;
   const SimulationConfig& cfg = scene.simulation;
-  const MultirotorPlant plant(airframe, options.force_elements);
+  const MultirotorPlant plant(airframe, scene.world, options.force_elements);
   const Reference reference(scene.reference);
   const std::unique_ptr<Controller> controller = make_controller(scene);
   const Eigen::Index n = plant.rotor_count();

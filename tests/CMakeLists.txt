@@ -20,6 +20,6 @@ if(TARGET rotorlab_render)
   rotorlab_tests_in(render rotorlab_render)
 endif()
 if(TARGET rotorlab_plot)
-  rotorlab_tests_in(plot rotorlab_plot)
+  rotorlab_tests_in(plot rotorlab_plot rotorlab_render)  # the golden checks render
 endif()
 rotorlab_tests_in(app rotorlab_app)

@@ -200,7 +200,7 @@ TEST(FrameRenderer, MultisamplingGivesEdgePixelsIntermediateTones) {
   RenderSettings s = small_settings();
   s.trail = false;
   s.shadows = false;
-  WorldObject box;
+  Obstacle box;
   box.position_m = {7.5, 7.5, 0.25};
   box.size_m = {2.0, 2.0, 0.5};
   box.roll_pitch_yaw_rad = {0, 0, 0.5};

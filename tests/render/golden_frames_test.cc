@@ -124,7 +124,7 @@ TEST(Golden, WindowCleanerRigOnAJointWithAWall) {
   brush.position_m = {0.40, 0.0, 0.0};
   brush.color_rgb = {0.2, 0.75, 0.8};
   s.parts = {link, brush};
-  WorldObject wall;
+  Obstacle wall;
   wall.position_m = {-2.0, 2.6, 1.0};
   wall.size_m = {3.0, 0.1, 2.0};
   wall.color_rgb = {0.75, 0.55, 0.45};

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "sim/input_error.h"
+#include "sim/scene_world.h"
 
 namespace rotorlab {
 namespace {
@@ -13,11 +14,15 @@ namespace {
 const std::string kDataDir = std::string(ROTORLAB_SOURCE_DIR) + "/tests/data/render_scenes";
 constexpr double kPi = 3.14159265358979323846;
 
-RenderSettings parse_text(const std::string& yaml) {
-  const YamlSection root(YAML::Load(yaml), "scene.yaml", "");
-  return parse_render_settings(root.has("render") ? root.child("render") : YamlSection(YAML::Node(), "scene.yaml", "render"),
-                               kDataDir);
+// The render section and the world, as a scene load reads them (the world is the scene layer's).
+RenderSettings parse_root(const YamlSection& root) {
+  RenderSettings r = parse_render_settings(
+      root.has("render") ? root.child("render") : YamlSection(YAML::Node(), "scene.yaml", "render"), kDataDir);
+  r.world = read_world(root, kDataDir).obstacles;
+  return r;
 }
+
+RenderSettings parse_text(const std::string& yaml) { return parse_root(YamlSection(YAML::Load(yaml), "scene.yaml", "")); }
 
 std::string error_of(const std::string& yaml) {
   try {
@@ -45,8 +50,7 @@ TEST(RenderSettings, AbsentSectionGivesDefaults) {
 }
 
 TEST(RenderSettings, ReadsEveryKey) {
-  const YamlSection root = load_yaml_file(kDataDir + "/full.yaml");
-  const RenderSettings r = parse_render_settings(root.child("render"), kDataDir);
+  const RenderSettings r = parse_root(load_yaml_file(kDataDir + "/full.yaml"));
   EXPECT_EQ(r.width_px, 640);
   EXPECT_EQ(r.height_px, 360);
   EXPECT_EQ(r.fps, 25.0);
@@ -69,10 +73,10 @@ TEST(RenderSettings, ReadsEveryKey) {
   EXPECT_EQ(r.camera.orbit_period_s, 12.0);
 
   ASSERT_EQ(r.world.size(), 2u);
-  EXPECT_EQ(r.world[0].shape, "box");
+  EXPECT_EQ(r.world[0].shape, Obstacle::Shape::kBox);
   EXPECT_EQ(r.world[0].size_m, Eigen::Vector3d(0.1, 4, 2));
   EXPECT_NEAR(r.world[0].roll_pitch_yaw_rad.z(), kPi / 2, 1e-12);
-  EXPECT_EQ(r.world[1].shape, "mesh");  // implied by `mesh:`
+  EXPECT_EQ(r.world[1].shape, Obstacle::Shape::kMesh);  // implied by `mesh:`
   EXPECT_TRUE(std::filesystem::equivalent(r.world[1].mesh_file, kDataDir + "/cube.obj"));
   EXPECT_EQ(r.world[1].color_rgb, Eigen::Vector3d(0.2, 0.6, 0.2));
 

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "render/data_paths.h"
+#include "render/font_file.h"
 
 namespace rotorlab {
 namespace {

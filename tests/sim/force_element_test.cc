@@ -75,7 +75,7 @@ TEST(Model, TooManyRotorsIsRefusedBeforeAnythingIsSizedByThem) {
   Airframe a = test::hummingbird("quad_x");
   a.rotors.resize(40, a.rotors[0]);
   EXPECT_THROW(Model{a}, InputError);
-  EXPECT_THROW(MultirotorPlant(a, {}), InputError);  // MotorBank's fixed buffers are never touched
+  EXPECT_THROW(MultirotorPlant(a, World{}, {}), InputError);  // MotorBank's fixed buffers are never touched
 }
 
 }  // namespace

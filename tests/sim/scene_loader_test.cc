@@ -374,5 +374,45 @@ TEST(SceneLoaderErrors, SyntaxErrorAndMissingFile) {
   }
 }
 
+TEST(SceneLoader, WorldObjectsBelongToTheScene) {
+  const Scene s = load_text(
+      "world:\n  objects:\n"
+      "    - {position_m: [3, 0, 1], size_m: [0.1, 4, 2], roll_pitch_yaw_deg: [0, 0, 90], friction: 0.3}\n"
+      "    - {mesh: box.obj, position_m: [-3, 0, 0]}\n");
+  ASSERT_EQ(s.world.obstacles.size(), 2u);
+  const Obstacle& wall = s.world.obstacles[0];
+  EXPECT_EQ(wall.shape, Obstacle::Shape::kBox);
+  EXPECT_EQ(wall.size_m, Eigen::Vector3d(0.1, 4, 2));
+  EXPECT_NEAR(wall.roll_pitch_yaw_rad.z(), M_PI / 2, 1e-15);
+  EXPECT_EQ(wall.friction, 0.3);
+  EXPECT_EQ(s.world.obstacles[1].shape, Obstacle::Shape::kMesh);  // implied by `mesh:`
+  EXPECT_TRUE(s.world.ground.enabled);
+  EXPECT_EQ(s.world.ground.height_m, 0.0);
+}
+
+TEST(SceneLoader, OlderScenesKeepTheirWorldUnderRender) {
+  const Scene s = load_text("render:\n  world:\n    - {position_m: [3, 0, 1]}\n");
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  EXPECT_EQ(s.world.obstacles[0].position_m, Eigen::Vector3d(3, 0, 1));
+  const std::string both = error_of("world:\n  objects: []\nrender:\n  world:\n    - {position_m: [3, 0, 1]}\n");
+  EXPECT_HAS(both, "S:4: field 'render.world'");
+  EXPECT_HAS(both, "world.objects");
+}
+
+TEST(SceneLoader, AnObstacleOverTheStartIsRefusedNamingBoth) {
+  // Hummingbird quad_x: rotors 0.17 m out, 0.10 m propellers -> the vehicle's radius is 0.27 m. A wall
+  // whose face is 0.2 m from the start overlaps it; at 0.3 m it does not.
+  const std::string wall = "world:\n  objects:\n    - {position_m: [0.25, 0, 1], size_m: [0.1, 4, 2]}\n";
+  const std::string e = error_of(wall + "initial:\n  position: [0, 0, 1]\n");
+  EXPECT_HAS(e, "S:3: field 'world.objects[0]'");
+  EXPECT_HAS(e, "S:5: field 'initial.position'");
+  EXPECT_HAS(e, "0.2 m");
+  EXPECT_NO_THROW(load_text(wall + "initial:\n  position: [-0.1, 0, 1]\n"));
+  const std::string shape = error_of("world:\n  objects:\n    - {shape: sphere}\n");
+  EXPECT_HAS(shape, "field 'world.objects[0].shape'");
+  EXPECT_HAS(shape, "box, mesh");
+  EXPECT_HAS(error_of("world:\n  object: []\n"), "did you mean 'objects'");
+}
+
 }  // namespace
 }  // namespace rotorlab

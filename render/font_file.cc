@@ -1,38 +1,11 @@
-#include "render/data_paths.h"
+#include "render/font_file.h"
 
 #include <fontconfig/fontconfig.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
-#include <vector>
 
 namespace rotorlab {
-namespace fs = std::filesystem;
-
-std::string data_dir() {
-  std::vector<fs::path> tried;
-  if (const char* env = std::getenv("ROTORLAB_DATA_DIR"); env && *env) tried.emplace_back(env);
-  std::error_code ec;
-  const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  if (!ec) {
-    tried.push_back(exe_dir / ".." / "share" / "rotorlab");
-    tried.push_back(exe_dir / "share" / "rotorlab");
-  }
-  std::string list;
-  for (const fs::path& p : tried) {
-    if (fs::is_directory(p / "meshes", ec)) return fs::weakly_canonical(p, ec).string();
-    list += (list.empty() ? "" : ", ") + p.lexically_normal().string();
-  }
-  throw std::runtime_error("rotorlab's data folder (meshes/) was not found; tried " + list +
-                           "; set ROTORLAB_DATA_DIR to the folder that holds meshes/");
-}
-
-std::string shipped_mesh_path(const std::string& name) {
-  static const std::string dir = data_dir();  // the executable does not move while it runs
-  return (fs::path(dir) / "meshes" / name).string();
-}
 
 std::string font_file(const std::string& family, bool bold) {
   FcInit();
