@@ -1,4 +1,5 @@
-// The scenes this block ships (planar exercises A-D, open loop, student controller) load and behave.
+// The scenes this block ships (planar exercises A-D, open loop, student controller) load and behave, and so
+// do the blank hand-outs of the exercises (scenes/exercises/).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,6 +84,49 @@ TEST(ShippedScenes, FullyActuatedTiltedHexaHoldsHeightThroughItsYawSteps) {
   EXPECT_GT(z_min_m, 1.5 - 0.01);
   EXPECT_NEAR(at(t, "y", 19.99), 1.0, 0.005);
   EXPECT_NEAR(at(t, "z", 19.99), 1.0, 0.005);
+}
+
+// The hand-outs (scenes/exercises/) have every gain written out as 0 and A only its hover input, so each
+// must load, run to its end and leave the vehicle exactly where it started: with zero gains the planar
+// cascades command tau = 0 and T = m g / cos(0) = m g (height loops: T = m (g + 0)), so x'' = z'' = theta''
+// = 0 from rest. A gain that slipped back in (or a default taken instead of the 0) moves it.
+void expect_at_rest(const std::string& name, double height_m, double duration_s) {
+  const TrajectoryTable t = run("exercises/" + name).trajectory;
+  ASSERT_GT(t.rows(), 0u) << name;
+  EXPECT_NEAR(t.column("t").back(), duration_s, 1e-9) << name;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    ASSERT_NEAR(t.column("x")[i], 0.0, 1e-12) << name << " row " << i;
+    ASSERT_NEAR(t.column("z")[i], height_m, 1e-12) << name << " row " << i;
+    ASSERT_NEAR(t.column("theta")[i], 0.0, 1e-12) << name << " row " << i;
+  }
+}
+
+TEST(ShippedScenes, ExerciseHandOutsRunAndStayAtRest) {
+  expect_at_rest("planar_a_open_loop.yaml", 5.0, 6.0);
+  expect_at_rest("planar_b_pitch.yaml", 2.0, 5.0);
+  expect_at_rest("planar_c_position.yaml", 2.0, 15.0);
+  expect_at_rest("planar_d_height.yaml", 1.0, 20.0);
+}
+
+TEST(ShippedScenes, ExerciseHandOutsCarryNoTunedGain) {
+  // Every gain key in a hand-out is 0: the solutions (scenes/planar_*.yaml) are kept apart.
+  for (const char* name : {"planar_b_pitch.yaml", "planar_c_position.yaml", "planar_d_height.yaml"}) {
+    const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/exercises/" + name);
+    const YAML::Node gains = s.root["planar"]["gains"];
+    ASSERT_TRUE(gains.IsMap()) << name;
+    int loops = 0;
+    for (const auto& loop : gains) {
+      if (!loop.second.IsMap()) continue;  // max_pitch_rad, max_speed_m_s are limits, not gains
+      ++loops;
+      for (const char* k : {"kp", "ki", "kd"}) {
+        if (loop.second[k]) {
+          EXPECT_EQ(loop.second[k].as<double>(), 0.0) << name << " " << loop.first.Scalar() << "." << k;
+        }
+      }
+      EXPECT_TRUE(loop.second["kp"]) << name << " " << loop.first.Scalar() << ": kp left out takes the tuned default";
+    }
+    EXPECT_GE(loops, 2) << name;
+  }
 }
 
 }  // namespace
