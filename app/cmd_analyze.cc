@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "plot/step_response.h"
 #include "sim/input_error.h"
 #include "sim/trajectory_table.h"
@@ -23,7 +24,7 @@ constexpr const char* kHelp =
     "  --json                 print JSON instead of the text table (default: text)\n"
     "  --csv                  print CSV instead of the text table\n"
     "  -o DIR                 also write DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png\n"
-    "                         (default: print only)\n";
+    "                         (default: print only; DIR is created first, exit 1 if it cannot be)\n";
 
 int run_analyze(const std::vector<std::string>& args) {
   const std::vector<std::string> extra = positionals(args, kValued);
@@ -32,10 +33,12 @@ int run_analyze(const std::vector<std::string>& args) {
   if (csv.empty()) throw InputError("analyze needs --trajectory CSV");
   if (has_flag(args, "--json") && has_flag(args, "--csv")) throw InputError("choose one of --json and --csv");
 
-  const TrajectoryTable table = TrajectoryTable::read_csv(csv);
-  const std::vector<StepMetrics> steps = analyze_steps(table);
-  // -o DIR: also the report files and one figure per channel, as `run` writes next to its plots.
+  // -o DIR: also the report files and one figure per channel, as `run` writes next to its plots. Checked
+  // after the CSV (a bad file leaves no empty folder) and before the analysis.
   const std::string dir = flag_value(args, "-o", "");
+  const TrajectoryTable table = TrajectoryTable::read_csv(csv);
+  if (!dir.empty()) prepare_output_folder(dir);
+  const std::vector<StepMetrics> steps = analyze_steps(table);
   if (!dir.empty()) write_step_report(table, steps, dir);
   std::string out;
   if (has_flag(args, "--json")) {

@@ -5,9 +5,10 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/output_folder.h"
+#include "app/scene_loading.h"
 #include "plot/state_plots.h"
 #include "sim/input_error.h"
-#include "sim/scene.h"
 #include "sim/trajectory_table.h"
 
 namespace rotorlab {
@@ -19,7 +20,7 @@ constexpr const char* kHelp =
     "The state figures of a trajectory CSV (position, attitude, velocity, rates, rotors, thrust, torques and an\n"
     "overview) as PNG plus a vector copy, into DIR/plots/; groups whose columns are missing are skipped.\n"
     "  --trajectory CSV       the trajectory table to plot (required)\n"
-    "  -o DIR                 output folder; figures go to DIR/plots/ (required)\n"
+    "  -o DIR                 output folder; figures go to DIR/plots/ (required; created, exit 1 if it cannot be)\n"
     "  --scene SCENE.yaml     title and rotor speed limits from the scene (default: title = the CSV's name)\n"
     "  --format svg|pdf|none  vector copy of each figure beside the PNG (default svg)\n";
 
@@ -36,7 +37,7 @@ int run_plot(const std::vector<std::string>& args) {
 
   const std::string scene_path = flag_value(args, "--scene", "");
   PlotOptions options;
-  if (!scene_path.empty()) options = plot_options_for(load_scene(scene_path));
+  if (!scene_path.empty()) options = plot_options_for(load_checked_scene(scene_path, "plot"));
   if (options.title.empty()) options.title = std::filesystem::path(csv).filename().string();
   options.vector_format = format == "none" ? "" : format;
 
@@ -44,6 +45,7 @@ int run_plot(const std::vector<std::string>& args) {
   if (table.rows() == 0) {
     throw InputError(csv + ": the trajectory has a header but no data rows; plot needs at least one row of numbers");
   }
+  prepare_output_folder(out);  // DIR/plots/ itself only once there is something to plot
   const std::string dir = (std::filesystem::path(out) / "plots").string();
   const PlotReport report = write_state_plots(table, options, dir);
   for (const SkippedGroup& s : report.skipped) {

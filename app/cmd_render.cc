@@ -2,8 +2,9 @@
 // rotorlab run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] [render options]
 // `render` draws a trajectory CSV (from `simulate` or any other source) to DIR/video.mp4; `run` simulates
 // the scene to DIR/trajectory.csv first. The scene gives the airframe and its `render:` section; the command
-// line overrides it (render/render_overrides.h). Exit codes: 0 done, 2 bad input, 1 render failure,
-// 3 (run) the simulation diverged (the rows up to then are rendered), 130 interrupted (Ctrl-C).
+// line overrides it (render/render_overrides.h). Exit codes (app/command.h): 0 done, 2 bad input, 1 render
+// failure or an output folder that cannot be written (checked before any work), 3 (run) the simulation
+// diverged (the rows up to then are rendered) or a flight check warned under --strict, 130 interrupted.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +15,10 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/flight_report.h"
+#include "app/output_folder.h"
 #include "app/render_setup.h"
+#include "app/scene_loading.h"
 #include "app/simulation_overrides.h"
 #include "app/trajectory_import.h"
 #include "plot/scope_panels.h"
@@ -33,9 +37,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitDiverged = 3;
-constexpr int kExitInterrupted = 130;  // the shell's convention for Ctrl-C
-
 // The flags both commands take besides their own.
 std::vector<std::string> with_render_flags(std::vector<std::string> valued) {
   for (const auto& f : render_override_valued_flags()) valued.push_back(f);
@@ -50,7 +51,7 @@ std::vector<std::string> with_render_switches(std::vector<std::string> switches)
 const std::vector<std::string> kRenderValued = with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels"});
 const std::vector<std::string> kRenderSwitches = with_render_switches({"--frames", "--quiet", "--ned"});
 const std::vector<std::string> kRunValued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
-const std::vector<std::string> kRunSwitches = with_render_switches({"--frames", "--quiet", "--no-plots"});
+const std::vector<std::string> kRunSwitches = with_render_switches({"--frames", "--quiet", "--no-plots", "--strict"});
 
 // Before anything is simulated or rendered: a bad combination costs the user nothing.
 void check_combinations(const std::vector<std::string>& args) {
@@ -126,7 +127,8 @@ constexpr const char* kRenderUsage =
     "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
     "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
-    "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] "
+    "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--strict] "
+    "[--quiet] "
     "[render options as for render]";
 
 // The options both commands share, then the render overrides (render/render_overrides.h).
@@ -152,12 +154,14 @@ std::string render_help() {
 
 std::string run_help() {
   return "Simulates SCENE.yaml to DIR/trajectory.csv, writes DIR/plots/ and the step report, then renders\n"
-         "DIR/video.mp4 as render does. Exit codes: 0 done, 2 bad input, 1 render failure, 3 the simulation\n"
-         "diverged (the rows up to then are rendered), 130 interrupted.\n"
-         "  -o DIR                 output folder (required)\n"
+         "DIR/video.mp4 as render does. Exit codes: 0 done, 2 bad input, 1 render failure or an output folder\n"
+         "that cannot be written, 3 the simulation diverged (the rows up to then are rendered) or a flight check\n"
+         "warned under --strict, 130 interrupted. Flight checks as for simulate (README \"Flight checks\").\n"
+         "  -o DIR                 output folder (required; created)\n"
          "  --duration S           simulated time, seconds (default: the scene's simulation.duration_s)\n"
          "  --log-rate HZ          trajectory rows per second, Hz (default: 1 / simulation.log_period_s)\n"
-         "  --no-plots             skip DIR/plots/ and the step-response report (default: written)\n" +
+         "  --no-plots             skip DIR/plots/ and the step-response report (default: written)\n"
+         "  --strict               exit 3 when a flight check warns (default: warn, exit 0)\n" +
          shared_help();
 }
 
@@ -169,18 +173,17 @@ int run_render(const std::vector<std::string>& args) {
   if (csv.empty()) throw InputError("option --trajectory CSV is required (a trajectory table, e.g. from simulate)");
   RenderJob job;
   job.out_dir = required_out_dir(args, "video.mp4");
-  const TrajectorySampler trajectory(import_for_drawing(csv, has_flag(args, "--ned")), csv);
-  job.trajectory = &trajectory;
   const std::string scene_file = flag_value(args, "--scene", "");
   std::optional<Scene> scene;
   if (!scene_file.empty()) {
-    scene = load_scene(scene_file);
+    scene = load_checked_scene(scene_file, "render");
     job.settings = settings_from_scene(*scene);
-    job.airframe = scene->airframe;
-  } else {
-    job.airframe = default_airframe(trajectory, has_flag(args, "--quiet"));
   }
   apply_render_overrides(job.settings, args);
+  const TrajectorySampler trajectory(import_for_drawing(csv, has_flag(args, "--ned")), csv);
+  job.trajectory = &trajectory;
+  job.airframe = scene ? scene->airframe : default_airframe(trajectory, has_flag(args, "--quiet"));
+  prepare_output_folder(job.out_dir);
   return render_with(job, args, hud_title(job.settings, scene_file, csv), scene ? &*scene : nullptr);
 }
 
@@ -193,24 +196,24 @@ int run_run(const std::vector<std::string>& args) {
   }
   RenderJob job;
   job.out_dir = required_out_dir(args, "trajectory.csv and video.mp4");
-  Scene scene = load_scene(scenes[0]);
+  Scene scene = load_checked_scene(scenes[0], "run");
   apply_simulation_overrides(args, scene);
-  job.settings = settings_from_scene(scene);  // bad render options fail before simulating
-  apply_render_overrides(job.settings, args);
+  job.settings = settings_from_scene(scene);
+  apply_render_overrides(job.settings, args);  // bad render options fail before simulating
   job.airframe = scene.airframe;
+  prepare_output_folder(job.out_dir);
   const SimulationResult sim = simulate(scene);
-  std::error_code error;
-  fs::create_directories(job.out_dir, error);
-  if (error) throw InputError("-o " + job.out_dir + ": cannot create the folder: " + error.message());
   const std::string csv = (fs::path(job.out_dir) / "trajectory.csv").string();
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
   if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
+  const int checks = sim.diverged ? 0 : report_flight_checks("run", scene, sim.trajectory, has_flag(args, "--strict"));
   if (!has_flag(args, "--no-plots")) write_plots(scene, sim.trajectory, job.out_dir);
   const TrajectorySampler trajectory(sim.trajectory, csv);
   job.trajectory = &trajectory;
   const int code = render_with(job, args, hud_title(job.settings, scenes[0], csv), &scene);
-  return code == 0 && sim.diverged ? kExitDiverged : code;
+  if (code != kExitOk) return code;
+  return sim.diverged ? kExitDiverged : checks;
 }
 
 const bool kRenderRegistered =

@@ -1,6 +1,8 @@
-// rotorlab simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]
-// Simulates a scene and writes DIR/trajectory.csv (via tmp+rename). Exit codes: 0 done, 2 bad input,
-// 3 the state diverged (the rows up to then are still written, so the student can see what happened).
+// rotorlab simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S] [--strict]
+// Simulates a scene and writes DIR/trajectory.csv (via tmp+rename). Exit codes: 0 done, 1 the output folder
+// cannot be written (checked before simulating), 2 bad input (any section of the scene), 3 the state
+// diverged (the rows up to then are still written, so the student can see what happened) or, with
+// --strict, the flight went below the floor or far outside the scene (app/flight_report.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,24 +10,29 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/flight_report.h"
+#include "app/output_folder.h"
+#include "app/scene_loading.h"
 #include "app/simulation_overrides.h"
 #include "sim/input_error.h"
-#include "sim/scene.h"
 #include "sim/simulator.h"
 
 namespace rotorlab {
 namespace {
 
-constexpr int kExitDiverged = 3;
-constexpr const char* kUsage = "simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S]";
+constexpr const char* kUsage = "simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S] [--strict]";
 const std::vector<std::string> kValued = {"-o", "--log-rate", "--duration"};
+const std::vector<std::string> kSwitches = {"--strict"};
 constexpr const char* kHelp =
     "Simulates the scene and writes DIR/trajectory.csv (the folder is created; README \"Trajectory CSV\").\n"
-    "Exit codes: 0 done, 2 bad input, 3 the state diverged (the rows up to then are written), 1 other failure.\n"
-    "  -o DIR                 output folder (required)\n"
+    "Exit codes: 0 done, 2 bad input, 3 the state diverged (the rows up to then are written), 1 the output\n"
+    "folder cannot be created or written (checked first). A run below the floor (z < -0.05 m) or more than\n"
+    "100 m from the start and every waypoint prints a warning (README \"Flight checks\").\n"
+    "  -o DIR                 output folder (required; created)\n"
     "  --log-rate HZ          trajectory rows per second, Hz, > 0 (default: 1 / the scene's simulation.log_period_s)\n"
     "  --duration S           simulated time, seconds, at least one dynamics step (default: the scene's\n"
-    "                         simulation.duration_s)\n";
+    "                         simulation.duration_s)\n"
+    "  --strict               exit 3 when a flight check warns (default: warn, exit 0)\n";
 
 int run_simulate(const std::vector<std::string>& args) {
   const std::vector<std::string> scenes = positionals(args, kValued);
@@ -35,13 +42,11 @@ int run_simulate(const std::vector<std::string>& args) {
   const std::string out_dir = flag_value(args, "-o", "");
   if (out_dir.empty()) throw InputError("option -o DIR is required (the folder for trajectory.csv)");
 
-  Scene scene = load_scene(scenes[0]);
+  Scene scene = load_checked_scene(scenes[0], "simulate");
   apply_simulation_overrides(args, scene);
+  prepare_output_folder(out_dir);
   const SimulationResult result = simulate(scene);
 
-  std::error_code error;
-  std::filesystem::create_directories(out_dir, error);
-  if (error) throw InputError("-o " + out_dir + ": cannot create the folder: " + error.message());
   const std::string csv = (std::filesystem::path(out_dir) / "trajectory.csv").string();
   result.trajectory.write_csv(csv);
 
@@ -53,10 +58,10 @@ int run_simulate(const std::vector<std::string>& args) {
     return kExitDiverged;
   }
   std::printf("wrote %s (%zu rows, %.6g s)\n", csv.c_str(), result.trajectory.rows(), scene.simulation.duration_s);
-  return 0;
+  return report_flight_checks("simulate", scene, result.trajectory, has_flag(args, "--strict"));
 }
 
-const bool kRegistered = register_command({"simulate", kUsage, kValued, {}, kHelp, &run_simulate});
+const bool kRegistered = register_command({"simulate", kUsage, kValued, kSwitches, kHelp, &run_simulate});
 
 }  // namespace
 }  // namespace rotorlab

@@ -54,17 +54,17 @@ bool asks_for_help(const std::vector<std::string>& args) { return has_flag(args,
 int run_checked(const Command& command, const std::vector<std::string>& args) {
   if (asks_for_help(args)) {
     std::fputs(command_help(command).c_str(), stdout);
-    return 0;
+    return kExitOk;
   }
   try {
     check_flags(args, command.valued, command.switches);
     return command.run(args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "rotorlab %s: error: %s\n", command.name.c_str(), e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rotorlab %s: error: %s\n", command.name.c_str(), e.what());
-    return 1;
+    return kExitFailure;
   }
 }
 

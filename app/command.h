@@ -9,6 +9,13 @@
 
 namespace rotorlab {
 
+// Exit codes, the same for every command (README "Simulating a scene").
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;    // a runtime failure: the output folder cannot be written, a render fails
+constexpr int kExitBadInput = 2;   // InputError: scene file, trajectory CSV, option
+constexpr int kExitDiverged = 3;   // the simulation diverged, or a flight check failed under --strict
+constexpr int kExitInterrupted = 130;  // Ctrl-C during a render (the shell's convention)
+
 struct Command {
   std::string name;
   std::string usage;                  // one line: "simulate SCENE.yaml -o DIR [--log-rate HZ]"

@@ -8,6 +8,7 @@
 
 #include "app/command.h"
 #include "app/render_setup.h"
+#include "app/scene_loading.h"
 #include "app/trajectory_import.h"
 #include "render/hud_overlay.h"
 #include "sim/input_error.h"
@@ -47,7 +48,7 @@ std::vector<PixelRect> view_only_masks(const std::vector<std::string>& args, int
   std::optional<Scene> scene;
   RenderSettings settings;
   if (!scene_file.empty()) {
-    scene = load_scene(scene_file);
+    scene = load_checked_scene(scene_file, "compare");
     settings = settings_from_scene(*scene);
   }
   std::vector<PixelRect> masks;

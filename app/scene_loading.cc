@@ -1,0 +1,70 @@
+#include "app/scene_loading.h"
+
+#include <cstdio>
+
+#include "app/render_setup.h"
+#include "plot/scope_panels.h"
+#include "sim/controller_registry.h"
+#include "sim/flight_checks.h"
+#include "sim/planar_simulator.h"
+
+namespace rotorlab {
+namespace {
+
+std::string num(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// 1-based line of a node of the document, or the file's first line when the node is absent.
+std::string line_of(const YAML::Node& node) {
+  return std::to_string(node && node.Mark().line >= 0 ? node.Mark().line + 1 : 1);
+}
+
+std::string floor_note(const FlightLimits& limits) {
+  return ", below the floor (z = " + num(*limits.floor_z_m) +
+         " m); the ground is not physical yet, so the vehicle would fly through it";
+}
+
+}  // namespace
+
+void check_scene_sections(const Scene& scene) {
+  make_controller(scene);  // the factory reads and checks the controller's keys; the result is dropped
+  if (scene.model == ModelKind::kPlanar) parse_planar(scene);
+  settings_from_scene(scene);
+  if (const YAML::Node panels = scene.root["panels"]) read_panel_layout(YamlSection(panels, scene.file, "panels"));
+}
+
+std::vector<std::string> floor_warnings(const Scene& scene) {
+  const FlightLimits limits = flight_limits_for(scene);
+  std::vector<std::string> out;
+  if (!limits.floor_z_m) return out;
+  const YAML::Node waypoints = scene.root["reference"] ? scene.root["reference"]["waypoints"] : YAML::Node();
+  // Without a reference section the only waypoint is the initial pose, reported below as the initial position.
+  if (waypoints) {
+    for (size_t i : waypoints_below_floor(scene.reference, limits)) {
+      const Waypoint& w = scene.reference.waypoints[i];
+      out.push_back(scene.file + ":" + line_of(waypoints[i]) + ": reference waypoint " + std::to_string(i + 1) +
+                    " (t = " + num(w.t_s) + " s) is at z = " + num(w.position_m.z()) + " m" + floor_note(limits));
+    }
+  }
+  const double z0_m = scene.initial.position_m.z();
+  if (z0_m < *limits.floor_z_m - limits.floor_tolerance_m) {
+    const YAML::Node initial = scene.root["initial"] ? scene.root["initial"]["position"] : YAML::Node();
+    out.push_back(scene.file + ":" + line_of(initial) + ": initial.position is at z = " + num(z0_m) + " m" +
+                  floor_note(limits));
+  }
+  return out;
+}
+
+Scene load_checked_scene(const std::string& path, const std::string& command) {
+  Scene scene = load_scene(path);
+  check_scene_sections(scene);
+  for (const std::string& w : floor_warnings(scene)) {
+    std::fprintf(stderr, "rotorlab %s: warning: %s\n", command.c_str(), w.c_str());
+  }
+  return scene;
+}
+
+}  // namespace rotorlab

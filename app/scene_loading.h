@@ -1,0 +1,29 @@
+#pragma once
+// The one way every command loads a scene: sim's load_scene (airframe, reference, initial, simulation)
+// and then every other section a command may read later, so a typo anywhere in the file fails at load,
+// in every command, with the same "FILE:LINE: field '...'" message and exit 2, before anything is
+// simulated or rendered (`simulate` used to accept `render: {widht: 640}` and only `render` refused it):
+//   controller  through the controller registry's factory (its keys, its type);
+//   planar      parse_planar (model: planar only; the loader refuses the section otherwise);
+//   render      parse_render_settings (render/render_settings.h);
+//   panels      read_panel_layout (plot/scope_panels.h).
+// It also warns on stderr about reference waypoints (and an initial position) below the floor: the
+// ground is not physical yet, so such a target is flown underground.
+#include <string>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace rotorlab {
+
+// Throws InputError for any bad section; prints the floor warnings as "rotorlab COMMAND: warning: ...".
+Scene load_checked_scene(const std::string& path, const std::string& command);
+
+// The checks alone, on a scene load_scene read (what load_checked_scene adds).
+void check_scene_sections(const Scene& scene);
+
+// "FILE:LINE: reference waypoint 2 (t = 4 s) is at z = -2 m, below the floor (z = 0 m): ..." for each
+// waypoint below the floor, and the same for initial.position; empty when all are above it.
+std::vector<std::string> floor_warnings(const Scene& scene);
+
+}  // namespace rotorlab
