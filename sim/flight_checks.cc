@@ -31,6 +31,11 @@ std::string floor_text(const FlightLimits& limits) {
 
 FlightLimits flight_limits_for(const Scene& scene) {
   FlightLimits limits;
+  if (scene.world.ground.enabled) {
+    limits.floor_z_m = scene.world.ground.height_m;
+  } else {
+    limits.floor_z_m.reset();
+  }
   limits.anchors_m.push_back(scene.initial.position_m);
   for (const Waypoint& w : scene.reference.waypoints) limits.anchors_m.push_back(w.position_m);
   return limits;

@@ -37,8 +37,8 @@ struct FlightViolation {
   std::string message;   // "below the floor at t = 2.31 s: z = -0.12 m (floor z = 0 m, tolerance 0.05 m)"
 };
 
-// The limits of a scene: the floor at z = 0 (the ground every scene draws, render/draw_scene.cc) and the
-// initial position plus every reference waypoint as anchors.
+// The limits of a scene: the floor of its world (Scene::world.ground, z = 0, the ground every scene draws)
+// and the initial position plus every reference waypoint as anchors.
 FlightLimits flight_limits_for(const Scene& scene);
 
 // At most one violation per rule, in the order floor, volume. Needs columns t, x, y, z.
