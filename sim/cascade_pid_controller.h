@@ -14,6 +14,8 @@
 // Gains are per axis (x, y, z for position/velocity; roll, pitch, yaw for attitude/rate) in SI units:
 // they act on accelerations, so the same gains fly quad, hexa and octo frames of any mass.
 // Derivative terms act on the measurement; integrals are clamped (pid.h).
+#include <memory>
+
 #include "sim/airframe.h"
 #include "sim/controller.h"
 #include "sim/mixer.h"
@@ -49,6 +51,7 @@ class CascadePidController : public Controller {
   CascadePidController(const Airframe& airframe, const CascadePidConfig& config);
   void reset(const State& initial) override;
   ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) override;
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<CascadePidController>(*this); }
 
   // Desired attitude R_d (eq. 4) for a desired force and yaw; exposed for tests.
   static Eigen::Matrix3d desired_rotation(const Eigen::Vector3d& force_N, double yaw_rad);

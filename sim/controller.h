@@ -4,6 +4,7 @@
 // To write your own controller see controller_registry.h (one new file + one registration line).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 
 #include "sim/mixer.h"
 #include "sim/reference.h"
@@ -34,6 +35,10 @@ class Controller {
   virtual void reset(const State& /*initial*/) {}
   // dt_s: controller period (time since the previous tick).
   virtual ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) = 0;
+  // A copy with the same internal state (integrators, filters), for snapshots of a run
+  // (sim/multirotor_run.h). nullptr: this controller cannot be snapshotted. A controller whose members
+  // are all values implements it in one line: return std::make_unique<MyController>(*this);
+  virtual std::unique_ptr<Controller> clone() const { return nullptr; }
 };
 
 }  // namespace rotorlab

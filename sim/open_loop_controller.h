@@ -8,6 +8,7 @@
 //     schedule:
 //       - {t: 0.0, thrust: 4.905, torque: [0, 0, 0]}        # N and N m, body frame
 //       - {t: 1.0, rotor_speeds: [470, 470, 480, 480]}       # rad/s, one per rotor
+#include <memory>
 #include <vector>
 
 #include "sim/controller.h"
@@ -31,6 +32,7 @@ class OpenLoopController : public Controller {
  public:
   OpenLoopController(const Airframe& airframe, std::vector<OpenLoopEntry> schedule);
   ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) override;
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<OpenLoopController>(*this); }
 
  private:
   std::vector<OpenLoopEntry> schedule_;

@@ -27,6 +27,7 @@ class PdHoverController : public Controller {
   PdHoverController(const Airframe& airframe, const PdHoverGains& gains)
       : airframe_(airframe), gains_(gains), inverse_mixer_(airframe.rotors) {}
 
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<PdHoverController>(*this); }
   ControlOutput update(const State& s, const ReferenceSample& ref, double /*dt_s*/) override {
     const double g = airframe_.gravity_m_s2;
     // Desired acceleration (world) from a PD law on position.

@@ -8,79 +8,18 @@
 #include "sim/controller_registry.h"
 #include "sim/integrator.h"
 #include "sim/multirotor_channels.h"
-#include "sim/multirotor_plant.h"
+#include "sim/multirotor_run.h"
 #include "sim/planar_simulator.h"
 #include "sim/reference.h"
 
 namespace rotorlab {
 namespace {
 
-State state_of(const StateLayout& layout, const PlantVector& x, double t_s) {
-  State s;
-  s.t_s = t_s;
-  s.position_m = StateLayout::position(x);
-  s.velocity_m_s = StateLayout::velocity(x);
-  s.attitude = StateLayout::quaternion(x);
-  s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
-  s.body_rates_rad_s = StateLayout::body_rates(x);
-  s.rotor_speeds_rad_s = layout.rotor_speeds(x);
-  return s;
-}
-
 SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& options) {
-  const Airframe& airframe = scene.airframe;
-  const SimulationConfig& cfg = scene.simulation;
-  const MultirotorPlant plant(airframe, scene.world, options.force_elements);
-  const Reference reference(scene.reference);
-  const std::unique_ptr<Controller> controller = make_controller(scene);
-  const Eigen::Index n = plant.rotor_count();
-
+  MultirotorRun run(scene, options);
   SimulationResult result;
-  TrajectorySchema schema;
-  const MultirotorChannels channels(schema, n);
-  result.trajectory = TrajectoryTable(schema.column_names());
-  RowWriter row(schema);
-
-  const double h = cfg.dynamics_step_s;
-  const StepGrid grid = step_grid(cfg);
-  const double control_dt = static_cast<double>(grid.control_every) * h;
-
-  PlantVector x = plant.initial_state(scene.initial, std::min(hover_speed_rad_s(airframe),
-                                                              airframe.rotors[0].max_speed_rad_s));
-  controller->reset(state_of(plant.layout(), x, 0.0));
-  ControlOutput out;
-  RotorVector command(n);
-  ReferenceSample ref;
-  const auto f = [&](double t_s, const PlantVector& xs, PlantVector& xdot) {
-    plant.derivative(t_s, xs, command, xdot);
-  };
-  for (long long k = 0;; ++k) {
-    const double t_s = static_cast<double>(k) * h;
-    const bool control_tick = (k % grid.control_every) == 0;
-    const bool log_tick = options.log && (k % grid.log_every) == 0;
-    if (control_tick || log_tick || k >= grid.total_steps) {
-      State s = state_of(plant.layout(), x, t_s);
-      const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s,
-                                                x.allFinite());
-      if (!why.empty()) {
-        mark_diverged(result, t_s, why);
-        return result;
-      }
-      if (control_tick) {
-        ref = reference.at(t_s);
-        out = controller->update(s, ref, control_dt);
-        command = plant.motors().saturate(out.rotor_speed_cmd_rad_s);
-        plant.settle_ideal_motors(x, command);
-        s.rotor_speeds_rad_s = plant.layout().rotor_speeds(x);  // ideal motors jump to the command; nothing else moved
-      }
-      if (log_tick) {
-        channels.write(s, command, ref, out, row);
-        result.trajectory.append(row.row());
-      }
-    }
-    if (k >= grid.total_steps) break;
-    integrate_step(cfg.integrator, f, t_s, h, x);
-    MultirotorPlant::normalize(x);
+  result.trajectory = run.empty_trajectory();
+  while (run.advance(result)) {
   }
   return result;
 }

@@ -1,0 +1,88 @@
+#include "sim/multirotor_run.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "sim/controller_registry.h"
+#include "sim/integrator.h"
+
+namespace rotorlab {
+namespace {
+
+State state_of(const StateLayout& layout, const PlantVector& x, double t_s) {
+  State s;
+  s.t_s = t_s;
+  s.position_m = StateLayout::position(x);
+  s.velocity_m_s = StateLayout::velocity(x);
+  s.attitude = StateLayout::quaternion(x);
+  s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
+  s.body_rates_rad_s = StateLayout::body_rates(x);
+  s.rotor_speeds_rad_s = layout.rotor_speeds(x);
+  return s;
+}
+
+}  // namespace
+
+MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
+    : plant_(scene.airframe, scene.world, options.force_elements),
+      reference_(scene.reference),
+      controller_(make_controller(scene)),
+      integrator_(scene.simulation.integrator),
+      grid_(step_grid(scene.simulation)),
+      step_s_(scene.simulation.dynamics_step_s),
+      log_(options.log),
+      channels_(schema_, plant_.rotor_count()),
+      row_(schema_) {
+  const Airframe& a = scene.airframe;
+  data_.x = plant_.initial_state(scene.initial, std::min(hover_speed_rad_s(a), a.rotors[0].max_speed_rad_s));
+  data_.command_rad_s.resize(plant_.rotor_count());
+  controller_->reset(state_of(plant_.layout(), data_.x, 0.0));
+}
+
+bool MultirotorRun::advance(SimulationResult& result) {
+  const long long k = data_.step;
+  const double t_s = time_s();
+  const bool control_tick = (k % grid_.control_every) == 0;
+  const bool log_tick = log_ && (k % grid_.log_every) == 0;
+  if (control_tick || log_tick || k >= grid_.total_steps) {
+    State s = state_of(plant_.layout(), data_.x, t_s);
+    const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s, data_.x.allFinite());
+    if (!why.empty()) {
+      mark_diverged(result, t_s, why);
+      return false;
+    }
+    if (control_tick) {
+      data_.reference = reference_.at(t_s);
+      data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
+      data_.command_rad_s = plant_.motors().saturate(data_.control.rotor_speed_cmd_rad_s);
+      plant_.settle_ideal_motors(data_.x, data_.command_rad_s);
+      s.rotor_speeds_rad_s = plant_.layout().rotor_speeds(data_.x);  // ideal motors jump to the command
+    }
+    if (log_tick) {
+      channels_.write(s, data_.command_rad_s, data_.reference, data_.control, row_);
+      result.trajectory.append(row_.row());
+    }
+  }
+  if (k >= grid_.total_steps) return false;
+  const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
+    plant_.derivative(t, xs, data_.command_rad_s, xdot);
+  };
+  integrate_step(integrator_, f, t_s, step_s_, data_.x);
+  MultirotorPlant::normalize(data_.x);
+  ++data_.step;
+  return true;
+}
+
+MultirotorRun::Snapshot MultirotorRun::snapshot() const {
+  std::shared_ptr<const Controller> copy = controller_->clone();
+  if (!copy) throw std::logic_error("this controller cannot be snapshotted: it does not implement Controller::clone");
+  return Snapshot{data_, std::move(copy)};
+}
+
+void MultirotorRun::restore(const Snapshot& snapshot) {
+  data_ = snapshot.data;
+  controller_ = snapshot.controller->clone();
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,64 @@
+#pragma once
+// MultirotorRun: one 6-DoF run stepped from outside, as MuJoCo's mj_step over mjModel and mjData. What
+// stays fixed (the plant's Model, the reference, the grid) is built once; everything that changes is in
+// RunData or in the controller, so a run can be snapshotted and restored (try a change from the middle
+// of a flight, compare controllers from the same state, tune from a checkpoint).
+//
+// Each advance() is one dynamics step k of the loop in simulator.h: at a controller tick, a log row or
+// the last step it checks divergence, runs the controller and logs; then it integrates unless done.
+#include <memory>
+
+#include "sim/controller.h"
+#include "sim/multirotor_channels.h"
+#include "sim/multirotor_plant.h"
+#include "sim/reference.h"
+#include "sim/simulator.h"
+
+namespace rotorlab {
+
+// The dynamic data of a run.
+struct RunData {
+  long long step = 0;         // dynamics steps taken; t = step * dynamics_step_s
+  PlantVector x;              // the plant state (StateLayout)
+  RotorVector command_rad_s;  // saturated commands held since the last controller tick
+  ControlOutput control;      // what the controller asked for at that tick (logged)
+  ReferenceSample reference;  // the reference at that tick
+};
+
+class MultirotorRun {
+ public:
+  // Throws InputError for a bad controller section (as simulate()).
+  MultirotorRun(const Scene& scene, const SimulateOptions& options);
+
+  // The table rows are logged into: the CSV contract's columns.
+  TrajectoryTable empty_trajectory() const { return TrajectoryTable(schema_.column_names()); }
+  // One step; false once the run is over (the last step logged, or diverged: then result says so).
+  bool advance(SimulationResult& result);
+
+  struct Snapshot {
+    RunData data;
+    std::shared_ptr<const Controller> controller;  // a copy of the controller's own state
+  };
+  // Throws std::logic_error if the controller cannot copy itself (Controller::clone returns nullptr).
+  Snapshot snapshot() const;
+  void restore(const Snapshot& snapshot);
+
+  const RunData& data() const { return data_; }
+  const Model& model() const { return plant_.model(); }
+  double time_s() const { return static_cast<double>(data_.step) * step_s_; }
+
+ private:
+  MultirotorPlant plant_;
+  Reference reference_;
+  std::unique_ptr<Controller> controller_;
+  IntegratorKind integrator_;
+  StepGrid grid_;
+  double step_s_;
+  bool log_;
+  TrajectorySchema schema_;
+  MultirotorChannels channels_;
+  RowWriter row_;
+  RunData data_;
+};
+
+}  // namespace rotorlab

@@ -1,0 +1,72 @@
+#include "sim/multirotor_run.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/sim/test_scenes.h"
+
+namespace rotorlab {
+namespace {
+
+using test::waypoint;
+
+// Runs to the end, returning the rows logged from here on.
+TrajectoryTable finish(MultirotorRun& run) {
+  SimulationResult r;
+  r.trajectory = run.empty_trajectory();
+  while (run.advance(r)) {
+  }
+  EXPECT_FALSE(r.diverged) << r.message;
+  return r.trajectory;
+}
+
+Scene step_scene() {
+  // Steps 2 s apart: the PID integrators and the motor lag carry state across the snapshot.
+  return test::waypoint_scene("hexa_x", {waypoint(0, 0, 0, 1), waypoint(2, 1, 0.5, 1.5), waypoint(4, -1, 1, 1)}, 6.0);
+}
+
+TEST(MultirotorRun, SteppingItIsExactlyTheSimulator) {
+  const Scene s = step_scene();
+  MultirotorRun run(s, {});
+  const TrajectoryTable stepped = finish(run);
+  const TrajectoryTable whole = simulate(s).trajectory;
+  ASSERT_EQ(stepped.rows(), whole.rows());
+  for (size_t c = 0; c < whole.columns().size(); ++c) EXPECT_EQ(stepped.column(c), whole.column(c)) << whole.columns()[c];
+}
+
+TEST(MultirotorRun, ARestoredSnapshotReplaysTheSameFlightBitForBit) {
+  const Scene s = step_scene();
+  MultirotorRun run(s, {});
+  SimulationResult ignored;
+  ignored.trajectory = run.empty_trajectory();
+  while (run.time_s() < 2.5 - 1e-9) ASSERT_TRUE(run.advance(ignored));  // mid-manoeuvre, integrators wound up
+  const MultirotorRun::Snapshot at_2_5 = run.snapshot();
+  const TrajectoryTable first = finish(run);
+  run.restore(at_2_5);
+  EXPECT_EQ(run.time_s(), static_cast<double>(at_2_5.data.step) * s.simulation.dynamics_step_s);
+  const TrajectoryTable second = finish(run);
+  ASSERT_EQ(first.rows(), second.rows());
+  ASSERT_GT(first.rows(), 300u);
+  for (size_t c = 0; c < first.columns().size(); ++c) EXPECT_EQ(first.column(c), second.column(c)) << first.columns()[c];
+  // And the restored run is the tail of the uninterrupted one (the controller's memory came back too).
+  const TrajectoryTable whole = simulate(s).trajectory;
+  const size_t offset = whole.rows() - first.rows();
+  for (size_t i = 0; i < first.rows(); i += 50) EXPECT_EQ(first.column("x")[i], whole.column("x")[offset + i]);
+}
+
+TEST(MultirotorRun, EveryShippedControllerCanBeSnapshotted) {
+  for (const std::string type : {"cascade_pid", "pd_hover", "open_loop"}) {
+    Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1)}, 0.1);
+    if (type != "cascade_pid") {
+      s.controller = test::yaml_section(type == "open_loop" ? "{type: open_loop, schedule: [{t: 0, thrust: 4.9}]}"
+                                                            : "{type: pd_hover}",
+                                        "controller");
+    }
+    MultirotorRun run(s, {});
+    EXPECT_NO_THROW(run.snapshot()) << type;
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
