@@ -5,9 +5,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "sim/mixer.h"
 #include "sim/reference.h"
+#include "sim/trajectory_schema.h"
 
 namespace rotorlab {
 
@@ -22,10 +24,15 @@ struct State {
   RotorVector rotor_speeds_rad_s;                                // real (lagged) speeds
 };
 
+// Signals a controller logs besides the contract's columns, one per channel of extra_channels().
+constexpr int kMaxLoggedSignals = 16;
+using LoggedSignals = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLoggedSignals, 1>;  // no allocation per tick
+
 struct ControlOutput {
   RotorVector rotor_speed_cmd_rad_s;  // one per rotor; the motor block saturates them
   double thrust_N = 0.0;              // what the controller asked for (logged): thrust along body z
   Eigen::Vector3d torque_N_m = Eigen::Vector3d::Zero();  // and body torques
+  LoggedSignals logged;               // the values of extra_channels(), in order
 };
 
 class Controller {
@@ -39,6 +46,10 @@ class Controller {
   // (sim/multirotor_run.h). nullptr: this controller cannot be snapshotted. A controller whose members
   // are all values implements it in one line: return std::make_unique<MyController>(*this);
   virtual std::unique_ptr<Controller> clone() const { return nullptr; }
+  // Extra trajectory columns this controller logs (its errors, desired angles, ...), after the contract's
+  // columns, at most kMaxLoggedSignals: name, SI unit, kind (sim/trajectory_schema.h). Each update() then
+  // fills ControlOutput::logged with one value per channel, in this order.
+  virtual std::vector<Channel> extra_channels() const { return {}; }
 };
 
 }  // namespace rotorlab

@@ -22,6 +22,18 @@ State state_of(const StateLayout& layout, const PlantVector& x, double t_s) {
   return s;
 }
 
+// Registers the controller's extra channels; refuses more than it can log without allocating.
+TrajectorySchema::Handle add_extra_channels(TrajectorySchema& schema, const Controller& controller) {
+  const std::vector<Channel> extra = controller.extra_channels();
+  if (extra.size() > static_cast<size_t>(kMaxLoggedSignals)) {
+    throw std::logic_error("the controller declares " + std::to_string(extra.size()) +
+                           " extra channels; at most " + std::to_string(kMaxLoggedSignals));
+  }
+  const TrajectorySchema::Handle first = schema.channels().size();
+  for (const Channel& c : extra) schema.add(c);
+  return first;
+}
+
 }  // namespace
 
 MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
@@ -33,6 +45,8 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
       step_s_(scene.simulation.dynamics_step_s),
       log_(options.log),
       channels_(schema_, plant_.rotor_count()),
+      first_extra_(add_extra_channels(schema_, *controller_)),
+      extra_count_(static_cast<Eigen::Index>(schema_.channels().size() - first_extra_)),
       row_(schema_) {
   const Airframe& a = scene.airframe;
   data_.x = plant_.initial_state(scene.initial, std::min(hover_speed_rad_s(a), a.rotors[0].max_speed_rad_s));
@@ -61,6 +75,11 @@ bool MultirotorRun::advance(SimulationResult& result) {
     }
     if (log_tick) {
       channels_.write(s, data_.command_rad_s, data_.reference, data_.control, row_);
+      if (data_.control.logged.size() != extra_count_) {
+        throw std::logic_error("the controller logged " + std::to_string(data_.control.logged.size()) +
+                               " values for its " + std::to_string(extra_count_) + " extra channels");
+      }
+      row_.set_vector(first_extra_, data_.control.logged);
       result.trajectory.append(row_.row());
     }
   }

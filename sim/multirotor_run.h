@@ -57,6 +57,8 @@ class MultirotorRun {
   bool log_;
   TrajectorySchema schema_;
   MultirotorChannels channels_;
+  TrajectorySchema::Handle first_extra_;  // the controller's extra channels follow the contract's
+  Eigen::Index extra_count_;
   RowWriter row_;
   RunData data_;
 };

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "sim/controller.h"
 #include "sim/mixer.h"
@@ -28,6 +29,11 @@ class PdHoverController : public Controller {
       : airframe_(airframe), gains_(gains), inverse_mixer_(airframe.rotors) {}
 
   std::unique_ptr<Controller> clone() const override { return std::make_unique<PdHoverController>(*this); }
+  // Logged beside the state: the desired roll and pitch of the small-angle inversion, to plot against
+  // the measured ones (trajectory columns roll_d, pitch_d).
+  std::vector<Channel> extra_channels() const override {
+    return {{"roll_d", "rad", ChannelKind::kAngle, "controller"}, {"pitch_d", "rad", ChannelKind::kAngle, "controller"}};
+  }
   ControlOutput update(const State& s, const ReferenceSample& ref, double /*dt_s*/) override {
     const double g = airframe_.gravity_m_s2;
     // Desired acceleration (world) from a PD law on position.
@@ -49,6 +55,7 @@ class PdHoverController : public Controller {
     out.thrust_N = std::max(0.0, airframe_.mass_kg * (g + a.z()) / tilt_cos);
     out.torque_N_m = airframe_.inertia_kg_m2 * alpha;
     out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(out.thrust_N, out.torque_N_m);
+    out.logged = attitude_d.head<2>();
     return out;
   }
 

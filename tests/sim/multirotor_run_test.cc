@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "tests/sim/test_scenes.h"
 
@@ -66,6 +69,30 @@ TEST(MultirotorRun, EveryShippedControllerCanBeSnapshotted) {
     MultirotorRun run(s, {});
     EXPECT_NO_THROW(run.snapshot()) << type;
   }
+}
+
+TEST(MultirotorRun, AControllersOwnSignalsAreLoggedAfterTheContractColumns) {
+  // pd_hover logs its desired roll and pitch. With step waypoints (no reference velocity or acceleration)
+  // and yaw 0, its law gives pitch_d = clamp((kp (x_ref - x) - kd vx) / g, +-max_tilt): computed here
+  // from the logged state of the same tick.
+  Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1), waypoint(1, 0.3, 0, 1)}, 3.0);
+  s.controller = test::yaml_section("{type: pd_hover}", "controller");
+  const TrajectoryTable t = simulate(s).trajectory;
+  const std::vector<std::string> contract = trajectory_columns(4);
+  ASSERT_EQ(t.columns().size(), contract.size() + 2);
+  EXPECT_TRUE(std::equal(contract.begin(), contract.end(), t.columns().begin()));
+  EXPECT_EQ(t.columns()[contract.size()], "roll_d");
+  EXPECT_EQ(t.columns()[contract.size() + 1], "pitch_d");
+  double largest_rad = 0.0;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    const double ax = 2.0 * (t.column("x_ref")[i] - t.column("x")[i]) - 2.5 * t.column("vx")[i];
+    const double yaw = t.column("yaw")[i];
+    const double ay = 2.0 * (t.column("y_ref")[i] - t.column("y")[i]) - 2.5 * t.column("vy")[i];
+    const double expected = std::clamp((std::cos(yaw) * ax + std::sin(yaw) * ay) / 9.81, -0.4, 0.4);
+    ASSERT_NEAR(t.column("pitch_d")[i], expected, 1e-9) << "t = " << t.column("t")[i];
+    largest_rad = std::max(largest_rad, std::abs(expected));
+  }
+  EXPECT_GT(largest_rad, 0.05);  // the step really asked for a tilt
 }
 
 }  // namespace
