@@ -25,8 +25,11 @@ void require_same_size(const Image& a, const Image& b) {
 std::string CompareResult::summary() const {
   if (!same_size) return "images differ in size";
   char line[256];
-  std::snprintf(line, sizeof(line), "%s: %ld pixels (%.3f %%) differ beyond the tolerance, max difference %d, PSNR %.2f dB",
-                matches ? "match" : "MISMATCH", differing_pixels, 100.0 * differing_fraction, max_difference, psnr_db);
+  std::snprintf(line, sizeof(line),
+                "%s: %ld pixels (%.3f %%) differ beyond the tolerance, largest region %ld pixels, max difference %d, "
+                "PSNR %.2f dB",
+                matches ? "match" : "MISMATCH", differing_pixels, 100.0 * differing_fraction, largest_region_px,
+                max_difference, psnr_db);
   return line;
 }
 
@@ -46,20 +49,55 @@ double psnr_db(const Image& a, const Image& b) {
   return 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
+long largest_region_px(const std::vector<bool>& differs, int width, int height) {
+  std::vector<bool> seen(differs.size(), false);
+  std::vector<int> stack;
+  long largest = 0;
+  for (int start = 0; start < width * height; ++start) {
+    if (!differs[size_t(start)] || seen[size_t(start)]) continue;
+    long size = 0;
+    seen[size_t(start)] = true;
+    stack.push_back(start);
+    while (!stack.empty()) {  // flood fill over the 8 neighbours
+      const int p = stack.back();
+      stack.pop_back();
+      ++size;
+      const int x = p % width, y = p / width;
+      for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny) {
+        for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx) {
+          const size_t n = size_t(ny) * size_t(width) + size_t(nx);
+          if (differs[n] && !seen[n]) {
+            seen[n] = true;
+            stack.push_back(int(n));
+          }
+        }
+      }
+    }
+    largest = std::max(largest, size);
+  }
+  return largest;
+}
+
 CompareResult compare_images(const Image& actual, const Image& expected, const CompareOptions& options) {
   CompareResult r;
   r.same_size = actual.width == expected.width && actual.height == expected.height;
   if (!r.same_size) return r;
+  std::vector<bool> differs(size_t(actual.width) * size_t(actual.height), false);
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
       const int d = channel_difference(actual.pixel(x, y), expected.pixel(x, y));
       r.max_difference = std::max(r.max_difference, d);
-      if (d > options.tolerance) ++r.differing_pixels;
+      if (d > options.tolerance) {
+        ++r.differing_pixels;
+        differs[size_t(y) * size_t(actual.width) + size_t(x)] = true;
+      }
     }
   }
   const double pixels = static_cast<double>(actual.width) * static_cast<double>(actual.height);
   r.differing_fraction = pixels > 0 ? static_cast<double>(r.differing_pixels) / pixels : 0.0;
-  r.matches = r.differing_fraction <= options.max_fraction;
+  r.largest_region_px = r.differing_pixels > 0 ? largest_region_px(differs, actual.width, actual.height) : 0;
+  r.matches = r.differing_fraction <= options.max_fraction &&
+              (options.max_region_px < 0 || r.largest_region_px <= options.max_region_px);
   r.psnr_db = psnr_db(actual, expected);
   return r;
 }

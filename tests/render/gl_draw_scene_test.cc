@@ -1,6 +1,7 @@
 // Scene assembly at time t: propeller angles and blur, the trail up to t, parts on joints. No GL needed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -165,7 +166,29 @@ TEST(DrawScene, SceneInARelativeFolderFindsItsOwnMeshes) {
   const RenderSettings settings = parse_render_settings(root.child("render"), dir);
   const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
   Fixture f;
-  EXPECT_NO_THROW(DrawScene(settings, demo_airframe("quad_x"), traj, f.add()));
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+  // The scene's cube (8 corners, 6 quads = 12 triangles) is one mesh, read once although the world
+  // object and the part both name it.
+  const MeshData cube = load_mesh(dir + "/cube.obj");
+  ASSERT_EQ(cube.vertex_count(), 8u);
+  ASSERT_EQ(cube.indices.size(), 36u);
+  std::vector<int> cube_ids;
+  for (size_t i = 0; i < f.meshes.size(); ++i) {
+    if (f.meshes[i].vertices == cube.vertices && f.meshes[i].indices == cube.indices) cube_ids.push_back(int(i));
+  }
+  ASSERT_EQ(cube_ids.size(), 1u);
+  // Drawn twice: the world object at the origin, the part on the body hovering at z = 1 m.
+  FrameBatches batches;
+  scene.batches_at(0.5, {-3, -3, 2}, batches);
+  std::vector<float> heights_m;
+  for (const auto& b : batches.opaque) {
+    if (b.mesh != cube_ids[0]) continue;
+    for (const auto& i : b.instances) heights_m.push_back(i.model(2, 3));
+  }
+  std::sort(heights_m.begin(), heights_m.end());
+  ASSERT_EQ(heights_m.size(), 2u);
+  EXPECT_NEAR(heights_m[0], 0.0f, 1e-6f);
+  EXPECT_NEAR(heights_m[1], 1.0f, 1e-6f);
 }
 
 }  // namespace

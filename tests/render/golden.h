@@ -4,6 +4,7 @@
 //   EXPECT_TRUE(rotorlab::testing::expect_matches_golden(image, "quad_x_fixed_camera"));
 //
 // Baseline: ROTORLAB_SOURCE_DIR/tests/render/golden/NAME.png (committed).
+// Match: the pixel-fraction rule plus a limit on the largest connected changed region (see below).
 // On mismatch: writes ROTORLAB_BINARY_DIR/golden_failures/NAME.actual.png and NAME.diff.png
 // (differences in red over a dimmed actual, see render/image_compare.h) and fails with the summary.
 // Regenerate baselines: run the tests with ROTORLAB_UPDATE_GOLDEN=1 (then review and commit the PNGs).
@@ -23,14 +24,27 @@ inline std::filesystem::path golden_dir() {
   return std::filesystem::path(ROTORLAB_SOURCE_DIR) / "tests" / "render" / "golden";
 }
 
+// Largest 8-connected region of pixels beyond the tolerance a golden allows. Measured at 320x180:
+// re-rendering (OSMesa or EGL) against the baselines leaves regions of at most 1 pixel; the smallest real
+// change of golden_sensitivity_test.cc makes one of 37 (spin directions swapped in the flight view).
+constexpr long kGoldenMaxRegion_px = 20;
+
 inline bool updating_goldens() {
   const char* v = std::getenv("ROTORLAB_UPDATE_GOLDEN");
   return v != nullptr && std::string(v) == "1";
 }
 
+// The golden check: the fraction rule of render/image_compare.h plus the limit on the largest connected
+// changed region (golden_sensitivity_test.cc shows the changes it catches).
+inline CompareOptions golden_compare_options() {
+  CompareOptions o;
+  o.max_region_px = kGoldenMaxRegion_px;
+  return o;
+}
+
 // Returns testing::AssertionResult so failures print where the images went.
 inline ::testing::AssertionResult expect_matches_golden(const Image& actual, const std::string& name,
-                                                        const CompareOptions& options = {}) {
+                                                        const CompareOptions& options = golden_compare_options()) {
   const std::filesystem::path baseline = golden_dir() / (name + ".png");
   if (updating_goldens()) {
     std::filesystem::create_directories(golden_dir());

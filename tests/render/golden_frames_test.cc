@@ -6,37 +6,14 @@
 #include "render/draw_demo_flight.h"
 #include "render/frame_renderer.h"
 #include "tests/render/golden.h"
+#include "tests/render/golden_scenes.h"
 
 namespace rotorlab {
 namespace {
 
-constexpr int kW = 320, kH = 180;
-
-RenderSettings golden_settings(GlBackendKind backend = GlBackendKind::kOsmesa) {
-  RenderSettings s;
-  s.backend = backend;
-  s.width_px = kW;
-  s.height_px = kH;
-  s.msaa_samples = 4;
-  s.shadows = true;
-  return s;
-}
-
-// A three-quarter close-up of an airframe hovering at 1 m, slightly banked; slow rotors show their blades.
-Image airframe_close_up(const Airframe& airframe, double rotor_speed_rad_s = 2.0) {
-  const Eigen::Vector3d hover(1.5, 1.0, 1.0);  // away from the world axes at the origin
-  const TrajectorySampler traj(
-      hover_table(hover, {0.08, -0.05, 0.3}, int(airframe.rotors.size()), rotor_speed_rad_s), "hover");
-  FrameRenderer r(golden_settings(), airframe, traj);
-  CameraPose c;
-  const double size_m = airframe.arm_length_m > 0 ? airframe.arm_length_m / 0.25 : 1.0;
-  c.eye_m = hover + size_m * Eigen::Vector3d(-0.75, -1.0, 0.75);
-  c.target_m = hover - Eigen::Vector3d(0, 0, 0.05 * size_m);
-  c.fov_deg = 40.0;
-  Image im;
-  r.render(0.5, c, kW, kH, im);
-  return im;
-}
+using testing::airframe_close_up;
+using testing::golden_settings;
+constexpr int kW = testing::kGoldenWidth_px, kH = testing::kGoldenHeight_px;
 
 class PresetGolden : public ::testing::TestWithParam<std::string> {};
 
@@ -60,16 +37,7 @@ TEST(Golden, TiltedCustomLayoutWithFastRotorsAsDiscs) {
 }
 
 Image flight_with_trail(GlBackendKind backend) {
-  const TrajectorySampler traj(demo_flight_table({}), "demo");
-  RenderSettings s = golden_settings(backend);
-  s.body_axes = true;
-  FrameRenderer r(s, demo_airframe("quad_x"), traj);
-  CameraPose c;
-  c.eye_m = {-5.5, -5.0, 4.0};
-  c.target_m = {-1.5, 0.3, 0.8};
-  Image im;
-  r.render(7.0, c, kW, kH, im);
-  return im;
+  return testing::flight_with_trail(testing::flight_trail_settings(backend));
 }
 
 TEST(Golden, FlightWithShadowTrailReferenceAndWaypointsOsmesa) {

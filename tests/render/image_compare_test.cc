@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "tests/render/golden.h"
 
@@ -48,6 +50,47 @@ TEST(ImageCompare, CompactBigChangeFails) {
   EXPECT_EQ(r.max_difference, 200);
   // The same block is accepted by a looser fraction.
   EXPECT_TRUE(compare_images(b, a, {16, 0.01}).matches);
+}
+
+// Marks pixels (x, y) of a w x h mask.
+std::vector<bool> mask(int w, int h, const std::vector<std::pair<int, int>>& set) {
+  std::vector<bool> m(size_t(w) * size_t(h), false);
+  for (const auto& [x, y] : set) m[size_t(y) * size_t(w) + size_t(x)] = true;
+  return m;
+}
+
+TEST(ImageCompare, RegionsAreEightConnected) {
+  // A diagonal staircase of 5 pixels touches only at corners: one region. A lone pixel two columns
+  // away from it is another.
+  EXPECT_EQ(largest_region_px(mask(10, 6, {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {6, 4}}), 10, 6), 5);
+  // Two 2x2 blocks with one empty column between them stay apart; the image edge does not wrap
+  // (pixel 9 of row 0 and pixel 0 of row 1 are neighbours in memory only).
+  EXPECT_EQ(largest_region_px(mask(10, 6, {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {3, 0}, {4, 0}, {3, 1}, {4, 1}}), 10, 6), 4);
+  EXPECT_EQ(largest_region_px(mask(10, 6, {{9, 0}, {0, 1}}), 10, 6), 1);
+  EXPECT_EQ(largest_region_px(mask(10, 6, {}), 10, 6), 0);
+}
+
+TEST(ImageCompare, ConnectedRegionBeyondTheLimitFailsWhereScatteredPixelsMatch) {
+  // 320x180: 200 isolated changed pixels (every 4th pixel of every 4th row: 0.35 %) match under a
+  // 20-pixel region limit; a 5x5 block (25 pixels, 0.04 %) fails it, a 4x5 block (20) is at the limit.
+  const Image a = flat(320, 180, 50);
+  CompareOptions o;
+  o.max_region_px = 20;
+  Image scattered = a;
+  for (int k = 0; k < 200; ++k) scattered.pixel(4 * (k % 80), 4 * (k / 80))[0] = 250;
+  const CompareResult s = compare_images(scattered, a, o);
+  EXPECT_TRUE(s.matches) << s.summary();
+  EXPECT_EQ(s.largest_region_px, 1);
+  for (int width : {4, 5}) {
+    Image block = a;
+    for (int y = 0; y < 5; ++y) {
+      for (int x = 0; x < width; ++x) block.pixel(100 + x, 50 + y)[2] = 250;
+    }
+    const CompareResult r = compare_images(block, a, o);
+    EXPECT_EQ(r.largest_region_px, 5 * width);
+    EXPECT_EQ(r.matches, width == 4) << r.summary();
+    EXPECT_TRUE(compare_images(block, a).matches);  // no region limit by default (rotorlab compare)
+  }
 }
 
 TEST(ImageCompare, ToleranceIsInclusive) {

@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -17,10 +18,39 @@ TEST(ProgressBar, FormatsFramesRateAndTimeLeft) {
   EXPECT_EQ(format_progress(300, 300, 2.0, 4), "[####]  300/300 frames  150.0 fps  0.0 s left");
 }
 
+// Everything written to stderr by `body`, through a temporary file standing in for fd 2.
+template <typename Body>
+std::string captured_stderr(Body body) {
+  std::fflush(stderr);
+  std::FILE* capture = std::tmpfile();
+  const int saved = dup(STDERR_FILENO);
+  dup2(fileno(capture), STDERR_FILENO);
+  body();
+  std::fflush(stderr);
+  dup2(saved, STDERR_FILENO);
+  close(saved);
+  std::string text(4096, '\0');
+  std::rewind(capture);
+  text.resize(std::fread(text.data(), 1, text.size(), capture));
+  std::fclose(capture);
+  return text;
+}
+
 TEST(ProgressBar, DisabledBarWritesNothing) {
-  ProgressBar bar(10, nullptr);
-  bar.update(5);
-  bar.finish();  // must not crash
+  // A disabled bar has no stream; it must not fall back to stderr (which is where the bar would go).
+  const std::string written = captured_stderr([] {
+    ProgressBar bar(10, nullptr);
+    bar.update(5);
+    bar.finish();
+  });
+  EXPECT_EQ(written, "");
+  // The capture itself works: the same calls with the bar on stderr leave its line there.
+  const std::string enabled = captured_stderr([] {
+    ProgressBar bar(10, stderr);
+    bar.update(5);
+    bar.finish();
+  });
+  EXPECT_NE(enabled.find("10/10 frames"), std::string::npos) << enabled;
 }
 
 TEST(ProgressBar, DrawsOnOneLineAndEndsWithNewline) {
