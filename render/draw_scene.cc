@@ -61,14 +61,15 @@ std::string resolve_scene_path(const std::string& path, const std::string& scene
 int DrawScene::mesh_file(const std::string& path) {
   const auto it = mesh_by_path_.find(path);
   if (it != mesh_by_path_.end()) return it->second;
-  const int id = add_mesh_(load_mesh(path));
+  const int id = add_mesh_(load_mesh_(path));
   mesh_by_path_.emplace(path, id);
   return id;
 }
 
 DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory,
-                     const AddMesh& add_mesh)
-    : settings_(settings), trajectory_(trajectory), add_mesh_(add_mesh), model_(build_airframe_model(airframe)) {
+                     const AddMesh& add_mesh, const LoadMesh& load)
+    : settings_(settings), trajectory_(trajectory), add_mesh_(add_mesh), load_mesh_(load),
+      model_(build_airframe_model(airframe)) {
   for (int m = 0; m < static_cast<int>(PartMesh::kCount); ++m) {
     part_mesh_[m] = mesh_file(part_mesh_path(part_mesh_file(static_cast<PartMesh>(m))));
   }

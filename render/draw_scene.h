@@ -27,8 +27,9 @@ struct FrameBatches {
 class DrawScene {
  public:
   using AddMesh = std::function<int(const MeshData&)>;
+  using LoadMesh = std::function<MeshData(const std::string& path)>;  // a mesh file (e.g. a device's cache)
   DrawScene(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory,
-            const AddMesh& add_mesh);
+            const AddMesh& add_mesh, const LoadMesh& load = load_mesh);
 
   // Batches at trajectory time t_s; `eye_m` centres the ground plane under the camera.
   void batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatches& out) const;
@@ -54,6 +55,7 @@ class DrawScene {
   const RenderSettings settings_;
   const TrajectorySampler& trajectory_;
   AddMesh add_mesh_;
+  LoadMesh load_mesh_;
   AirframeModel model_;
   std::map<std::string, int> mesh_by_path_;
   int part_mesh_[static_cast<int>(PartMesh::kCount)] = {};

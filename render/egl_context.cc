@@ -70,6 +70,8 @@ class EglContext final : public GlContext {
     load_gl_functions(reinterpret_cast<GlProcLoader>(&eglGetProcAddress), "egl");
   }
 
+  void release() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+
   std::string name() const override {
     return std::string("egl (") + reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";
   }

@@ -11,7 +11,6 @@
 #include "render/gl_targets.h"
 #include "render/mesh_buffer.h"
 #include "render/shader.h"
-#include "render/shader_sources.h"
 
 namespace rotorlab {
 namespace {
@@ -21,7 +20,6 @@ const Eigen::Vector3f kTowardsSun = Eigen::Vector3f(-0.53f, -0.23f, 1.0f).normal
 const Eigen::Vector3f kHorizon{0.86f, 0.90f, 0.95f};
 const Eigen::Vector3f kZenith{0.34f, 0.54f, 0.84f};
 const Eigen::Vector3f kBelowGround{0.62f, 0.62f, 0.60f};  // the ground seen edge-on (orthographic side view)
-constexpr int kShadowMapSize_px = 1024;
 constexpr double kMaxShadowRadius_m = 15.0;  // beyond this the map follows the airframe
 constexpr double kFar_m = 3000.0;
 
@@ -112,24 +110,16 @@ Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, 
 }  // namespace
 
 struct FrameRenderer::Impl {
-  std::unique_ptr<GlContext> context;  // first member: destroyed last, after every GL object
+  std::unique_ptr<GlDevice> owned_device;  // first member: destroyed last (the one-view constructor's own)
+  GlDevice* device = nullptr;
   RenderSettings settings;
   std::optional<MeshBuffer> meshes;
   std::optional<DrawScene> scene;
-  std::optional<ShaderProgram> mesh_program, ground_program, plain_ground_program, sky_program, depth_program;
+  ShaderProgram* mesh_program = nullptr;
+  ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
-  std::optional<ShadowMap> shadow_map;
   FrameBatches frame;
   std::vector<Batch> all_batches;
-
-  static thread_local const Impl* current;
-
-  void make_current() {
-    if (current != this) {
-      context->make_current();
-      current = this;
-    }
-  }
 
   // The sun's orthographic view: fitted tightly around the scene's bounds (and their shadows on the ground)
   // seen from the sun, so the shadow
@@ -168,8 +158,9 @@ struct FrameRenderer::Impl {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.0f);
     glFrontFace(GL_CCW);
-    depth_program->use();
-    depth_program->set("u_light_view_proj", light);
+    ShaderProgram& depth_program = device->depth_program();
+    depth_program.use();
+    depth_program.set("u_light_view_proj", light);
     meshes->draw(0, casters_end);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
@@ -181,7 +172,7 @@ struct FrameRenderer::Impl {
     const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
     const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
     if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
-    for (ShaderProgram* p : {&*mesh_program, &*ground_program, &*plain_ground_program}) {
+    for (ShaderProgram* p : {mesh_program, &device->ground_program(), &device->plain_ground_program()}) {
       p->use();
       p->set("u_view_proj", view_proj);
       p->set("u_light_view_proj", light);
@@ -194,7 +185,7 @@ struct FrameRenderer::Impl {
     // The ground's lighting in linear light (as shade() in the mesh shader, with the normal +z).
     const Eigen::Vector3f ambient(0.36f, 0.40f, 0.48f);
     const Eigen::Vector3f sun = Eigen::Vector3f(1.0f, 0.96f, 0.90f) * (0.85f * kTowardsSun.z());
-    for (ShaderProgram* p : {&*ground_program, &*plain_ground_program}) {
+    for (ShaderProgram* p : {&device->ground_program(), &device->plain_ground_program()}) {
       p->use();
       p->set("u_ground_ambient", ambient);
       p->set("u_ground_sun", sun);
@@ -211,10 +202,10 @@ struct FrameRenderer::Impl {
   // saves a quarter of the frame's memory traffic.
   void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
     glDepthMask(GL_FALSE);
-    plain_ground_program->use();
+    device->plain_ground_program().use();
     meshes->draw(ground, ground + 1);
     if (!shadow_map) return;
-    ground_program->use();
+    device->ground_program().use();
     const Instance whole = all_batches[ground].instances[0];
     meshes->set_instance(ground, 0,
                          shadow_patch(caster_box(all_batches, ground, *meshes, light), light, whole.color_rgba));
@@ -231,71 +222,61 @@ struct FrameRenderer::Impl {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, lo, width_px, hi - lo);
-    sky_program->use();
-    sky_program->set("u_inverse_view_proj", inverse_view_proj);
-    sky_program->set("u_viewport_px", Eigen::Vector2f(float(width_px), float(height_px)));
-    sky_program->set("u_horizon", kHorizon);
-    sky_program->set("u_zenith", kZenith);
-    sky_program->set("u_below_ground", kBelowGround);
+    ShaderProgram& sky = device->sky_program();
+    sky.use();
+    sky.set("u_inverse_view_proj", inverse_view_proj);
+    sky.set("u_viewport_px", Eigen::Vector2f(float(width_px), float(height_px)));
+    sky.set("u_horizon", kHorizon);
+    sky.set("u_zenith", kZenith);
+    sky.set("u_below_ground", kBelowGround);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
   }
 };
 
-thread_local const FrameRenderer::Impl* FrameRenderer::Impl::current = nullptr;
-
 Eigen::Vector3d sun_direction() { return kTowardsSun.cast<double>(); }
 
 FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& airframe,
                              const TrajectorySampler& trajectory)
     : impl_(std::make_unique<Impl>()) {
+  impl_->owned_device = std::make_unique<GlDevice>(settings.backend);
+  init(*impl_->owned_device, settings, airframe, trajectory);
+}
+
+FrameRenderer::FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
+                             const TrajectorySampler& trajectory)
+    : impl_(std::make_unique<Impl>()) {
+  init(device, settings, airframe, trajectory);
+}
+
+void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
+                         const TrajectorySampler& trajectory) {
   Impl& m = *impl_;
-  m.context = create_gl_context(settings.backend);
-  Impl::current = &m;
+  m.device = &device;
+  device.make_current();
   m.settings = settings;
   m.meshes.emplace();
-  m.scene.emplace(settings, airframe, trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); });
+  m.scene.emplace(
+      settings, airframe, trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); },
+      [&device](const std::string& path) { return device.mesh_file(path); });
   m.meshes->upload();
-  const std::string lighting =
-      std::string(settings.shadows ? shaders::kShadowsOn : shaders::kShadowsOff) + shaders::kLighting;
-  const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
-  m.mesh_program.emplace(shaders::kMeshVertex, lighting + shaders::kMeshFragment, "mesh");
-  m.ground_program.emplace(shaders::kMeshVertex,
-                           std::string(shaders::kSoftShadowsOn) + shaders::kLighting + shaders::kGroundFragment,
-                           "ground");
-  m.plain_ground_program.emplace(shaders::kMeshVertex, plain_lighting + shaders::kGroundFragment, "ground");
-  m.sky_program.emplace(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
-  m.depth_program.emplace(shaders::kDepthVertex, shaders::kDepthFragment, "depth");
+  m.mesh_program = &device.mesh_program(settings.shadows);
+  if (settings.shadows) m.shadow_map = &device.shadow_map();
   m.targets.emplace();
-  if (settings.shadows) m.shadow_map.emplace(kShadowMapSize_px);
-  for (ShaderProgram* p : {&*m.mesh_program, &*m.ground_program, &*m.plain_ground_program}) {
-    p->use();
-    p->set("u_shadow_map", 0);
-  }
 }
 
 FrameRenderer::~FrameRenderer() {
-  impl_->make_current();
-  impl_->shadow_map.reset();
+  impl_->device->make_current();
   impl_->targets.reset();
-  impl_->mesh_program.reset();
-  impl_->ground_program.reset();
-  impl_->plain_ground_program.reset();
-  impl_->sky_program.reset();
-  impl_->depth_program.reset();
   impl_->meshes.reset();
-  if (Impl::current == impl_.get()) Impl::current = nullptr;
 }
 
-std::string FrameRenderer::backend_description() const {
-  impl_->make_current();
-  return impl_->context->name();
-}
+std::string FrameRenderer::backend_description() const { return impl_->device->description(); }
 
 void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out) {
   Impl& m = *impl_;
-  m.make_current();
+  m.device->make_current();
   if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
   m.targets->ensure(width_px, height_px, m.settings.msaa_samples);
 

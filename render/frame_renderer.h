@@ -1,10 +1,12 @@
 #pragma once
-// FrameRenderer: the 3D view of a trajectory at any time, drawn off-screen with OpenGL 3.3 core.
+// FrameRenderer: the 3D view of a trajectory at any time, drawn off-screen with OpenGL 3.3 core — one
+// view (Filament's View) on a GlDevice that any number of views share (context, shaders, mesh files).
 // Static geometry (part meshes, world objects, trail and reference tubes) is uploaded once; each frame
 // uploads only the instance transforms, renders a shadow map and the MSAA scene, resolves and reads back.
 #include <memory>
 
 #include "render/camera.h"
+#include "render/gl_device.h"
 #include "render/image.h"
 #include "render/render_settings.h"
 #include "render/trajectory_sampler.h"
@@ -22,6 +24,9 @@ class FrameRenderer {
   // cannot start (say which backend, why, and to try the other one). Mesh files that cannot be read throw
   // InputError naming the file.
   FrameRenderer(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory);
+  // A view on a shared device (which must outlive it; settings.backend is the device's).
+  FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
+                const TrajectorySampler& trajectory);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -31,6 +36,8 @@ class FrameRenderer {
   std::string backend_description() const;
 
  private:
+  void init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
+            const TrajectorySampler& trajectory);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -14,6 +14,8 @@ class GlContext {
   virtual ~GlContext() = default;
   // Makes the context current on the calling thread and (re)loads the GL function pointers for it.
   virtual void make_current() = 0;
+  // Makes no context current on the calling thread, so that another thread may take this one.
+  virtual void release() = 0;
   // "osmesa" or "egl", plus the GL_RENDERER string once current (for messages and benchmarks).
   virtual std::string name() const = 0;
 };

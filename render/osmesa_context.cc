@@ -36,6 +36,9 @@ class OsmesaContext final : public GlContext {
     load_gl_functions(reinterpret_cast<GlProcLoader>(&OSMesaGetProcAddress), "osmesa");
   }
 
+  // OSMesaMakeCurrent with no context unbinds the current one (Mesa's documented special case).
+  void release() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+
   std::string name() const override {
     return std::string("osmesa (") + reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";
   }

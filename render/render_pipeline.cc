@@ -15,6 +15,7 @@
 
 #include "render/airframe_model.h"
 #include "render/frame_renderer.h"
+#include "render/gl_device.h"
 #include "render/png_io.h"
 #include "render/progress_bar.h"
 #include "render/video_encoder.h"
@@ -61,7 +62,7 @@ class InterruptGuard {
 // ---- The buffers in flight: a fixed set cycling free -> rendered -> encoded -> free.
 struct FrameSlot {
   Image frame;
-  Image view;   // the 3D view when an overlay gives it less than the whole frame
+  std::vector<Image> views;  // each view's picture when it is less than the whole frame
   int64_t index = 0;
   double t_s = 0.0;
   int pending = 0;  // consumers still using the frame (guarded by the pool's mutex)
@@ -122,47 +123,78 @@ class FramePool {
   bool finished_ = false, cancelled_ = false;
 };
 
-// ---- The default 3D view: OpenGL through FrameRenderer.
+// ---- The default views: OpenGL through FrameRenderer, every view on the job's one device.
 class GlView : public ViewSource {
  public:
-  explicit GlView(const RenderJob& job) : renderer_(job.settings, job.airframe, *job.trajectory) {}
+  GlView(GlDevice& device, const RunView& view)
+      : release_{device}, renderer_(device, view.settings, view.airframe, *view.trajectory) {}
   void render(double t_s, const CameraPose& camera, int w, int h, Image& out) override {
     renderer_.render(t_s, camera, w, h, out);
   }
   std::string description() const override { return renderer_.backend_description(); }
 
  private:
+  struct Release {  // after the renderer's GL objects are gone, the device is free for another thread
+    GlDevice& device;
+    ~Release() { device.release(); }
+  } release_;
   FrameRenderer renderer_;
 };
 
-PixelRect view_rect(const RenderJob& job) {
+// The 3D area of the frame: all of it, or what the first overlay leaves.
+PixelRect view_area(const RenderJob& job) {
   const int w = job.settings.width_px, h = job.settings.height_px;
   if (job.overlays.empty()) return {0, 0, w, h};
-  const PixelRect r = job.overlays.front()->view_rect(w, h);
-  if (r.x < 0 || r.y < 0 || r.width <= 0 || r.height <= 0 || r.x + r.width > w || r.y + r.height > h) {
-    throw std::logic_error("an overlay's view_rect lies outside the frame");
-  }
-  return r;
+  return job.overlays.front()->view_rect(w, h);
 }
 
-// One finished frame: the 3D view (straight into the frame when it fills it), then the overlays.
-void compose_frame(const RenderJob& job, ViewSource& view, const CameraPose& camera, double t_s, FrameSlot& slot) {
+bool inside(const PixelRect& r, int w, int h) {
+  return r.x >= 0 && r.y >= 0 && r.width > 0 && r.height > 0 && r.x + r.width <= w && r.y + r.height <= h;
+}
+
+// What the render thread draws each frame: every view's source, camera rig and rectangle.
+struct Views {
+  std::vector<RunView> runs;
+  std::vector<std::unique_ptr<ViewSource>> sources;
+  std::vector<CameraRig> rigs;
+  std::vector<PixelRect> rects;
+  Views(const RenderJob& job, const ViewSourceFactory& make_view) : runs(job_views(job)) {
+    rects = view_viewports(runs, job.layout, view_area(job));
+    for (size_t i = 0; i < runs.size(); ++i) {
+      if (!inside(rects[i], job.settings.width_px, job.settings.height_px)) {
+        throw std::logic_error("a view's viewport lies outside the frame");
+      }
+      sources.push_back(make_view(job, runs[i]));
+      rigs.emplace_back(runs[i].settings.camera, *runs[i].trajectory, build_airframe_model(runs[i].airframe).radius_m);
+    }
+  }
+};
+
+// One finished frame: each view (straight into the frame when one fills it), then the overlays.
+void compose_frame(const RenderJob& job, Views& views, double t_s, FrameSlot& slot) {
   const int w = job.settings.width_px, h = job.settings.height_px;
-  const PixelRect r = view_rect(job);
-  if (r.width == w && r.height == h) {
-    view.render(t_s, camera, w, h, slot.frame);
+  if (views.runs.size() == 1 && views.rects[0].width == w && views.rects[0].height == h) {
+    views.sources[0]->render(t_s, views.rigs[0].at(t_s), w, h, slot.frame);
   } else {
     if (slot.frame.width != w || slot.frame.height != h) slot.frame = Image(w, h);
     for (size_t i = 0; i < slot.frame.rgba.size(); i += 4) {  // panel background behind the overlays
       slot.frame.rgba[i] = 20, slot.frame.rgba[i + 1] = 22, slot.frame.rgba[i + 2] = 26, slot.frame.rgba[i + 3] = 255;
     }
-    view.render(t_s, camera, r.width, r.height, slot.view);
-    for (int y = 0; y < r.height; ++y) {
-      std::copy_n(slot.view.pixel(0, y), static_cast<size_t>(r.width) * 4, slot.frame.pixel(r.x, r.y + y));
+    slot.views.resize(views.runs.size());
+    for (size_t v = 0; v < views.runs.size(); ++v) {
+      const PixelRect& r = views.rects[v];
+      views.sources[v]->render(t_s, views.rigs[v].at(t_s), r.width, r.height, slot.views[v]);
+      for (int y = 0; y < r.height; ++y) {
+        std::copy_n(slot.views[v].pixel(0, y), static_cast<size_t>(r.width) * 4, slot.frame.pixel(r.x, r.y + y));
+      }
     }
   }
   if (slot.frame.width != w || slot.frame.height != h) throw std::logic_error("the 3D view has the wrong size");
   for (const FrameOverlay* o : job.overlays) o->draw(t_s, slot.frame);
+}
+
+const TrajectorySampler& timeline(const RenderJob& job) {
+  return job.trajectory ? *job.trajectory : *job.views.front().trajectory;
 }
 
 void make_dir(const std::string& dir) {
@@ -181,21 +213,25 @@ std::string frame_file(const fs::path& dir, int64_t index, int64_t count) {
   return (dir / name).string();
 }
 
-RenderResult render_still(const RenderJob& job, const ViewSourceFactory& make_view) {
-  const TrajectorySampler& trajectory = *job.trajectory;
+void check_still(const RenderJob& job) {
+  const TrajectorySampler& trajectory = timeline(job);
   const double t = *job.still_s;
   if (!within_flight(t, trajectory)) {
     throw InputError("--still " + std::to_string(t) + ": outside the trajectory, which covers " +
                      std::to_string(trajectory.start_s()) + " .. " + std::to_string(trajectory.end_s()) + " s");
   }
+}
+
+RenderResult render_still(const RenderJob& job, const ViewSourceFactory& make_view) {
+  check_still(job);
+  const double t = *job.still_s;
   make_dir(job.out_dir);
-  std::unique_ptr<ViewSource> view = make_view(job);
-  const CameraRig rig(job.settings.camera, trajectory, build_airframe_model(job.airframe).radius_m);
+  Views views(job, make_view);
   FrameSlot slot;
-  compose_frame(job, *view, rig.at(t), t, slot);
+  compose_frame(job, views, t, slot);
   RenderResult result;
   result.frames = 1;
-  result.backend = view->description();
+  result.backend = views.sources.front()->description();
   result.outputs.push_back((fs::path(job.out_dir) / still_file_name(t)).string());
   write_png(result.outputs.back(), slot.frame);
   return result;
@@ -213,7 +249,7 @@ struct Run {
   std::exception_ptr render_error, consumer_error[kConsumers];
   int64_t done[kConsumers] = {0, 0};  // each written by its own thread only, read after join
   explicit Run(const RenderJob& j)
-      : job(j), times(frame_times(j.settings, *j.trajectory)), consumers(consumers_of(j)),
+      : job(j), times(frame_times(j.settings, timeline(j))), consumers(consumers_of(j)),
         pool(kFrameBuffers, consumers) {}
   static std::vector<Consumer> consumers_of(const RenderJob& j) {
     std::vector<Consumer> c;
@@ -225,15 +261,14 @@ struct Run {
 
 void render_loop(Run& run, const ViewSourceFactory& make_view) {
   try {
-    std::unique_ptr<ViewSource> view = make_view(run.job);
-    run.backend = view->description();
-    const CameraRig rig(run.job.settings.camera, *run.job.trajectory, build_airframe_model(run.job.airframe).radius_m);
+    Views views(run.job, make_view);
+    run.backend = views.sources.front()->description();
     for (int64_t k = 0; k < run.times.count && !g_interrupted; ++k) {
       FrameSlot* slot = run.pool.take_free();
       if (!slot) return;
       slot->index = k;
       slot->t_s = run.times.at(k);
-      compose_frame(run.job, *view, rig.at(slot->t_s), slot->t_s, *slot);
+      compose_frame(run.job, views, slot->t_s, *slot);
       run.pool.put_ready(slot);
     }
     run.pool.finish();
@@ -356,14 +391,55 @@ std::string still_file_name(double t_s) {
 
 bool render_interrupt_requested() { return g_interrupted != 0; }
 
+std::vector<RunView> job_views(const RenderJob& job) {
+  if (!job.views.empty()) return job.views;
+  RunView one;
+  one.trajectory = job.trajectory;
+  one.airframe = job.airframe;
+  one.settings = job.settings;
+  return {one};
+}
+
+std::vector<PixelRect> view_viewports(const std::vector<RunView>& views, ViewLayout layout, const PixelRect& area) {
+  std::vector<PixelRect> rects;
+  const int n = static_cast<int>(views.size());
+  for (int i = 0; i < n; ++i) {
+    const RunView& v = views[static_cast<size_t>(i)];
+    if (v.viewport_px) {
+      rects.push_back(*v.viewport_px);
+    } else if (layout == ViewLayout::kColumns) {  // cell edges rounded down, so the cells tile the area
+      const int x0 = area.x + area.width * i / n, x1 = area.x + area.width * (i + 1) / n;
+      rects.push_back({x0, area.y, x1 - x0, area.height});
+    } else {
+      const int y0 = area.y + area.height * i / n, y1 = area.y + area.height * (i + 1) / n;
+      rects.push_back({area.x, y0, area.width, y1 - y0});
+    }
+  }
+  return rects;
+}
+
 RenderResult render_trajectory(const RenderJob& job) {
-  return render_trajectory(job, [](const RenderJob& j) -> std::unique_ptr<ViewSource> {
-    return std::make_unique<GlView>(j);
+  // Bad times are input errors before the GL context is made (its failure would hide them).
+  if (job.trajectory || !job.views.empty()) {
+    if (job.still_s) check_still(job);
+    else frame_times(job.settings, timeline(job));
+  }
+  GlDevice device(job.settings.backend);
+  return render_trajectory(job, device);
+}
+
+RenderResult render_trajectory(const RenderJob& job, GlDevice& device) {
+  device.release();  // the render thread takes it; each view releases it again when done
+  return render_trajectory(job, [&device](const RenderJob&, const RunView& view) -> std::unique_ptr<ViewSource> {
+    return std::make_unique<GlView>(device, view);
   });
 }
 
 RenderResult render_trajectory(const RenderJob& job, const ViewSourceFactory& make_view) {
-  if (!job.trajectory) throw std::invalid_argument("RenderJob without a trajectory");
+  if (!job.trajectory && job.views.empty()) throw std::invalid_argument("RenderJob without a trajectory");
+  for (const RunView& v : job.views) {
+    if (!v.trajectory) throw std::invalid_argument("RenderJob view without a trajectory");
+  }
   const InterruptGuard guard;
   if (job.still_s) return render_still(job, make_view);
   if (!job.video && !job.frames) throw std::invalid_argument("RenderJob asks for no output");

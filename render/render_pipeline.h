@@ -2,8 +2,8 @@
 // render_trajectory: a trajectory to DIR/video.mp4, DIR/frames/NNNNN.png or one still PNG.
 //
 // Threads joined by a small pool of reusable frame buffers (kFrameBuffers), so memory stays flat
-// however long the video: the render thread creates the GL context (FrameRenderer), places the camera
-// (CameraRig) and draws the overlays; the encode thread converts and encodes (VideoEncoder); with
+// however long the video: the render thread draws every view of the job (one FrameRenderer each, all on
+// one GlDevice made once and passed in), places each view's camera (CameraRig) and draws the overlays; the encode thread converts and encodes (VideoEncoder); with
 // --frames a PNG thread writes the frames. Each waits only when another is a whole pool behind.
 //
 // Frame k of the video shows trajectory time t_k = start + k * playback_speed / fps, for
@@ -31,10 +31,25 @@ namespace rotorlab {
 
 constexpr int kFrameBuffers = 4;  // frames in flight between the threads
 
-struct RenderJob {
-  RenderSettings settings;
-  Airframe airframe;
+class GlDevice;
+
+// One run in the frame: its trajectory, airframe, look and camera, and where it goes.
+struct RunView {
   const TrajectorySampler* trajectory = nullptr;  // must outlive the call
+  Airframe airframe;
+  RenderSettings settings;                 // look (parts, world, trail, ...) and camera; not the output keys
+  std::optional<PixelRect> viewport_px;    // in the frame; default: the view's cell of the layout
+};
+
+// How views without a viewport share the 3D area (the whole frame, or what the first overlay leaves).
+enum class ViewLayout { kColumns, kRows };
+
+struct RenderJob {
+  RenderSettings settings;                 // the output: size, fps, encoder, backend (and the one view's look)
+  Airframe airframe;                       // the one view's, when `views` is empty
+  const TrajectorySampler* trajectory = nullptr;  // the one view's and the timeline; must outlive the call
+  std::vector<RunView> views;              // empty: one view of settings, airframe and trajectory
+  ViewLayout layout = ViewLayout::kColumns;
   std::string out_dir;
   bool video = true;                  // DIR/video.mp4
   bool frames = false;                // DIR/frames/00000.png ...
@@ -62,23 +77,33 @@ struct FrameTimes {
   int64_t count = 0;
   double at(int64_t k) const { return start_s + static_cast<double>(k) * step_s; }
 };
+// The job's views: `views`, or the one view of settings, airframe and trajectory.
+std::vector<RunView> job_views(const RenderJob& job);
+// Each view's rectangle in the frame: its viewport_px, else its cell of the layout in `area`.
+std::vector<PixelRect> view_viewports(const std::vector<RunView>& views, ViewLayout layout, const PixelRect& area);
+
 // Throws InputError if start/end lie outside the trajectory or do not span at least one frame.
 FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& trajectory);
 
 // "still_2.500s.png": the still's file name names its trajectory time.
 std::string still_file_name(double t_s);
 
-// Where the 3D view comes from. The default draws with FrameRenderer; tests substitute synthetic views.
+// Where each view's picture comes from. The default draws with FrameRenderer on the job's GlDevice; tests
+// substitute synthetic views.
 class ViewSource {
  public:
   virtual ~ViewSource() = default;
   virtual void render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out) = 0;
   virtual std::string description() const { return ""; }
 };
-// Called on the render thread (a GL context belongs to the thread that made it).
-using ViewSourceFactory = std::function<std::unique_ptr<ViewSource>(const RenderJob& job)>;
+// Called on the render thread, once per view (a GL context is current on one thread at a time).
+using ViewSourceFactory = std::function<std::unique_ptr<ViewSource>(const RenderJob& job, const RunView& view)>;
 
+// Makes a GlDevice of job.settings.backend for this job.
 RenderResult render_trajectory(const RenderJob& job);
+// Through `device` (of job.settings.backend), which any number of jobs may share one after the other;
+// it is released on every thread when the call returns.
+RenderResult render_trajectory(const RenderJob& job, GlDevice& device);
 RenderResult render_trajectory(const RenderJob& job, const ViewSourceFactory& make_view);
 
 // True once SIGINT/SIGTERM arrived during the current render (for callers with their own loops).

@@ -61,7 +61,7 @@ class SyntheticView : public ViewSource {
 };
 
 ViewSourceFactory synthetic(std::vector<double>* times = nullptr) {
-  return [times](const RenderJob&) { return std::make_unique<SyntheticView>(times); };
+  return [times](const RenderJob&, const RunView&) { return std::make_unique<SyntheticView>(times); };
 }
 
 RenderJob small_job(const TrajectorySampler& trajectory, const fs::path& dir) {
@@ -262,7 +262,7 @@ TEST(RenderPipeline, PngWriterFailureAlsoStopsTheVideo) {
    private:
     fs::path frames_;
   };
-  EXPECT_THROW(render_trajectory(job, [&](const RenderJob&) { return std::make_unique<VanishingDisk>(dir / "frames.tmp"); }),
+  EXPECT_THROW(render_trajectory(job, [&](const RenderJob&, const RunView&) { return std::make_unique<VanishingDisk>(dir / "frames.tmp"); }),
                std::runtime_error);
   expect_no_outputs(dir);
 }
@@ -271,7 +271,7 @@ TEST(RenderPipeline, ViewThatCannotStartLeavesNothing) {
   const TrajectorySampler flight = line_flight();
   const fs::path dir = fresh_dir("no_gl");
   RenderJob job = small_job(flight, dir);
-  const ViewSourceFactory broken = [](const RenderJob&) -> std::unique_ptr<ViewSource> {
+  const ViewSourceFactory broken = [](const RenderJob&, const RunView&) -> std::unique_ptr<ViewSource> {
     throw std::runtime_error("no OpenGL here");
   };
   EXPECT_THROW(render_trajectory(job, broken), std::runtime_error);
@@ -309,7 +309,7 @@ TEST(RenderPipeline, ALongRenderCyclesTheSameFewBuffers) {
    private:
     std::set<const uint8_t*>* seen_;
   };
-  const RenderResult r = render_trajectory(job, [&](const RenderJob&) { return std::make_unique<AddressView>(&buffers); });
+  const RenderResult r = render_trajectory(job, [&](const RenderJob&, const RunView&) { return std::make_unique<AddressView>(&buffers); });
   EXPECT_EQ(r.frames, 480);
   EXPECT_LE(buffers.size(), static_cast<size_t>(kFrameBuffers));
   EXPECT_EQ(probe_video((dir / "video.mp4").string()).frames, 480);
