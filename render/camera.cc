@@ -133,7 +133,12 @@ std::optional<double> heading_rad(const PoseSample& s) {
 
 CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m)
     : settings_(settings), start_s_(trajectory.start_s()), end_s_(trajectory.end_s()) {
-  bool auto_follows = false;
+  // The readable-size rule (kAutoMinVehicleShare): the vehicle's span 2 r over the frame height, 2 d tan(fov / 2)
+  // in perspective at distance d, 2 h in an orthographic view of half height h. 0: no vehicle size known.
+  const double tan_half_fov = std::tan(0.5 * settings.fov_deg * kPi / 180.0);
+  const double readable_m = vehicle_radius_m / (kAutoMinVehicleShare * tan_half_fov);
+  const double readable_half_height_m = vehicle_radius_m / kAutoMinVehicleShare;
+  bool follows = false;  // auto, orbit, top and side follow the vehicle when the whole flight is too large
   Eigen::Vector3d follow_offset(settings.distance_m * kViewAzimuth.x(), settings.distance_m * kViewAzimuth.y(),
                                 settings.height_m);
   const Box box = flight_box(trajectory);
@@ -162,6 +167,8 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
       const double half_fov_rad = 0.5 * settings.fov_deg * kPi / 180.0 * (1.0 - kMargin);
       orbit_centre_m_ = box.centre();
       orbit_radius_m_ = std::max(settings.distance_m, box.half().norm() / std::sin(half_fov_rad));
+      follows = vehicle_radius_m > 0.0 && orbit_radius_m_ > readable_m;
+      if (follows) orbit_radius_m_ = kAutoFollowShare * readable_m;  // circles the vehicle instead
       static_pose_.eye_m = orbit_centre_m_ + orbit_radius_m_ * view_direction(0.0);
       break;
     }
@@ -172,15 +179,19 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
       const double fit_m =
           fit_distance(framing_points(trajectory, box), box.centre(), dir, settings.fov_deg, kBodyRadius_m);
       static_pose_.eye_m = box.centre() + fit_m * dir;
-      // Vehicle span 2 r over the frame height 2 d tan(fov / 2): readable up to this distance.
-      const double readable_m =
-          vehicle_radius_m / (kAutoMinVehicleShare * std::tan(0.5 * settings.fov_deg * kPi / 180.0));
-      auto_follows = settings.mode == CameraMode::kAuto && vehicle_radius_m > 0.0 && fit_m > readable_m;
-      if (auto_follows) follow_offset = kAutoFollowShare * readable_m * dir;
+      follows = settings.mode == CameraMode::kAuto && vehicle_radius_m > 0.0 && fit_m > readable_m;
+      if (follows) follow_offset = kAutoFollowShare * readable_m * dir;
       break;
     }
   }
-  if (settings.mode != CameraMode::kFollow && settings.mode != CameraMode::kChase && !auto_follows) return;
+  if (static_pose_.orthographic && vehicle_radius_m > 0.0 &&
+      static_pose_.ortho_half_height_m > readable_half_height_m) {
+    // Top and side: the view keeps its direction and moves with the vehicle, at the readable scale.
+    follows = true;
+    static_pose_.ortho_half_height_m = readable_half_height_m;
+    follow_offset = static_pose_.eye_m - static_pose_.target_m;
+  }
+  if (settings.mode != CameraMode::kFollow && settings.mode != CameraMode::kChase && !follows) return;
 
   // Goal eye and target at time t, then the springs run over the whole flight once.
   const bool chase = settings.mode == CameraMode::kChase;
@@ -192,8 +203,10 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
   bool have_heading = false;
   Eigen::Vector3d eye, eye_v = Eigen::Vector3d::Zero(), target, target_v = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < steps; ++i) {
-    const PoseSample s = trajectory.at(start_s_ + static_cast<double>(i) * track_.step_s);
+    const double t_s = start_s_ + static_cast<double>(i) * track_.step_s;
+    const PoseSample s = trajectory.at(t_s);
     Eigen::Vector3d goal_eye = s.position_m + follow_offset;
+    if (settings.mode == CameraMode::kOrbit) goal_eye = s.position_m + orbit_radius_m_ * view_direction(orbit_phase_rad(t_s));
     if (chase) {
       if (const auto h = heading_rad(s)) {
         heading = have_heading ? heading + wrap_pi(*h - heading) *
@@ -204,7 +217,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
       goal_eye = s.position_m + Eigen::Vector3d(-settings.distance_m * std::cos(heading),
                                                 -settings.distance_m * std::sin(heading), settings.height_m);
     }
-    const double look_ahead_s = auto_follows ? kAutoLookAhead_s : 0.0;
+    const double look_ahead_s = follows ? kAutoLookAhead_s : 0.0;
     const Eigen::Vector3d goal_target = s.position_m + look_ahead_s * s.velocity_m_s;
     if (i == 0) {
       eye = goal_eye;
@@ -213,14 +226,18 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
       spring_step(eye, eye_v, goal_eye, kEyeOmega_rad_s, track_.step_s);
       spring_step(target, target_v, goal_target, kTargetOmega_rad_s, track_.step_s);
     }
+    if (static_pose_.orthographic) eye = target + follow_offset;  // the view direction never tilts
     track_.eye_m.push_back(eye);
     track_.target_m.push_back(target);
   }
 }
 
+double CameraRig::orbit_phase_rad(double t_s) const {
+  return 2.0 * kPi * (std::clamp(t_s, start_s_, end_s_) - start_s_) / settings_.orbit_period_s;
+}
+
 CameraPose CameraRig::interpolate_track(double t_s) const {
-  CameraPose pose;
-  pose.fov_deg = settings_.fov_deg;
+  CameraPose pose = static_pose_;  // projection and up; eye and target from the track
   const double u = std::max(0.0, t_s - track_.start_s) / track_.step_s;
   const size_t last = track_.eye_m.size() - 1;
   const size_t i = std::min(static_cast<size_t>(u), last);
@@ -235,8 +252,7 @@ CameraPose CameraRig::at(double t_s) const {
   if (!track_.eye_m.empty()) return interpolate_track(t_s);
   if (settings_.mode != CameraMode::kOrbit) return static_pose_;
   CameraPose pose = static_pose_;
-  const double phase_rad = 2.0 * kPi * (std::clamp(t_s, start_s_, end_s_) - start_s_) / settings_.orbit_period_s;
-  pose.eye_m = orbit_centre_m_ + orbit_radius_m_ * view_direction(phase_rad);
+  pose.eye_m = orbit_centre_m_ + orbit_radius_m_ * view_direction(orbit_phase_rad(t_s));
   return pose;
 }
 

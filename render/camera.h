@@ -20,7 +20,8 @@ struct CameraPose {
 
 class CameraRig {
  public:
-  // vehicle_radius_m (CoG to the furthest propeller tip; 0: unknown) lets auto keep the vehicle readable.
+  // vehicle_radius_m (CoG to the furthest propeller tip; 0: unknown) lets auto, orbit, top and side keep the
+  // vehicle readable (kAutoMinVehicleShare); fixed, follow and chase are placed as the settings say.
   CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m = 0.0);
   // Camera at frame time t_s. Follow and chase are smoothed, so call with increasing t_s for a video;
   // a single still is computed as if the video had played up to t_s.
@@ -35,6 +36,7 @@ class CameraRig {
     std::vector<Eigen::Vector3d> eye_m, target_m;
   };
   CameraPose interpolate_track(double t_s) const;
+  double orbit_phase_rad(double t_s) const;  // the orbit's azimuth offset at t_s
 
   CameraSettings settings_;
   double start_s_ = 0.0;
@@ -45,8 +47,9 @@ class CameraRig {
   Track track_;
 };
 
-// Auto camera rule: the vehicle spans at least this share of the frame height. A flight too large to be
-// shown whole at that size is followed instead, from the same 3/4 view.
+// Readable-size rule of the auto, orbit, top and side cameras: the vehicle spans at least this share of the
+// frame height. A flight too large to be shown whole at that size is followed instead: auto from the same
+// 3/4 view, orbit circling the vehicle, top and side keeping their direction at that scale.
 constexpr double kAutoMinVehicleShare = 0.08;
 
 Eigen::Matrix4f view_matrix(const CameraPose& pose);

@@ -151,6 +151,45 @@ TEST(CameraRig, AutoKeepsTheVehicleAtLeastTheRuleShareOfTheFrameHeight) {
   EXPECT_GE(hop_share, kAutoMinVehicleShare);
 }
 
+TEST(CameraRig, OrbitTopAndSideKeepTheVehicleReadableOnAFlightTooLargeToShowWhole) {
+  // The 16 m square with a 0.3 m vehicle: at 8 % of the frame height the view spans 2 r / 0.08 = 7.5 m
+  // (top and side: half height 3.75 m), or in perspective the eye is at most r / (0.08 tan 22.5 deg) =
+  // 9.05 m away, while showing the whole square needs about twice that.
+  const double radius_m = 0.3;
+  const TrajectorySampler traj = make_trajectory(60.0, square_m);
+  for (CameraMode mode : {CameraMode::kOrbit, CameraMode::kTop, CameraMode::kSide}) {
+    CameraSettings settings;
+    settings.mode = mode;
+    const CameraRig rig(settings, traj, radius_m);
+    const double tan_half_fov = std::tan(0.5 * settings.fov_deg * kPi / 180.0);
+    for (double t = 0.0; t <= 60.0; t += 0.1) {
+      const CameraPose pose = rig.at(t);
+      const Eigen::Vector3d p = traj.at(t).position_m;
+      const double share = pose.orthographic ? radius_m / pose.ortho_half_height_m
+                                             : radius_m / ((pose.eye_m - p).norm() * tan_half_fov);
+      ASSERT_GE(share, kAutoMinVehicleShare - 1e-12) << int(mode) << " t = " << t;
+      ASSERT_LT(ndc(pose, p, 16.0 / 9.0).head<2>().cwiseAbs().maxCoeff(), 0.8) << int(mode) << " t = " << t;
+      if (mode == CameraMode::kOrbit) continue;
+      EXPECT_NEAR(pose.ortho_half_height_m, 3.75, 1e-12);
+      const Eigen::Vector3d dir = (pose.target_m - pose.eye_m).normalized();
+      const Eigen::Vector3d expected = mode == CameraMode::kTop ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 1, 0);
+      ASSERT_NEAR((dir - expected).norm(), 0.0, 1e-9) << "t = " << t << ": the planar views never tilt";
+    }
+  }
+  // A hop that fits at that size keeps the still, whole-flight views (orbit: around the flight's centre).
+  const TrajectorySampler hop = make_trajectory(4.0, [](double t) { return Eigen::Vector3d(0.2 * t, 0, 1); });
+  for (CameraMode mode : {CameraMode::kTop, CameraMode::kSide}) {
+    CameraSettings settings;
+    settings.mode = mode;
+    const CameraRig still(settings, hop, radius_m);
+    EXPECT_EQ(still.at(0.0).eye_m, still.at(4.0).eye_m);
+    EXPECT_EQ(still.at(0.0).ortho_half_height_m, CameraRig(settings, hop).at(0.0).ortho_half_height_m);
+  }
+  CameraSettings orbit;
+  orbit.mode = CameraMode::kOrbit;
+  EXPECT_EQ(CameraRig(orbit, hop, radius_m).at(1.0).eye_m, CameraRig(orbit, hop).at(1.0).eye_m);
+}
+
 TEST(CameraRig, TopAndSideAreOrthographicAndFitTheFlight) {
   const TrajectorySampler traj = spiral();
   for (CameraMode mode : {CameraMode::kTop, CameraMode::kSide}) {
