@@ -7,12 +7,12 @@
 
 #include "app/trajectory_import.h"
 #include "render/trajectory_sampler.h"
+#include "sim/angles.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
 
 // Accumulates squared differences for an RMS and the largest magnitude.
 class Accumulator {

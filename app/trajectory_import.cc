@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "sim/angles.h"
+
 namespace rotorlab {
 namespace {
 
@@ -18,10 +20,10 @@ Eigen::Quaterniond enu_from_ned() {
 }
 
 // Rotation of FLU body axes into FRD: half a turn about x.
-Eigen::Quaterniond frd_from_flu() { return Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())); }
+Eigen::Quaterniond frd_from_flu() { return Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX())); }
 
 // Heading pi/2 - yaw, wrapped to (-pi, pi] like the yaw rotorlab writes.
-double world_yaw(double ned_yaw_rad) { return std::remainder(M_PI / 2 - ned_yaw_rad, 2 * M_PI); }
+double world_yaw(double ned_yaw_rad) { return wrap_angle_rad(kPi / 2 - ned_yaw_rad); }
 
 // One row's conversion, applied through column indices looked up once.
 class NedRow {

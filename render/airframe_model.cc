@@ -5,6 +5,7 @@
 
 #include "sim/input_error.h"
 #include "sim/rigid_body.h"
+#include "sim/tree_order.h"
 
 namespace rotorlab {
 
@@ -95,37 +96,23 @@ AirframeModel build_airframe_model(const Airframe& airframe) {
 }
 
 std::vector<size_t> part_evaluation_order(const std::vector<PartSettings>& parts) {
-  std::map<std::string, size_t> by_name;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i].name.empty()) continue;
-    if (!by_name.emplace(parts[i].name, i).second) {
-      throw InputError("render.parts: two parts are named '" + parts[i].name + "' (names must be unique)");
-    }
+  std::vector<std::string> names, parents;
+  for (const auto& p : parts) {
+    names.push_back(p.name);
+    parents.push_back(p.parent);
   }
   std::vector<size_t> order;
-  std::vector<int> state(parts.size(), 0);  // 0 new, 1 visiting, 2 done
-  // Depth-first from each part up its parent chain, so parents land in `order` first.
-  for (size_t start = 0; start < parts.size(); ++start) {
-    std::vector<size_t> chain;
-    size_t i = start;
-    while (state[i] == 0) {
-      state[i] = 1;
-      chain.push_back(i);
-      if (parts[i].parent.empty()) break;
-      const auto it = by_name.find(parts[i].parent);
-      if (it == by_name.end()) {
-        throw InputError("render.parts['" + parts[i].name + "']: parent '" + parts[i].parent +
-                         "' is not a part name (use \"\" for the airframe body)");
-      }
-      i = it->second;
-      if (state[i] == 1) {
-        throw InputError("render.parts['" + parts[i].name + "']: parent chain forms a cycle");
-      }
-    }
-    for (auto c = chain.rbegin(); c != chain.rend(); ++c) {
-      state[*c] = 2;
-      order.push_back(*c);
-    }
+  const TreeProblem problem = order_tree(names, parents, order);
+  const std::string part = problem ? "render.parts['" + names[problem.index] + "']: " : "";
+  switch (problem.kind) {
+    case TreeProblem::Kind::kNone:
+      break;
+    case TreeProblem::Kind::kDuplicateName:
+      throw InputError(part + "another part has this name (names must be unique)");
+    case TreeProblem::Kind::kUnknownParent:
+      throw InputError(part + "parent '" + parents[problem.index] + "' is not a part name (use \"\" for the airframe body)");
+    case TreeProblem::Kind::kLoop:
+      throw InputError(part + "parent chain forms a cycle");
   }
   return order;
 }

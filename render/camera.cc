@@ -4,13 +4,14 @@
 #include <cmath>
 #include <optional>
 
+#include "sim/angles.h"
+
 namespace rotorlab {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The "pleasant 3/4 view": from the -x,-y quadrant (the default fixed camera's side), 30 degrees up.
 const Eigen::Vector2d kViewAzimuth(-0.6, -0.8);
-constexpr double kElevation_rad = 30.0 * kPi / 180.0;
+constexpr double kElevation_rad = 30.0 * kRadPerDeg;
 // Framing keeps the flight inside (1 - margin) of the half field of view. The rig does not know the
 // frame's aspect (overlays may shrink the 3D view), so it fits the vertical fov in both directions:
 // anything as wide as it is tall, or wider, shows the whole flight.
@@ -68,7 +69,7 @@ Eigen::Vector3d view_direction(double azimuth_offset_rad) {
 // inside the plane y = k z when (k z - |y|) / sqrt(1 + k^2) >= radius; the same for x; and in front.
 double fit_distance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre,
                     const Eigen::Vector3d& dir, double fov_deg, double radius_m) {
-  const double k = std::tan(0.5 * fov_deg * kPi / 180.0) * (1.0 - kMargin);
+  const double k = std::tan(0.5 * fov_deg * kRadPerDeg) * (1.0 - kMargin);
   const double room = radius_m * std::sqrt(1.0 + k * k);
   const Eigen::Vector3d forward = -dir;
   const Eigen::Vector3d side = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
@@ -116,7 +117,6 @@ void spring_step(Eigen::Vector3d& x, Eigen::Vector3d& v, const Eigen::Vector3d& 
   v = (v - omega * c * dt) * decay;
 }
 
-double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 // Chase heading: the velocity direction when moving, the body x axis when hovering; blended between.
 std::optional<double> heading_rad(const PoseSample& s) {
@@ -135,7 +135,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
     : settings_(settings), start_s_(trajectory.start_s()), end_s_(trajectory.end_s()) {
   // The readable-size rule (kAutoMinVehicleShare): the vehicle's span 2 r over the frame height, 2 d tan(fov / 2)
   // in perspective at distance d, 2 h in an orthographic view of half height h. 0: no vehicle size known.
-  const double tan_half_fov = std::tan(0.5 * settings.fov_deg * kPi / 180.0);
+  const double tan_half_fov = std::tan(0.5 * settings.fov_deg * kRadPerDeg);
   const double readable_m = vehicle_radius_m / (kAutoMinVehicleShare * tan_half_fov);
   const double readable_half_height_m = vehicle_radius_m / kAutoMinVehicleShare;
   bool follows = false;  // auto, orbit, top and side follow the vehicle when the whole flight is too large
@@ -164,7 +164,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
       break;
     case CameraMode::kOrbit: {
       // A sphere around the box fits from every azimuth: radius / sin(half fov) away.
-      const double half_fov_rad = 0.5 * settings.fov_deg * kPi / 180.0 * (1.0 - kMargin);
+      const double half_fov_rad = 0.5 * settings.fov_deg * kRadPerDeg * (1.0 - kMargin);
       orbit_centre_m_ = box.centre();
       orbit_radius_m_ = std::max(settings.distance_m, box.half().norm() / std::sin(half_fov_rad));
       follows = vehicle_radius_m > 0.0 && orbit_radius_m_ > readable_m;
@@ -209,7 +209,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
     if (settings.mode == CameraMode::kOrbit) goal_eye = s.position_m + orbit_radius_m_ * view_direction(orbit_phase_rad(t_s));
     if (chase) {
       if (const auto h = heading_rad(s)) {
-        heading = have_heading ? heading + wrap_pi(*h - heading) *
+        heading = have_heading ? heading + wrap_angle_rad(*h - heading) *
                                                (1.0 - std::exp(-kHeadingRate_1_s * track_.step_s))
                                : *h;
         have_heading = true;
@@ -283,7 +283,7 @@ Eigen::Matrix4f projection_matrix(const CameraPose& pose, double aspect, double 
     m(2, 3) = -(far_m + near_m) / (far_m - near_m);
     m(3, 3) = 1.0;
   } else {  // gluPerspective(fov, aspect, near, far)
-    const double f = 1.0 / std::tan(0.5 * pose.fov_deg * kPi / 180.0);
+    const double f = 1.0 / std::tan(0.5 * pose.fov_deg * kRadPerDeg);
     m(0, 0) = f / aspect;
     m(1, 1) = f;
     m(2, 2) = (far_m + near_m) / (near_m - far_m);

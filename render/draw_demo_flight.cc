@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/angles.h"
+
 namespace rotorlab {
 
 TrajectoryTable demo_flight_table(const DemoFlightOptions& o) {
@@ -19,7 +21,7 @@ TrajectoryTable demo_flight_table(const DemoFlightOptions& o) {
     const double x = kRadius_m * (std::cos(phase) - 1.0), y = kRadius_m * std::sin(phase), z = kHeight_m * s;
     // Bank into the turn: centripetal acceleration w^2 r towards the centre, yaw along the path.
     const double bank_rad = t > kTakeoff_s ? std::atan(kOmega_rad_s * kOmega_rad_s * kRadius_m / 9.81) : 0.0;
-    const Eigen::Quaterniond q = Eigen::AngleAxisd(phase + M_PI / 2, Eigen::Vector3d::UnitZ()) *
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(phase + kPi / 2, Eigen::Vector3d::UnitZ()) *
                                  Eigen::AngleAxisd(-bank_rad, Eigen::Vector3d::UnitX());
     const double step = std::floor(t / 2.5);
     std::vector<double> row = {t, x, y, z, q.w(), q.x(), q.y(), q.z(), -step, 0.5 * step, kHeight_m};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "sim/angles.h"
 #include "sim/data_dir.h"
 #include "sim/input_error.h"
 
@@ -79,7 +80,7 @@ MeshData make_tube(const std::vector<Eigen::Vector3f>& points, float radius_m, i
     }
     const Eigen::Vector3f binormal = tangent.cross(normal);
     for (int k = 0; k < sides; ++k) {
-      const float angle = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / static_cast<float>(sides);
+      const float angle = 2.0f * static_cast<float>(kPi) * static_cast<float>(k) / static_cast<float>(sides);
       const Eigen::Vector3f n = std::cos(angle) * normal + std::sin(angle) * binormal;
       out.add_vertex(points[i] + radius_m * n, n);
     }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "render/render_overrides.h"
 #include "sim/input_error.h"
 #include "sim/scene_world.h"
+#include "sim/tree_order.h"
 
 namespace rotorlab {
 namespace {
@@ -65,27 +65,25 @@ PartSettings parse_part(const YamlSection& s, const std::string& scene_dir) {
 
 // Names unique, parents exist, and no part is its own ancestor.
 void check_part_tree(const std::vector<YamlSection>& items, const std::vector<PartSettings>& parts) {
-  std::map<std::string, size_t> by_name;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const auto [it, inserted] = by_name.emplace(parts[i].name, i);
-    if (!inserted) {
-      items[i].fail("name", "part name '" + parts[i].name + "' is already used by parts[" +
-                                std::to_string(it->second) + "]; names must be unique");
-    }
+  std::vector<std::string> names, parents;
+  for (const auto& p : parts) {
+    names.push_back(p.name);
+    parents.push_back(p.parent);
   }
-  std::vector<std::string> names;
-  for (const auto& p : parts) names.push_back(p.name);
-  for (size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i].parent.empty()) continue;
-    if (by_name.count(parts[i].parent) == 0) {
-      items[i].fail("parent", "no part is named '" + parts[i].parent + "'; did you mean '" +
-                                  closest_name(parts[i].parent, names) + "'? (leave it out to attach to the body)");
-    }
-    size_t at = i;
-    for (size_t hops = 0; !parts[at].parent.empty(); ++hops) {
-      at = by_name.at(parts[at].parent);
-      if (at == i || hops > parts.size()) items[i].fail("parent", "parts form a loop through '" + parts[i].name + "'");
-    }
+  std::vector<size_t> order;
+  const TreeProblem problem = order_tree(names, parents, order);
+  const size_t i = problem.index;
+  switch (problem.kind) {
+    case TreeProblem::Kind::kNone:
+      return;
+    case TreeProblem::Kind::kDuplicateName:
+      items[i].fail("name", "part name '" + names[i] + "' is already used by parts[" + std::to_string(problem.other) +
+                                "]; names must be unique");
+    case TreeProblem::Kind::kUnknownParent:
+      items[i].fail("parent", "no part is named '" + parents[i] + "'; did you mean '" +
+                                  closest_name(parents[i], names) + "'? (leave it out to attach to the body)");
+    case TreeProblem::Kind::kLoop:
+      items[i].fail("parent", "parts form a loop through '" + names[i] + "'");
   }
 }
 

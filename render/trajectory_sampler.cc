@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/angles.h"
 #include "sim/input_error.h"
 #include "sim/rigid_body.h"
 
@@ -47,7 +48,7 @@ std::vector<Eigen::Vector3d> find_waypoints(const std::vector<Eigen::Vector3d>& 
   std::vector<Eigen::Vector3d> out;
   if (reference.empty()) return out;
   constexpr double kStill_m = 1e-6;                  // per row: the reference holds still
-  const double kTurnCos = std::cos(20.0 * M_PI / 180.0);  // a corner in a linear reference
+  const double kTurnCos = std::cos(20.0 * kRadPerDeg);  // a corner in a linear reference
   auto add = [&](const Eigen::Vector3d& p) {
     if (out.empty() || (out.back() - p).norm() > 1e-3) out.push_back(p);
   };

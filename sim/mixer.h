@@ -26,7 +26,9 @@
 
 namespace rotorlab {
 
-constexpr int kMaxRotors = 16;
+// Enough for any frame a course flies (a coaxial octocopter has 16) with room for odd layouts; the
+// fixed capacity keeps the hot path free of allocation.
+constexpr int kMaxRotors = 32;
 using RotorVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRotors, 1>;
 using MixerMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRotors>;
 using Wrench = Eigen::Matrix<double, 6, 1>;  // [F_x F_y F_z tau_x tau_y tau_z], body frame, N and N m

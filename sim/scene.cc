@@ -147,8 +147,14 @@ Spin read_spin(const YamlSection& s) {
 // Custom rotor list: {position_m, axis, spin, thrust_factor, drag_factor, propeller_radius_m}.
 std::vector<Rotor> read_custom_rotors(const YamlSection& airframe, const RotorDefaults& d) {
   if (!airframe.has("rotors")) airframe.fail("rotors", "is required with preset 'custom' (a list of rotors)");
+  const std::vector<YamlSection> items = airframe.items("rotors");
+  if (items.size() > static_cast<size_t>(kMaxRotors)) {
+    // Checked before anything is sized by the count (the hot path's vectors have a fixed capacity).
+    airframe.fail("rotors", "has " + std::to_string(items.size()) + " rotors; allowed 1 to " +
+                                std::to_string(kMaxRotors));
+  }
   std::vector<Rotor> rotors;
-  for (const YamlSection& r : airframe.items("rotors")) {
+  for (const YamlSection& r : items) {
     r.check_keys({"position_m", "axis", "spin", "thrust_factor", "drag_factor", "propeller_radius_m"});
     if (!r.has("spin")) r.fail("spin", "is required; allowed: cw, ccw (seen from above)");
     Rotor rotor;

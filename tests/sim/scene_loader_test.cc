@@ -414,5 +414,13 @@ TEST(SceneLoader, AnObstacleOverTheStartIsRefusedNamingBoth) {
   EXPECT_HAS(error_of("world:\n  object: []\n"), "did you mean 'objects'");
 }
 
+TEST(SceneLoader, RotorCountBeyondTheCapacityIsRefusedAtItsLine) {
+  std::string rotors;
+  for (int i = 0; i < 40; ++i) rotors += "    - {position_m: [" + std::to_string(0.01 * i) + ", 0.3, 0], spin: cw}\n";
+  const std::string e = error_of("airframe:\n  preset: custom\n  rotors:\n" + rotors);
+  EXPECT_HAS(e, "S:3: field 'airframe.rotors'");
+  EXPECT_HAS(e, "40 rotors; allowed 1 to 32");
+}
+
 }  // namespace
 }  // namespace rotorlab

@@ -108,7 +108,7 @@ TEST(Simulator, ForceElementPushesTheBody) {
 
 TEST(Simulator, TooManyRotorsIsInputError) {
   Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 0)}, 1.0);
-  s.airframe.rotors.resize(17, s.airframe.rotors[0]);
+  s.airframe.rotors.resize(kMaxRotors + 1, s.airframe.rotors[0]);
   EXPECT_THROW(simulate(s), InputError);
 }
 
