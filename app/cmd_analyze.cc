@@ -19,7 +19,8 @@ const std::vector<std::string> kValued = {"--trajectory", "-o"};
 const std::vector<std::string> kSwitches = {"--json", "--csv"};
 constexpr const char* kHelp =
     "Step-response figures of every reference channel (x, y, z, yaw) of a trajectory CSV: rise time (s), 63 %\n"
-    "time constant (s), overshoot (%), 2 % settling time (s), steady-state error (m, or rad for yaw).\n"
+    "time constant (s), overshoot (%), 2 % settling time (s), steady-state error (m, or rad for angles; the text\n"
+    "table gives angles in degrees too: 0.5236 (30.00 deg)).\n"
     "  --trajectory CSV       the trajectory table to analyse (required)\n"
     "  --json                 print JSON instead of the text table (default: text)\n"
     "  --csv                  print CSV instead of the text table\n"

@@ -6,6 +6,7 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
+#include "app/render_setup.h"
 #include "app/scene_loading.h"
 #include "plot/state_plots.h"
 #include "sim/input_error.h"
@@ -21,7 +22,8 @@ constexpr const char* kHelp =
     "overview) as PNG plus a vector copy, into DIR/plots/; groups whose columns are missing are skipped.\n"
     "  --trajectory CSV       the trajectory table to plot (required)\n"
     "  -o DIR                 output folder; figures go to DIR/plots/ (required; created, exit 1 if it cannot be)\n"
-    "  --scene SCENE.yaml     title and rotor speed limits from the scene (default: title = the CSV's name)\n"
+    "  --scene SCENE.yaml     title (render.title, else the scene's file name) and rotor speed limits from the\n"
+    "                         scene (default: title = the CSV's name)\n"
     "  --format svg|pdf|none  vector copy of each figure beside the PNG (default svg)\n";
 
 int run_plot(const std::vector<std::string>& args) {
@@ -37,7 +39,10 @@ int run_plot(const std::vector<std::string>& args) {
 
   const std::string scene_path = flag_value(args, "--scene", "");
   PlotOptions options;
-  if (!scene_path.empty()) options = plot_options_for(load_checked_scene(scene_path, "plot"));
+  if (!scene_path.empty()) {
+    const Scene scene = load_checked_scene(scene_path, "plot");
+    options = plot_options_for(scene, settings_from_scene(scene).title);
+  }
   if (options.title.empty()) options.title = std::filesystem::path(csv).filename().string();
   options.vector_format = format == "none" ? "" : format;
 

@@ -111,8 +111,9 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
 }
 
 // DIR/plots/ (state figures) and the step-response report, as `rotorlab plot` and `analyze` write them.
-void write_plots(const Scene& scene, const TrajectoryTable& table, const std::string& out_dir) {
-  const PlotReport report = write_run_plots(scene, table, out_dir);
+void write_plots(const Scene& scene, const std::string& title, const TrajectoryTable& table,
+                 const std::string& out_dir) {
+  const PlotReport report = write_run_plots(scene, title, table, out_dir);
   std::printf("wrote %zu plot files in %s\n", report.files.size(), (fs::path(out_dir) / "plots").c_str());
   for (const auto& s : report.skipped) std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());
 }
@@ -208,7 +209,7 @@ int run_run(const std::vector<std::string>& args) {
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
   if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
   const int checks = sim.diverged ? 0 : report_flight_checks("run", scene, sim.trajectory, has_flag(args, "--strict"));
-  if (!has_flag(args, "--no-plots")) write_plots(scene, sim.trajectory, job.out_dir);
+  if (!has_flag(args, "--no-plots")) write_plots(scene, job.settings.title, sim.trajectory, job.out_dir);
   const TrajectorySampler trajectory(sim.trajectory, csv);
   job.trajectory = &trajectory;
   const int code = render_with(job, args, hud_title(job.settings, scenes[0], csv), &scene);

@@ -3,7 +3,9 @@
 #include "sim/angles.h"
 #include "sim/trajectory_schema.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <regex>
 #include <stdexcept>
 
@@ -79,6 +81,26 @@ std::vector<ColumnSpec> triple(const std::vector<std::string>& cols, const std::
   return specs;
 }
 
+// A saturation limit is drawn only when some speed (real or commanded) comes within this share of the
+// rotor's speed range of it: a limit far from the data would stretch the axis and flatten the curves.
+constexpr double kLimitNearShare = 0.05;
+
+void add_reached_limits(const RotorLimits& limits, ScopeData* d) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Series& s : d->series) {
+    for (double v : s.y) {
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  const double min_rad_s = limits.min_rad_s.value_or(0.0);
+  const double span_rad_s = limits.max_rad_s ? *limits.max_rad_s - min_rad_s : min_rad_s;
+  const double near_rad_s = kLimitNearShare * span_rad_s;
+  if (min_rad_s > 0 && lo <= min_rad_s + near_rad_s) d->limits.push_back({"limits", min_rad_s});
+  if (limits.max_rad_s && hi >= *limits.max_rad_s - near_rad_s) d->limits.push_back({"limits", *limits.max_rad_s});
+}
+
 GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
   // Real speeds w1..wN solid, commands w1_cmd..wN_cmd dashed in the same colour.
   std::vector<ColumnSpec> specs;
@@ -91,10 +113,9 @@ GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
     specs.push_back({c + "_cmd", "", i, LineKind::kDashed});
   }
   ScopeData d{"rotors", "Rotor speeds", "speed [rad/s]", {}, {}, {}, "commanded"};
-  if (limits.min_rad_s && *limits.min_rad_s > 0) d.limits.push_back({"limits", *limits.min_rad_s});
-  if (limits.max_rad_s) d.limits.push_back({"limits", *limits.max_rad_s});
   GroupResult r = from_specs(table, d, specs);
   if (specs.empty()) r.skipped_reason = "no rotor speed columns w1..wN";
+  if (r.data) add_reached_limits(limits, &*r.data);
   return r;
 }
 
@@ -106,7 +127,9 @@ std::vector<std::string> scope_group_names() {
 
 bool scope_group_is_optional(const std::string& name) { return name == "planar"; }
 
-GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
+namespace {
+
+GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
   if (name == "position") {
     return from_specs(table, {name, "Position", "position [m]", {}, {}, {}, "reference"},
                       triple({"x", "y", "z"}, {"x", "y", "z"}, true));
@@ -129,7 +152,7 @@ GroupResult build_scope_group(const std::string& name, const TrajectoryTable& ta
                       {{"thrust", "thrust", 0, LineKind::kSolid}});
   }
   if (name == "torques") {
-    return from_specs(table, {name, "Torques (body)", "torque [N m]", {}, {}, {}, ""},
+    return from_specs(table, {name, "Torques (body)", "torque [N\u00b7m]", {}, {}, {}, ""},
                       triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false));
   }
   if (name == "planar") {
@@ -137,6 +160,14 @@ GroupResult build_scope_group(const std::string& name, const TrajectoryTable& ta
                       triple({"theta"}, {"theta"}, true));
   }
   throw std::invalid_argument("unknown scope group '" + name + "'");
+}
+
+}  // namespace
+
+GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
+  GroupResult r = group_in_base_units(name, table, limits);
+  if (r.data) apply_axis_unit(&*r.data);  // e.g. torques of a few mN·m in mN·m, not "(x10^-3)"
+  return r;
 }
 
 }  // namespace rotorlab

@@ -11,8 +11,10 @@
 
 namespace rotorlab {
 
+// Saturation limits of the rotor figure. Each is drawn (red dashed) only when some real or commanded
+// speed comes within 5 % of the speed range (max - min) of it; otherwise the axis fits the data alone.
 struct RotorLimits {
-  std::optional<double> min_rad_s;  // drawn when > 0
+  std::optional<double> min_rad_s;  // considered when > 0
   std::optional<double> max_rad_s;
 };
 
@@ -27,7 +29,9 @@ struct GroupResult {
 };
 
 // Builds one group from whatever of its columns `table` has (needs column t). Angles are shown in
-// degrees and angular rates in deg/s (the CSV holds rad, rad/s); rotor speeds stay in rad/s.
+// degrees and angular rates in deg/s (the CSV holds rad, rad/s); rotor speeds stay in rad/s. An axis on
+// which PLplot would print an exponent is rescaled with a unit prefix (apply_axis_unit: torques of a few
+// mN·m in mN·m).
 // Throws std::invalid_argument for a name not in scope_group_names().
 GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits);
 

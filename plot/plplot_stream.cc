@@ -28,15 +28,26 @@ void record_abort(PLCHAR_VECTOR message) {
 // The cairo drivers place text and pixels at 72 dots per inch.
 constexpr double kDotsPerMm = 72.0 / 25.4;
 
+// Share of each channel kept in the dark shade: dark enough to show on the full colour, still its hue.
+constexpr double kDarkShade = 0.55;
+
+Rgb darker(Rgb c) {
+  auto d = [](uint8_t v) { return static_cast<uint8_t>(kDarkShade * v); };
+  return {d(c.r), d(c.g), d(c.b)};
+}
+
 void set_colors(const PlotStyle& style) {
-  const int n = kColorFirstSeries + static_cast<int>(style.series.size());
-  plscmap0n(n);
+  const int series = static_cast<int>(style.series.size());
+  plscmap0n(kColorFirstSeries + 2 * series);
   auto set = [](int i, Rgb c) { plscol0(i, c.r, c.g, c.b); };
   set(kColorBackground, style.background);
   set(kColorInk, style.ink);
   set(kColorGrid, style.grid);
   set(kColorLimit, style.limit);
-  for (size_t i = 0; i < style.series.size(); ++i) set(kColorFirstSeries + static_cast<int>(i), style.series[i]);
+  for (int i = 0; i < series; ++i) {
+    set(kColorFirstSeries + i, style.series[i]);
+    set(kColorFirstSeries + series + i, darker(style.series[i]));
+  }
 }
 
 }  // namespace
@@ -44,6 +55,11 @@ void set_colors(const PlotStyle& style) {
 int series_color(const PlotStyle& style, int i) {
   const int n = static_cast<int>(style.series.size());  // the stream's cmap0 holds exactly these after the fixed slots
   return n == 0 ? kColorInk : kColorFirstSeries + i % n;
+}
+
+int series_dark_color(const PlotStyle& style, int i) {
+  const int n = static_cast<int>(style.series.size());  // the dark shades follow the n series colours
+  return n == 0 ? kColorInk : kColorFirstSeries + n + i % n;
 }
 
 PlplotStream::PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,

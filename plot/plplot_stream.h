@@ -17,6 +17,9 @@ namespace rotorlab {
 // cmap0 slots set up by every stream (see PlotStyle).
 enum PlotColor : int { kColorBackground = 0, kColorInk = 1, kColorGrid = 2, kColorLimit = 3, kColorFirstSeries = 4 };
 int series_color(const PlotStyle& style, int i);  // cmap0 index for the i-th of style.series (cycled)
+// cmap0 index of a darker shade of the same colour: dashed references and commands are drawn in it over
+// the solid lines, so one that coincides with its state still shows as dark dashes inside the line.
+int series_dark_color(const PlotStyle& style, int i);
 
 class PlplotStream {
  public:

@@ -9,10 +9,13 @@
 namespace rotorlab {
 namespace {
 
+// PLplot's built-in line styles (pllsty): 1 continuous, 3 long dashes (legend samples of dashed lines).
+constexpr int kSolidStyle = 1, kDashedStyle = 3;
+
 struct LegendEntry {
   std::string text;
   int color = kColorInk;
-  bool line = true;  // false: text only (dashed series: pllegend can only draw built-in line styles)
+  int line_style = kSolidStyle;  // pllsty number of the sample line
 };
 
 bool has_dashed(const ScopeData& data) {
@@ -20,21 +23,17 @@ bool has_dashed(const ScopeData& data) {
                                                    [](const Series& s) { return s.kind == LineKind::kDashed; });
 }
 
-// Line entries for the labelled series. Panels (compact) add short text-only entries for the dashed
-// lines ("- - ref"); figures say it on the title line instead (dashed_note), keeping the legend short.
+// Line entries for the labelled series. Panels (compact) add one entry per kind of dashed line, named
+// in words ("reference", "desired", "commanded") beside a dashed sample, not a cryptic "- - ref"; figures
+// say it on the title line instead (dashed_note), keeping the legend short.
 std::vector<LegendEntry> legend_entries(const ScopeData& data, const PlotStyle& style) {
   std::vector<LegendEntry> entries;
   for (const Series& s : data.series) {
-    if (!s.label.empty()) entries.push_back({s.label, series_color(style, s.color), true});
+    if (!s.label.empty()) entries.push_back({s.label, series_color(style, s.color), kSolidStyle});
   }
   if (!style.compact) return entries;
-  auto text = [](const std::string& label) {
-    if (label == "commanded") return std::string("- - cmd");
-    if (label == "limits") return std::string("- - limit");
-    return std::string("- - ref");
-  };
-  if (has_dashed(data)) entries.push_back({text(data.dashed_label), kColorInk, false});
-  if (!data.limits.empty()) entries.push_back({text(data.limits.front().label), kColorLimit, false});
+  if (has_dashed(data)) entries.push_back({data.dashed_label, kColorInk, kDashedStyle});
+  if (!data.limits.empty()) entries.push_back({data.limits.front().label, kColorLimit, kDashedStyle});
   return entries;
 }
 
@@ -57,6 +56,14 @@ int legend_columns(const std::vector<LegendEntry>& entries, double area_px, doub
   return std::min(fit, static_cast<int>(entries.size()));
 }
 
+// Dashed lines are this share of the solid width, so the solid line shows on both sides of them.
+constexpr double kDashedWidthShare = 0.6;
+constexpr int kDashedPointSpacingPx = 4;
+// Where plbox puts the time axis's numeric labels (character heights below the axis), and the gap (in
+// character heights) left between the panels' "t [s]" and the axis's first label.
+constexpr double kTickLabelDisp = 1.5;
+constexpr double kPanelTimeLabelGap = 1.2;
+
 void set_line(LineKind kind, double width) {
   plwidth(width);
   if (kind == LineKind::kSolid) {
@@ -75,16 +82,31 @@ void draw_legend(const std::vector<LegendEntry>& entries, int columns, double li
   std::vector<PLFLT> line_widths(n, line_width);
   std::vector<const char*> texts;
   for (const auto& e : entries) {
-    opts.push_back(e.line ? PL_LEGEND_LINE : PL_LEGEND_NONE);
-    text_colors.push_back(e.line ? kColorInk : e.color);
+    opts.push_back(PL_LEGEND_LINE);
+    text_colors.push_back(kColorInk);
     line_colors.push_back(e.color);
     texts.push_back(e.text.c_str());
   }
+  for (int i = 0; i < n; ++i) line_styles[i] = entries[i].line_style;
   PLFLT w = 0, h = 0;
   pllegend(&w, &h, PL_LEGEND_ROW_MAJOR, PL_POSITION_TOP | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.0, 0.01,
            0.05, kColorBackground, kColorInk, 1, rows, columns, n, opts.data(), 0.7, text_scale, 1.6, 0.0,
            text_colors.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, line_colors.data(),
            line_styles.data(), line_widths.data(), nullptr, nullptr, nullptr, nullptr);
+}
+
+void draw_series(const std::vector<double>& t_s, const Series& s, const PlotStyle& style, int area_width_px) {
+  const bool solid = s.kind == LineKind::kSolid;
+  plcol0(solid ? series_color(style, s.color) : series_dark_color(style, s.color));
+  set_line(s.kind, style.line_width);  // dashes as long as on a full-width line
+  if (!solid) plwidth(kDashedWidthShare * style.line_width);
+  // Two points per pixel column are all a solid line can show. PLplot's svg driver writes every segment
+  // of a dashed line as its own element: dashed lines get a point every kDashedPointSpacingPx (still
+  // several per dash), which keeps a figure's SVG small.
+  const size_t buckets = static_cast<size_t>(solid ? area_width_px : area_width_px / (2 * kDashedPointSpacingPx));
+  std::vector<double> t, y;
+  decimate_min_max(t_s, s.y, std::max<size_t>(1, buckets), &t, &y);
+  plline(static_cast<PLINT>(t.size()), t.data(), y.data());
 }
 
 // A 1-2-5 tick step giving at most `max_ticks` intervals over `span` (PLplot's automatic choice only
@@ -105,6 +127,28 @@ void set_plot_window(const PlplotStream& stream, const PixelRect& area, double t
   plvpor(area.x / W, (area.x + area.width) / W, 1.0 - (area.y + area.height) / H, 1.0 - area.y / H);
   plwind(t0_s, t1_s, y_min, y_max);
 }
+
+// PLplot's own switch to an exponent (pldprec with digmax unset): the most significant digit of the axis's
+// largest |value| below 10^-1, or 10^4 and above (measured on this PLplot's SVG text; see the tests).
+constexpr int kPlainDigitMin = -1, kPlainDigitMax = 3;
+constexpr int kMinPrefixExponent = -12, kMaxPrefixExponent = 12;
+
+std::string si_prefix(int exponent) {
+  switch (exponent) {
+    case -12: return "p";
+    case -9: return "n";
+    case -6: return "\u00b5";
+    case -3: return "m";
+    case 3: return "k";
+    case 6: return "M";
+    case 9: return "G";
+    case 12: return "T";
+    default: return "";
+  }
+}
+
+// Degrees are not SI: "mdeg" would be read as a typo, so they carry the power of ten instead.
+bool takes_si_prefix(const std::string& unit) { return !unit.empty() && unit.rfind("deg", 0) != 0; }
 
 }  // namespace
 
@@ -148,10 +192,45 @@ void scope_y_range(const ScopeData& data, double* y_min, double* y_max) {
   if (!(lo <= hi)) lo = hi = 0.0;
   // A flat signal still gets a readable span around its value.
   const double span = hi - lo;
-  const double min_span = std::max(1e-3, 0.1 * std::max(std::fabs(lo), std::fabs(hi)));
+  const double min_span = std::max(data.flat_span, 0.1 * std::max(std::fabs(lo), std::fabs(hi)));
   const double pad = span < min_span ? 0.5 * min_span : 0.06 * span;
   *y_min = lo - pad;
   *y_max = hi + pad;
+}
+
+AxisUnit axis_unit(double y_min, double y_max, const std::string& unit) {
+  const double largest = std::max(std::fabs(y_min), std::fabs(y_max));
+  if (!(largest > 0.0) || !std::isfinite(largest)) return {1.0, unit};
+  const int digit = static_cast<int>(std::floor(std::log10(largest)));
+  if (digit >= kPlainDigitMin && digit <= kPlainDigitMax) return {1.0, unit};
+  // Engineering exponent: the scaled values' largest magnitude lies in [1, 1000).
+  const int exponent = std::clamp(3 * static_cast<int>(std::floor(digit / 3.0)), kMinPrefixExponent, kMaxPrefixExponent);
+  const double factor = std::pow(10.0, -exponent);
+  const std::string prefix = si_prefix(exponent);
+  if (takes_si_prefix(unit)) return {factor, prefix + unit};
+  const std::string power = "10#u" + std::to_string(exponent) + "#d";
+  return {factor, unit.empty() ? power : power + " " + unit};
+}
+
+double apply_axis_unit(ScopeData* data) {
+  // "torque [N·m]" -> quantity "torque", unit "N·m"; a label without brackets has no unit.
+  std::string quantity = data->y_label, unit;
+  const size_t open = quantity.rfind(" [");
+  if (open != std::string::npos && quantity.back() == ']') {
+    unit = quantity.substr(open + 2, quantity.size() - open - 3);
+    quantity.resize(open);
+  }
+  double y_min = 0, y_max = 0;
+  scope_y_range(*data, &y_min, &y_max);
+  const AxisUnit axis = axis_unit(y_min, y_max, unit);
+  if (axis.factor == 1.0) return 1.0;
+  for (Series& s : data->series) {
+    for (double& v : s.y) v *= axis.factor;
+  }
+  for (LimitLine& l : data->limits) l.y *= axis.factor;
+  data->flat_span *= axis.factor;
+  data->y_label = quantity + " [" + axis.unit + "]";
+  return axis.factor;
 }
 
 PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const PixelRect& frame, double t0_s,
@@ -195,13 +274,12 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
     plline(2, xs, ys);
   }
   if (with_curves) {
-    for (const Series& s : data.series) {
-      plcol0(series_color(style, s.color));
-      set_line(s.kind, style.line_width);
-      // Two points per pixel column are all a line can show.
-      std::vector<double> t, y;
-      decimate_min_max(data.t_s, s.y, static_cast<size_t>(area.width), &t, &y);
-      plline(static_cast<PLINT>(t.size()), t.data(), y.data());
+    // Solid lines first, then the dashed ones over them, thinner and darker: a reference hidden under
+    // its state still shows as dark dashes inside the coloured line.
+    for (LineKind kind : {LineKind::kSolid, LineKind::kDashed}) {
+      for (const Series& s : data.series) {
+        if (s.kind == kind) draw_series(data.t_s, s, style, area.width);
+      }
     }
   }
   pllsty(1);
@@ -218,6 +296,11 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
     plschr(0.0, 1.0);
   }
   plmtex("l", style.compact ? 4.6 : 6.4, 0.5, 0.5, data.y_label.c_str());
+  if (style.compact) {
+    // Panels have no row to spare under the tick labels: the time label goes into the empty corner
+    // left of the time axis's first label, on the same line.
+    plmtex("b", kTickLabelDisp, -kPanelTimeLabelGap * ch / area.width, 1.0, "t [s]");
+  }
   if (!entries.empty()) draw_legend(entries, columns, style.line_width, text_scale);
   // Back to the data coordinates (the legend may move the viewport), for callers' annotations.
   set_plot_window(stream, area, t0_s, t1_s, y_min, y_max);

@@ -34,6 +34,9 @@ struct ScopeData {
   // One legend entry (dashed, ink colour) standing for every dashed series ("reference", "commanded"),
   // so the legend stays one row; dashed series then carry no label of their own.
   std::string dashed_label;
+  // Smallest y span shown, in display units: a flat signal is drawn in the middle of it. Scaled with the
+  // values by apply_axis_unit, so the axis looks the same whatever the unit prefix.
+  double flat_span = 1e-3;
 };
 
 // At most 2 * buckets points of (t, y) that draw the same picture at that resolution: per bucket of
@@ -44,6 +47,21 @@ void decimate_min_max(const std::vector<double>& t, const std::vector<double>& y
 
 // y range covering every series and limit, padded so curves do not touch the frame.
 void scope_y_range(const ScopeData& data, double* y_min, double* y_max);
+
+// How a y axis spanning [y_min, y_max] in `unit` is labelled without PLplot's "(x10^n)" corner exponent.
+// PLplot (5.15) switches its tick labels to an exponent when the largest |value| of the axis is below 0.1
+// or at least 10^4; there the axis is rescaled to values in [1, 1000) with an SI prefix on the unit
+// ("N·m" -> "mN·m", factor 1000), or, for units that take none (deg), with the power of ten in the unit
+// ("10^-3 deg"). Elsewhere factor 1 and the unit unchanged.
+struct AxisUnit {
+  double factor = 1.0;  // displayed value = value * factor
+  std::string unit;     // PLplot text (may hold #u..#d superscript escapes)
+};
+AxisUnit axis_unit(double y_min, double y_max, const std::string& unit);
+
+// Applies axis_unit to `data` (y label "quantity [unit]", every series and limit, over scope_y_range)
+// and returns the factor, so callers annotating in data units can scale their values the same way.
+double apply_axis_unit(ScopeData* data);
 
 // Draws `data` on the current page of `stream` inside `frame` (pixels, top-left origin; the whole
 // scope including title, legend and tick labels), with the time axis [t0_s, t1_s]. Without curves,

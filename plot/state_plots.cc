@@ -20,7 +20,9 @@ struct Output {
 std::vector<Output> outputs(const std::string& vector_format) {
   std::vector<Output> out = {{"pngcairo", ".png"}};
   if (vector_format == "svg") {
-    out.push_back({"svgcairo", ".svg"});
+    // PLplot's own svg driver writes text as <text> elements (editable, small); cairo's svgcairo turns
+    // every glyph into an outline (about 1 MB per figure).
+    out.push_back({"svg", ".svg"});
   } else if (vector_format == "pdf") {
     out.push_back({"pdfcairo", ".pdf"});
   } else if (!vector_format.empty()) {
@@ -58,10 +60,13 @@ void write_sheet(const std::vector<ScopeData>& groups, const PlotOptions& option
 
 }  // namespace
 
-PlotOptions plot_options_for(const Scene& scene) {
+PlotOptions plot_options_for(const Scene& scene, const std::string& render_title) {
   PlotOptions o;
-  o.title = std::filesystem::path(scene.file).filename().string();
-  if (!scene.airframe.name.empty()) o.title += " (" + scene.airframe.name + ")";
+  o.title = render_title;
+  if (o.title.empty()) {
+    o.title = std::filesystem::path(scene.file).filename().string();
+    if (!scene.airframe.name.empty()) o.title += " (" + scene.airframe.name + ")";
+  }
   for (const Rotor& r : scene.airframe.rotors) {
     o.rotor_limits.min_rad_s = std::min(o.rotor_limits.min_rad_s.value_or(r.min_speed_rad_s), r.min_speed_rad_s);
     o.rotor_limits.max_rad_s = std::max(o.rotor_limits.max_rad_s.value_or(r.max_speed_rad_s), r.max_speed_rad_s);
@@ -100,9 +105,10 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
   return report;
 }
 
-PlotReport write_run_plots(const Scene& scene, const TrajectoryTable& table, const std::string& run_dir) {
+PlotReport write_run_plots(const Scene& scene, const std::string& render_title, const TrajectoryTable& table,
+                           const std::string& run_dir) {
   const std::string dir = (std::filesystem::path(run_dir) / "plots").string();
-  PlotReport report = write_state_plots(table, plot_options_for(scene), dir);
+  PlotReport report = write_state_plots(table, plot_options_for(scene, render_title), dir);
   if (step_channels(table).empty()) return report;
   for (std::string& file : write_step_report(table, analyze_steps(table), dir)) report.files.push_back(std::move(file));
   return report;

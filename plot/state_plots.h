@@ -1,7 +1,8 @@
 #pragma once
 // State plots after a run: one figure per scope group (position vs reference, attitude vs desired,
 // velocity, body rates, rotor speeds real/commanded with saturation limits, thrust, torques, planar
-// pitch) plus one overview sheet with every drawn group, as PNG and SVG (or PDF), drawn with PLplot.
+// pitch) plus one overview sheet with every drawn group, as PNG and SVG (or PDF), drawn with PLplot
+// (PNG and PDF through cairo; SVG through PLplot's svg driver, which keeps text as <text>).
 // Works from any trajectory CSV: groups whose columns are missing are skipped and reported.
 // Not thread-safe with other PLplot users (see plot/plplot_stream.h): draws one figure at a time.
 #include <string>
@@ -14,15 +15,17 @@
 namespace rotorlab {
 
 struct PlotOptions {
-  std::string title;                  // sheet title (scene file and airframe); empty: "Trajectory"
+  std::string title;                  // sheet title (render.title, else scene file and airframe); empty: "Trajectory"
   RotorLimits rotor_limits;           // saturation limits drawn on the rotor plot (optional)
   int figure_width_px = 1600;         // one group's figure; the sheet's cells are scaled from it
   int figure_height_px = 900;
   std::string vector_format = "svg";  // "svg", "pdf", or "" for PNG only
 };
 
-// Title and rotor limits (the extreme min/max over the rotors) taken from a scene.
-PlotOptions plot_options_for(const Scene& scene);
+// Title and rotor limits (the extreme min/max over the rotors) taken from a scene. The title is
+// `render_title` (the scene's render.title, read by the caller through its render settings: plot/ links
+// no renderer) when set, else "<scene file> (<airframe>)".
+PlotOptions plot_options_for(const Scene& scene, const std::string& render_title);
 
 struct SkippedGroup {
   std::string group;
@@ -43,6 +46,7 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
 // What `rotorlab run` writes after simulating `scene`: run_dir/plots/ with the state figures (title and
 // rotor limits from the scene) and the step report (step_response.txt/.csv/.json, step_<channel>.png).
 // The report's files list includes the step files.
-PlotReport write_run_plots(const Scene& scene, const TrajectoryTable& table, const std::string& run_dir);
+PlotReport write_run_plots(const Scene& scene, const std::string& render_title, const TrajectoryTable& table,
+                           const std::string& run_dir);
 
 }  // namespace rotorlab

@@ -73,13 +73,14 @@ std::vector<std::string> write_step_figures(const TrajectoryTable& table, const 
       for (double& v : s.y) v *= scale;
       d.series.push_back(std::move(s));
     }
+    const double display_scale = scale * apply_axis_unit(&d);  // a 5 mm step in mm, not "(x10^-3)"
     std::filesystem::create_directories(dir);
     const std::string path = (std::filesystem::path(dir) / (d.name + ".png")).string();
     PlplotStream stream("pngcairo", path, width_px, height_px, figure_style(height_px));
     draw_scope(stream, d, {0, 0, width_px, height_px}, d.t_s.front(), d.t_s.back(), true);  // leaves the data window
     double y_min = 0, y_max = 0;
     scope_y_range(d, &y_min, &y_max);
-    for (const StepMetrics* m : mine) annotate(*m, scale, 0.8, 0.06 * (y_max - y_min));
+    for (const StepMetrics* m : mine) annotate(*m, display_scale, 0.8, 0.06 * (y_max - y_min));
     stream.finish();
     written.push_back(path);
   }

@@ -100,6 +100,13 @@ std::string number(const std::optional<double>& v, const char* format) {
   return buf;
 }
 
+// "0.5236" for a length, "0.5236 (30.00 deg)" for an angle in rad (deg_format for the degrees).
+std::string with_degrees(double value, const char* format, const char* deg_format, bool angle) {
+  const std::string rad = number(value, format);
+  if (!angle) return rad;
+  return rad + " (" + number(value * kDegPerRad, deg_format) + " deg)";
+}
+
 void write_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
@@ -150,15 +157,24 @@ std::string step_report_text(const std::vector<StepMetrics>& steps, const std::v
     for (const auto& c : channels) names += (names.empty() ? "" : ", ") + c;
     return "no steps found (reference channels: " + (names.empty() ? std::string("none") : names) + ")\n";
   }
-  std::snprintf(line, sizeof(line), "%-8s %4s %9s %10s %10s %9s %9s %10s %10s %11s\n", "channel", "unit", "t_step_s",
-                "from", "to", "rise_s", "tau63_s", "overshoot%", "settle2%_s", "ss_error");
+  // Angle rows carry degrees beside the radians (scenes are usually written in degrees); the value
+  // columns widen only when there is one.
+  const bool any_angle =
+      std::any_of(steps.begin(), steps.end(), [](const StepMetrics& m) { return m.unit == "rad"; });
+  const int value_w = any_angle ? 22 : 10, error_w = any_angle ? 27 : 11;
+  std::snprintf(line, sizeof(line), "%-8s %4s %9s %*s %*s %9s %9s %10s %10s %*s\n", "channel", "unit", "t_step_s",
+                value_w, "from", value_w, "to", "rise_s", "tau63_s", "overshoot%", "settle2%_s", error_w, "ss_error");
   out += line;
   for (const StepMetrics& m : steps) {
     auto cell = [](const std::optional<double>& v) { return v ? number(v, "%.4f") : std::string("-"); };
-    std::snprintf(line, sizeof(line), "%-8s %4s %9.3f %10.4f %10.4f %9s %9s %10.2f %10s %11.3e\n", m.channel.c_str(),
-                  m.unit.c_str(), m.t_step_s, m.start_value, m.reference, cell(m.rise_time_s).c_str(),
+    const bool angle = m.unit == "rad";
+    const std::string from = with_degrees(m.start_value, "%.4f", "%.2f", angle);
+    const std::string to = with_degrees(m.reference, "%.4f", "%.2f", angle);
+    const std::string error = with_degrees(m.steady_state_error, "%.3e", "%.2e", angle);
+    std::snprintf(line, sizeof(line), "%-8s %4s %9.3f %*s %*s %9s %9s %10.2f %10s %*s\n", m.channel.c_str(),
+                  m.unit.c_str(), m.t_step_s, value_w, from.c_str(), value_w, to.c_str(), cell(m.rise_time_s).c_str(),
                   cell(m.time_constant_s).c_str(), m.overshoot_percent,
-                  m.settling_time_s ? cell(m.settling_time_s).c_str() : "unsettled", m.steady_state_error);
+                  m.settling_time_s ? cell(m.settling_time_s).c_str() : "unsettled", error_w, error.c_str());
     out += line;
   }
   return out;

@@ -49,7 +49,7 @@ TEST(PlanarExercises, RunPlotsHoldFiguresAndTheStepReport) {
   const SimulationResult result = simulate(scene);
   const std::filesystem::path dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_out" / "run_plots_b";
   std::filesystem::remove_all(dir);
-  const PlotReport report = write_run_plots(scene, result.trajectory, dir.string());
+  const PlotReport report = write_run_plots(scene, "", result.trajectory, dir.string());
   for (const char* name : {"overview.png", "planar.png", "attitude.svg", "step_response.txt", "step_theta.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "plots" / name)) << name;
     const std::string path = (dir / "plots" / name).string();

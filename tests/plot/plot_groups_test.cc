@@ -61,16 +61,76 @@ TEST(PlotGroups, YawTurningThroughHalfATurnStaysContinuous) {
   }
 }
 
-TEST(PlotGroups, RotorsDrawRealAndCommandedWithLimits) {
+// Four rotors (real and commanded) swinging between lo and hi rad/s.
+TrajectoryTable rotor_table(double lo_rad_s, double hi_rad_s) {
+  TrajectoryTable table({"t", "w1", "w2", "w3", "w4", "w1_cmd", "w2_cmd", "w3_cmd", "w4_cmd"});
+  for (int i = 0; i <= 200; ++i) {
+    const double u = 0.5 + 0.5 * std::sin(0.1 * i);  // 0..1
+    const double w = lo_rad_s + (hi_rad_s - lo_rad_s) * u;
+    table.append({0.01 * i, w, w, w, w, w, w, w, w});
+  }
+  return table;
+}
+
+TEST(PlotGroups, RotorsDrawRealAndCommanded) {
+  const GroupResult g = build_scope_group("rotors", testing::analytic_trajectory(), {});
+  ASSERT_TRUE(g.data);
+  EXPECT_EQ(g.data->series.size(), 8u);  // w1..w4 and w1_cmd..w4_cmd
+  EXPECT_EQ(g.data->series[1].kind, LineKind::kDashed);
+}
+
+TEST(PlotGroups, RotorAxisFitsTheDataWhenTheLimitsAreFarOff) {
+  // Hovering at 380..470 rad/s with limits 0..1500: the axis is the data's, no limit line.
+  RotorLimits limits;
+  limits.min_rad_s = 0.0;
+  limits.max_rad_s = 1500.0;
+  const GroupResult g = build_scope_group("rotors", rotor_table(380.0, 470.0), limits);
+  ASSERT_TRUE(g.data);
+  EXPECT_TRUE(g.data->limits.empty());
+  double lo = 0, hi = 0;
+  scope_y_range(*g.data, &lo, &hi);
+  EXPECT_GE(lo, 370.0);
+  EXPECT_LE(lo, 380.0);
+  EXPECT_GE(hi, 470.0);
+  EXPECT_LE(hi, 480.0);
+}
+
+TEST(PlotGroups, RotorLimitIsDrawnWhenTheDataComeWithinFivePercentOfIt) {
+  // Limits 100..900 rad/s: 5 % of the 800 rad/s range is 40 rad/s.
   RotorLimits limits;
   limits.min_rad_s = 100.0;
   limits.max_rad_s = 900.0;
-  const GroupResult g = build_scope_group("rotors", testing::analytic_trajectory(), limits);
+  // Up to 870 (30 from the top) and down to 200 (100 from the bottom): only the upper limit.
+  const GroupResult near_top = build_scope_group("rotors", rotor_table(200.0, 870.0), limits);
+  ASSERT_TRUE(near_top.data);
+  ASSERT_EQ(near_top.data->limits.size(), 1u);
+  EXPECT_DOUBLE_EQ(near_top.data->limits[0].y, 900.0);
+  // Down to 130 (30 from the bottom) and up to 850 (50 from the top): only the lower limit.
+  const GroupResult near_bottom = build_scope_group("rotors", rotor_table(130.0, 850.0), limits);
+  ASSERT_TRUE(near_bottom.data);
+  ASSERT_EQ(near_bottom.data->limits.size(), 1u);
+  EXPECT_DOUBLE_EQ(near_bottom.data->limits[0].y, 100.0);
+  // Saturated at both: both, and the axis covers them.
+  const GroupResult both = build_scope_group("rotors", rotor_table(100.0, 900.0), limits);
+  ASSERT_TRUE(both.data);
+  EXPECT_EQ(both.data->limits.size(), 2u);
+}
+
+TEST(PlotGroups, TorquesOfAFewMilliNewtonMetresAreShownInMilliNewtonMetres) {
+  TrajectoryTable table({"t", "tau_x", "tau_y", "tau_z"});
+  table.append({0.0, 2e-3, -1.5e-3, 0.0});
+  table.append({1.0, -2e-3, 0.5e-3, 1e-4});
+  const GroupResult g = build_scope_group("torques", table, {});
   ASSERT_TRUE(g.data);
-  EXPECT_EQ(g.data->series.size(), 8u);  // w1..w4 and w1_cmd..w4_cmd
-  ASSERT_EQ(g.data->limits.size(), 2u);
-  EXPECT_DOUBLE_EQ(g.data->limits[0].y, 100.0);
-  EXPECT_DOUBLE_EQ(g.data->limits[1].y, 900.0);
+  EXPECT_EQ(g.data->y_label, "torque [mN\u00b7m]");
+  EXPECT_NEAR(g.data->series[0].y[0], 2.0, 1e-12);
+  EXPECT_NEAR(g.data->series[1].y[0], -1.5, 1e-12);
+  EXPECT_NEAR(g.data->series[2].y[1], 0.1, 1e-12);
+  // Newton metres of a large airframe stay in N m.
+  TrajectoryTable large({"t", "tau_x"});
+  large.append({0.0, 3.0});
+  large.append({1.0, -2.0});
+  EXPECT_EQ(build_scope_group("torques", large, {}).data->y_label, "torque [N\u00b7m]");
 }
 
 TEST(PlotGroups, MissingColumnsSkipTheGroupWithTheReason) {

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 
 #include "plot/plplot_stream.h"
+#include "tests/plot/svg_text.h"
 
 namespace rotorlab {
 namespace {
@@ -106,6 +109,118 @@ TEST(ScopeAxes, FrameTooSmallKeepsTheAreaInside) {
   EXPECT_GE(area.y, 0);
   EXPECT_LE(area.x + area.width, 40);
   EXPECT_LE(area.y + area.height, 30);
+}
+
+TEST(ScopeAxes, AxisUnitPicksTheSiPrefixWherePlplotWouldPrintAnExponent) {
+  // Torques of a few mN m: 2e-3 N m is 2 mN m.
+  const AxisUnit torque = axis_unit(-2e-3, 2e-3, "N\u00b7m");
+  EXPECT_DOUBLE_EQ(torque.factor, 1e3);
+  EXPECT_EQ(torque.unit, "mN\u00b7m");
+  const AxisUnit small = axis_unit(0.0, 4e-5, "m");  // 40 um
+  EXPECT_DOUBLE_EQ(small.factor, 1e6);
+  EXPECT_EQ(small.unit, "\u00b5m");
+  const AxisUnit big = axis_unit(0.0, 2.5e4, "N");  // 25 kN
+  EXPECT_DOUBLE_EQ(big.factor, 1e-3);
+  EXPECT_EQ(big.unit, "kN");
+  // PLplot labels 0.1 .. 9999 plainly: no prefix there (a metre stays a metre, 1500 rad/s stays).
+  for (double largest : {0.1, 0.3, 1.0, 1500.0, 9999.0}) {
+    const AxisUnit plain = axis_unit(0.0, largest, "m");
+    EXPECT_EQ(plain.factor, 1.0) << largest;
+    EXPECT_EQ(plain.unit, "m") << largest;
+  }
+  // Degrees take no SI prefix: the power of ten goes into the unit (PLplot superscript escapes).
+  const AxisUnit deg = axis_unit(-0.02, 0.01, "deg");
+  EXPECT_DOUBLE_EQ(deg.factor, 1e3);
+  EXPECT_EQ(deg.unit, "10#u-3#d deg");
+}
+
+TEST(ScopeAxes, ApplyAxisUnitScalesValuesLimitsAndLabel) {
+  ScopeData d;
+  d.y_label = "torque [N\u00b7m]";
+  d.t_s = {0.0, 1.0};
+  d.series.push_back({"tau_x", {2e-3, -1e-3}, 0, LineKind::kSolid});
+  d.limits.push_back({"limits", 3e-3});
+  EXPECT_DOUBLE_EQ(apply_axis_unit(&d), 1e3);
+  EXPECT_EQ(d.y_label, "torque [mN\u00b7m]");
+  EXPECT_NEAR(d.series[0].y[0], 2.0, 1e-12);
+  EXPECT_NEAR(d.series[0].y[1], -1.0, 1e-12);
+  EXPECT_NEAR(d.limits[0].y, 3.0, 1e-12);
+  // A flat signal keeps its relative span: its flat span is scaled with it.
+  EXPECT_DOUBLE_EQ(d.flat_span, 1.0);
+}
+
+// What PLplot itself writes: the tick labels of an SVG figure, over magnitudes from 3e-7 to 3e6, never
+// carry the "(x10" exponent once apply_axis_unit has run, and the unit shows the prefix. (The flat span
+// is made tiny so the smallest signals set the axis themselves.)
+TEST(ScopeAxes, NoPlplotExponentOnAnyScale) {
+  const std::filesystem::path dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_out" / "scope_axes";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::pair<double, std::string>> cases = {
+      {3e-7, "[nN\u00b7m]"}, {2e-5, "[\u00b5N\u00b7m]"}, {4e-3, "[mN\u00b7m]"}, {0.05, "[mN\u00b7m]"},
+      {0.09, "[mN\u00b7m]"}, {0.3, "[N\u00b7m]"}, {800.0, "[N\u00b7m]"}, {2e4, "[kN\u00b7m]"}, {3e6, "[MN\u00b7m]"}};
+  for (const auto& [largest, unit] : cases) {
+    ScopeData d = diagonal();
+    d.y_label = "torque [N\u00b7m]";
+    d.series[0].y = {-0.4 * largest, largest};
+    d.flat_span = 1e-12;
+    apply_axis_unit(&d);
+    const std::string path = (dir / "scale.svg").string();
+    {
+      PlplotStream stream("svg", path, 800, 450, figure_style(450));
+      draw_scope(stream, d, {0, 0, 800, 450}, 0.0, 1.0, true);
+      stream.finish();
+    }
+    const std::string text = testing::svg_text(path);
+    EXPECT_EQ(text.find("x10"), std::string::npos) << largest << ": " << text;
+    EXPECT_NE(text.find("torque " + unit), std::string::npos) << largest << ": " << text;
+  }
+}
+
+// A reference equal to its state is drawn over it in a darker shade of the same colour: without it the
+// dashed line would hide under the solid one.
+TEST(ScopeAxes, ReferenceUnderItsStateStillShows) {
+  auto dark_pixels = [](bool with_reference) {
+    ScopeData d = diagonal();
+    if (with_reference) d.series.push_back({"", d.series[0].y, 0, LineKind::kDashed});
+    d.dashed_label = "reference";
+    Image image(600, 400);
+    std::fill(image.rgba.begin(), image.rgba.end(), 255);
+    {
+      PlplotStream stream(image, figure_style(400));
+      draw_scope(stream, d, {0, 0, 600, 400}, 0.0, 1.0, true);
+      stream.finish();
+    }
+    // The blue's dark shade, 0.55 x (0, 114, 178) = (0, 63, 98), within a few levels (antialiasing).
+    long n = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4) {
+      if (image.rgba[i] < 12 && std::abs(image.rgba[i + 1] - 63) < 12 && std::abs(image.rgba[i + 2] - 98) < 12) ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(dark_pixels(false), 0);
+  // The diagonal is about 540 px long in the plot area; the dark dashes (about 60 % of it, about 1 px
+  // wide after antialiasing) leave well over 100 pixels of that shade.
+  EXPECT_GT(dark_pixels(true), 120);
+}
+
+// Video panels: a time-axis label and a legend that says in words what the dashed lines are.
+TEST(ScopeAxes, PanelsLabelTheTimeAxisAndTheDashedLines) {
+  const std::filesystem::path dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_out" / "scope_axes";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "panel.svg").string();
+  ScopeData d = diagonal();
+  d.series.push_back({"", {0.0, 1.0}, 0, LineKind::kDashed});
+  d.dashed_label = "reference";
+  {
+    PlplotStream stream("svg", path, 420, 240, panel_style(240));
+    draw_scope(stream, d, {0, 0, 420, 240}, 0.0, 1.0, true);
+    stream.finish();
+  }
+  const std::string text = testing::svg_text(path);
+  EXPECT_NE(text.find("t [s]"), std::string::npos) << text;
+  // The legend: the series, then the dashed lines named in words (beside a dashed sample line).
+  EXPECT_NE(text.find("v | reference"), std::string::npos) << text;
+  EXPECT_EQ(text.find("- -"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -113,7 +113,8 @@ TEST(ScopePanels, CurvesGrowWithTimeAndLeaveTheViewAlone) {
   const long b0 = blue_pixels(early, view_w, 640), b1 = blue_pixels(late, view_w, 640), b2 = blue_pixels(end, view_w, 640);
   EXPECT_LT(b0, 60);
   EXPECT_GT(b1, b0 + 100);
-  EXPECT_GT(b2, b1 + 100);
+  // After 2.5 s x sits on x_ref, whose darker dashes cover the middle of the blue line: less growth.
+  EXPECT_GT(b2, b1 + 50);
   // The 3D view region is not touched.
   for (int y = 0; y < 360; y += 7) EXPECT_EQ(late.pixel(view_w - 1, y)[3], 0);
 }

@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "render/png_io.h"
+#include "sim/scene.h"
+#include "tests/plot/svg_text.h"
 #include "tests/plot/test_trajectory.h"
 #include "tests/render/golden.h"
 
@@ -56,8 +58,9 @@ TEST(StatePlots, WritesPngAndSvgPerGroupAndTheOverviewSheet) {
   EXPECT_TRUE(fs::exists(dir / "overview.png"));
   EXPECT_TRUE(fs::exists(dir / "overview.svg"));
   for (const auto& entry : fs::directory_iterator(dir)) EXPECT_NE(entry.path().extension(), ".tmp");
-  // The x curve (first palette colour, Okabe-Ito blue 0,114,178) is drawn with thick lines.
-  EXPECT_GT(count_near(read_png((dir / "position.png").string()), 0, 114, 178), 1500);
+  // The x curve (first palette colour, Okabe-Ito blue 0,114,178) is drawn with thick lines (where x_ref
+  // runs over it, its darker dashes cover the middle of the line).
+  EXPECT_GT(count_near(read_png((dir / "position.png").string()), 0, 114, 178), 700);
 }
 
 TEST(StatePlots, SkipsGroupsWithoutColumnsAndSaysWhy) {
@@ -104,6 +107,36 @@ TEST(StatePlots, OverviewSheetMatchesGolden) {
   o.vector_format = "";
   write_state_plots(testing::analytic_trajectory(), o, dir.string());
   EXPECT_TRUE(rotorlab::testing::expect_matches_golden(read_png((dir / "overview.png").string()), "plot_overview_sheet"));
+}
+
+// SVGs keep text as text (PLplot's svg driver): tick labels, titles and units are <text> elements one
+// can edit and search, no glyph outlines, and a figure stays small (cairo's svgcairo wrote every glyph
+// as an outline: the default scene's rotors.svg was 973 kB, 290 kB now).
+TEST(StatePlots, SvgFiguresKeepTextAsText) {
+  const fs::path dir = fresh_dir("svg_text");
+  PlotOptions o = small_options();
+  o.figure_width_px = 1600;
+  o.figure_height_px = 900;
+  write_state_plots(testing::analytic_trajectory(), o, dir.string());
+  // Sizes measured on these 501-row figures: 120, 198 and 55 kB.
+  for (const auto& [g, max_bytes] : {std::pair{"position", 160'000u}, {"rotors", 250'000u}, {"torques", 80'000u}}) {
+    const std::string svg = testing::read_text_file((dir / (std::string(g) + ".svg")).string());
+    EXPECT_GE(testing::count_of(svg, "<text"), 15u) << g;  // tick labels, title, legend, axis labels
+    EXPECT_EQ(testing::count_of(svg, "glyph"), 0u) << g;
+    EXPECT_LT(fs::file_size(dir / (std::string(g) + ".svg")), max_bytes) << g;
+  }
+  EXPECT_NE(testing::svg_text((dir / "position.svg").string()).find("position [m]"), std::string::npos);
+  // The analytic torques peak at 0.05 N m: 50 mN m, no "(x10" corner exponent.
+  const std::string torques = testing::svg_text((dir / "torques.svg").string());
+  EXPECT_NE(torques.find("torque [mN\u00b7m]"), std::string::npos) << torques;
+  EXPECT_EQ(torques.find("x10"), std::string::npos) << torques;
+  EXPECT_NE(testing::svg_text((dir / "overview.svg").string()).find("analytic test trajectory"), std::string::npos);
+}
+
+TEST(StatePlots, TitleIsTheRenderTitleWhenTheSceneHasOne) {
+  const Scene scene = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/default.yaml");
+  EXPECT_EQ(plot_options_for(scene, "quad_x waypoint flight").title, "quad_x waypoint flight");
+  EXPECT_EQ(plot_options_for(scene, "").title, "default.yaml (" + scene.airframe.name + ")");
 }
 
 }  // namespace

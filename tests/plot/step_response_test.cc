@@ -191,5 +191,30 @@ TEST(StepResponse, TableWithoutTimeIsAnInputError) {
   EXPECT_THROW(analyze_steps(table), InputError);
 }
 
+TEST(StepResponse, TextReportGivesAnglesInDegreesBesideRadians) {
+  // A yaw step 0 -> pi/6 rad (30 deg) with a first-order response, and an x step 0 -> 1 m.
+  const double tau = 0.2, t0 = 0.5;
+  auto first_order = [&](double target) {
+    return [=](double t) { return t >= t0 ? target * (1 - std::exp(-(t - t0) / tau)) : 0.0; };
+  };
+  auto reference = [&](double target) { return [=](double t) { return t >= t0 ? target : 0.0; }; };
+  const auto yaw = analyze_steps(make_table("yaw", 3.0, reference(M_PI / 6), first_order(M_PI / 6)));
+  const auto x = analyze_steps(make_table("x", 3.0, reference(1.0), first_order(1.0)));
+  ASSERT_EQ(yaw.size(), 1u);
+  ASSERT_EQ(x.size(), 1u);
+  const std::string angle_text = step_report_text(yaw, {"yaw"});
+  EXPECT_NE(angle_text.find("0.5236 (30.00 deg)"), std::string::npos) << angle_text;  // pi/6 = 0.52360 rad
+  EXPECT_NE(angle_text.find("0.0000 (0.00 deg)"), std::string::npos) << angle_text;
+  // The error after 12.5 time constants: 30 deg * exp(-12.5) = 1.117e-4 deg, 1.951e-6 rad.
+  EXPECT_NE(angle_text.find("1.951e-06 (1.12e-04 deg)"), std::string::npos) << angle_text;
+  // Lengths stay as they were: no degrees, the narrow columns.
+  const std::string length_text = step_report_text(x, {"x"});
+  EXPECT_EQ(length_text.find("deg"), std::string::npos) << length_text;
+  EXPECT_NE(length_text.find("    1.0000 "), std::string::npos) << length_text;
+  // The machine formats keep radians only (their columns are a contract).
+  EXPECT_EQ(step_report_csv(yaw).find("deg"), std::string::npos);
+  EXPECT_EQ(step_report_json(yaw).find("deg"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rotorlab
