@@ -49,6 +49,22 @@ TEST(AnalyzeCli, TextTableHasOneRowPerStep) {
   EXPECT_NE(r.output.find("\nz "), std::string::npos) << r.output;
 }
 
+TEST(AnalyzeCli, AngleStepsAreAlsoPrintedInDegrees) {
+  // yaw 0 -> 0.7 rad at t = 0.5 s, first order with tau = 0.25 s: 0.7 rad is 40.107 deg.
+  const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli";
+  fs::create_directories(dir);
+  TrajectoryTable table({"t", "yaw", "yaw_ref"});
+  for (int i = 0; i <= 3000; ++i) {
+    const double t = 0.001 * i;
+    table.append({t, t < 0.5 ? 0.0 : 0.7 * (1.0 - std::exp(-(t - 0.5) / 0.25)), t < 0.5 ? 0.0 : 0.7});
+  }
+  const std::string csv = (dir / "yaw_step.csv").string();
+  table.write_csv(csv);
+  const CliRun r = run_cli("analyze --trajectory " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("0.7000 (40.11 deg)"), std::string::npos) << r.output;
+}
+
 TEST(AnalyzeCli, JsonGivesTheTimeConstantAndSettlingTime) {
   const CliRun r = run_cli("analyze --trajectory " + step_csv() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;

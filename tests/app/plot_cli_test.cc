@@ -13,6 +13,7 @@
 #include "plot/state_plots.h"
 #include "sim/input_error.h"
 #include "sim/trajectory_table.h"
+#include "tests/plot/svg_text.h"
 
 namespace rotorlab {
 namespace {
@@ -60,6 +61,17 @@ TEST(PlotCli, SceneGivesTitleAndRotorLimits) {
                            dir.string() + " --format pdf");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "plots" / "overview.pdf"));
+}
+
+TEST(PlotCli, SheetTitleIsTheScenesRenderTitle) {
+  // scenes/default.yaml sets render.title: "quad_x waypoint flight"; the file name is no longer the title.
+  const fs::path dir = scratch("render_title");
+  const CliRun r = run_cli("plot --scene " + std::string(ROTORLAB_SOURCE_DIR) + "/scenes/default.yaml --trajectory " +
+                           position_only_csv(dir) + " -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string text = testing::svg_text((dir / "plots" / "overview.svg").string());
+  EXPECT_NE(text.find("quad_x waypoint flight"), std::string::npos) << text;
+  EXPECT_EQ(text.find("default.yaml"), std::string::npos) << text;
 }
 
 TEST(PlotCli, BadInputExitsTwo) {
