@@ -20,7 +20,7 @@ struct PlotStyle {
   double line_width = 3.0;      // curve width (PLplot width units, about a pixel each on cairo)
   double axis_width = 1.5;
   double char_height_px = 22.0; // tick-label height; titles and labels are scaled from it
-  // Video panels: no title and no "time [s]" label (the y label names the quantity), short legend.
+  // Video panels: no title, a short "t [s]" beside the time axis (the y label names the quantity), short legend.
   bool compact = false;
 };
 

@@ -23,9 +23,9 @@ int series_dark_color(const PlotStyle& style, int i);
 
 class PlplotStream {
  public:
-  // File output. `driver`: "pngcairo", "svgcairo" or "pdfcairo". Draws into PATH.tmp; finish() renames it to
-  // PATH, so a failure never leaves a half figure under the final name. Throws std::runtime_error if
-  // the file cannot be created.
+  // File output. `driver`: "pngcairo", "svg" (PLplot's own: text stays text) or "pdfcairo". Draws into
+  // PATH.tmp; finish() renames it to PATH, so a failure never leaves a half figure under the final name.
+  // Throws std::runtime_error if the file cannot be created.
   PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,
                const PlotStyle& style);
   // Memory output (memcairo): draws over `image` in place (keeps what is there: fill it first).
