@@ -17,12 +17,15 @@ namespace rotorlab {
 // cmap0 slots set up by every stream (see PlotStyle).
 enum PlotColor : int { kColorBackground = 0, kColorInk = 1, kColorGrid = 2, kColorLimit = 3, kColorFirstSeries = 4 };
 int series_color(const PlotStyle& style, int i);  // cmap0 index for the i-th of style.series (cycled)
+// cmap0 index of a darker shade of the same colour: dashed references and commands are drawn in it over
+// the solid lines, so one that coincides with its state still shows as dark dashes inside the line.
+int series_dark_color(const PlotStyle& style, int i);
 
 class PlplotStream {
  public:
-  // File output. `driver`: "pngcairo", "svgcairo" or "pdfcairo". Draws into PATH.tmp; finish() renames it to
-  // PATH, so a failure never leaves a half figure under the final name. Throws std::runtime_error if
-  // the file cannot be created.
+  // File output. `driver`: "pngcairo", "svg" (PLplot's own: text stays text) or "pdfcairo". Draws into
+  // PATH.tmp; finish() renames it to PATH, so a failure never leaves a half figure under the final name.
+  // Throws std::runtime_error if the file cannot be created.
   PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,
                const PlotStyle& style);
   // Memory output (memcairo): draws over `image` in place (keeps what is there: fill it first).
