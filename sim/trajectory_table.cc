@@ -79,24 +79,29 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string canonical_name(const std::string& name) {
+// rotorlab's name for a header cell. A name the file already spells exactly as a rotorlab column stays
+// (rotorlab's own planar CSVs have both `t` and `T`, both `pitch` and `theta`); an alias (or another
+// case) is taken only for a column the file does not have under its own name.
+std::string canonical_name(const std::string& name, const std::vector<std::string>& header) {
+  const auto in_header = [&](const char* column) { return std::find(header.begin(), header.end(), column) != header.end(); };
   const std::string l = lower(name);
   for (const Alias& a : kAliases) {
-    if (l == a.name || l == a.canonical) return a.canonical;
+    if (name == a.canonical) return name;
+    if ((l == a.name || l == a.canonical) && !in_header(a.canonical)) return a.canonical;
   }
   return name;
 }
 
 // Header names with aliases replaced; a column given twice (also as an alias) is refused.
 std::vector<std::string> header_columns(const std::string& line, char separator, const std::string& where) {
-  std::vector<std::string> header = split_cells(line, separator, where);
+  const std::vector<std::string> given = split_cells(line, separator, where);
+  std::vector<std::string> header = given;
   for (size_t c = 0; c < header.size(); ++c) {
     if (header[c].empty()) throw InputError(where + "header column " + std::to_string(c + 1) + " has no name");
-    const std::string given = header[c];
-    header[c] = canonical_name(given);
+    header[c] = canonical_name(given[c], given);
     for (size_t earlier = 0; earlier < c; ++earlier) {
       if (header[earlier] == header[c]) {
-        throw InputError(where + "header column " + std::to_string(c + 1) + " '" + given + "' repeats column " +
+        throw InputError(where + "header column " + std::to_string(c + 1) + " '" + given[c] + "' repeats column " +
                          std::to_string(earlier + 1) + " ('" + header[c] + "'); each column may appear once");
       }
     }

@@ -54,14 +54,25 @@ TEST(TrajectoryTableRead, AliasesBecomeRotorlabNames) {
 }
 
 TEST(TrajectoryTableRead, RefusesWithFileLineAndColumn) {
-  std::string path = write_file("twice.csv", "t,time,x\n0,0,1\n");
-  EXPECT_EQ(error_of(path), path + ":1: header column 2 'time' repeats column 1 ('t'); each column may appear once");
+  std::string path = write_file("twice.csv", "Time,time_s,x\n0,0,1\n");
+  EXPECT_EQ(error_of(path), path + ":1: header column 2 'time_s' repeats column 1 ('t'); each column may appear once");
   path = write_file("open_quote.csv", "t,x\n0,\"1\n");
   EXPECT_EQ(error_of(path), path + ":2: a quoted cell has no closing '\"'");
   path = write_file("comma_in_comma_file.csv", "t,x\n0,\"1,5\"\n");
   EXPECT_EQ(error_of(path), path + ":2: column 'x': '1,5' is not a finite number");
   path = write_file("short_row.csv", "t;x;y\n0;1\n");
   EXPECT_EQ(error_of(path), path + ":2: expected 3 values (one per header column), got 2");
+}
+
+TEST(TrajectoryTableRead, APlanarRunsOwnColumnsAreNotTakenForAliases) {
+  // The planar model logs `theta` beside `pitch` and its thrust `T` beside the time `t`: an alias (theta
+  // for pitch, T for t by case) applies only to a column the file does not have under its own name.
+  const TrajectoryTable t = TrajectoryTable::read_csv(
+      write_file("planar.csv", "t,x,z,pitch,x_p,z_p,theta,theta_ref,T,tau\n0,0,1,0.1,0,-1,0.1,0,4.9,0\n"));
+  EXPECT_EQ(t.columns(), (std::vector<std::string>{"t", "x", "z", "pitch", "x_p", "z_p", "theta", "theta_ref", "T", "tau"}));
+  // Without pitch and t of its own, the same names are read as aliases.
+  const TrajectoryTable other = TrajectoryTable::read_csv(write_file("euler.csv", "T,x,theta\n0,1,0.1\n"));
+  EXPECT_EQ(other.columns(), (std::vector<std::string>{"t", "x", "pitch"}));
 }
 
 TEST(TrajectoryTableRead, WhatRotorlabWritesReadsBackUnchanged) {
