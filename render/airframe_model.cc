@@ -5,7 +5,6 @@
 
 #include "sim/input_error.h"
 #include "sim/rigid_body.h"
-#include "sim/tree_order.h"
 
 namespace rotorlab {
 
@@ -96,21 +95,16 @@ AirframeModel build_airframe_model(const Airframe& airframe) {
 }
 
 std::vector<size_t> part_evaluation_order(const std::vector<PartSettings>& parts) {
-  std::vector<std::string> names, parents;
-  for (const auto& p : parts) {
-    names.push_back(p.name);
-    parents.push_back(p.parent);
-  }
   std::vector<size_t> order;
-  const TreeProblem problem = order_tree(names, parents, order);
-  const std::string part = problem ? "render.parts['" + names[problem.index] + "']: " : "";
+  const TreeProblem problem = order_parts(parts, order);
+  const std::string part = problem ? "render.parts['" + parts[problem.index].name + "']: " : "";
   switch (problem.kind) {
     case TreeProblem::Kind::kNone:
       break;
     case TreeProblem::Kind::kDuplicateName:
       throw InputError(part + "another part has this name (names must be unique)");
     case TreeProblem::Kind::kUnknownParent:
-      throw InputError(part + "parent '" + parents[problem.index] + "' is not a part name (use \"\" for the airframe body)");
+      throw InputError(part + "parent '" + parts[problem.index].parent + "' is not a part name (use \"\" for the airframe body)");
     case TreeProblem::Kind::kLoop:
       throw InputError(part + "parent chain forms a cycle");
   }

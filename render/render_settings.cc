@@ -6,7 +6,6 @@
 #include "render/render_overrides.h"
 #include "sim/input_error.h"
 #include "sim/scene_world.h"
-#include "sim/tree_order.h"
 
 namespace rotorlab {
 namespace {
@@ -65,29 +64,37 @@ PartSettings parse_part(const YamlSection& s, const std::string& scene_dir) {
 
 // Names unique, parents exist, and no part is its own ancestor.
 void check_part_tree(const std::vector<YamlSection>& items, const std::vector<PartSettings>& parts) {
+  std::vector<size_t> order;
+  const TreeProblem problem = order_parts(parts, order);
+  const size_t i = problem.index;
+  const std::string& name = parts[i].name;
+  const std::string& parent = parts[i].parent;
+  std::vector<std::string> names;
+  for (const auto& p : parts) names.push_back(p.name);
+  switch (problem.kind) {
+    case TreeProblem::Kind::kNone:
+      return;
+    case TreeProblem::Kind::kDuplicateName:
+      items[i].fail("name", "part name '" + name + "' is already used by parts[" + std::to_string(problem.other) +
+                                "]; names must be unique");
+    case TreeProblem::Kind::kUnknownParent:
+      items[i].fail("parent", "no part is named '" + parent + "'; did you mean '" +
+                                  closest_name(parent, names) + "'? (leave it out to attach to the body)");
+    case TreeProblem::Kind::kLoop:
+      items[i].fail("parent", "parts form a loop through '" + name + "'");
+  }
+}
+
+}  // namespace
+
+TreeProblem order_parts(const std::vector<PartSettings>& parts, std::vector<size_t>& order) {
   std::vector<std::string> names, parents;
   for (const auto& p : parts) {
     names.push_back(p.name);
     parents.push_back(p.parent);
   }
-  std::vector<size_t> order;
-  const TreeProblem problem = order_tree(names, parents, order);
-  const size_t i = problem.index;
-  switch (problem.kind) {
-    case TreeProblem::Kind::kNone:
-      return;
-    case TreeProblem::Kind::kDuplicateName:
-      items[i].fail("name", "part name '" + names[i] + "' is already used by parts[" + std::to_string(problem.other) +
-                                "]; names must be unique");
-    case TreeProblem::Kind::kUnknownParent:
-      items[i].fail("parent", "no part is named '" + parents[i] + "'; did you mean '" +
-                                  closest_name(parents[i], names) + "'? (leave it out to attach to the body)");
-    case TreeProblem::Kind::kLoop:
-      items[i].fail("parent", "parts form a loop through '" + names[i] + "'");
-  }
+  return order_tree(names, parents, order);
 }
-
-}  // namespace
 
 RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
   s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "shadows",

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/tree_order.h"
 #include "sim/world.h"
 #include "sim/yaml_fields.h"
 
@@ -63,6 +64,9 @@ struct RenderSettings {
   bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe
   std::string scene_dir;                        // for resolving relative mesh paths
 };
+
+// The part tree's one check (sim/tree_order.h): fills `order` parents first, or returns the problem.
+TreeProblem order_parts(const std::vector<PartSettings>& parts, std::vector<size_t>& order);
 
 // Reads the `render:` section (absent section: defaults). Errors are InputError with file:line. Its
 // `world` list belongs to the scene's world (sim/scene_world.h reads it); `world` here stays empty.

@@ -12,24 +12,13 @@
 #include "app/command.h"
 #include "sim/input_error.h"
 #include "tests/app/cli_run.h"
+#include "tests/app/in_process.h"
 
 namespace rotorlab {
 namespace {
 
-struct Captured {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Captured run_in_process(const std::vector<std::string>& args) {
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  Captured c;
-  c.exit_code = run_command_line(args);
-  c.out = ::testing::internal::GetCapturedStdout();
-  c.err = ::testing::internal::GetCapturedStderr();
-  return c;
-}
+using test::Captured;
+using test::run_in_process;
 
 // The flags a help text lists: on each option line (indented, starting with '-'), the words before the
 // description, which begins after the first run of two spaces ("  --fps F        output frames ...").

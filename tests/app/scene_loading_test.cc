@@ -13,26 +13,15 @@
 #include "app/scene_loading.h"
 #include "sim/input_error.h"
 #include "sim/trajectory_table.h"
+#include "tests/app/in_process.h"
 
 namespace rotorlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Captured {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Captured run_in_process(const std::vector<std::string>& args) {
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  Captured c;
-  c.exit_code = run_command_line(args);
-  c.out = ::testing::internal::GetCapturedStdout();
-  c.err = ::testing::internal::GetCapturedStderr();
-  return c;
-}
+using test::Captured;
+using test::run_in_process;
 
 // A per-process scratch folder (ctest -j runs test binaries in parallel), removed at the end.
 class SceneLoadingTest : public ::testing::Test {

@@ -1,0 +1,28 @@
+#pragma once
+// Runs a rotorlab command line in this process (app/command.h run_command_line) with stdout and stderr
+// captured: the app tests' way to check exit codes and messages without spawning the program per case.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+
+namespace rotorlab::test {
+
+struct Captured {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+inline Captured run_in_process(const std::vector<std::string>& args) {
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  Captured c;
+  c.exit_code = run_command_line(args);
+  c.out = ::testing::internal::GetCapturedStdout();
+  c.err = ::testing::internal::GetCapturedStderr();
+  return c;
+}
+
+}  // namespace rotorlab::test
