@@ -125,7 +125,7 @@ std::string required_out_dir(const std::vector<std::string>& args, const std::st
 
 constexpr const char* kRenderUsage =
     "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
-    "[--width W --height H --fps F --speed X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
+    "[--width W --height H --fps F --speed X --slow A:B@X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
     "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--strict] "
     "[--quiet] "

@@ -121,6 +121,8 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
 
   // Propeller angles: trapezoidal integral of each rotor speed column over the table.
   frame_dt_s_ = settings.playback_speed / settings.fps;
+  fps_ = settings.fps;
+  speed_segments_ = settings.speed_segments;
   have_rotor_speeds_ = !airframe.rotors.empty();
   for (size_t i = 0; i < airframe.rotors.size(); ++i) {
     have_rotor_speeds_ = have_rotor_speeds_ && trajectory.has("w" + std::to_string(i + 1));
@@ -151,7 +153,8 @@ double DrawScene::rotation_per_frame_rad(size_t rotor, double t_s) const {
 
 double DrawScene::rotation_per_frame_rad(size_t rotor, const PoseSample& pose) const {
   if (!have_rotor_speeds_) return 1e9;  // no speeds logged: assume it flies, draw the disc
-  return std::abs(pose.rotor_speeds_rad_s[rotor]) * frame_dt_s_;
+  const SpeedSegment* slow = speed_segment_at(speed_segments_, pose.t_s);
+  return std::abs(pose.rotor_speeds_rad_s[rotor]) * (slow ? slow->speed / fps_ : frame_dt_s_);
 }
 
 void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {

@@ -67,7 +67,9 @@ class DrawScene {
   std::vector<double> times_s_;
   std::vector<std::vector<double>> rotor_angle_;  // [rotor][row]
   bool have_rotor_speeds_ = false;
-  double frame_dt_s_ = 1.0 / 30.0;
+  double frame_dt_s_ = 1.0 / 30.0;               // trajectory time per frame outside speed segments
+  double fps_ = 30.0;
+  std::vector<SpeedSegment> speed_segments_;      // inside one, a frame covers segment speed / fps
   double trail_radius_m_ = 0.02;
   Eigen::AlignedBox3d bounds_;
 };

@@ -14,6 +14,7 @@ namespace {
 const Rgba kPanel{10, 14, 22, 150};      // dark, ~60% opaque: white text reads over sky and ground alike
 const Rgba kLabel{170, 190, 215, 255};
 const Rgba kValue{255, 255, 255, 255};
+const Rgba kSlowMotion{255, 200, 60, 255};  // amber: the playback marker must catch the eye
 
 std::string fixed2(double value, const char* unit) {
   char text[64];
@@ -21,7 +22,8 @@ std::string fixed2(double value, const char* unit) {
   return text;
 }
 
-constexpr const char* kHudFontFamily = "DejaVu Sans";  // fonts-dejavu-core; the title in its bold face
+constexpr const char* kHudFontFamily = "DejaVu Sans";
+constexpr const char* kPlaybackLabel = "playback";  // fonts-dejavu-core; the title in its bold face
 
 // Coverage 0..255 of pixel (x, y) by a quarter disc of `radius` centred at (cx, cy): anti-aliased corners.
 unsigned corner_coverage(int x, int y, double cx, double cy, int radius) {
@@ -122,10 +124,20 @@ struct HudOverlay::Layout {
   std::vector<int> title_baselines;
   int label_x = 0, value_right = 0;
   int row_baseline[3] = {0, 0, 0};
+  int marker_baseline = 0;  // the playback row, when the render has speed segments
 };
 
-HudOverlay::HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view)
-    : trajectory_(trajectory), title_(std::move(title)), view_(view) {
+std::string playback_marker(const std::vector<SpeedSegment>& segments, double t_s) {
+  const SpeedSegment* g = speed_segment_at(segments, t_s);
+  if (!g) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%g\u00d7", g->speed);  // "0.5×"
+  return text;
+}
+
+HudOverlay::HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view,
+                       std::vector<SpeedSegment> speed_segments)
+    : trajectory_(trajectory), title_(std::move(title)), view_(view), speed_segments_(std::move(speed_segments)) {
   // Widest values the flight reaches (DejaVu digits all have one width, so digits count, not values).
   double z_lo = 0.0, z_hi = 0.0, speed = 0.0;
   for (const auto& p : trajectory.path_m()) {
@@ -138,6 +150,7 @@ HudOverlay::HudOverlay(const TrajectorySampler& trajectory, std::string title, c
   widest_time_ = longer(fixed2(trajectory.start_s(), "s"), fixed2(trajectory.end_s(), "s"));
   widest_altitude_ = longer(fixed2(z_lo, "m"), fixed2(z_hi, "m"));
   widest_speed_ = fixed2(speed, "m/s");
+  for (const SpeedSegment& g : speed_segments_) widest_marker_ = longer(widest_marker_, playback_marker({g}, g.from_s));
 }
 
 std::shared_ptr<const HudOverlay::Layout> HudOverlay::layout(int frame_w, int frame_h) const {
@@ -154,9 +167,11 @@ std::shared_ptr<const HudOverlay::Layout> HudOverlay::layout(int frame_w, int fr
   const int margin = std::max(4, static_cast<int>(std::lround(0.025 * view.height)));
   const int pad = std::max(3, fs / 2);
   l->radius = pad;
-  const int label_w = std::max({t.advance_px("time"), t.advance_px("altitude"), t.advance_px("speed")});
+  const int label_w = std::max({t.advance_px("time"), t.advance_px("altitude"), t.advance_px("speed"),
+                                t.advance_px(kPlaybackLabel)});
   // One spare digit: a frame between sampled instants may reach one more.
-  const int value_w = std::max({t.advance_px(widest_time_), t.advance_px(widest_altitude_), t.advance_px(widest_speed_)}) +
+  const int value_w = std::max({t.advance_px(widest_time_), t.advance_px(widest_altitude_), t.advance_px(widest_speed_),
+                                t.advance_px(widest_marker_)}) +
                       t.advance_px("0");
   const int body_w = label_w + fs + value_w;
   // The box is as wide as its content: the values, or the title wrapped to at most kTitleShare of the frame.
@@ -177,6 +192,10 @@ std::shared_ptr<const HudOverlay::Layout> HudOverlay::layout(int frame_w, int fr
   if (!l->title.lines.empty()) y += fs / 6;
   for (int& baseline : l->row_baseline) {
     baseline = y + t.ascender_px();
+    y += t.line_height_px();
+  }
+  if (!speed_segments_.empty()) {  // reserved for the whole video, so the box keeps its size
+    l->marker_baseline = y + t.ascender_px();
     y += t.line_height_px();
   }
   l->rect.height = y - top + pad / 2;
@@ -211,6 +230,11 @@ void HudOverlay::draw(double t_s, Image& frame) const {
     l.text->draw(frame, l.label_x, l.row_baseline[i], labels[i], kLabel);
     l.text->draw(frame, l.value_right - l.text->advance_px(values[i]), l.row_baseline[i], values[i], kValue);
   }
+  const std::string marker = playback_marker(speed_segments_, t_s);
+  if (!marker.empty()) {
+    l.text->draw(frame, l.label_x, l.marker_baseline, kPlaybackLabel, kSlowMotion);
+    l.text->draw(frame, l.value_right - l.text->advance_px(marker), l.marker_baseline, marker, kSlowMotion);
+  }
 }
 
 namespace {
@@ -225,7 +249,7 @@ class NoOverlay : public FrameOverlay {
 std::unique_ptr<FrameOverlay> make_hud_overlay(const RenderSettings& settings, const TrajectorySampler& trajectory,
                                                const std::string& title, const FrameOverlay* view) {
   if (!settings.hud) return std::make_unique<NoOverlay>();
-  return std::make_unique<HudOverlay>(trajectory, title, view);
+  return std::make_unique<HudOverlay>(trajectory, title, view, settings.speed_segments);
 }
 
 }  // namespace rotorlab

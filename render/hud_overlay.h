@@ -1,5 +1,6 @@
 #pragma once
-// The HUD: title, time (s), altitude (m) and speed (m/s) on a translucent rounded panel in the top-left
+// The HUD: title, time (s), altitude (m) and speed (m/s), and in a render with speed segments a "playback
+// 0.5×" row shown (amber) only while a segment applies, on a translucent rounded panel in the top-left
 // corner of each frame, drawn with FreeType (DejaVu Sans from fonts-dejavu-core).
 // Sizes follow the 3D view's height (text ~4% of it, at least 10 px; less in a view narrowed by panels):
 // readable from the back of a lecture hall at 720p and 1080p, still legible at 320x180. The panel keeps one width for the whole video
@@ -30,11 +31,16 @@ struct HudTitle {
 // the value size down to the value size if needed; only a title that still does not fit is cut ("…").
 HudTitle fit_hud_title(const std::string& title, int value_font_px, int max_width_px);
 
+// "0.5×" while a segment holds t_s (from <= t < to), else "": the HUD's slow-motion marker.
+std::string playback_marker(const std::vector<SpeedSegment>& segments, double t_s);
+
 class HudOverlay : public FrameOverlay {
  public:
   // `trajectory` must outlive the overlay. An empty title leaves the title row out. `view` (may be null: the
   // whole frame) is the overlay that places the 3D view, e.g. the scope panels; the HUD goes in its corner.
-  HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view = nullptr);
+  // `speed_segments` (render.slow) add the playback row.
+  HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view = nullptr,
+             std::vector<SpeedSegment> speed_segments = {});
   void draw(double t_s, Image& frame) const override;
   // The only pixels draw() changes in a frame of that size.
   PixelRect panel_rect(int frame_w, int frame_h) const;
@@ -48,7 +54,8 @@ class HudOverlay : public FrameOverlay {
   const TrajectorySampler& trajectory_;
   std::string title_;
   const FrameOverlay* view_ = nullptr;
-  std::string widest_time_, widest_altitude_, widest_speed_;  // for the fixed panel width
+  std::vector<SpeedSegment> speed_segments_;
+  std::string widest_time_, widest_altitude_, widest_speed_, widest_marker_;  // for the fixed panel width
   mutable std::mutex mutex_;
   mutable std::shared_ptr<const Layout> layout_;
 };

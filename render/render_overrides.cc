@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 #include "sim/input_error.h"
 
@@ -54,6 +55,36 @@ int pick(const std::string& flag, const std::string& value, const std::vector<st
   return static_cast<int>(it - names.begin());
 }
 
+// "8:10@0.5" -> {8, 10, 0.5}.
+SpeedSegment speed_segment(const std::string& flag, const std::string& value) {
+  const size_t colon = value.find(':'), at = value.find('@');
+  const std::string form = "expected FROM:TO@SPEED, seconds and a speed, e.g. 8:10@0.5";
+  if (colon == std::string::npos || at == std::string::npos || at < colon) bad(flag, value, form);
+  SpeedSegment g;
+  g.from_s = to_number(flag, value.substr(0, colon));
+  g.to_s = to_number(flag, value.substr(colon + 1, at - colon - 1));
+  g.speed = to_number(flag, value.substr(at + 1));
+  const std::string problem = speed_segment_problem(g);
+  if (!problem.empty()) bad(flag, value, problem);
+  return g;
+}
+
+// Adds one --slow segment; the first on the command line replaces the scene's render.slow list.
+void add_speed_segment(RenderSettings& r, const std::string& flag, const std::string& value, bool first) {
+  if (first) r.speed_segments.clear();
+  if (r.speed_segments.size() >= kMaxSpeedSegments) {
+    bad(flag, value, "at most " + std::to_string(kMaxSpeedSegments) + " segments");
+  }
+  r.speed_segments.push_back(speed_segment(flag, value));
+  const int other = overlapping_speed_segment(r.speed_segments, r.speed_segments.size() - 1);
+  if (other >= 0) {
+    bad(flag, value, "it overlaps --slow " + speed_segment_text(r.speed_segments[static_cast<size_t>(other)]) +
+                         "; segments may touch but not overlap");
+  }
+  std::sort(r.speed_segments.begin(), r.speed_segments.end(),
+            [](const SpeedSegment& a, const SpeedSegment& b) { return a.from_s < b.from_s; });
+}
+
 }  // namespace
 
 const std::vector<std::string>& x264_presets() {
@@ -80,7 +111,7 @@ bool is_valid_msaa(int samples) {
 
 const std::vector<std::string>& render_override_valued_flags() {
   static const std::vector<std::string> flags = {"--width", "--height", "--fps",  "--speed", "--start", "--end",
-                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera"};
+                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera", "--slow"};
   return flags;
 }
 
@@ -93,6 +124,9 @@ std::string render_overrides_help() {
   return "  --width N --height N   frame size in pixels, even (default 1280x720)\n"
          "  --fps F                output frames per second (default 30)\n"
          "  --speed F              playback speed: 2 = time-lapse x2, 0.5 = slow motion (default 1)\n"
+         "  --slow FROM:TO@SPEED   play trajectory time FROM..TO s at SPEED (0.5 = half real time) in the same\n"
+         "                         video, with a \"0.5×\" marker in the HUD; repeatable; replaces the scene's\n"
+         "                         render.slow list (default: none)\n"
          "  --start S --end S      time span of the trajectory to render, seconds (default: all of it)\n"
          "  --crf N                H.264 quality 0..51, lower is better (default 23)\n"
          "  --preset P             x264 preset: " + join(x264_presets()) + " (default veryfast)\n"
@@ -104,6 +138,7 @@ std::string render_overrides_help() {
 
 void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& args) {
   const auto& valued = render_override_valued_flags();
+  bool first_slow = true;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& flag = args[i];
     if (flag == "--no-shadows") r.shadows = false;
@@ -117,6 +152,7 @@ void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& a
     if (flag == "--fps") r.fps = positive(flag, v);
     if (flag == "--fps" && r.fps > 1000.0) bad(flag, v, "expected at most 1000 frames per second");
     if (flag == "--speed") r.playback_speed = positive(flag, v);
+    if (flag == "--slow") add_speed_segment(r, flag, v, std::exchange(first_slow, false));
     if (flag == "--start") r.start_s = to_number(flag, v);
     if (flag == "--end") r.end_s = to_number(flag, v);
     if (flag == "--crf") r.crf = to_integer(flag, v);

@@ -2,6 +2,7 @@
 // Command-line overrides of the scene's `render:` section, and the allowed values both share.
 //   --width N --height N        frame size in pixels (even: H.264 yuv420p needs even sizes)
 //   --fps F --speed F           output frame rate; playback speed (2 = time-lapse x2, 0.5 = slow motion)
+//   --slow FROM:TO@SPEED        play FROM..TO s at SPEED in the same video (repeatable; replaces render.slow)
 //   --start S --end S           trajectory time span to render, seconds
 //   --crf N --preset P          H.264 quality 0..51 (lower is better) and x264 preset
 //   --gl osmesa|egl --msaa N    OpenGL backend; multisampling 0, 1, 2, 4 or 8

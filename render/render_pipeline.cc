@@ -371,11 +371,19 @@ FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& 
   if (!(settings.fps > 0.0) || !(settings.playback_speed > 0.0)) {
     throw InputError("fps and playback speed must be > 0");
   }
+  for (const SpeedSegment& g : settings.speed_segments) {  // a segment that changes nothing is a typo
+    if (!(g.to_s > start && g.from_s < end)) {
+      throw InputError("slow-motion segment " + speed_segment_text(g) + " lies outside the rendered span " +
+                       std::to_string(start) + " .. " + std::to_string(end) + " s");
+    }
+  }
   FrameTimes times;
   times.start_s = start;
   times.step_s = settings.playback_speed / settings.fps;
-  // 1e-9 absorbs rounding in (end - start) / step, so 10 s at 30 fps is 300 frames, not 301.
-  times.count = static_cast<int64_t>(std::ceil((end - start) / times.step_s - 1e-9));
+  times.fps = settings.fps;
+  times.timeline = PlaybackTimeline(start, std::max(start, end), settings.playback_speed, settings.speed_segments);
+  // 1e-9 absorbs rounding in duration * fps, so 10 s at 30 fps is 300 frames, not 301.
+  times.count = static_cast<int64_t>(std::ceil(times.timeline.video_duration_s() * settings.fps - 1e-9));
   if (times.count < 1) {
     throw InputError("start " + std::to_string(start) + " s and end " + std::to_string(end) +
                      " s span no video frame; the start must come before the end (" + span + ")");

@@ -8,7 +8,9 @@
 //
 // Frame k of the video shows trajectory time t_k = start + k * playback_speed / fps, for
 // k = 0 .. count-1, count = ceil((end - start) * fps / playback_speed): a 10 s flight at 30 fps is
-// 300 frames and a video of exactly 10 s. start/end default to the trajectory's own.
+// 300 frames and a video of exactly 10 s. start/end default to the trajectory's own. Speed segments
+// (settings.speed_segments) replace playback_speed over their span, in the same one video: frame k shows
+// the trajectory time the piecewise speed reaches at video time k / fps (render/playback_timeline.h).
 //
 // Nothing half-made appears under a final name: the video is written as video.tmp.mp4 and the frames
 // into frames.tmp/, renamed when complete; on an error or Ctrl-C (SIGINT/SIGTERM, caught while a
@@ -23,6 +25,7 @@
 #include "render/camera.h"
 #include "render/frame_overlay.h"
 #include "render/image.h"
+#include "render/playback_timeline.h"
 #include "render/render_settings.h"
 #include "render/trajectory_sampler.h"
 #include "sim/airframe.h"
@@ -73,9 +76,11 @@ class RenderInterrupted : public std::runtime_error {
 
 struct FrameTimes {
   double start_s = 0.0;
-  double step_s = 0.0;                // playback_speed / fps
+  double step_s = 0.0;                // playback_speed / fps, outside speed segments
+  double fps = 30.0;
   int64_t count = 0;
-  double at(int64_t k) const { return start_s + static_cast<double>(k) * step_s; }
+  PlaybackTimeline timeline{0.0, 0.0, 1.0, {}};
+  double at(int64_t k) const { return timeline.trajectory_time_s(static_cast<double>(k) / fps); }
 };
 // The job's views: `views`, or the one view of settings, airframe and trajectory.
 std::vector<RunView> job_views(const RenderJob& job);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "render/render_overrides.h"
@@ -89,12 +90,75 @@ void check_part_tree(const std::vector<YamlSection>& items, const std::vector<Pa
   }
 }
 
+// render.slow: [{from_s, to_s, speed}], each checked at its own line, returned in time order.
+std::vector<SpeedSegment> parse_speed_segments(const YamlSection& s) {
+  const std::vector<YamlSection> items = s.items("slow");
+  if (items.size() > kMaxSpeedSegments) {
+    s.fail("slow", "at most " + std::to_string(kMaxSpeedSegments) + " segments, got " + std::to_string(items.size()));
+  }
+  std::vector<SpeedSegment> segments;
+  for (size_t i = 0; i < items.size(); ++i) {
+    const YamlSection& item = items[i];
+    item.check_keys({"from_s", "to_s", "speed"});
+    segments.push_back({item.number("from_s"), item.number("to_s"), item.number("speed")});
+    const std::string problem = speed_segment_problem(segments.back());
+    if (!problem.empty()) item.fail("", problem);
+    const int other = overlapping_speed_segment(segments, i);
+    if (other >= 0) {
+      item.fail("from_s", speed_segment_text(segments[i]) + " overlaps slow[" + std::to_string(other) + "] " +
+                              speed_segment_text(segments[static_cast<size_t>(other)]) +
+                              "; segments may touch but not overlap");
+    }
+  }
+  std::sort(segments.begin(), segments.end(), [](const SpeedSegment& a, const SpeedSegment& b) { return a.from_s < b.from_s; });
+  return segments;
+}
+
 }  // namespace
+
+std::string speed_segment_text(const SpeedSegment& g) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "%g:%g@%g", g.from_s, g.to_s, g.speed);
+  return text;
+}
+
+std::string speed_segment_problem(const SpeedSegment& g) {
+  if (!std::isfinite(g.from_s) || !std::isfinite(g.to_s)) return "the times must be finite numbers of seconds";
+  if (!(g.to_s > g.from_s)) {
+    return "the segment " + speed_segment_text(g) + " ends before it starts; write FROM:TO with FROM < TO (seconds)";
+  }
+  if (!(g.speed >= kMinSegmentSpeed && g.speed <= kMaxSegmentSpeed)) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "the speed must be %g .. %g (0.5 = half real time), got %g", kMinSegmentSpeed,
+                  kMaxSegmentSpeed, g.speed);
+    return text;
+  }
+  return "";
+}
+
+int overlapping_speed_segment(const std::vector<SpeedSegment>& segments, size_t i) {
+  for (size_t j = 0; j < i; ++j) {
+    if (segments[i].from_s < segments[j].to_s && segments[j].from_s < segments[i].to_s) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+const SpeedSegment* speed_segment_at(const std::vector<SpeedSegment>& segments, double t_s) {
+  for (const SpeedSegment& g : segments) {
+    if (t_s >= g.from_s && t_s < g.to_s) return &g;
+  }
+  return nullptr;
+}
+
+double playback_speed_at(double base_speed, const std::vector<SpeedSegment>& segments, double t_s) {
+  const SpeedSegment* g = speed_segment_at(segments, t_s);
+  return g ? g->speed : base_speed;
+}
 
 RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
   s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "shadows",
                 "hud", "title", "trail", "reference_path", "body_axes", "world_axes", "hide_default_airframe", "camera",
-                "world", "parts"});
+                "world", "parts", "slow"});
   RenderSettings r;
   r.scene_dir = scene_dir;
   r.width_px = frame_side(s, "width", r.width_px);
@@ -102,6 +166,7 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.fps = s.positive("fps", r.fps);
   if (r.fps > 1000.0) s.fail("fps", "must be at most 1000 frames per second");
   r.playback_speed = s.positive("speed", r.playback_speed);
+  if (s.has("slow")) r.speed_segments = parse_speed_segments(s);
   r.start_s = s.number("start_s", r.start_s);
   r.end_s = s.number("end_s", r.end_s);
   if (s.has("start_s") && s.has("end_s") && !(r.end_s > r.start_s)) s.fail("end_s", "must be after start_s");

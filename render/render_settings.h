@@ -36,12 +36,24 @@ struct PartSettings {
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitY();      // joint rotation axis in the part frame
 };
 
+// A span of trajectory time played at its own speed (slow motion, or faster), in place of the base
+// playback_speed: `--slow 8:10@0.5` plays 8..10 s at half real time. Speeds are absolute, not multiplied
+// by the base speed, so the HUD marker ("0.5×") says how fast the viewer sees the flight.
+struct SpeedSegment {
+  double from_s = 0.0;
+  double to_s = 0.0;
+  double speed = 1.0;
+};
+constexpr double kMinSegmentSpeed = 0.01;   // bounds the frame count: 1 s at 0.01 is 100 s of video
+constexpr double kMaxSegmentSpeed = 100.0;
+
 struct RenderSettings {
   // Output
   int width_px = 1280;
   int height_px = 720;
   double fps = 30.0;
   double playback_speed = 1.0;                  // 2 = time-lapse x2, 0.5 = slow motion
+  std::vector<SpeedSegment> speed_segments;     // sorted by from_s, disjoint (checked_speed_segments)
   double start_s = std::numeric_limits<double>::quiet_NaN();  // NaN: trajectory start
   double end_s = std::numeric_limits<double>::quiet_NaN();    // NaN: trajectory end
   int crf = 23;
@@ -63,6 +75,20 @@ struct RenderSettings {
   bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe
   std::string scene_dir;                        // for resolving relative mesh paths
 };
+
+constexpr size_t kMaxSpeedSegments = 100;
+// What is wrong with one segment ("" if nothing): from < to, both finite, speed in
+// [kMinSegmentSpeed, kMaxSegmentSpeed].
+std::string speed_segment_problem(const SpeedSegment& segment);
+// Index of a segment overlapping segments[i] among those before it, or -1. Segments that only touch
+// (8:10 then 10:12) do not overlap.
+int overlapping_speed_segment(const std::vector<SpeedSegment>& segments, size_t i);
+// "8:10@0.5", the command-line spelling, for messages.
+std::string speed_segment_text(const SpeedSegment& segment);
+// The playback speed at trajectory time t: the segment's holding t (from <= t < to), else `base_speed`.
+double playback_speed_at(double base_speed, const std::vector<SpeedSegment>& segments, double t_s);
+// The segment holding t, or nullptr.
+const SpeedSegment* speed_segment_at(const std::vector<SpeedSegment>& segments, double t_s);
 
 // Reads the `render:` section (absent section: defaults). Errors are InputError with file:line. Its
 // `world` list belongs to the scene's world (sim/scene_world.h reads it); `world` here stays empty.

@@ -8,6 +8,7 @@
 #include "render/draw_demo_flight.h"
 #include "render/draw_scene.h"
 #include "sim/input_error.h"
+#include "sim/scene_world.h"
 
 namespace rotorlab {
 namespace {
@@ -163,7 +164,8 @@ TEST(DrawScene, SceneInARelativeFolderFindsItsOwnMeshes) {
   const YamlSection root(YAML::Load("render:\n  world:\n    - {mesh: cube.obj}\n"
                                     "  parts:\n    - {name: base, mesh: cube.obj}\n"),
                          dir + "/scene.yaml", "");
-  const RenderSettings settings = parse_render_settings(root.child("render"), dir);
+  RenderSettings settings = parse_render_settings(root.child("render"), dir);
+  settings.world = read_world(root, dir).obstacles;  // as a scene load does: the world is the scene's
   const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 600.0), "hover");
   Fixture f;
   const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());

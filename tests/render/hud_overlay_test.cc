@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 namespace rotorlab {
 namespace {
@@ -83,6 +84,44 @@ TEST(HudOverlay, TextFollowsTime) {
   Image c = sky(640, 360);
   hud.draw(1.0, c);
   EXPECT_EQ(a.rgba, c.rgba) << "deterministic";
+}
+
+// Pixels of the slow-motion amber (255, 200, 60) as drawn: red high, blue low, green between.
+int amber_pixels(const Image& image, const PixelRect& r) {
+  int n = 0;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      const uint8_t* p = image.pixel(x, y);
+      n += p[0] > 200 && p[1] > 150 && p[1] < 225 && p[2] < 110;
+    }
+  }
+  return n;
+}
+
+TEST(HudOverlay, SlowMotionMarkerShowsOnlyWhileASegmentApplies) {
+  EXPECT_EQ(playback_marker({{3.0, 5.0, 0.5}}, 2.999), "");
+  EXPECT_EQ(playback_marker({{3.0, 5.0, 0.5}}, 3.0), "0.5\u00d7");
+  EXPECT_EQ(playback_marker({{3.0, 5.0, 0.5}, {5.0, 6.0, 0.25}}, 5.0), "0.25\u00d7");
+  EXPECT_EQ(playback_marker({{3.0, 5.0, 0.5}}, 5.0), "") << "the segment ends at to_s";
+
+  const TrajectorySampler traj = climb();
+  const HudOverlay plain(traj, "Hover"), slow(traj, "Hover", nullptr, {{3.0, 5.0, 0.5}});
+  const PixelRect r = slow.panel_rect(1280, 720);
+  EXPECT_GT(r.height, plain.panel_rect(1280, 720).height) << "a row is kept for the marker";
+  std::map<double, int> amber;
+  for (double t : {2.9, 3.0, 4.0, 4.99, 5.0, 7.0}) {
+    Image frame = sky(1280, 720);
+    slow.draw(t, frame);
+    amber[t] = amber_pixels(frame, r);
+    EXPECT_EQ(slow.panel_rect(1280, 720).height, r.height) << "the box never changes size";
+  }
+  // A 29-px "playback 0.5×" is hundreds of pixels; outside the segment there are none.
+  EXPECT_EQ(amber[2.9], 0);
+  EXPECT_GT(amber[3.0], 200);
+  EXPECT_EQ(amber[4.0], amber[3.0]) << "the same marker all through the segment";
+  EXPECT_EQ(amber[4.99], amber[3.0]);
+  EXPECT_EQ(amber[5.0], 0);
+  EXPECT_EQ(amber[7.0], 0);
 }
 
 TEST(HudOverlay, ScalesWithFrameHeight) {

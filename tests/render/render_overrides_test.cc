@@ -26,6 +26,44 @@ TEST(RenderOverrides, FlagsReplaceTheSceneValues) {
   EXPECT_FALSE(r.shadows || r.hud || r.trail);
 }
 
+TEST(RenderOverrides, SlowIsRepeatableSortedAndReplacesTheScenesList) {
+  RenderSettings r;
+  r.speed_segments = {{1.0, 2.0, 0.1}};  // from the scene: replaced, not merged
+  apply_render_overrides(r, {"--slow", "12:14@0.25", "--speed", "2", "--slow", "8:12@0.5"});
+  EXPECT_EQ(r.playback_speed, 2.0);
+  ASSERT_EQ(r.speed_segments.size(), 2u);
+  EXPECT_EQ(r.speed_segments[0].from_s, 8.0);
+  EXPECT_EQ(r.speed_segments[0].to_s, 12.0);
+  EXPECT_EQ(r.speed_segments[0].speed, 0.5);
+  EXPECT_EQ(r.speed_segments[1].from_s, 12.0);
+  EXPECT_EQ(r.speed_segments[1].to_s, 14.0);
+  EXPECT_EQ(r.speed_segments[1].speed, 0.25);
+}
+
+std::string slow_error(const std::vector<std::string>& args) {
+  RenderSettings r;
+  try {
+    apply_render_overrides(r, args);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(RenderOverrides, BadSlowSegmentsAreRefusedWithWhatIsAllowed) {
+  EXPECT_NE(slow_error({"--slow", "10:8@0.5"}).find("'10:8@0.5' is not allowed; the segment 10:8@0.5 ends before it "
+                                                     "starts; write FROM:TO with FROM < TO"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "8:10@0.5", "--slow", "9:11@2"}).find("'9:11@2' is not allowed; it overlaps --slow "
+                                                                         "8:10@0.5"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "9:11@2", "--slow", "8:10@0.5"}).find("it overlaps --slow 9:11@2"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "8:10"}).find("expected FROM:TO@SPEED"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "8@0.5:10"}).find("expected FROM:TO@SPEED"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "a:10@0.5"}).find("expected a number"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "8:10@0.001"}).find("0.01 .. 100"), std::string::npos);
+  EXPECT_NE(slow_error({"--slow", "8:10@-1"}).find("0.01 .. 100"), std::string::npos);
+  EXPECT_EQ(slow_error({"--slow", "8:10@0.5", "--slow", "10:12@0.25"}), "(no error)");  // touching is fine
+}
+
 TEST(RenderOverrides, NoFlagsChangeNothing) {
   RenderSettings r;
   r.width_px = 640;

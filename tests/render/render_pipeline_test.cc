@@ -131,6 +131,62 @@ TEST(FrameTimes, CountAndStepFollowFpsSpeedAndSpan) {
   EXPECT_THROW(frame_times(r, s), InputError);
 }
 
+TrajectorySampler still_flight(double end_s) {
+  TrajectoryTable table({"t", "x", "y", "z", "qw", "qx", "qy", "qz"});
+  table.append({0, 0, 0, 0, 1, 0, 0, 0});
+  table.append({end_s, 0, 0, 0, 1, 0, 0, 0});
+  return TrajectorySampler(table, "m");
+}
+
+// 30 fps, base speed 1, 8..10 s at 0.5: 0..8 s is 240 frames at 1/30 s each, 8..10 s takes 4 s of video =
+// 120 frames at 1/60 s each, then 10..20 s is 300 frames at 1/30 s: 660 frames in one video.
+TEST(FrameTimes, SlowSegmentIntegratesThePiecewiseSpeed) {
+  const TrajectorySampler s = still_flight(20.0);
+  RenderSettings r;
+  r.fps = 30;
+  r.speed_segments = {{8.0, 10.0, 0.5}};
+  const FrameTimes f = frame_times(r, s);
+  EXPECT_EQ(f.count, 660);
+  int in_segment = 0;
+  for (int64_t i = 0; i < f.count; ++i) in_segment += f.at(i) >= 8.0 && f.at(i) < 10.0;
+  EXPECT_EQ(in_segment, 120);
+  for (int64_t i = 0; i < 240; ++i) EXPECT_DOUBLE_EQ(f.at(i), static_cast<double>(i) / 30.0) << i;
+  for (int64_t i = 240; i < 360; ++i) EXPECT_NEAR(f.at(i), 8.0 + (static_cast<double>(i) - 240.0) / 60.0, 1e-12) << i;
+  for (int64_t i = 360; i < 660; ++i) EXPECT_NEAR(f.at(i), 10.0 + (static_cast<double>(i) - 360.0) / 30.0, 1e-12) << i;
+  EXPECT_EQ(f.at(240), 8.0);   // the boundary frames land exactly on the segment's ends
+  EXPECT_EQ(f.at(360), 10.0);
+}
+
+// Base speed 2 (a frame covers 1/15 s), 4..6 s at 0.25 (1/120 s): 60 + 240 + 210 = 510 frames; the segment
+// speed is absolute, not multiplied by the base.
+TEST(FrameTimes, SlowSegmentsReplaceTheBaseSpeedAndClipToTheSpan) {
+  const TrajectorySampler s = still_flight(20.0);
+  RenderSettings r;
+  r.fps = 30;
+  r.playback_speed = 2;
+  r.speed_segments = {{4.0, 6.0, 0.25}};
+  FrameTimes f = frame_times(r, s);
+  EXPECT_EQ(f.count, 60 + 240 + 210);
+  EXPECT_NEAR(f.at(59), 59.0 / 15.0, 1e-12);
+  EXPECT_NEAR(f.at(60 + 120), 4.0 + 120.0 / 120.0, 1e-12);
+  EXPECT_NEAR(f.at(300 + 15), 6.0 + 1.0, 1e-12);
+  // Rendering 5..8 s only: 1 s of the segment (120 frames) then 2 s at speed 2 (30 frames).
+  r.start_s = 5.0;
+  r.end_s = 8.0;
+  f = frame_times(r, s);
+  EXPECT_EQ(f.count, 150);
+  EXPECT_NEAR(f.at(60), 5.5, 1e-12);
+  EXPECT_NEAR(f.at(135), 7.0, 1e-12);
+  // A segment wholly outside the rendered span is a typo, not a no-op.
+  r.speed_segments = {{9.0, 10.0, 0.5}};
+  try {
+    frame_times(r, s);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("segment 9:10@0.5 lies outside the rendered span"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RenderPipeline, VideoAndFramesSampleTheTrajectoryAtFpsAndSpeed) {
   const TrajectorySampler flight = line_flight();
   const fs::path dir = fresh_dir("video_frames");

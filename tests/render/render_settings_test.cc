@@ -107,6 +107,23 @@ TEST(RenderSettings, WorldAxesCanBeHiddenOrResized) {
   EXPECT_EQ(r.world_axes_length_m, 0.25);
 }
 
+TEST(RenderSettings, SlowSegmentsAreReadInTimeOrder) {
+  const RenderSettings r = parse_text(
+      "render:\n  speed: 2\n  slow:\n    - {from_s: 12, to_s: 14, speed: 0.25}\n    - {from_s: 8, to_s: 12, speed: 0.5}\n");
+  EXPECT_EQ(r.playback_speed, 2.0);
+  ASSERT_EQ(r.speed_segments.size(), 2u);
+  EXPECT_EQ(r.speed_segments[0].from_s, 8.0);  // segments that touch (8..12, 12..14) are fine
+  EXPECT_EQ(r.speed_segments[0].to_s, 12.0);
+  EXPECT_EQ(r.speed_segments[0].speed, 0.5);
+  EXPECT_EQ(r.speed_segments[1].from_s, 12.0);
+  EXPECT_EQ(r.speed_segments[1].speed, 0.25);
+  // The speed at t: the segment's on [from, to), the base speed elsewhere.
+  EXPECT_EQ(playback_speed_at(r.playback_speed, r.speed_segments, 7.999), 2.0);
+  EXPECT_EQ(playback_speed_at(r.playback_speed, r.speed_segments, 8.0), 0.5);
+  EXPECT_EQ(playback_speed_at(r.playback_speed, r.speed_segments, 12.0), 0.25);
+  EXPECT_EQ(playback_speed_at(r.playback_speed, r.speed_segments, 14.0), 2.0);
+}
+
 struct BadCase {
   std::string yaml;
   std::vector<std::string> expected;  // substrings of the message
@@ -136,6 +153,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"render:\n  hud: maybe\n", {"field 'render.hud'", "true or false"}},
         BadCase{"render:\n  world_axes:\n    lenght_m: 2\n",
                 {"scene.yaml:3: field 'render.world_axes.lenght_m'", "did you mean 'length_m'"}},
+        BadCase{"render:\n  slow:\n    - {from_s: 10, to_s: 8, speed: 0.5}\n",
+                {"scene.yaml:3: field 'render.slow[0]'", "10:8@0.5 ends before it starts", "FROM < TO"}},
+        BadCase{"render:\n  slow:\n    - {from_s: 2, to_s: 6, speed: 0.5}\n    - {from_s: 5, to_s: 9, speed: 2}\n",
+                {"scene.yaml:4: field 'render.slow[1].from_s'", "5:9@2 overlaps slow[0] 2:6@0.5"}},
+        BadCase{"render:\n  slow:\n    - {from_s: 2, to_s: 6, speed: 0}\n", {"scene.yaml:3", "0.01 .. 100", "got 0"}},
+        BadCase{"render:\n  slow:\n    - {from_s: 2, to: 6, speed: 0.5}\n", {"scene.yaml:3", "did you mean 'to_s'"}},
         BadCase{"render:\n  world_axes: {length_m: 0}\n", {"field 'render.world_axes.length_m'", "> 0"}},
         BadCase{"render:\n  world_axes: {show: no_thanks}\n", {"field 'render.world_axes.show'", "true or false"}},
         BadCase{"render:\n  camera:\n    mode: folow\n", {"scene.yaml:3: field 'render.camera.mode'",
