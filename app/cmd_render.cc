@@ -4,7 +4,8 @@
 // the scene to DIR/trajectory.csv first. The scene gives the airframe and its `render:` section; the command
 // line overrides it (render/render_overrides.h). Exit codes (app/command.h): 0 done, 2 bad input, 1 render
 // failure or an output folder that cannot be written (checked before any work), 3 (run) the simulation
-// diverged (the rows up to then are rendered) or a flight check warned under --strict, 130 interrupted.
+// diverged (the rows up to then are rendered; before a second row: nothing is plotted or rendered) or a flight
+// check warned under --strict, 130 interrupted.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,6 +53,9 @@ const std::vector<std::string> kRenderValued = with_render_flags({"-o", "--scene
 const std::vector<std::string> kRenderSwitches = with_render_switches({"--frames", "--quiet", "--ned"});
 const std::vector<std::string> kRunValued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
 const std::vector<std::string> kRunSwitches = with_render_switches({"--frames", "--quiet", "--no-plots", "--strict"});
+
+// Plots and a video need a span of time: a run that diverged before its second row has neither.
+constexpr size_t kMinRowsToDraw = 2;
 
 // Before anything is simulated or rendered: a bad combination costs the user nothing.
 void check_combinations(const std::vector<std::string>& args) {
@@ -206,6 +210,11 @@ int run_run(const std::vector<std::string>& args) {
   const std::string csv = (fs::path(job.out_dir) / "trajectory.csv").string();
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
+  if (sim.diverged && sim.trajectory.rows() < kMinRowsToDraw) {  // exit 3 as documented, not a crash or 2
+    std::fprintf(stderr, "rotorlab run: %s after %zu logged rows: nothing to plot or render\n", sim.message.c_str(),
+                 sim.trajectory.rows());
+    return kExitDiverged;
+  }
   if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
   const int checks = sim.diverged ? 0 : report_flight_checks("run", scene, sim.trajectory, has_flag(args, "--strict"));
   if (!has_flag(args, "--no-plots")) write_plots(scene, sim.trajectory, job.out_dir);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace rotorlab {
 namespace {
@@ -93,6 +94,25 @@ TEST(RenderCli, RunOfADivergingSceneRendersWhatThereIsAndExitsThree) {
   EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv"));
   EXPECT_TRUE(fs::exists(fs::path(dir) / "video.mp4"));
+}
+
+// No row to draw: no crash, exit 3 with or without plots, the header-only CSV complete, nothing else.
+TEST(RenderCli, RunOfASceneDivergingAtTheStartExitsThreeAndWritesOnlyTheCsv) {
+  for (const std::string plots : {"", " --no-plots"}) {
+    const std::string dir = fresh_dir("diverged_at_start" + std::string(plots.empty() ? "" : "_no_plots"));
+    const CliRun r = run("run tests/data/scenes/diverges_at_start.yaml -o " + dir + plots + kSmall);
+    EXPECT_EQ(r.exit_code, 3) << plots << "\n" << r.output;
+    EXPECT_NE(r.output.find("simulation diverged at t = 0 s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("nothing to plot or render"), std::string::npos) << r.output;
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
+    EXPECT_EQ(files, std::vector<std::string>{"trajectory.csv"}) << r.output;
+    std::ifstream csv(fs::path(dir) / "trajectory.csv");
+    std::string header, row;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("t,x,y,z,", 0), 0u) << header;
+    EXPECT_FALSE(std::getline(csv, row)) << "a header and no rows";
+  }
 }
 
 TEST(RenderCli, CtrlCLeavesNoVideo) {
