@@ -184,6 +184,7 @@ int run_render(const std::vector<std::string>& args) {
     job.settings = settings_from_scene(*scene);
   }
   apply_render_overrides(job.settings, args);
+  check_panels_fit(scene ? &*scene : nullptr, job.settings, args);
   const TrajectorySampler trajectory(import_for_drawing(csv, has_flag(args, "--ned")), csv);
   job.trajectory = &trajectory;
   job.airframe = scene ? scene->airframe : default_airframe(trajectory, has_flag(args, "--quiet"));
@@ -204,6 +205,7 @@ int run_run(const std::vector<std::string>& args) {
   apply_simulation_overrides(args, scene);
   job.settings = settings_from_scene(scene);
   apply_render_overrides(job.settings, args);  // bad render options fail before simulating
+  check_panels_fit(&scene, job.settings, args);
   job.airframe = scene.airframe;
   prepare_output_folder(job.out_dir);
   const SimulationResult sim = simulate(scene);

@@ -4,6 +4,7 @@
 
 #include "app/command.h"
 #include "plot/scope_panels.h"
+#include "sim/input_error.h"
 
 namespace rotorlab {
 
@@ -22,6 +23,23 @@ std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySam
   if (!spec.empty()) return make_scope_panels(parse_panels_option(spec, "--panels"), trajectory, "--panels");
   if (scene == nullptr || !scene->root["panels"]) return nullptr;
   return make_scope_panels(YamlSection(scene->root["panels"], scene->file, "panels"), trajectory);
+}
+
+void check_panels_fit(const Scene* scene, const RenderSettings& settings, const std::vector<std::string>& args) {
+  const std::string spec = flag_value(args, "--panels", "");
+  std::string where = "option --panels '" + spec + "'";
+  PanelLayout layout;
+  if (!spec.empty()) {
+    layout = parse_panels_option(spec, "--panels");
+  } else if (scene != nullptr && scene->root["panels"]) {
+    const YamlSection section(scene->root["panels"], scene->file, "panels");
+    layout = read_panel_layout(section);
+    where = section.where();
+  } else {
+    return;  // no panels
+  }
+  const std::string problem = panel_size_problem(layout, settings.width_px, settings.height_px);
+  if (!problem.empty()) throw InputError(where + ": " + problem);
 }
 
 std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv) {

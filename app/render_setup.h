@@ -17,6 +17,9 @@ RenderSettings settings_from_scene(const Scene& scene);
 // The scope panels beside the 3D view: --panels SPEC wins over the scene's `panels:` section; nullptr for none.
 std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
                                          const std::vector<std::string>& args);
+// Throws InputError (naming --panels or the scene's panels: line) when the frame is too small for the panels
+// and the 3D view beside them (plot/scope_panels.h kMinPanelSide_px): checked before simulating or rendering.
+void check_panels_fit(const Scene* scene, const RenderSettings& settings, const std::vector<std::string>& args);
 // The HUD title: render.title when set, else the scene file's stem, else the trajectory file's stem.
 std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 
 #include "plot/plot_groups.h"
 #include "plot/plplot_stream.h"
@@ -151,12 +152,47 @@ ScopePanels::ScopePanels(const PanelLayout& layout, const TrajectoryTable& table
   t1_s_ = t.back() > t.front() ? t.back() : t.front() + 1.0;
 }
 
-PixelRect ScopePanels::view_rect(int frame_w, int frame_h) const {
-  if (layout_.side == PanelLayout::Side::kRight) {
-    return {0, 0, frame_w - static_cast<int>(std::lround(frame_w * layout_.fraction)), frame_h};
+namespace {
+
+PixelRect panel_view_rect(const PanelLayout& layout, int frame_w, int frame_h) {
+  if (layout.side == PanelLayout::Side::kRight) {
+    return {0, 0, frame_w - static_cast<int>(std::lround(frame_w * layout.fraction)), frame_h};
   }
-  return {0, 0, frame_w, frame_h - static_cast<int>(std::lround(frame_h * layout_.fraction))};
+  return {0, 0, frame_w, frame_h - static_cast<int>(std::lround(frame_h * layout.fraction))};
 }
+
+std::vector<PixelRect> panel_rects(const PanelLayout& layout, int frame_w, int frame_h) {
+  const PixelRect view = panel_view_rect(layout, frame_w, frame_h);
+  const int n = static_cast<int>(layout.groups.size());
+  std::vector<PixelRect> rects;
+  for (int i = 0; i < n; ++i) {
+    if (layout.side == PanelLayout::Side::kRight) {
+      rects.push_back({view.width, i * frame_h / n, frame_w - view.width, (i + 1) * frame_h / n - i * frame_h / n});
+    } else {
+      rects.push_back({i * frame_w / n, view.height, (i + 1) * frame_w / n - i * frame_w / n, frame_h - view.height});
+    }
+  }
+  return rects;
+}
+
+}  // namespace
+
+std::string panel_size_problem(const PanelLayout& layout, int frame_w, int frame_h) {
+  if (!layout.enabled || layout.groups.empty()) return "";
+  const PixelRect view = panel_view_rect(layout, frame_w, frame_h);
+  const std::vector<PixelRect> rects = panel_rects(layout, frame_w, frame_h);
+  const auto too_small = [](const PixelRect& r) { return r.width < kMinPanelSide_px || r.height < kMinPanelSide_px; };
+  if (!too_small(view) && std::none_of(rects.begin(), rects.end(), too_small)) return "";
+  const PixelRect& panel = rects.front();
+  return "a " + std::to_string(frame_w) + "x" + std::to_string(frame_h) + " frame leaves " +
+         std::to_string(panel.width) + "x" + std::to_string(panel.height) + " px per panel (" +
+         std::to_string(rects.size()) + " panels at fraction " + std::to_string(layout.fraction).substr(0, 4) +
+         ") and " + std::to_string(view.width) + "x" + std::to_string(view.height) +
+         " px for the 3D view; each needs at least " + std::to_string(kMinPanelSide_px) + "x" +
+         std::to_string(kMinPanelSide_px) + " px: use a larger --width/--height, fewer groups, or --panels none";
+}
+
+PixelRect ScopePanels::view_rect(int frame_w, int frame_h) const { return panel_view_rect(layout_, frame_w, frame_h); }
 
 std::shared_ptr<const ScopePanels::Layers> ScopePanels::layers_for(int frame_w, int frame_h) const {
   std::lock_guard<std::mutex> lock(cache_->mutex);
@@ -166,17 +202,13 @@ std::shared_ptr<const ScopePanels::Layers> ScopePanels::layers_for(int frame_w, 
   auto layers = std::make_shared<Layers>();
   layers->frame_w = frame_w;
   layers->frame_h = frame_h;
-  const PixelRect view = view_rect(frame_w, frame_h);
-  const int n = static_cast<int>(scopes_.size());
-  for (int i = 0; i < n; ++i) {
+  // PLplot exit()s on a surface it cannot draw: refuse here, where an exception still cleans up.
+  const std::string problem = panel_size_problem(layout_, frame_w, frame_h);
+  if (!problem.empty()) throw std::invalid_argument("scope panels: " + problem);
+  const std::vector<PixelRect> rects = panel_rects(layout_, frame_w, frame_h);
+  for (size_t i = 0; i < scopes_.size(); ++i) {
     Layers::Panel p;
-    if (layout_.side == PanelLayout::Side::kRight) {
-      const int x = view.width, w = frame_w - view.width;
-      p.rect = {x, i * frame_h / n, w, (i + 1) * frame_h / n - i * frame_h / n};
-    } else {
-      const int y = view.height, h = frame_h - view.height;
-      p.rect = {i * frame_w / n, y, (i + 1) * frame_w / n - i * frame_w / n, h};
-    }
+    p.rect = rects[i];
     const PlotStyle style = panel_style(p.rect.height);
     p.cursor = style.ink;
     for (bool curves : {false, true}) {

@@ -41,6 +41,13 @@ PanelLayout read_panel_layout(const YamlSection& panels);
 // "bottom:position,rotors", "right:attitude@0.3". `option` names the flag in messages ("--panels").
 PanelLayout parse_panels_option(const std::string& spec, const std::string& option);
 
+// Below this a scope (or the 3D view beside the panels) shows nothing readable, and at 0 px PLplot
+// aborts the process ("Must call plsmem first").
+constexpr int kMinPanelSide_px = 8;
+// "" when every panel and the 3D view of `layout` in a frame_w x frame_h frame are at least
+// kMinPanelSide_px on each side; else the sizes and what to change. Call before any work.
+std::string panel_size_problem(const PanelLayout& layout, int frame_w, int frame_h);
+
 class ScopePanels : public FrameOverlay {
  public:
   // Throws InputError "<where>: panel 'rotors' cannot be drawn from this trajectory: ..." if a group has

@@ -18,6 +18,7 @@
 #include "render/gl_device.h"
 #include "render/png_io.h"
 #include "render/progress_bar.h"
+#include "render/temporary_files.h"
 #include "render/video_encoder.h"
 #include "sim/input_error.h"
 
@@ -325,6 +326,7 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
     fs::remove_all(run.frames_tmp);
     fs::create_directories(run.frames_tmp);
   }
+  const TemporaryPath frames_exit_cleanup(run.frames_tmp.string());  // if a library exit()s mid-render
   struct FramesCleanup {  // an exception below leaves no half-written frames folder
     const fs::path& tmp;
     ~FramesCleanup() {

@@ -10,10 +10,12 @@ extern "C" {
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
 #include "render/render_overrides.h"
+#include "render/temporary_files.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -74,6 +76,7 @@ void check_video_options(const VideoOptions& o) {
 
 struct VideoEncoder::State {
   std::string path, tmp_path;
+  std::unique_ptr<TemporaryPath> exit_cleanup;  // removes tmp_path if the process exits mid-video
   VideoOptions options;
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
@@ -189,6 +192,7 @@ void VideoEncoder::State::encode(AVFrame* f) {
 VideoEncoder::VideoEncoder(const std::string& path, const VideoOptions& options) : state_(new State) {
   state_->path = path;
   state_->tmp_path = temporary_video_path(path);
+  state_->exit_cleanup = std::make_unique<TemporaryPath>(state_->tmp_path);
   state_->options = options;
   state_->open();
 }

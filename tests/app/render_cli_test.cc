@@ -115,6 +115,30 @@ TEST(RenderCli, RunOfASceneDivergingAtTheStartExitsThreeAndWritesOnlyTheCsv) {
   }
 }
 
+// A 2x2 frame leaves 1x0 px panels: refused before any work (PLplot used to exit() mid-render and leave
+// video.tmp.mp4), naming the option or the scene line, the sizes and the minimum.
+TEST(RenderCli, FramesTooSmallForThePanelsAreRefusedBeforeAnyWork) {
+  const std::string dir = fresh_dir("tiny_panels");
+  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir +
+                       " --width 2 --height 2 --panels right --quiet");
+  expect_error(r, "option --panels 'right': a 2x2 frame leaves 1x0 px per panel");
+  EXPECT_NE(r.output.find("at least 8x8 px"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+  const std::string run_dir = fresh_dir("tiny_panels_run");
+  const CliRun scene = run("run scenes/default.yaml -o " + run_dir + " --width 2 --height 2 --quiet");
+  expect_error(scene, "scenes/default.yaml:");  // its panels: section
+  EXPECT_NE(scene.output.find("field 'panels'"), std::string::npos) << scene.output;
+  EXPECT_FALSE(fs::exists(run_dir)) << "refused before simulating";
+  // The smallest legal frames with panels still render, and leave no temporaries.
+  const std::string ok = fresh_dir("small_panels");
+  const CliRun fine = run("render --trajectory " + kData + "rpy_short.csv -o " + ok +
+                          " --width 40 --height 24 --fps 5 --msaa 0 --panels right:position --quiet");
+  ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  for (const auto& e : fs::directory_iterator(ok)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
 TEST(RenderCli, CtrlCLeavesNoVideo) {
   // A render far longer than the 2 s after which `timeout` sends SIGINT; 130 = interrupted.
   const std::string dir = fresh_dir("sigint");

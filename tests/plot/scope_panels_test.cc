@@ -131,6 +131,25 @@ TEST(ScopePanels, TinyFramesStayInsideThePanels) {
   }
 }
 
+// Right, 3 groups, fraction 0.35: panels lround(0.35 w) wide and h/3 tall (rows split at i*h/3).
+TEST(ScopePanels, FramesTooSmallForAnyPanelAreRefusedNotHandedToPlplot) {
+  const PanelLayout layout;
+  EXPECT_EQ(panel_size_problem(layout, 64, 36), "");  // 22x12 panels, 42x36 view
+  EXPECT_EQ(panel_size_problem(layout, 22, 24), "");  // 8x8 panels, 14x24 view: the minimum
+  EXPECT_NE(panel_size_problem(layout, 22, 23), "");  // the first row is 7 px
+  EXPECT_NE(panel_size_problem(layout, 20, 24), "");  // lround(7) = 7 px wide
+  const std::string tiny = panel_size_problem(layout, 2, 2);
+  EXPECT_NE(tiny.find("a 2x2 frame leaves 1x0 px per panel (3 panels"), std::string::npos) << tiny;
+  EXPECT_NE(tiny.find("at least 8x8 px"), std::string::npos) << tiny;
+  PanelLayout off;
+  off.enabled = false;
+  EXPECT_EQ(panel_size_problem(off, 2, 2), "") << "no panels, nothing to fit";
+  // Drawing anyway throws (cleaned up by the render's error path) instead of PLplot exit()ing the process.
+  const ScopePanels panels(layout, testing::analytic_trajectory(), kWhere);
+  Image frame(2, 2);
+  EXPECT_THROW(panels.draw(0.0, frame), std::invalid_argument);
+}
+
 TEST(ScopePanels, DisabledSectionGivesNoOverlay) {
   const TrajectorySampler sampler(testing::analytic_trajectory(), "analytic");
   EXPECT_EQ(make_scope_panels(section("{enabled: false}"), sampler), nullptr);

@@ -1,0 +1,25 @@
+#pragma once
+// Temporaries of outputs still being written (video.tmp.mp4, frames.tmp/), removed at exit() if the
+// process ends while they exist. Every C++ error path already removes them in destructors; this covers a
+// library that calls exit() from inside a render (PLplot's plexit does, on a plotting error), where no
+// destructor runs, so that nothing half-written is left behind on any exit path but a crash or SIGKILL.
+#include <string>
+
+namespace rotorlab {
+
+// Registers `path` (a file or folder; "" registers nothing to remove) for the lifetime of the object.
+class TemporaryPath {
+ public:
+  explicit TemporaryPath(std::string path);
+  ~TemporaryPath();
+  TemporaryPath(const TemporaryPath&) = delete;
+  TemporaryPath& operator=(const TemporaryPath&) = delete;
+
+ private:
+  std::string path_;
+};
+
+// How many paths are registered now (for tests).
+int registered_temporary_paths();
+
+}  // namespace rotorlab
