@@ -18,6 +18,7 @@
 #include "render/gl_device.h"
 #include "render/png_io.h"
 #include "render/progress_bar.h"
+#include "render/temporary_files.h"
 #include "render/video_encoder.h"
 #include "sim/input_error.h"
 
@@ -325,6 +326,7 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
     fs::remove_all(run.frames_tmp);
     fs::create_directories(run.frames_tmp);
   }
+  const TemporaryPath frames_exit_cleanup(run.frames_tmp.string());  // if a library exit()s mid-render
   struct FramesCleanup {  // an exception below leaves no half-written frames folder
     const fs::path& tmp;
     ~FramesCleanup() {
@@ -371,11 +373,19 @@ FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& 
   if (!(settings.fps > 0.0) || !(settings.playback_speed > 0.0)) {
     throw InputError("fps and playback speed must be > 0");
   }
+  for (const SpeedSegment& g : settings.speed_segments) {  // a segment that changes nothing is a typo
+    if (!(g.to_s > start && g.from_s < end)) {
+      throw InputError("slow-motion segment " + speed_segment_text(g) + " lies outside the rendered span " +
+                       std::to_string(start) + " .. " + std::to_string(end) + " s");
+    }
+  }
   FrameTimes times;
   times.start_s = start;
   times.step_s = settings.playback_speed / settings.fps;
-  // 1e-9 absorbs rounding in (end - start) / step, so 10 s at 30 fps is 300 frames, not 301.
-  times.count = static_cast<int64_t>(std::ceil((end - start) / times.step_s - 1e-9));
+  times.fps = settings.fps;
+  times.timeline = PlaybackTimeline(start, std::max(start, end), settings.playback_speed, settings.speed_segments);
+  // 1e-9 absorbs rounding in duration * fps, so 10 s at 30 fps is 300 frames, not 301.
+  times.count = static_cast<int64_t>(std::ceil(times.timeline.video_duration_s() * settings.fps - 1e-9));
   if (times.count < 1) {
     throw InputError("start " + std::to_string(start) + " s and end " + std::to_string(end) +
                      " s span no video frame; the start must come before the end (" + span + ")");

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace rotorlab {
 namespace {
@@ -93,6 +94,49 @@ TEST(RenderCli, RunOfADivergingSceneRendersWhatThereIsAndExitsThree) {
   EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv"));
   EXPECT_TRUE(fs::exists(fs::path(dir) / "video.mp4"));
+}
+
+// No row to draw: no crash, exit 3 with or without plots, the header-only CSV complete, nothing else.
+TEST(RenderCli, RunOfASceneDivergingAtTheStartExitsThreeAndWritesOnlyTheCsv) {
+  for (const std::string plots : {"", " --no-plots"}) {
+    const std::string dir = fresh_dir("diverged_at_start" + std::string(plots.empty() ? "" : "_no_plots"));
+    const CliRun r = run("run tests/data/scenes/diverges_at_start.yaml -o " + dir + plots + kSmall);
+    EXPECT_EQ(r.exit_code, 3) << plots << "\n" << r.output;
+    EXPECT_NE(r.output.find("simulation diverged at t = 0 s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("nothing to plot or render"), std::string::npos) << r.output;
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
+    EXPECT_EQ(files, std::vector<std::string>{"trajectory.csv"}) << r.output;
+    std::ifstream csv(fs::path(dir) / "trajectory.csv");
+    std::string header, row;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("t,x,y,z,", 0), 0u) << header;
+    EXPECT_FALSE(std::getline(csv, row)) << "a header and no rows";
+  }
+}
+
+// A 2x2 frame leaves 1x0 px panels: refused before any work (PLplot used to exit() mid-render and leave
+// video.tmp.mp4), naming the option or the scene line, the sizes and the minimum.
+TEST(RenderCli, FramesTooSmallForThePanelsAreRefusedBeforeAnyWork) {
+  const std::string dir = fresh_dir("tiny_panels");
+  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir +
+                       " --width 2 --height 2 --panels right --quiet");
+  expect_error(r, "option --panels 'right': a 2x2 frame leaves 1x0 px per panel");
+  EXPECT_NE(r.output.find("at least 8x8 px"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+  const std::string run_dir = fresh_dir("tiny_panels_run");
+  const CliRun scene = run("run scenes/default.yaml -o " + run_dir + " --width 2 --height 2 --quiet");
+  expect_error(scene, "scenes/default.yaml:");  // its panels: section
+  EXPECT_NE(scene.output.find("field 'panels'"), std::string::npos) << scene.output;
+  EXPECT_FALSE(fs::exists(run_dir)) << "refused before simulating";
+  // The smallest legal frames with panels still render, and leave no temporaries.
+  const std::string ok = fresh_dir("small_panels");
+  const CliRun fine = run("render --trajectory " + kData + "rpy_short.csv -o " + ok +
+                          " --width 40 --height 24 --fps 5 --msaa 0 --panels right:position --quiet");
+  ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  for (const auto& e : fs::directory_iterator(ok)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
 }
 
 TEST(RenderCli, CtrlCLeavesNoVideo) {
