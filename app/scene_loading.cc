@@ -11,19 +11,13 @@
 namespace rotorlab {
 namespace {
 
-std::string num(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 // 1-based line of a node of the document, or the file's first line when the node is absent.
 std::string line_of(const YAML::Node& node) {
   return std::to_string(node && node.Mark().line >= 0 ? node.Mark().line + 1 : 1);
 }
 
 std::string floor_note(const FlightLimits& limits) {
-  return ", below the floor (z = " + num(*limits.floor_z_m) +
+  return ", below the floor (z = " + format_number(*limits.floor_z_m) +
          " m); the ground is not physical yet, so the vehicle would fly through it";
 }
 
@@ -46,13 +40,13 @@ std::vector<std::string> floor_warnings(const Scene& scene) {
     for (size_t i : waypoints_below_floor(scene.reference, limits)) {
       const Waypoint& w = scene.reference.waypoints[i];
       out.push_back(scene.file + ":" + line_of(waypoints[i]) + ": reference waypoint " + std::to_string(i + 1) +
-                    " (t = " + num(w.t_s) + " s) is at z = " + num(w.position_m.z()) + " m" + floor_note(limits));
+                    " (t = " + format_number(w.t_s) + " s) is at z = " + format_number(w.position_m.z()) + " m" + floor_note(limits));
     }
   }
   const double z0_m = scene.initial.position_m.z();
   if (z0_m < *limits.floor_z_m - limits.floor_tolerance_m) {
     const YAML::Node initial = scene.root["initial"] ? scene.root["initial"]["position"] : YAML::Node();
-    out.push_back(scene.file + ":" + line_of(initial) + ": initial.position is at z = " + num(z0_m) + " m" +
+    out.push_back(scene.file + ":" + line_of(initial) + ": initial.position is at z = " + format_number(z0_m) + " m" +
                   floor_note(limits));
   }
   return out;

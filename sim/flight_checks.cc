@@ -7,12 +7,6 @@
 namespace rotorlab {
 namespace {
 
-std::string num(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 bool below_floor(double z_m, const FlightLimits& limits) {
   return limits.floor_z_m && z_m < *limits.floor_z_m - limits.floor_tolerance_m;
 }
@@ -24,7 +18,7 @@ double nearest_anchor_m(const Eigen::Vector3d& p_m, const std::vector<Eigen::Vec
 }
 
 std::string floor_text(const FlightLimits& limits) {
-  return "floor z = " + num(*limits.floor_z_m) + " m, tolerance " + num(limits.floor_tolerance_m) + " m";
+  return "floor z = " + format_number(*limits.floor_z_m) + " m, tolerance " + format_number(limits.floor_tolerance_m) + " m";
 }
 
 }  // namespace
@@ -50,16 +44,16 @@ std::vector<FlightViolation> check_flight(const TrajectoryTable& trajectory, con
   for (size_t i = 0; i < trajectory.rows() && !(floor && volume); ++i) {
     if (!floor && below_floor(z[i], limits)) {
       floor = FlightViolation{FlightFinding::kBelowFloor, t[i], z[i],
-                              "below the floor at t = " + num(t[i]) + " s: z = " + num(z[i]) + " m (" +
+                              "below the floor at t = " + format_number(t[i]) + " s: z = " + format_number(z[i]) + " m (" +
                                   floor_text(limits) + ")"};
     }
     if (volume || limits.anchors_m.empty()) continue;
     const double d_m = nearest_anchor_m(Eigen::Vector3d(x[i], y[i], z[i]), limits.anchors_m);
     if (d_m > limits.max_distance_m) {
       volume = FlightViolation{FlightFinding::kOutsideVolume, t[i], d_m,
-                               "outside the flight volume at t = " + num(t[i]) + " s: (" + num(x[i]) + ", " +
-                                   num(y[i]) + ", " + num(z[i]) + ") m is " + num(d_m) +
-                                   " m from the start and every waypoint (limit " + num(limits.max_distance_m) +
+                               "outside the flight volume at t = " + format_number(t[i]) + " s: (" + format_number(x[i]) + ", " +
+                                   format_number(y[i]) + ", " + format_number(z[i]) + ") m is " + format_number(d_m) +
+                                   " m from the start and every waypoint (limit " + format_number(limits.max_distance_m) +
                                    " m)"};
     }
   }

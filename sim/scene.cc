@@ -35,13 +35,6 @@ constexpr double kDefaultMotorTau = 0.005;        // s
 constexpr double kDefaultGravity = 9.81;          // m/s^2
 constexpr double kDefaultPropRadius = 0.10;       // m (RotorPy rotor_radius: 8-inch propellers)
 
-std::string fmt(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
 // Optional section: present -> the child, absent -> an empty section that still names the file.
 YamlSection section_or_empty(const YamlSection& root, const std::string& key) {
   if (root.has(key)) return root.child(key);
@@ -71,7 +64,7 @@ void check_no_duplicate_keys(const YamlSection& s) {
 
 double non_negative(const YamlSection& s, const std::string& key, double fallback) {
   const double value = s.number(key, fallback);
-  if (value < 0.0) s.fail(key, "must be >= 0, got " + fmt(value));
+  if (value < 0.0) s.fail(key, "must be >= 0, got " + format_number(value));
   return value;
 }
 
@@ -128,13 +121,13 @@ Eigen::Matrix3d read_inertia(const YamlSection& s) {
   }
   const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
   if (!(moments.minCoeff() > 0.0)) {
-    s.fail(key, "is not positive definite (smallest principal moment " + fmt(moments.minCoeff()) +
+    s.fail(key, "is not positive definite (smallest principal moment " + format_number(moments.minCoeff()) +
                     " kg m^2); allowed: a symmetric positive definite matrix (all Ixx, Iyy, Izz > 0)");
   }
   // Any rigid body has I1 + I2 >= I3 for its principal moments (I3 = integral of x^2 + y^2, and
   // I1 + I2 adds 2 z^2 to it); a violation is a typo, not a vehicle. Sorted ascending by Eigen.
   if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-9)) {
-    s.fail(key, "principal moments " + fmt(moments[0]) + ", " + fmt(moments[1]) + ", " + fmt(moments[2]) +
+    s.fail(key, "principal moments " + format_number(moments[0]) + ", " + format_number(moments[1]) + ", " + format_number(moments[2]) +
                     " kg m^2 are not those of a rigid body; allowed: each moment <= the sum of the other two");
   }
   return inertia;
@@ -182,8 +175,8 @@ RotorDefaults read_rotor_defaults(const YamlSection& s) {
   d.max_speed_rad_s = s.positive("max_speed_rad_s", kDefaultMaxSpeed);
   d.propeller_radius_m = s.positive("propeller_radius_m", kDefaultPropRadius);
   if (d.min_speed_rad_s > d.max_speed_rad_s) {
-    s.fail("min_speed_rad_s", "(" + fmt(d.min_speed_rad_s) + " rad/s) is above max_speed_rad_s (" +
-                                  fmt(d.max_speed_rad_s) + " rad/s); allowed: 0 <= min <= max");
+    s.fail("min_speed_rad_s", "(" + format_number(d.min_speed_rad_s) + " rad/s) is above max_speed_rad_s (" +
+                                  format_number(d.max_speed_rad_s) + " rad/s); allowed: 0 <= min <= max");
   }
   return d;
 }
@@ -192,21 +185,21 @@ RotorDefaults read_rotor_defaults(const YamlSection& s) {
 void check_hover(const YamlSection& s, const Airframe& a) {
   const double lift_per_w2 = lift_factor_N_s2(a.rotors);  // N/(rad/s)^2 upward at equal rotor speeds
   if (!(lift_per_w2 > 0.0)) {
-    s.fail("rotors", "the rotors give no upward thrust (sum of C_T * axis_z is " + fmt(lift_per_w2) +
+    s.fail("rotors", "the rotors give no upward thrust (sum of C_T * axis_z is " + format_number(lift_per_w2) +
                          "); allowed: axes with a positive z component");
   }
   const double hover = hover_speed_rad_s(a);
   const double max_speed = a.rotors.front().max_speed_rad_s;
   const double min_speed = a.rotors.front().min_speed_rad_s;
-  const std::string formula = " (sqrt(m g / sum C_T axis_z) = sqrt(" + fmt(a.mass_kg) + " * " +
-                              fmt(a.gravity_m_s2) + " / " + fmt(lift_per_w2) + "))";
+  const std::string formula = " (sqrt(m g / sum C_T axis_z) = sqrt(" + format_number(a.mass_kg) + " * " +
+                              format_number(a.gravity_m_s2) + " / " + format_number(lift_per_w2) + "))";
   if (max_speed < hover) {
-    s.fail("max_speed_rad_s", fmt(max_speed) + " rad/s is below the hover speed " + fmt(hover) + " rad/s" +
-                                  formula + "; allowed: max_speed_rad_s > " + fmt(hover));
+    s.fail("max_speed_rad_s", format_number(max_speed) + " rad/s is below the hover speed " + format_number(hover) + " rad/s" +
+                                  formula + "; allowed: max_speed_rad_s > " + format_number(hover));
   }
   if (min_speed > hover) {
-    s.fail("min_speed_rad_s", fmt(min_speed) + " rad/s is above the hover speed " + fmt(hover) + " rad/s" +
-                                  formula + "; allowed: min_speed_rad_s < " + fmt(hover));
+    s.fail("min_speed_rad_s", format_number(min_speed) + " rad/s is above the hover speed " + format_number(hover) + " rad/s" +
+                                  formula + "; allowed: min_speed_rad_s < " + format_number(hover));
   }
 }
 
@@ -219,7 +212,7 @@ Airframe read_airframe(const YamlSection& s) {
   Airframe a;
   a.name = s.choice("preset", presets, "quad_x");
   a.mass_kg = s.number("mass_kg", kDefaultMassKg);
-  if (!(a.mass_kg > 0.0)) s.fail("mass_kg", "must be > 0 kg, got " + fmt(a.mass_kg));
+  if (!(a.mass_kg > 0.0)) s.fail("mass_kg", "must be > 0 kg, got " + format_number(a.mass_kg));
   a.inertia_kg_m2 = read_inertia(s);
   a.arm_length_m = s.positive("arm_length_m", kDefaultArmLengthM);
   a.motor_time_constant_s = non_negative(s, "motor_time_constant_s", kDefaultMotorTau);
@@ -256,9 +249,9 @@ ReferenceConfig read_reference(const YamlSection& s, const InitialState& initial
     w.check_keys({"t", "position", "yaw", "yaw_deg"});
     Waypoint wp;
     wp.t_s = w.number("t");
-    if (wp.t_s < 0.0) w.fail("t", "must be >= 0 s, got " + fmt(wp.t_s));
+    if (wp.t_s < 0.0) w.fail("t", "must be >= 0 s, got " + format_number(wp.t_s));
     if (!ref.waypoints.empty() && !(wp.t_s > ref.waypoints.back().t_s)) {
-      w.fail("t", fmt(wp.t_s) + " s is not after the previous waypoint's " + fmt(ref.waypoints.back().t_s) +
+      w.fail("t", format_number(wp.t_s) + " s is not after the previous waypoint's " + format_number(ref.waypoints.back().t_s) +
                       " s; allowed: waypoint times strictly increasing");
     }
     wp.position_m = w.vec3("position");
@@ -288,8 +281,8 @@ InitialState read_initial(const YamlSection& s, const Airframe& airframe) {
       const Rotor& r = airframe.rotors[i];
       const double w = init.rotor_speeds_rad_s[i];
       if (w < r.min_speed_rad_s || w > r.max_speed_rad_s) {
-        s.fail("rotor_speeds", "w" + std::to_string(i + 1) + " = " + fmt(w) + " rad/s is outside [" +
-                                   fmt(r.min_speed_rad_s) + ", " + fmt(r.max_speed_rad_s) + "] rad/s");
+        s.fail("rotor_speeds", "w" + std::to_string(i + 1) + " = " + format_number(w) + " rad/s is outside [" +
+                                   format_number(r.min_speed_rad_s) + ", " + format_number(r.max_speed_rad_s) + "] rad/s");
       }
     }
   }
@@ -304,14 +297,14 @@ SimulationConfig read_simulation(const YamlSection& s) {
   c.dynamics_step_s = s.positive("dynamics_step_s", c.dynamics_step_s);
   c.controller_period_s = s.positive("controller_period_s", c.dynamics_step_s);
   if (c.dynamics_step_s > c.duration_s) {
-    s.fail("dynamics_step_s", fmt(c.dynamics_step_s) + " s is longer than duration_s " + fmt(c.duration_s) +
+    s.fail("dynamics_step_s", format_number(c.dynamics_step_s) + " s is longer than duration_s " + format_number(c.duration_s) +
                                   " s; allowed: dynamics_step_s <= duration_s");
   }
   // The controller ticks every k-th dynamics step and holds its output in between.
   const double ratio = c.controller_period_s / c.dynamics_step_s;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
-    s.fail("controller_period_s", fmt(c.controller_period_s) + " s; allowed: a whole multiple (1, 2, ...) of "
-                                      "dynamics_step_s (" + fmt(c.dynamics_step_s) + " s)");
+    s.fail("controller_period_s", format_number(c.controller_period_s) + " s; allowed: a whole multiple (1, 2, ...) of "
+                                      "dynamics_step_s (" + format_number(c.dynamics_step_s) + " s)");
   }
   if (s.has("log_rate_hz") && s.has("log_period_s")) {
     s.fail("log_period_s", "give either log_rate_hz or log_period_s, not both");

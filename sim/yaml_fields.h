@@ -10,6 +10,9 @@
 
 namespace rotorlab {
 
+// A number in messages: 6 significant digits, as printf's %g ("0.27", "1e+04").
+std::string format_number(double value);
+
 // Levenshtein-closest candidate to `word` (empty if candidates is empty).
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
 
