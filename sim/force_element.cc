@@ -18,9 +18,39 @@ void ForceAccumulator::add_world_force_at(const ForceInput& in, const Eigen::Vec
 }
 
 void accumulate_forces(const ForceElementList& elements, const ForceInput& in, ForceAccumulator& acc) {
+  accumulate_forces(elements, in, ElementStates{}, acc);
+}
+
+void accumulate_forces(const ForceElementList& elements, const ForceInput& in, const ElementStates& states,
+                       ForceAccumulator& acc) {
   acc.reset(in.model.rotor_count());
-  for (const auto& e : elements) e->scale_rotors(in, acc);
-  for (const auto& e : elements) e->add_forces(in, acc);
+  ForceInput own = in;
+  for (size_t i = 0; i < elements.size(); ++i) {
+    own.state = states.empty() ? nullptr : &states[i];
+    elements[i]->scale_rotors(own, acc);
+  }
+  for (size_t i = 0; i < elements.size(); ++i) {
+    own.state = states.empty() ? nullptr : &states[i];
+    elements[i]->add_forces(own, acc);
+  }
+}
+
+ElementStates initial_element_states(const ForceElementList& elements, const ForceInput& in) {
+  ElementStates states(elements.size());
+  for (size_t i = 0; i < elements.size(); ++i) {
+    states[i] = Eigen::VectorXd::Zero(elements[i]->discrete_state_size());
+    elements[i]->init_discrete(in, states[i]);
+  }
+  return states;
+}
+
+void update_element_states(const ForceElementList& elements, const ForceInput& in, double h_s, ElementStates& states) {
+  ForceInput own = in;
+  for (size_t i = 0; i < elements.size(); ++i) {
+    if (states[i].size() == 0) continue;
+    own.state = &states[i];
+    elements[i]->update_discrete(own, h_s, states[i]);
+  }
 }
 
 }  // namespace rotorlab

@@ -8,13 +8,18 @@
 //   1. scale_rotors: elements that change what a rotor produces (ground effect: thrust near a surface)
 //      multiply thrust_scale[i] (1 in free air);
 //   2. add_forces: every element adds its forces, the rotor element reading thrust_scale.
-// Elements keep no hidden mutable state: what they remember between steps belongs in the run's data.
+// Elements keep no hidden mutable state: what they remember between steps (a friction stick anchor, a
+// turbulence filter) is their discrete state, held in the run's data (RunData::element_states) so a run
+// can be snapshotted; the run updates it after each dynamics step (update_discrete) and the element reads
+// it in add_forces through ForceInput::state. An element also names the trajectory channels it logs
+// (contact forces, thrust ratios, wind), written after the CSV contract's columns.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
 #include <vector>
 
 #include "sim/model.h"
+#include "sim/trajectory_schema.h"
 
 namespace rotorlab {
 
@@ -23,7 +28,11 @@ struct ForceInput {
   const Model& model;
   double t_s;
   const PlantVector& x;
+  const Eigen::VectorXd* state = nullptr;  // this element's discrete state (nullptr: it has none)
 };
+
+// Every element's discrete state, in list order (empty vectors for elements without one).
+using ElementStates = std::vector<Eigen::VectorXd>;
 
 // The sum of all elements' contributions on the base, in the frame each is naturally written in.
 struct ForceAccumulator {
@@ -45,10 +54,28 @@ class ForceElement {
   virtual const char* name() const = 0;
   virtual void scale_rotors(const ForceInput& /*in*/, ForceAccumulator& /*acc*/) const {}
   virtual void add_forces(const ForceInput& in, ForceAccumulator& acc) const = 0;
+
+  // Discrete state: its size, its value at the start of a run, and its update after each dynamics step
+  // of h_s (in: the plant state at the end of the step; `state` is updated in place, in.state points at it).
+  virtual Eigen::Index discrete_state_size() const { return 0; }
+  virtual void init_discrete(const ForceInput& /*in*/, Eigen::VectorXd& /*state*/) const {}
+  virtual void update_discrete(const ForceInput& /*in*/, double /*h_s*/, Eigen::VectorXd& /*state*/) const {}
+
+  // Trajectory channels this element logs, and their values at a state (values has channels().size()).
+  virtual std::vector<Channel> channels() const { return {}; }
+  virtual void log(const ForceInput& /*in*/, Eigen::Ref<Eigen::VectorXd> /*values*/) const {}
 };
 using ForceElementList = std::vector<std::shared_ptr<const ForceElement>>;
 
-// Both passes of every element, in list order, into a freshly reset accumulator.
+// Both passes of every element, in list order, into a freshly reset accumulator. `states` is empty (no
+// element has a discrete state) or holds one vector per element.
 void accumulate_forces(const ForceElementList& elements, const ForceInput& in, ForceAccumulator& acc);
+void accumulate_forces(const ForceElementList& elements, const ForceInput& in, const ElementStates& states,
+                       ForceAccumulator& acc);
+
+// Each element's discrete state at the start of a run (sized by discrete_state_size()).
+ElementStates initial_element_states(const ForceElementList& elements, const ForceInput& in);
+// After a dynamics step of h_s ending at `in`: every element's update_discrete.
+void update_element_states(const ForceElementList& elements, const ForceInput& in, double h_s, ElementStates& states);
 
 }  // namespace rotorlab

@@ -32,9 +32,9 @@ PlantVector MultirotorPlant::initial_state(const InitialState& initial, double h
 }
 
 void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s,
-                                 PlantVector& xdot) const {
+                                 const ElementStates& states, PlantVector& xdot) const {
   ForceAccumulator acc;
-  accumulate_forces(elements_, ForceInput{model_, t_s, x}, acc);
+  accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
   body_.derivative(StateLayout::base(x), acc.force_body_N, acc.torque_body_N_m,
                    ExternalLoad{acc.force_world_N, Eigen::Vector3d::Zero()}, StateLayout::base(xdot));
   auto speeds_dot = layout().rotor_speeds(xdot);

@@ -29,7 +29,13 @@ class MultirotorPlant {
 
   // dx/dt for saturated commands (rad/s). With an ideal motor (tau_M = 0) the rotor speeds are the
   // command itself and their derivative is 0 (call settle_ideal_motors after each controller tick).
-  void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, PlantVector& xdot) const;
+  // `states`: the elements' discrete states (RunData::element_states); the overload without them is for
+  // element lists that keep none.
+  void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, const ElementStates& states,
+                  PlantVector& xdot) const;
+  void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, PlantVector& xdot) const {
+    derivative(t_s, x, command_rad_s, ElementStates{}, xdot);
+  }
   // Unit-norm quaternion after a step (integration drifts it off the unit sphere).
   static void normalize(PlantVector& x);
   void settle_ideal_motors(PlantVector& x, const RotorVector& command_rad_s) const;

@@ -6,6 +6,7 @@
 
 #include "sim/controller_registry.h"
 #include "sim/integrator.h"
+#include "sim/scene_force_elements.h"
 
 namespace rotorlab {
 namespace {
@@ -34,10 +35,16 @@ TrajectorySchema::Handle add_extra_channels(TrajectorySchema& schema, const Cont
   return first;
 }
 
+ForceElementList run_elements(const Scene& scene, const SimulateOptions& options) {
+  ForceElementList elements = scene_force_elements(scene);
+  elements.insert(elements.end(), options.force_elements.begin(), options.force_elements.end());
+  return elements;
+}
+
 }  // namespace
 
 MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
-    : plant_(scene.airframe, scene.world, options.force_elements),
+    : plant_(scene.airframe, scene.world, run_elements(scene, options)),
       reference_(scene.reference),
       controller_(make_controller(scene)),
       integrator_(scene.simulation.integrator),
@@ -45,12 +52,13 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
       step_s_(scene.simulation.dynamics_step_s),
       log_(options.log),
       channels_(schema_, plant_.rotor_count()),
-      first_extra_(add_extra_channels(schema_, *controller_)),
+      first_extra_((register_element_channels(), add_extra_channels(schema_, *controller_))),
       extra_count_(static_cast<Eigen::Index>(schema_.channels().size() - first_extra_)),
       row_(schema_) {
   const Airframe& a = scene.airframe;
   data_.x = plant_.initial_state(scene.initial, std::min(hover_speed_rad_s(a), a.rotors[0].max_speed_rad_s));
   data_.command_rad_s.resize(plant_.rotor_count());
+  data_.element_states = initial_element_states(plant_.force_elements(), ForceInput{plant_.model(), 0.0, data_.x});
   controller_->reset(state_of(plant_.layout(), data_.x, 0.0));
 }
 
@@ -80,17 +88,47 @@ bool MultirotorRun::advance(SimulationResult& result) {
                                " values for its " + std::to_string(extra_count_) + " extra channels");
       }
       row_.set_vector(first_extra_, data_.control.logged);
+      log_elements(t_s);
       result.trajectory.append(row_.row());
     }
   }
   if (k >= grid_.total_steps) return false;
   const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
-    plant_.derivative(t, xs, data_.command_rad_s, xdot);
+    plant_.derivative(t, xs, data_.command_rad_s, data_.element_states, xdot);
   };
   integrate_step(integrator_, f, t_s, step_s_, data_.x);
   MultirotorPlant::normalize(data_.x);
   ++data_.step;
+  update_element_states(plant_.force_elements(), ForceInput{plant_.model(), time_s(), data_.x}, step_s_,
+                        data_.element_states);
   return true;
+}
+
+void MultirotorRun::register_element_channels() {
+  const ForceElementList& elements = plant_.force_elements();
+  Eigen::Index widest = 0;
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const std::vector<Channel> channels = elements[i]->channels();
+    if (channels.empty()) continue;
+    const TrajectorySchema::Handle first = schema_.channels().size();
+    for (const Channel& c : channels) schema_.add(c);
+    const auto count = static_cast<Eigen::Index>(channels.size());
+    element_logs_.push_back(ElementLog{i, first, count});
+    widest = std::max(widest, count);
+  }
+  element_values_ = Eigen::VectorXd::Zero(widest);
+}
+
+void MultirotorRun::log_elements(double t_s) {
+  const ForceElementList& elements = plant_.force_elements();
+  for (const ElementLog& e : element_logs_) {
+    const Eigen::VectorXd& own = data_.element_states[e.element];
+    const ForceInput in{plant_.model(), t_s, data_.x, own.size() > 0 ? &own : nullptr};
+    auto values = element_values_.head(e.count);
+    values.setZero();
+    elements[e.element]->log(in, values);
+    row_.set_vector(e.first, values);
+  }
 }
 
 MultirotorRun::Snapshot MultirotorRun::snapshot() const {

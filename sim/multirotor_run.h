@@ -23,6 +23,7 @@ struct RunData {
   RotorVector command_rad_s;  // saturated commands held since the last controller tick
   ControlOutput control;      // what the controller asked for at that tick (logged)
   ReferenceSample reference;  // the reference at that tick
+  ElementStates element_states;  // the force elements' discrete states (force_element.h), in list order
 };
 
 class MultirotorRun {
@@ -30,7 +31,8 @@ class MultirotorRun {
   // Throws InputError for a bad controller section (as simulate()).
   MultirotorRun(const Scene& scene, const SimulateOptions& options);
 
-  // The table rows are logged into: the CSV contract's columns.
+  // The table rows are logged into: the CSV contract's columns, the force elements' channels, the
+  // controller's extra channels.
   TrajectoryTable empty_trajectory() const { return TrajectoryTable(schema_.column_names()); }
   // One step; false once the run is over (the last step logged, or diverged: then result says so).
   bool advance(SimulationResult& result);
@@ -48,6 +50,9 @@ class MultirotorRun {
   double time_s() const { return static_cast<double>(data_.step) * step_s_; }
 
  private:
+  void register_element_channels();
+  void log_elements(double t_s);
+
   MultirotorPlant plant_;
   Reference reference_;
   std::unique_ptr<Controller> controller_;
@@ -57,7 +62,14 @@ class MultirotorRun {
   bool log_;
   TrajectorySchema schema_;
   MultirotorChannels channels_;
-  TrajectorySchema::Handle first_extra_;  // the controller's extra channels follow the contract's
+  struct ElementLog {  // one force element's channels in the row
+    size_t element;
+    TrajectorySchema::Handle first;
+    Eigen::Index count;
+  };
+  std::vector<ElementLog> element_logs_;  // after the contract's channels
+  Eigen::VectorXd element_values_;        // scratch for one element's logged values
+  TrajectorySchema::Handle first_extra_;  // then the controller's extra channels
   Eigen::Index extra_count_;
   RowWriter row_;
   RunData data_;

@@ -35,6 +35,27 @@ TEST(RotorForces, FreeAirIsTheMixerWrench) {
   EXPECT_EQ(acc.force_world_N, Eigen::Vector3d::Zero());
 }
 
+TEST(ForceElements, EachElementReadsItsOwnDiscreteState) {
+  // Two pushes, each adding its own state's value as an upward world force: 2 N + 5 N.
+  struct PushFromState : ForceElement {
+    const char* name() const override { return "push"; }
+    Eigen::Index discrete_state_size() const override { return 1; }
+    void add_forces(const ForceInput& in, ForceAccumulator& acc) const override { acc.force_world_N.z() += (*in.state)[0]; }
+  };
+  const Model m(test::hummingbird("quad_x"));
+  const PlantVector x = state_with(m, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), Eigen::Vector4d::Zero());
+  const ForceElementList elements{std::make_shared<RotorForces>(), std::make_shared<PushFromState>(),
+                                  std::make_shared<PushFromState>()};
+  ElementStates states = initial_element_states(elements, ForceInput{m, 0.0, x});
+  ASSERT_EQ(states.size(), 3u);
+  EXPECT_EQ(states[0].size(), 0);
+  states[1][0] = 2.0;
+  states[2][0] = 5.0;
+  ForceAccumulator acc;
+  accumulate_forces(elements, ForceInput{m, 0.0, x}, states, acc);
+  EXPECT_EQ(acc.force_world_N.z(), 7.0);
+}
+
 TEST(RotorForces, ThrustScaleActsOnItsRotorOnly) {
   // An element that halves rotor 1 (ground effect would raise it): rotor 1's column of H counts half.
   struct HalveRotor1 : ForceElement {

@@ -95,5 +95,43 @@ TEST(MultirotorRun, AControllersOwnSignalsAreLoggedAfterTheContractColumns) {
   EXPECT_GT(largest_rad, 0.05);  // the step really asked for a tilt
 }
 
+// A force element with a discrete state (the time it has been stepped, advanced by update_discrete) and a
+// channel logging it: the run keeps the state in its data, logs it after the contract's columns and before
+// the controller's own, and a snapshot carries it.
+struct SteppedTime final : ForceElement {
+  const char* name() const override { return "stepped_time"; }
+  void add_forces(const ForceInput&, ForceAccumulator&) const override {}
+  Eigen::Index discrete_state_size() const override { return 1; }
+  void init_discrete(const ForceInput& in, Eigen::VectorXd& state) const override { state[0] = in.t_s; }
+  void update_discrete(const ForceInput&, double h_s, Eigen::VectorXd& state) const override { state[0] += h_s; }
+  std::vector<Channel> channels() const override { return {Channel{"stepped_s", "s", ChannelKind::kScalar, "test"}}; }
+  void log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const override { values[0] = (*in.state)[0]; }
+};
+
+TEST(MultirotorRun, AForceElementsStateIsSteppedLoggedAndSnapshotted) {
+  Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1), waypoint(1, 0.3, 0, 1)}, 2.0);
+  s.controller = test::yaml_section("{type: pd_hover}", "controller");
+  SimulateOptions options;
+  options.force_elements.push_back(std::make_shared<SteppedTime>());
+  MultirotorRun run(s, options);
+  SimulationResult r;
+  r.trajectory = run.empty_trajectory();
+  const std::vector<std::string> contract = trajectory_columns(4);
+  ASSERT_EQ(r.trajectory.columns().size(), contract.size() + 3);
+  EXPECT_EQ(r.trajectory.columns()[contract.size()], "stepped_s");
+  EXPECT_EQ(r.trajectory.columns()[contract.size() + 1], "roll_d");
+  while (run.time_s() < 1.0 - 1e-9) ASSERT_TRUE(run.advance(r));
+  const MultirotorRun::Snapshot at_1 = run.snapshot();
+  EXPECT_NEAR(at_1.data.element_states.back()[0], 1.0, 1e-12);
+  while (run.advance(r)) {
+  }
+  const std::vector<double>& t = r.trajectory.column("t");
+  const std::vector<double>& stepped = r.trajectory.column("stepped_s");
+  ASSERT_GT(t.size(), 150u);
+  for (size_t i = 0; i < t.size(); ++i) ASSERT_NEAR(stepped[i], t[i], 1e-9) << i;  // 2000 sums of 1 ms
+  run.restore(at_1);
+  EXPECT_NEAR(run.data().element_states.back()[0], 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace rotorlab
