@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/interrupt_signals.h"
 #include "app/flight_report.h"
 #include "app/output_folder.h"
 #include "app/render_setup.h"
@@ -105,6 +106,8 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   const std::unique_ptr<FrameOverlay> hud =
       make_hud_overlay(job.settings, *job.trajectory, title, panels.get());
   job.overlays.push_back(hud.get());
+  const InterruptSignals signals;
+  job.stop = &InterruptSignals::stop();
   try {
     print_summary(job, render_trajectory(job));
   } catch (const RenderInterrupted& e) {

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <exception>
@@ -32,33 +31,8 @@ bool within_flight(double t_s, const TrajectorySampler& trajectory) {
   return t_s >= trajectory.start_s() - 1e-9 && t_s <= trajectory.end_s() + 1e-9;
 }
 
-// ---- Ctrl-C: a flag set by the handler, checked by both threads once per frame.
-// A lock-free atomic: safe to set from a signal handler and to read from every thread (a volatile
-// sig_atomic_t is only the former).
-std::atomic<int> g_interrupted{0};
-static_assert(std::atomic<int>::is_always_lock_free, "the signal flag must be lock-free");
-
-extern "C" void on_interrupt_signal(int) { g_interrupted = 1; }
-
-// Installs the handler for SIGINT and SIGTERM while a render runs; restores the previous ones after.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_interrupted = 0;
-    struct sigaction action = {};
-    action.sa_handler = on_interrupt_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ = {}, old_term_ = {};
-};
+// ---- Ctrl-C: app/ sets the job's StopRequest from its signal handler; both threads poll it once per frame.
+bool stop_requested(const RenderJob& job) { return job.stop && job.stop->requested(); }
 
 // ---- The buffers in flight: a fixed set cycling free -> rendered -> encoded -> free.
 struct FrameSlot {
@@ -264,7 +238,7 @@ void render_loop(Run& run, const ViewSourceFactory& make_view) {
   try {
     Views views(run.job, make_view);
     run.backend = views.sources.front()->description();
-    for (int64_t k = 0; k < run.times.count && !g_interrupted; ++k) {
+    for (int64_t k = 0; k < run.times.count && !stop_requested(run.job); ++k) {
       FrameSlot* slot = run.pool.take_free();
       if (!slot) return;
       slot->index = k;
@@ -285,13 +259,13 @@ void consume_loop(Run& run, Consumer c) {
     const bool shows_progress = c == run.consumers.front() && !run.job.quiet && stderr_is_terminal();
     ProgressBar progress(run.times.count, shows_progress ? stderr : nullptr);
     while (FrameSlot* slot = run.pool.take_ready(c)) {
-      if (g_interrupted) break;
+      if (stop_requested(run.job)) break;
       if (c == kVideoConsumer) run.encoder->add_frame(slot->frame);  // RGBA -> YUV420p (swscale) happens here
       if (c == kPngConsumer) write_png(frame_file(run.frames_tmp, slot->index, run.times.count), slot->frame, 1);
       run.pool.put_free(slot);
       progress.update(++run.done[c]);
     }
-    if (!g_interrupted && run.done[c] == run.times.count) progress.finish();
+    if (!stop_requested(run.job) && run.done[c] == run.times.count) progress.finish();
   } catch (...) {
     run.consumer_error[c] = std::current_exception();
   }
@@ -344,7 +318,7 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
   for (const auto& e : run.consumer_error) {
     if (e) std::rethrow_exception(e);
   }
-  if (g_interrupted || !all_done(run)) throw RenderInterrupted();
+  if (stop_requested(run.job) || !all_done(run)) throw RenderInterrupted();
 
   RenderResult result;
   if (run.encoder) {
@@ -399,8 +373,6 @@ std::string still_file_name(double t_s) {
   return name;
 }
 
-bool render_interrupt_requested() { return g_interrupted != 0; }
-
 std::vector<RunView> job_views(const RenderJob& job) {
   if (!job.views.empty()) return job.views;
   RunView one;
@@ -450,7 +422,6 @@ RenderResult render_trajectory(const RenderJob& job, const ViewSourceFactory& ma
   for (const RunView& v : job.views) {
     if (!v.trajectory) throw std::invalid_argument("RenderJob view without a trajectory");
   }
-  const InterruptGuard guard;
   if (job.still_s) return render_still(job, make_view);
   if (!job.video && !job.frames) throw std::invalid_argument("RenderJob asks for no output");
   return render_video(job, make_view);

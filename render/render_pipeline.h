@@ -13,8 +13,8 @@
 // the trajectory time the piecewise speed reaches at video time k / fps (render/playback_timeline.h).
 //
 // Nothing half-made appears under a final name: the video is written as video.tmp.mp4 and the frames
-// into frames.tmp/, renamed when complete; on an error or Ctrl-C (SIGINT/SIGTERM, caught while a
-// render runs) both are removed and render_trajectory throws (RenderInterrupted for the signal).
+// into frames.tmp/, renamed when complete; on an error or a stop request (RenderJob::stop, which app/
+// sets on SIGINT/SIGTERM) both are removed and render_trajectory throws (RenderInterrupted for the stop).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -29,6 +29,7 @@
 #include "render/render_settings.h"
 #include "render/trajectory_sampler.h"
 #include "sim/airframe.h"
+#include "sim/stop_request.h"
 
 namespace rotorlab {
 
@@ -60,6 +61,9 @@ struct RenderJob {
   bool quiet = false;                 // no progress bar (it is also off when stderr is not a terminal)
   // Drawn in order over each frame; the first overlay's view_rect() decides where the 3D view goes.
   std::vector<const FrameOverlay*> overlays;
+  // Polled between frames (app/ sets it on Ctrl-C): the render stops, removes its temporaries and throws
+  // RenderInterrupted. nullptr: never stops early.
+  const StopRequest* stop = nullptr;
 };
 
 struct RenderResult {
@@ -110,8 +114,5 @@ RenderResult render_trajectory(const RenderJob& job);
 // it is released on every thread when the call returns.
 RenderResult render_trajectory(const RenderJob& job, GlDevice& device);
 RenderResult render_trajectory(const RenderJob& job, const ViewSourceFactory& make_view);
-
-// True once SIGINT/SIGTERM arrived during the current render (for callers with their own loops).
-bool render_interrupt_requested();
 
 }  // namespace rotorlab

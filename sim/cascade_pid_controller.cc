@@ -1,13 +1,14 @@
 #include "sim/cascade_pid_controller.h"
 
-#include "sim/angles.h"
-
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
+
+#include "sim/angles.h"
+#include "sim/scene_pid.h"
 
 namespace rotorlab {
 namespace {
@@ -20,24 +21,6 @@ PidGains gains(const Eigen::Vector3d& kp, const Eigen::Vector3d& ki, const Eigen
   g.kd = kd;
   g.integral_limit = integral_limit;
   g.derivative_filter_s = derivative_filter_s;
-  return g;
-}
-
-PidGains parse_gains(const YamlSection& controller, const std::string& key, const PidGains& fallback) {
-  if (!controller.has(key)) return fallback;
-  const YamlSection s = controller.child(key);
-  s.check_keys({"kp", "ki", "kd", "integral_limit", "derivative_filter_s"});
-  PidGains g;
-  g.kp = s.vec3("kp", fallback.kp);
-  g.ki = s.vec3("ki", fallback.ki);
-  g.kd = s.vec3("kd", fallback.kd);
-  g.integral_limit = s.vec3("integral_limit", fallback.integral_limit);
-  g.derivative_filter_s = s.number("derivative_filter_s", fallback.derivative_filter_s);
-  for (int i = 0; i < 3; ++i) {
-    if (g.kp[i] < 0.0 || g.ki[i] < 0.0 || g.kd[i] < 0.0) s.fail("", "gains must be >= 0");
-    if (!(g.integral_limit[i] >= 0.0)) s.fail("integral_limit", "must be >= 0");
-  }
-  if (g.derivative_filter_s < 0.0) s.fail("derivative_filter_s", "must be >= 0 (0: no filter)");
   return g;
 }
 
@@ -67,10 +50,10 @@ CascadePidConfig parse_cascade_pid_config(const YamlSection& controller) {
                          "max_speed_xy_m_s", "max_speed_z_m_s", "max_tilt_rate_rad_s",
                          "max_yaw_rate_rad_s", "fully_actuated"});
   CascadePidConfig c = default_cascade_pid_config();
-  c.position = parse_gains(controller, "position", c.position);
-  c.velocity = parse_gains(controller, "velocity", c.velocity);
-  c.attitude = parse_gains(controller, "attitude", c.attitude);
-  c.rate = parse_gains(controller, "rate", c.rate);
+  c.position = read_pid_gains(controller, "position", c.position);
+  c.velocity = read_pid_gains(controller, "velocity", c.velocity);
+  c.attitude = read_pid_gains(controller, "attitude", c.attitude);
+  c.rate = read_pid_gains(controller, "rate", c.rate);
   const double tilt_deg = controller.positive("max_tilt_deg", c.max_tilt_rad / kDegToRad);
   if (tilt_deg >= 89.0) controller.fail("max_tilt_deg", "must be below 89 degrees");
   c.max_tilt_rad = tilt_deg * kDegToRad;

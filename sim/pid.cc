@@ -2,6 +2,15 @@
 
 namespace rotorlab {
 
+PidGains scalar_pid_gains(double kp, double ki, double kd, double integral_limit) {
+  PidGains g;
+  g.kp = Eigen::Vector3d(kp, 0.0, 0.0);
+  g.ki = Eigen::Vector3d(ki, 0.0, 0.0);
+  g.kd = Eigen::Vector3d(kd, 0.0, 0.0);
+  g.integral_limit = Eigen::Vector3d(integral_limit, 0.0, 0.0);
+  return g;
+}
+
 void Pid3::reset() {
   integral_.setZero();
   filtered_rate_.setZero();

@@ -17,6 +17,9 @@ struct PidGains {
   double derivative_filter_s = 0.0;
 };
 
+// A one-axis PidGains (axis 0 of a Pid3), as the planar exercises' scalar loops use.
+PidGains scalar_pid_gains(double kp, double ki, double kd, double integral_limit = 1e9);
+
 class Pid3 {
  public:
   explicit Pid3(const PidGains& gains = {}) : gains_(gains) {}

@@ -6,16 +6,6 @@
 namespace rotorlab {
 namespace {
 
-// A scalar PID is axis 0 of a Pid3.
-Pid3 scalar(const ScalarPidGains& g) {
-  PidGains p;
-  p.kp = Eigen::Vector3d(g.kp, 0.0, 0.0);
-  p.ki = Eigen::Vector3d(g.ki, 0.0, 0.0);
-  p.kd = Eigen::Vector3d(g.kd, 0.0, 0.0);
-  p.integral_limit = Eigen::Vector3d(g.integral_limit, 0.0, 0.0);
-  return Pid3(p);
-}
-
 // PID with derivative on the measurement's known rate.
 double run(Pid3& pid, double error, double measurement_rate, double dt_s) {
   return pid.update_with_rate(Eigen::Vector3d(error, 0.0, 0.0), Eigen::Vector3d(measurement_rate, 0.0, 0.0),
@@ -30,12 +20,12 @@ PlanarController::PlanarController(const PlanarParameters& parameters, PlanarMod
     : p_(parameters),
       mode_(mode),
       gains_(gains),
-      pitch_(scalar(gains.pitch)),
-      pitch_rate_(scalar(gains.pitch_rate)),
-      x_(scalar(gains.x)),
-      vx_(scalar(gains.vx)),
-      height_(scalar(gains.height)),
-      vz_(scalar(gains.vz)) {}
+      pitch_(gains.pitch),
+      pitch_rate_(gains.pitch_rate),
+      x_(gains.x),
+      vx_(gains.vx),
+      height_(gains.height),
+      vz_(gains.vz) {}
 
 PlanarInput PlanarController::update(const PlanarState& s, const PlanarReference& ref, double dt_s,
                                      double& theta_ref_rad) {

@@ -18,18 +18,14 @@ namespace rotorlab {
 
 enum class PlanarMode { kOpenLoop, kPitch, kPosition, kHeight, kFull };
 
-struct ScalarPidGains {
-  double kp = 0.0, ki = 0.0, kd = 0.0;
-  double integral_limit = 1e9;
-};
-
 struct PlanarGains {
-  ScalarPidGains pitch{5.1, 0.0, 0.0, 1e9};       // rad error -> rad/s
-  ScalarPidGains pitch_rate{40.0, 0.0, 0.0, 1e9};  // rad/s error -> rad/s^2
-  ScalarPidGains x{0.74, 0.0, 0.0, 1e9};          // m error -> m/s
-  ScalarPidGains vx{2.0, 0.0, 0.0, 1e9};          // m/s error -> m/s^2
-  ScalarPidGains height{1.5, 0.0, 0.0, 1e9};      // m error -> m/s
-  ScalarPidGains vz{6.0, 1.0, 0.0, 3.0};          // m/s error -> m/s^2
+  // Scalar loops: axis 0 of each PidGains.
+  PidGains pitch = scalar_pid_gains(5.1, 0.0, 0.0);       // rad error -> rad/s
+  PidGains pitch_rate = scalar_pid_gains(40.0, 0.0, 0.0);  // rad/s error -> rad/s^2
+  PidGains x = scalar_pid_gains(0.74, 0.0, 0.0);          // m error -> m/s
+  PidGains vx = scalar_pid_gains(2.0, 0.0, 0.0);          // m/s error -> m/s^2
+  PidGains height = scalar_pid_gains(1.5, 0.0, 0.0);      // m error -> m/s
+  PidGains vz = scalar_pid_gains(6.0, 1.0, 0.0, 3.0);     // m/s error -> m/s^2
   double max_pitch_rad = 0.5;
   double max_speed_m_s = 5.0;
 };

@@ -9,38 +9,26 @@
 #include "sim/multirotor_channels.h"
 #include "sim/reference.h"
 #include "sim/rigid_body.h"
+#include "sim/scene_pid.h"
 
 namespace rotorlab {
 namespace {
 
-ScalarPidGains parse_loop(const YamlSection& gains, const std::string& key, ScalarPidGains g,
-                          bool allow_kd) {
-  if (!gains.has(key)) return g;
-  const YamlSection s = gains.child(key);
-  if (allow_kd) {
-    s.check_keys({"kp", "ki", "kd", "integral_limit"});
-  } else {
-    s.check_keys({"kp", "ki", "integral_limit"});  // inner loops: no derivative term
-  }
-  g.kp = s.number("kp", g.kp);
-  g.ki = s.number("ki", g.ki);
-  g.kd = s.number("kd", g.kd);
-  g.integral_limit = s.number("integral_limit", g.integral_limit);
-  if (g.kp < 0.0 || g.ki < 0.0 || g.kd < 0.0 || g.integral_limit < 0.0) s.fail("", "gains must be >= 0");
-  return g;
-}
+// Outer loops (angle, position, height) have a derivative term; the inner rate loops have none.
+constexpr PidSectionShape kOuterLoop{1, true, false};
+constexpr PidSectionShape kInnerLoop{1, false, false};
 
 PlanarGains parse_gains(const YamlSection& planar) {
   PlanarGains g;
   if (!planar.has("gains")) return g;
   const YamlSection s = planar.child("gains");
   s.check_keys({"pitch", "pitch_rate", "x", "vx", "height", "vz", "max_pitch_rad", "max_speed_m_s"});
-  g.pitch = parse_loop(s, "pitch", g.pitch, true);
-  g.pitch_rate = parse_loop(s, "pitch_rate", g.pitch_rate, false);
-  g.x = parse_loop(s, "x", g.x, true);
-  g.vx = parse_loop(s, "vx", g.vx, false);
-  g.height = parse_loop(s, "height", g.height, true);
-  g.vz = parse_loop(s, "vz", g.vz, false);
+  g.pitch = read_pid_gains(s, "pitch", g.pitch, kOuterLoop);
+  g.pitch_rate = read_pid_gains(s, "pitch_rate", g.pitch_rate, kInnerLoop);
+  g.x = read_pid_gains(s, "x", g.x, kOuterLoop);
+  g.vx = read_pid_gains(s, "vx", g.vx, kInnerLoop);
+  g.height = read_pid_gains(s, "height", g.height, kOuterLoop);
+  g.vz = read_pid_gains(s, "vz", g.vz, kInnerLoop);
   g.max_pitch_rad = s.positive("max_pitch_rad", g.max_pitch_rad);
   if (g.max_pitch_rad >= 1.4) s.fail("max_pitch_rad", "must be below 1.4 rad (80 degrees)");
   g.max_speed_m_s = s.positive("max_speed_m_s", g.max_speed_m_s);

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -75,20 +74,21 @@ RenderJob small_job(const TrajectorySampler& trajectory, const fs::path& dir) {
   return job;
 }
 
-// An overlay that fails or sends Ctrl-C when it reaches a given time.
+// An overlay that fails or asks the render to stop (as app/'s Ctrl-C handler does) at a given time.
 class TrapOverlay : public FrameOverlay {
  public:
-  enum class Action { kThrow, kSigint };
-  TrapOverlay(double at_s, Action action) : at_s_(at_s), action_(action) {}
+  enum class Action { kThrow, kStop };
+  TrapOverlay(double at_s, Action action, StopRequest* stop = nullptr) : at_s_(at_s), action_(action), stop_(stop) {}
   void draw(double t_s, Image&) const override {
     if (t_s < at_s_) return;
     if (action_ == Action::kThrow) throw std::runtime_error("disk on fire");
-    std::raise(SIGINT);
+    stop_->request();
   }
 
  private:
   double at_s_;
   Action action_;
+  StopRequest* stop_;
 };
 
 void expect_no_outputs(const fs::path& dir) {
@@ -269,20 +269,17 @@ TEST(RenderPipeline, StillOutsideTheFlightIsInputError) {
   EXPECT_THROW(render_trajectory(job, synthetic()), InputError);
 }
 
-TEST(RenderPipeline, CtrlCLeavesNothingUnderTheFinalNames) {
+TEST(RenderPipeline, AStopRequestMidwayLeavesNothingUnderTheFinalNames) {
   const TrajectorySampler flight = line_flight();
-  const fs::path dir = fresh_dir("sigint");
+  const fs::path dir = fresh_dir("stop");
   RenderJob job = small_job(flight, dir);
   job.frames = true;
-  const TrapOverlay trap(0.5, TrapOverlay::Action::kSigint);
+  StopRequest stop;
+  job.stop = &stop;
+  const TrapOverlay trap(0.5, TrapOverlay::Action::kStop, &stop);
   job.overlays = {&trap};
   EXPECT_THROW(render_trajectory(job, synthetic()), RenderInterrupted);
   expect_no_outputs(dir);
-  EXPECT_TRUE(render_interrupt_requested());
-  // The handler is gone again: the previous disposition (default, in this test binary) is back.
-  struct sigaction now = {};
-  sigaction(SIGINT, nullptr, &now);
-  EXPECT_EQ(now.sa_handler, SIG_DFL);
 }
 
 TEST(RenderPipeline, FailureMidwayLeavesNothingUnderTheFinalNames) {

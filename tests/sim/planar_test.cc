@@ -60,7 +60,7 @@ TEST(Planar, ExerciseBPitchTimeConstantIs0p2s) {
   EXPECT_NEAR(r.trajectory.column("z").back(), 0.0, 1e-3);  // T is held between 1 ms ticks
   // Analytic: theta'' = Kq (Ktheta e - theta'), poles of s^2 + Kq s + Kq Ktheta.
   const PlanarGains g;
-  const double kq = g.pitch_rate.kp, kt = g.pitch.kp;
+  const double kq = g.pitch_rate.kp.x(), kt = g.pitch.kp.x();
   const double disc = std::sqrt(kq * kq / 4 - kq * kt);
   const double p1 = kq / 2 - disc, p2 = kq / 2 + disc;
   const double y = 1 - (p2 * std::exp(-p1 * tc) - p1 * std::exp(-p2 * tc)) / (p2 - p1);
@@ -75,7 +75,7 @@ TEST(Planar, RampPitchReferenceIsTrackedWithTheLoopLag) {
       {waypoint(0, 0, 0, 0)}, 1.5);
   const TrajectoryTable t = simulate(s).trajectory;
   EXPECT_NEAR(t.column("theta_ref")[900], 0.18, 1e-9);
-  EXPECT_NEAR(t.column("theta_ref")[900] - t.column("theta")[900], 0.2 / PlanarGains().pitch.kp, 1e-3);
+  EXPECT_NEAR(t.column("theta_ref")[900] - t.column("theta")[900], 0.2 / PlanarGains().pitch.kp.x(), 1e-3);
   EXPECT_NEAR(t.column("theta_ref")[1400], 0.2, 1e-12);
 }
 

@@ -1,0 +1,20 @@
+#pragma once
+// StopRequest: "stop this long piece of work early" (Ctrl-C), set from outside — app/'s signal handler —
+// and polled by loops that can stop cleanly between units of work (a render between frames). A lock-free
+// atomic, so setting it from a signal handler and reading it from every thread are both safe.
+#include <atomic>
+
+namespace rotorlab {
+
+class StopRequest {
+ public:
+  void request() { flag_.store(1); }
+  void clear() { flag_.store(0); }
+  bool requested() const { return flag_.load() != 0; }
+
+ private:
+  std::atomic<int> flag_{0};
+  static_assert(std::atomic<int>::is_always_lock_free, "a signal handler sets it");
+};
+
+}  // namespace rotorlab
