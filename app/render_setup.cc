@@ -5,14 +5,16 @@
 #include "app/command.h"
 #include "plot/scope_panels.h"
 #include "sim/input_error.h"
+#include "sim/scene_document.h"
 
 namespace rotorlab {
 
 RenderSettings settings_from_scene(const Scene& scene) {
-  const YAML::Node section = scene.root["render"];
+  const YamlSection root = scene_root(scene);
   const std::string dir = std::filesystem::path(scene.file).parent_path().string();
   RenderSettings r = parse_render_settings(
-      YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"), dir.empty() ? "." : dir);
+      root.has("render") ? root.child("render") : YamlSection(YAML::Node(YAML::NodeType::Map), scene.file, "render"),
+      dir.empty() ? "." : dir);
   r.world = scene.world.obstacles;  // drawn from the model's world, the one the vehicle flies in
   return r;
 }
@@ -21,8 +23,8 @@ std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySam
                                          const std::vector<std::string>& args) {
   const std::string spec = flag_value(args, "--panels", "");
   if (!spec.empty()) return make_scope_panels(parse_panels_option(spec, "--panels"), trajectory, "--panels");
-  if (scene == nullptr || !scene->root["panels"]) return nullptr;
-  return make_scope_panels(YamlSection(scene->root["panels"], scene->file, "panels"), trajectory);
+  if (scene == nullptr || !scene_root(*scene).has("panels")) return nullptr;
+  return make_scope_panels(scene_root(*scene).child("panels"), trajectory);
 }
 
 void check_panels_fit(const Scene* scene, const RenderSettings& settings, const std::vector<std::string>& args) {
@@ -31,8 +33,8 @@ void check_panels_fit(const Scene* scene, const RenderSettings& settings, const 
   PanelLayout layout;
   if (!spec.empty()) {
     layout = parse_panels_option(spec, "--panels");
-  } else if (scene != nullptr && scene->root["panels"]) {
-    const YamlSection section(scene->root["panels"], scene->file, "panels");
+  } else if (scene != nullptr && scene_root(*scene).has("panels")) {
+    const YamlSection section = scene_root(*scene).child("panels");
     layout = read_panel_layout(section);
     where = section.where();
   } else {

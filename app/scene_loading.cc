@@ -4,9 +4,8 @@
 
 #include "app/render_setup.h"
 #include "plot/scope_panels.h"
-#include "sim/controller_registry.h"
 #include "sim/flight_checks.h"
-#include "sim/planar_simulator.h"
+#include "sim/scene_document.h"
 
 namespace rotorlab {
 namespace {
@@ -24,17 +23,17 @@ std::string floor_note(const FlightLimits& limits) {
 }  // namespace
 
 void check_scene_sections(const Scene& scene) {
-  make_controller(scene);  // the factory reads and checks the controller's keys; the result is dropped
-  if (scene.model == ModelKind::kPlanar) parse_planar(scene);
   settings_from_scene(scene);
-  if (const YAML::Node panels = scene.root["panels"]) read_panel_layout(YamlSection(panels, scene.file, "panels"));
+  const YamlSection root = scene_root(scene);
+  if (root.has("panels")) read_panel_layout(root.child("panels"));
 }
 
 std::vector<std::string> floor_warnings(const Scene& scene) {
   const FlightLimits limits = flight_limits_for(scene);
   std::vector<std::string> out;
   if (!limits.floor_z_m) return out;
-  const YAML::Node waypoints = scene.root["reference"] ? scene.root["reference"]["waypoints"] : YAML::Node();
+  const YAML::Node doc = scene_root(scene).node();
+  const YAML::Node waypoints = doc["reference"] ? doc["reference"]["waypoints"] : YAML::Node();
   // Without a reference section the only waypoint is the initial pose, reported below as the initial position.
   if (waypoints) {
     for (size_t i : waypoints_below_floor(scene.reference, limits)) {
@@ -45,7 +44,7 @@ std::vector<std::string> floor_warnings(const Scene& scene) {
   }
   const double z0_m = scene.initial.position_m.z();
   if (z0_m < *limits.floor_z_m - limits.floor_tolerance_m) {
-    const YAML::Node initial = scene.root["initial"] ? scene.root["initial"]["position"] : YAML::Node();
+    const YAML::Node initial = doc["initial"] ? doc["initial"]["position"] : YAML::Node();
     out.push_back(scene.file + ":" + line_of(initial) + ": initial.position is at z = " + format_number(z0_m) + " m" +
                   floor_note(limits));
   }

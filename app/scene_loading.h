@@ -1,10 +1,9 @@
 #pragma once
-// The one way every command loads a scene: sim's load_scene (airframe, reference, initial, simulation)
-// and then every other section a command may read later, so a typo anywhere in the file fails at load,
-// in every command, with the same "FILE:LINE: field '...'" message and exit 2, before anything is
-// simulated or rendered (`simulate` used to accept `render: {widht: 640}` and only `render` refused it):
-//   controller  through the controller registry's factory (its keys, its type);
-//   planar      parse_planar (model: planar only; the loader refuses the section otherwise);
+// The one way every command loads a scene: sim's load_scene (airframe, controller through the registry's
+// reader, reference, initial, simulation, planar, world) and then the sections render/ and plot/ own, so
+// a typo anywhere in the file fails at load, in every command, with the same "FILE:LINE: field '...'"
+// message and exit 2, before anything is simulated or rendered (`simulate` used to accept
+// `render: {widht: 640}` and only `render` refused it):
 //   render      parse_render_settings (render/render_settings.h);
 //   panels      read_panel_layout (plot/scope_panels.h).
 // It also warns on stderr about reference waypoints (and an initial position) below the floor: the

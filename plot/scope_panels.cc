@@ -9,6 +9,7 @@
 #include "plot/plot_groups.h"
 #include "plot/plplot_stream.h"
 #include "sim/input_error.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab {
 

@@ -22,9 +22,10 @@
 #include "plot/scope_axes.h"
 #include "render/frame_overlay.h"
 #include "render/trajectory_sampler.h"
-#include "sim/yaml_fields.h"
 
 namespace rotorlab {
+
+class YamlSection;  // sim/yaml_fields.h (the scene layer): only the readers below take one
 
 struct PanelLayout {
   enum class Side { kRight, kBottom };

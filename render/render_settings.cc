@@ -7,6 +7,7 @@
 #include "render/render_overrides.h"
 #include "sim/input_error.h"
 #include "sim/scene_world.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab {
 namespace {

@@ -7,9 +7,10 @@
 
 #include "sim/tree_order.h"
 #include "sim/world.h"
-#include "sim/yaml_fields.h"
 
 namespace rotorlab {
+
+class YamlSection;  // sim/yaml_fields.h (the scene layer): only the readers below take one
 
 enum class GlBackendKind { kOsmesa, kEgl };
 enum class CameraMode { kAuto, kFixed, kFollow, kOrbit, kChase, kTop, kSide };

@@ -8,7 +8,10 @@
 #include <string>
 
 #include "sim/angles.h"
+#include "sim/controller_spec.h"
+#include "sim/scene.h"
 #include "sim/scene_pid.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab {
 namespace {
@@ -166,18 +169,18 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
 }  // namespace rotorlab
 
 namespace rotorlab {
-// Registry factory (controller_registry.cc).
-std::unique_ptr<Controller> make_cascade_pid_controller(const Scene& scene) {
-  const CascadePidConfig config = parse_cascade_pid_config(scene.controller);
+// Registry reader (controller_registry.cc).
+ControllerMaker read_cascade_pid_controller(const YamlSection& section, const Scene& scene) {
+  const CascadePidConfig config = parse_cascade_pid_config(section);
   if (config.fully_actuated) {
     const Eigen::MatrixXd h = mixer_matrix(scene.airframe.rotors);
     const auto rank = Eigen::FullPivLU<Eigen::MatrixXd>(h).rank();
     if (rank < 6) {
-      scene.controller.fail("fully_actuated", "needs an airframe whose mixer H has rank 6 (tilted rotors, e.g. "
+      section.fail("fully_actuated", "needs an airframe whose mixer H has rank 6 (tilted rotors, e.g. "
                                               "scenes/tilted_hexa.yaml); this one has rank " +
                                                   std::to_string(rank));
     }
   }
-  return std::make_unique<CascadePidController>(scene.airframe, config);
+  return [config](const Scene& s) { return std::make_unique<CascadePidController>(s.airframe, config); };
 }
 }  // namespace rotorlab

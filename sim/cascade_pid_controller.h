@@ -20,10 +20,10 @@
 #include "sim/controller.h"
 #include "sim/mixer.h"
 #include "sim/pid.h"
-#include "sim/scene.h"
-#include "sim/yaml_fields.h"
 
 namespace rotorlab {
+
+class YamlSection;
 
 struct CascadePidConfig {
   PidGains position;  // output: velocity [m/s] per metre of error

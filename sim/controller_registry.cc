@@ -1,28 +1,30 @@
 #include "sim/controller_registry.h"
 
+#include "sim/cascade_pid_controller.h"
 #include "sim/input_error.h"
+#include "sim/yaml_fields.h"
 
-// The list of controllers: X(type name used in scenes, factory function).
-// A new controller is one more line here (its factory lives in its own file).
+// The list of controllers: X(type name used in scenes, reader function).
+// A new controller is one more line here (its reader lives in its own file).
 #define ROTORLAB_CONTROLLERS(X)                    \
-  X("cascade_pid", make_cascade_pid_controller)    \
-  X("open_loop", make_open_loop_controller)        \
-  X("pd_hover", make_pd_hover_controller)
+  X("cascade_pid", read_cascade_pid_controller)    \
+  X("open_loop", read_open_loop_controller)        \
+  X("pd_hover", read_pd_hover_controller)
 
 namespace rotorlab {
 
-#define ROTORLAB_DECLARE_FACTORY(type, factory) std::unique_ptr<Controller> factory(const Scene& scene);
-ROTORLAB_CONTROLLERS(ROTORLAB_DECLARE_FACTORY)
-#undef ROTORLAB_DECLARE_FACTORY
+#define ROTORLAB_DECLARE_READER(type, reader) ControllerMaker reader(const YamlSection& section, const Scene& scene);
+ROTORLAB_CONTROLLERS(ROTORLAB_DECLARE_READER)
+#undef ROTORLAB_DECLARE_READER
 
 namespace {
 
 struct Entry {
   const char* type;
-  std::unique_ptr<Controller> (*make)(const Scene&);
+  ControllerMaker (*read)(const YamlSection&, const Scene&);
 };
 
-#define ROTORLAB_ENTRY(type, factory) Entry{type, &factory},
+#define ROTORLAB_ENTRY(type, reader) Entry{type, &reader},
 const Entry kEntries[] = {ROTORLAB_CONTROLLERS(ROTORLAB_ENTRY)};
 #undef ROTORLAB_ENTRY
 
@@ -34,12 +36,18 @@ std::vector<std::string> controller_types() {
   return out;
 }
 
-std::unique_ptr<Controller> make_controller(const Scene& scene) {
-  const std::string type = scene.controller.choice("type", controller_types(), "cascade_pid");
+ControllerSpec read_controller(const YamlSection& section, const Scene& scene) {
+  ControllerSpec spec;
+  spec.type = section.choice("type", controller_types(), "cascade_pid");
   for (const Entry& e : kEntries) {
-    if (type == e.type) return e.make(scene);
+    if (spec.type == e.type) spec.make = e.read(section, scene);
   }
-  throw InputError("unreachable: controller type " + type);
+  return spec;
+}
+
+std::unique_ptr<Controller> make_controller(const Scene& scene) {
+  if (!scene.controller.make) return std::make_unique<CascadePidController>(scene.airframe, default_cascade_pid_config());
+  return scene.controller.make(scene);
 }
 
 }  // namespace rotorlab

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "sim/yaml_fields.h"
+
 namespace rotorlab {
 namespace {
 

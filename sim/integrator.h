@@ -6,9 +6,9 @@
 // fixed-size (or fixed-capacity) Eigen vector.
 #include <string>
 
-#include "sim/scene.h"
-
 namespace rotorlab {
+
+enum class IntegratorKind { kRk4, kEuler };
 
 // f(t, x, xdot) writes dx/dt at (t, x) into xdot.
 template <class Vector, class Derivative>

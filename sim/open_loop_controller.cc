@@ -3,10 +3,12 @@
 #include <memory>
 #include <string>
 
+#include "sim/controller_spec.h"
+#include "sim/yaml_fields.h"
+
 namespace rotorlab {
 
-std::vector<OpenLoopEntry> parse_open_loop_schedule(const Scene& scene) {
-  const YamlSection& c = scene.controller;
+std::vector<OpenLoopEntry> parse_open_loop_schedule(const YamlSection& c, const Scene& scene) {
   c.check_keys({"type", "schedule"});
   const auto n = static_cast<Eigen::Index>(scene.airframe.rotors.size());
   std::vector<OpenLoopEntry> out;
@@ -66,9 +68,10 @@ ControlOutput OpenLoopController::update(const State& state, const ReferenceSamp
   return outputs_[i];
 }
 
-// Registry factory (controller_registry.cc).
-std::unique_ptr<Controller> make_open_loop_controller(const Scene& scene) {
-  return std::make_unique<OpenLoopController>(scene.airframe, parse_open_loop_schedule(scene));
+// Registry reader (controller_registry.cc).
+ControllerMaker read_open_loop_controller(const YamlSection& section, const Scene& scene) {
+  const std::vector<OpenLoopEntry> schedule = parse_open_loop_schedule(section, scene);
+  return [schedule](const Scene& s) { return std::make_unique<OpenLoopController>(s.airframe, schedule); };
 }
 
 }  // namespace rotorlab

@@ -25,8 +25,10 @@ struct OpenLoopEntry {
   Eigen::Vector3d torque_N_m = Eigen::Vector3d::Zero();
 };
 
-// Reads scene.controller (type open_loop); InputError with file:line for bad entries.
-std::vector<OpenLoopEntry> parse_open_loop_schedule(const Scene& scene);
+class YamlSection;
+
+// Reads the controller section (type open_loop) for `scene`'s airframe; InputError with file:line.
+std::vector<OpenLoopEntry> parse_open_loop_schedule(const YamlSection& section, const Scene& scene);
 
 class OpenLoopController : public Controller {
  public:

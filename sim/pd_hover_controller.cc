@@ -1,8 +1,10 @@
 // Example student controller: a small-angle PD position + PD attitude controller in one file.
 // It shows everything a new controller needs:
 //   * a class deriving from Controller (controller.h) with update(state, reference, dt),
-//   * a factory make_pd_hover_controller(scene) that reads its own keys from scene.controller,
-//   * one line X("pd_hover", make_pd_hover_controller) in sim/controller_registry.cc.
+//   * a plain struct for its gains (PdHoverGains),
+//   * a reader read_pd_hover_controller(section, scene) that checks and reads its own keys into that
+//     struct when the scene loads, and returns a maker holding it,
+//   * one line X("pd_hover", read_pd_hover_controller) in sim/controller_registry.cc.
 // Scene: scenes/student_controller.yaml. Keys (defaults): kp_position 2.0 [1/s^2], kd_position 2.5 [1/s],
 // kp_attitude 60 [1/s^2], kd_attitude 12 [1/s], max_tilt_rad 0.4.
 #include <algorithm>
@@ -11,8 +13,10 @@
 #include <vector>
 
 #include "sim/controller.h"
+#include "sim/controller_spec.h"
 #include "sim/mixer.h"
 #include "sim/scene.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab {
 namespace {
@@ -67,9 +71,8 @@ class PdHoverController : public Controller {
 
 }  // namespace
 
-// Registry factory (controller_registry.cc).
-std::unique_ptr<Controller> make_pd_hover_controller(const Scene& scene) {
-  const YamlSection& c = scene.controller;
+// Registry reader (controller_registry.cc): the section's keys into PdHoverGains, once at load.
+ControllerMaker read_pd_hover_controller(const YamlSection& c, const Scene& /*scene*/) {
   c.check_keys({"type", "kp_position", "kd_position", "kp_attitude", "kd_attitude", "max_tilt_rad"});
   PdHoverGains g;
   g.kp_position = c.positive("kp_position", g.kp_position);
@@ -77,7 +80,7 @@ std::unique_ptr<Controller> make_pd_hover_controller(const Scene& scene) {
   g.kp_attitude = c.positive("kp_attitude", g.kp_attitude);
   g.kd_attitude = c.positive("kd_attitude", g.kd_attitude);
   g.max_tilt_rad = c.positive("max_tilt_rad", g.max_tilt_rad);
-  return std::make_unique<PdHoverController>(scene.airframe, g);
+  return [g](const Scene& scene) { return std::make_unique<PdHoverController>(scene.airframe, g); };
 }
 
 }  // namespace rotorlab

@@ -8,11 +8,24 @@
 // Yaw is joined the short way round (the step between waypoints wrapped to (-pi, pi]) and reported
 // wrapped to (-pi, pi].
 #include <Eigen/Core>
+#include <vector>
 
 #include "sim/angles.h"
-#include "sim/scene.h"
 
 namespace rotorlab {
+
+struct Waypoint {
+  double t_s = 0.0;                                  // time at which this waypoint becomes the target
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+};
+
+enum class Interpolation { kStep, kLinear, kMinimumJerk };
+
+struct ReferenceConfig {
+  std::vector<Waypoint> waypoints;  // times strictly increasing
+  Interpolation interpolation = Interpolation::kStep;
+};
 
 struct ReferenceSample {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();

@@ -11,7 +11,10 @@
 
 #include "sim/angles.h"
 #include "sim/input_error.h"
+#include "sim/controller_registry.h"
 #include "sim/mixer.h"
+#include "sim/scene_document.h"
+#include "sim/scene_planar.h"
 #include "sim/scene_world.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
@@ -342,24 +345,30 @@ Scene load_scene(const std::string& path) {
                    "world", "render", "panels"});
   Scene scene;
   scene.file = path;
-  scene.root = root.node();
+  scene.document = std::make_shared<const SceneDocument>(SceneDocument{root});
   scene.model = root.choice("model", {"multirotor", "planar"}, "multirotor") == "planar" ? ModelKind::kPlanar
                                                                                         : ModelKind::kMultirotor;
   if (scene.model == ModelKind::kMultirotor && root.has("planar")) {
     root.fail("planar", "is only read with 'model: planar' (this scene's model is multirotor)");
   }
   scene.airframe = root.has("airframe") ? read_airframe(root.child("airframe")) : default_airframe(path);
-  scene.controller = section_or_empty(root, "controller");
-  scene.planar = section_or_empty(root, "planar");
   scene.simulation = read_simulation(section_or_empty(root, "simulation"));
   scene.initial = read_initial(section_or_empty(root, "initial"), scene.airframe);
   scene.reference = read_reference(section_or_empty(root, "reference"), scene.initial);
+  if (scene.model == ModelKind::kPlanar) scene.planar = read_planar(section_or_empty(root, "planar"), scene.airframe);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   scene.world = read_world(root, dir.empty() ? "." : dir);
   const YamlSection initial = section_or_empty(root, "initial");
   check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
                            initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");
+  // Last: a controller's reader may check the section against the airframe (rank of H, rotor count).
+  scene.controller = read_controller(section_or_empty(root, "controller"), scene);
   return scene;
+}
+
+YamlSection scene_root(const Scene& scene) {
+  if (scene.document) return scene.document->root;
+  return YamlSection(YAML::Node(YAML::NodeType::Map), scene.file, "");
 }
 
 }  // namespace rotorlab

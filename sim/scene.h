@@ -5,24 +5,16 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "sim/airframe.h"
+#include "sim/controller_spec.h"
+#include "sim/integrator.h"
+#include "sim/planar_setup.h"
+#include "sim/reference.h"
 #include "sim/world.h"
-#include "sim/yaml_fields.h"
 
 namespace rotorlab {
-
-struct Waypoint {
-  double t_s = 0.0;                                  // time at which this waypoint becomes the target
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  double yaw_rad = 0.0;
-};
-
-enum class Interpolation { kStep, kLinear, kMinimumJerk };
-
-struct ReferenceConfig {
-  std::vector<Waypoint> waypoints;  // times strictly increasing
-  Interpolation interpolation = Interpolation::kStep;
-};
 
 struct InitialState {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -31,8 +23,6 @@ struct InitialState {
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();       // p, q, r
   std::vector<double> rotor_speeds_rad_s;  // empty: start at hover speed
 };
-
-enum class IntegratorKind { kRk4, kEuler };
 
 struct SimulationConfig {
   double duration_s = 10.0;
@@ -45,17 +35,21 @@ struct SimulationConfig {
 // Which model the scene simulates: the full 6-DoF multirotor, or the planar 3-DoF (x, z, pitch) lab model.
 enum class ModelKind { kMultirotor, kPlanar };
 
+struct SceneDocument;
+
 struct Scene {
   std::string file;                 // path the scene was read from (for messages)
   ModelKind model = ModelKind::kMultirotor;
   Airframe airframe;
-  YamlSection controller{YAML::Node(), "", "controller"};  // parsed by the controller registry
-  YamlSection planar{YAML::Node(), "", "planar"};          // planar model section (ModelKind::kPlanar)
+  ControllerSpec controller;        // read by the controller registry at load (controller_registry.h)
+  PlanarSetup planar;               // the planar model's setup (ModelKind::kPlanar; sim/planar_setup.h)
   ReferenceConfig reference;
   InitialState initial;
   SimulationConfig simulation;
   World world;                      // `world.objects` (or the older `render.world`), drawn and simulated
-  YAML::Node root;                  // the whole document (render/ and plot/ read their sections)
+  // The parsed document, for the layers that own the other sections (render, panels; checked at load by
+  // app/scene_loading.h). Only the scene layer looks inside: sim/scene_document.h.
+  std::shared_ptr<const SceneDocument> document;
 };
 
 // Reads and validates a scene file. Throws InputError ("FILE:LINE: field '...': ...") on bad input:

@@ -1,18 +1,32 @@
 # Tests mirror the source tree: tests/sim/mixer_test.cc tests sim/mixer.{h,cc}.
-# rotorlab_tests_in(DIR LIBS...): every DIR/*_test.cc becomes one GoogleTest binary DIR_NAME.
+# rotorlab_tests_in(DIR LIBS...): the DIR/*_test.cc files become two GoogleTest binaries, DIR_tests and
+# DIR_cli_tests (the files that run the real program), rather than one binary per file: linking ~70
+# binaries against the GL, assimp, libav and PLplot libraries cost more of a clean build than compiling
+# them. ctest still runs every test case in its own process (gtest_discover_tests).
 function(rotorlab_tests_in dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+  set(unit_sources "")
+  set(cli_sources "")
   foreach(src ${sources})
-    get_filename_component(name ${src} NAME_WE)
-    rotorlab_test(${dir}_${name} SOURCES ${src} LIBS ${ARGN})
-    # Tests that run the real program build it first and are told where it is; the others (all of sim/)
-    # do not wait for the GL and plot libraries the program links.
     file(STRINGS ${src} uses_exe REGEX "ROTORLAB_EXE|cli_run\\.h")
     if(uses_exe)
-      add_dependencies(${dir}_${name} rotorlab)
-      target_compile_definitions(${dir}_${name} PRIVATE ROTORLAB_EXE="$<TARGET_FILE:rotorlab>")
+      list(APPEND cli_sources ${src})
+    else()
+      list(APPEND unit_sources ${src})
     endif()
   endforeach()
+  if(unit_sources)
+    rotorlab_test(${dir}_tests SOURCES ${unit_sources} LIBS ${ARGN})
+    target_precompile_headers(${dir}_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>)
+  endif()
+  # Tests that run the real program build it first and are told where it is; the others (all of sim/)
+  # do not wait for the GL and plot libraries the program links.
+  if(cli_sources)
+    rotorlab_test(${dir}_cli_tests SOURCES ${cli_sources} LIBS ${ARGN})
+    target_precompile_headers(${dir}_cli_tests PRIVATE <gtest/gtest.h> <Eigen/Core>)
+    add_dependencies(${dir}_cli_tests rotorlab)
+    target_compile_definitions(${dir}_cli_tests PRIVATE ROTORLAB_EXE="$<TARGET_FILE:rotorlab>")
+  endif()
 endfunction()
 
 rotorlab_tests_in(sim rotorlab_sim)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/input_error.h"
+#include "sim/yaml_fields.h"
 #include "tests/plot/test_trajectory.h"
 #include "tests/render/golden.h"
 

@@ -9,6 +9,7 @@
 #include "render/draw_scene.h"
 #include "sim/input_error.h"
 #include "sim/scene_world.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab {
 namespace {

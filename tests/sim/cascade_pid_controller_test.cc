@@ -82,7 +82,7 @@ TEST(CascadePid, MinimumJerkTrackingIsClose) {
 TEST(CascadePid, FullyActuatedTiltedHexaMovesWithoutTilting) {
   Scene s = test::waypoint_scene("hexa_plus", {waypoint(0, 0, 0, 1), waypoint(0.5, 1, -0.5, 1.5, 0.5)}, 8.0);
   s.airframe.rotors = test::tilted_hexa_rotors();
-  s.controller = test::yaml_section("{fully_actuated: true}", "controller");
+  s.controller = test::controller_spec("{fully_actuated: true}", s);
   const SimulationResult r = simulate(s);
   ASSERT_FALSE(r.diverged) << r.message;
   const TrajectoryTable& t = r.trajectory;
@@ -98,9 +98,8 @@ TEST(CascadePid, FullyActuatedTiltedHexaMovesWithoutTilting) {
   EXPECT_LT(worst_tilt, 2.0 * M_PI / 180.0);
   // The same request on an untilted frame is refused with the reason.
   Scene flat = test::waypoint_scene("hexa_plus", {waypoint(0, 0, 0, 1)}, 1.0);
-  flat.controller = test::yaml_section("{fully_actuated: true}", "controller");
   try {
-    simulate(flat);
+    test::controller_spec("{fully_actuated: true}", flat);  // refused when the scene loads
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("rank 6"), std::string::npos) << e.what();

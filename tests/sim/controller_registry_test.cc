@@ -26,9 +26,8 @@ TEST(ControllerRegistry, DefaultIsCascadePid) {
 
 TEST(ControllerRegistry, UnknownTypeSuggestsClosest) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 1)}, 1.0);
-  s.controller = test::yaml_section("type: cascade_pdi\n", "controller");
   try {
-    make_controller(s);
+    test::controller_spec("type: cascade_pdi\n", s);
     FAIL();
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -39,7 +38,7 @@ TEST(ControllerRegistry, UnknownTypeSuggestsClosest) {
 
 TEST(ControllerRegistry, ExampleStudentControllerHovers) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 1), test::waypoint(1, 1, -1, 2, 0.5)}, 9.0);
-  s.controller = test::yaml_section("{type: pd_hover, kp_position: 2.0}", "controller");
+  s.controller = test::controller_spec("{type: pd_hover, kp_position: 2.0}", s);
   const SimulationResult r = simulate(s);
   ASSERT_FALSE(r.diverged) << r.message;
   const TrajectoryTable& t = r.trajectory;
@@ -48,8 +47,7 @@ TEST(ControllerRegistry, ExampleStudentControllerHovers) {
   EXPECT_NEAR(t.column("y")[last], -1.0, 0.05);
   EXPECT_NEAR(t.column("z")[last], 2.0, 0.05);
   EXPECT_NEAR(t.column("yaw")[last], 0.5, 0.05);
-  s.controller = test::yaml_section("{type: pd_hover, kp_postion: 2.0}", "controller");
-  EXPECT_THROW(make_controller(s), InputError);
+  EXPECT_THROW(test::controller_spec("{type: pd_hover, kp_postion: 2.0}", s), InputError);
 }
 
 }  // namespace

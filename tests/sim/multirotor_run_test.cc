@@ -62,9 +62,8 @@ TEST(MultirotorRun, EveryShippedControllerCanBeSnapshotted) {
   for (const std::string type : {"cascade_pid", "pd_hover", "open_loop"}) {
     Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1)}, 0.1);
     if (type != "cascade_pid") {
-      s.controller = test::yaml_section(type == "open_loop" ? "{type: open_loop, schedule: [{t: 0, thrust: 4.9}]}"
-                                                            : "{type: pd_hover}",
-                                        "controller");
+      s.controller = test::controller_spec(type == "open_loop" ? "{type: open_loop, schedule: [{t: 0, thrust: 4.9}]}"
+                                                            : "{type: pd_hover}", s);
     }
     MultirotorRun run(s, {});
     EXPECT_NO_THROW(run.snapshot()) << type;
@@ -76,7 +75,7 @@ TEST(MultirotorRun, AControllersOwnSignalsAreLoggedAfterTheContractColumns) {
   // and yaw 0, its law gives pitch_d = clamp((kp (x_ref - x) - kd vx) / g, +-max_tilt): computed here
   // from the logged state of the same tick.
   Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1), waypoint(1, 0.3, 0, 1)}, 3.0);
-  s.controller = test::yaml_section("{type: pd_hover}", "controller");
+  s.controller = test::controller_spec("{type: pd_hover}", s);
   const TrajectoryTable t = simulate(s).trajectory;
   const std::vector<std::string> contract = trajectory_columns(4);
   ASSERT_EQ(t.columns().size(), contract.size() + 2);
@@ -110,7 +109,7 @@ struct SteppedTime final : ForceElement {
 
 TEST(MultirotorRun, AForceElementsStateIsSteppedLoggedAndSnapshotted) {
   Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1), waypoint(1, 0.3, 0, 1)}, 2.0);
-  s.controller = test::yaml_section("{type: pd_hover}", "controller");
+  s.controller = test::controller_spec("{type: pd_hover}", s);
   SimulateOptions options;
   options.force_elements.push_back(std::make_shared<SteppedTime>());
   MultirotorRun run(s, options);

@@ -14,7 +14,7 @@ namespace {
 Scene open_loop_scene(const std::string& schedule_yaml, double duration_s) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 0)}, duration_s);
   s.initial.position_m = Eigen::Vector3d(0, 0, 10);
-  s.controller = test::yaml_section("type: open_loop\nschedule:\n" + schedule_yaml, "controller");
+  s.controller = test::controller_spec("type: open_loop\nschedule:\n" + schedule_yaml, s);
   return s;
 }
 

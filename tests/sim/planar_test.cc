@@ -1,4 +1,5 @@
 #include "sim/planar_simulator.h"
+#include "sim/scene_planar.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ Scene planar_scene(const std::string& planar_yaml, std::vector<Waypoint> wps, do
   Scene s = test::waypoint_scene("quad_x", std::move(wps), duration_s);
   s.model = ModelKind::kPlanar;
   s.simulation.log_period_s = 0.001;
-  s.planar = test::yaml_section(planar_yaml, "planar");
+  s.planar = read_planar(test::yaml_section(planar_yaml, "planar"), s.airframe);
   return s;
 }
 

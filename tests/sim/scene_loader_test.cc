@@ -10,6 +10,7 @@
 
 #include "sim/input_error.h"
 #include "sim/scene.h"
+#include "sim/scene_document.h"
 
 namespace rotorlab {
 namespace {
@@ -79,7 +80,8 @@ TEST(SceneLoader, CommentOnlyFileGivesHummingbirdDefaults) {
   EXPECT_EQ(s.simulation.integrator, IntegratorKind::kRk4);
   EXPECT_DOUBLE_EQ(s.simulation.controller_period_s, s.simulation.dynamics_step_s);
   EXPECT_TRUE(s.initial.rotor_speeds_rad_s.empty());
-  EXPECT_EQ(s.controller.file(), s.file);  // so the controller registry's messages name the file
+  EXPECT_EQ(s.controller.type, "cascade_pid");
+  EXPECT_TRUE(s.controller.make);  // read at load into the cascade's typed config
 }
 
 TEST(SceneLoader, ReadsEverySection) {
@@ -125,7 +127,7 @@ panels: [whatever]
   EXPECT_DOUBLE_EQ(s.airframe.rotors[0].min_speed_rad_s, 50.0);
   EXPECT_DOUBLE_EQ(s.airframe.rotors[5].thrust_factor_N_s2, 1.0e-5);
   EXPECT_NEAR(s.airframe.rotors[0].position_m.head<2>().norm(), 0.25, 1e-12);
-  EXPECT_EQ(s.controller.node()["type"].as<std::string>(), "cascade_pid");
+  EXPECT_EQ(s.controller.type, "cascade_pid");
   EXPECT_EQ(s.reference.interpolation, Interpolation::kMinimumJerk);
   ASSERT_EQ(s.reference.waypoints.size(), 3u);
   EXPECT_NEAR(s.reference.waypoints[0].yaw_rad, kPi / 2, 1e-12);
@@ -142,7 +144,7 @@ panels: [whatever]
   EXPECT_DOUBLE_EQ(s.simulation.controller_period_s, 0.002);
   EXPECT_DOUBLE_EQ(s.simulation.log_period_s, 0.02);
   EXPECT_EQ(s.simulation.integrator, IntegratorKind::kEuler);
-  EXPECT_TRUE(s.root["render"].IsMap());
+  EXPECT_TRUE(scene_root(s).node()["render"].IsMap());
 }
 
 TEST(SceneLoader, PresetRotorCounts) {
@@ -177,10 +179,11 @@ TEST(SceneLoader, CustomRotorsAreNormalisedAndKeepPerRotorFactors) {
 }
 
 TEST(SceneLoader, PlanarModelNeedsNoAirframe) {
-  const Scene s = load_text("model: planar\nplanar:\n  mass_kg: 1\n");
+  const Scene s = load_text("model: planar\nplanar:\n  mass_kg: 1\n  inputs: [{t: 0, thrust: 9.81}]\n");
   EXPECT_EQ(s.model, ModelKind::kPlanar);
-  EXPECT_EQ(s.planar.path(), "planar");
-  EXPECT_EQ(s.planar.node()["mass_kg"].as<double>(), 1.0);
+  EXPECT_EQ(s.planar.parameters.mass_kg, 1.0);  // read at load into the typed setup
+  ASSERT_EQ(s.planar.inputs.size(), 1u);
+  EXPECT_EQ(s.planar.inputs[0].u.thrust_N, 9.81);
   EXPECT_EQ(s.airframe.rotors.size(), 4u);  // default airframe, drawn by the renderer
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "sim/scene_document.h"
 #include "sim/simulator.h"
 
 namespace rotorlab {
@@ -112,7 +113,7 @@ TEST(ShippedScenes, ExerciseHandOutsCarryNoTunedGain) {
   // Every gain key in a hand-out is 0: the solutions (scenes/planar_*.yaml) are kept apart.
   for (const char* name : {"planar_b_pitch.yaml", "planar_c_position.yaml", "planar_d_height.yaml"}) {
     const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/exercises/" + name);
-    const YAML::Node gains = s.root["planar"]["gains"];
+    const YAML::Node gains = scene_root(s).node()["planar"]["gains"];
     ASSERT_TRUE(gains.IsMap()) << name;
     int loops = 0;
     for (const auto& loop : gains) {

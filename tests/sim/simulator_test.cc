@@ -68,8 +68,7 @@ TEST(Simulator, DivergenceStopsWithTimeAndKeepsRows) {
   // tau = C_T (L / sqrt 2) 2 w_max^2 = 3.013 N m spins the body up at tau / I_xx = 825.5 rad/s^2, so the
   // roll rate passes the 1e3 rad/s runaway limit at t = 1.211 s (plus ~tau_M of motor lag).
   Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 0)}, 5.0);
-  s.controller = test::yaml_section("{type: open_loop, schedule: [{t: 0, rotor_speeds: [1500, 1500, 0, 0]}]}",
-                                    "controller");
+  s.controller = test::controller_spec("{type: open_loop, schedule: [{t: 0, rotor_speeds: [1500, 1500, 0, 0]}]}", s);
   const double alpha = 5.57e-6 * 0.17 / std::sqrt(2.0) * 2 * 1500.0 * 1500.0 / 3.65e-3;
   const SimulationResult r = simulate(s);
   ASSERT_TRUE(r.diverged);
@@ -98,7 +97,7 @@ TEST(Simulator, ForceElementPushesTheBody) {
   };
   Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 0)}, 1.0);
   s.initial.position_m = Eigen::Vector3d(0, 0, 5);
-  s.controller = test::yaml_section("{type: open_loop, schedule: [{t: 0, thrust: 0}]}", "controller");
+  s.controller = test::controller_spec("{type: open_loop, schedule: [{t: 0, thrust: 0}]}", s);
   SimulateOptions o;
   o.force_elements.push_back(std::make_shared<Push>());
   const SimulationResult r = simulate(s, o);

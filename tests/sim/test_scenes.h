@@ -8,7 +8,9 @@
 #include <Eigen/Geometry>
 
 #include "sim/airframe.h"
+#include "sim/controller_registry.h"
 #include "sim/scene.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab::test {
 
@@ -75,6 +77,11 @@ inline Waypoint waypoint(double t_s, double x, double y, double z, double yaw_ra
 // YamlSection from inline YAML text (for controller / planar sections).
 inline YamlSection yaml_section(const std::string& text, const std::string& path) {
   return YamlSection(YAML::Load(text), "test.yaml", path);
+}
+
+// A controller section from inline YAML, read for `scene` as load_scene reads it.
+inline ControllerSpec controller_spec(const std::string& text, const Scene& scene) {
+  return read_controller(yaml_section(text, "controller"), scene);
 }
 
 }  // namespace rotorlab::test
