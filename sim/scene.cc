@@ -12,6 +12,7 @@
 #include "sim/angles.h"
 #include "sim/input_error.h"
 #include "sim/mixer.h"
+#include "sim/scene_aero.h"
 #include "sim/scene_world.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
@@ -339,7 +340,8 @@ Scene load_scene(const std::string& path) {
   }
   check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "world", "render", "panels"});
+                   "world", "render", "panels",
+                   "aerodynamics", "wind"});
   Scene scene;
   scene.file = path;
   scene.root = root.node();
@@ -356,6 +358,8 @@ Scene load_scene(const std::string& path) {
   scene.reference = read_reference(section_or_empty(root, "reference"), scene.initial);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   scene.world = read_world(root, dir.empty() ? "." : dir);
+  scene.aerodynamics = read_aerodynamics(root);
+  scene.wind = read_wind(root, scene.aerodynamics);
   const YamlSection initial = section_or_empty(root, "initial");
   check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
                            initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");

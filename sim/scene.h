@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/aerodynamics_config.h"
 #include "sim/airframe.h"
+#include "sim/wind.h"
 #include "sim/world.h"
 #include "sim/yaml_fields.h"
 
@@ -55,6 +57,8 @@ struct Scene {
   InitialState initial;
   SimulationConfig simulation;
   World world;                      // `world.objects` (or the older `render.world`), drawn and simulated
+  AerodynamicsConfig aerodynamics;  // `aerodynamics:` (off when absent), sim/scene_aero.h
+  WindConfig wind;                  // `wind:` (still air when absent)
   YAML::Node root;                  // the whole document (render/ and plot/ read their sections)
 };
 

@@ -67,6 +67,7 @@ Channel known_channel(const std::string& name) {
         {"tau", "N m", ChannelKind::kTorque, "planar"},
         {"joint[0-9]+_q", "rad", ChannelKind::kAngle, "joints"},
         {"joint[0-9]+_qd", "rad/s", ChannelKind::kRate, "joints"},
+        {"wind_x|wind_y|wind_z", "m/s", ChannelKind::kVelocity, "wind"},
     };
     std::vector<std::pair<std::regex, Known>> t;
     for (const Known& k : known) t.emplace_back(std::regex(k.pattern), k);
