@@ -1,6 +1,7 @@
 // Closed-loop simulation speed: cascade PID + inverse mixer + motors + mixer + RK4 rigid body, logging
 // off, one core. Prints steps per second for quad_x and hexa_x (target >= 1,000,000), per wall-clock second
-// and per second of this process's CPU time (the fair figure when other jobs share the cores).
+// and per second of this process's CPU time (the fair figure when other jobs share the cores); then quad_x
+// with every aerodynamics term and constant + gust + Dryden wind on (target >= 700,000 per CPU second).
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -38,11 +39,37 @@ rotorlab::Scene bench_scene(const std::string& preset) {
   return s;
 }
 
+// Every aerodynamics term on (RotorPy's Hummingbird, plus a flapping coefficient) in constant wind with a
+// gust and Dryden turbulence.
+rotorlab::Scene aero_scene() {
+  rotorlab::Scene s = bench_scene("quad_x");
+  rotorlab::AerodynamicsConfig& a = s.aerodynamics;
+  a.enabled = true;
+  a.c_Dx = a.c_Dy = 0.5e-2;
+  a.c_Dz = 1e-2;
+  a.k_d = 1.19e-4;
+  a.k_z = 2.32e-4;
+  a.k_h = 3.39e-3;
+  a.k_flap = 1e-6;
+  rotorlab::WindConfig& w = s.wind;
+  w.enabled = true;
+  w.constant_m_s = Eigen::Vector3d(2, 1, 0);
+  w.gust.enabled = true;
+  w.gust.amplitude_m_s = 3.0;
+  w.gust.start_s = 4.0;
+  w.gust.duration_s = 2.0;
+  w.dryden.enabled = true;
+  w.dryden.sigma_m_s = Eigen::Vector3d(0.5, 0.5, 0.25);
+  w.dryden.length_scale_m = Eigen::Vector3d(20, 20, 3);
+  w.dryden.airspeed_m_s = 2.2;
+  return s;
+}
+
 }  // namespace
 
 int main() {
-  for (const std::string preset : {"quad_x", "hexa_x"}) {
-    const rotorlab::Scene scene = bench_scene(preset);
+  for (const std::string preset : {"quad_x", "hexa_x", "quad_x+aero"}) {
+    const rotorlab::Scene scene = preset == "quad_x+aero" ? aero_scene() : bench_scene(preset);
     const long long steps_per_run = std::llround(scene.simulation.duration_s / scene.simulation.dynamics_step_s);
     rotorlab::SimulateOptions options;
     options.log = false;
@@ -59,7 +86,7 @@ int main() {
     } while (elapsed_s < 2.0);
     const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const double steps = static_cast<double>(steps_per_run) * runs;
-    std::printf("%-8s closed-loop RK4 steps/s (logging off): %.0f per wall second, %.0f per CPU second"
+    std::printf("%-11s closed-loop RK4 steps/s (logging off): %.0f per wall second, %.0f per CPU second"
                 "  (%d runs of %lld steps%s)\n",
                 preset.c_str(), steps / elapsed_s, steps / cpu_s, runs, steps_per_run, diverged ? ", DIVERGED" : "");
   }

@@ -119,13 +119,42 @@ GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
   return r;
 }
 
+// x - x_ref, y - y_ref, z - z_ref, drawn for runs with wind (a disturbance is what makes the tracking error
+// the figure to look at): without wind columns the group is skipped, so the other runs' sheets stay as they were.
+GroupResult position_error(const TrajectoryTable& table) {
+  GroupResult r;
+  if (!table.has("wind_x")) {
+    r.skipped_reason = "drawn for runs with wind (no column wind_x)";
+    return r;
+  }
+  ScopeData d{"position_error", "Position error", "error [m]", {}, {}, {}, ""};
+  const char* axes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string state = axes[i], ref = state + "_ref";
+    if (!table.has(state) || !table.has(ref)) continue;
+    std::vector<double> e = table.column(state);
+    const std::vector<double>& target = table.column(ref);
+    for (size_t k = 0; k < e.size(); ++k) e[k] -= target[k];
+    d.series.push_back({"e_" + state, e, i, LineKind::kSolid});
+  }
+  if (d.series.empty() || !table.has("t")) {
+    r.skipped_reason = "no columns x, x_ref (y, z)";
+    return r;
+  }
+  d.t_s = table.column("t");
+  r.data = std::move(d);
+  return r;
+}
+
 }  // namespace
 
 std::vector<std::string> scope_group_names() {
-  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar"};
+  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar", "wind", "position_error"};
 }
 
-bool scope_group_is_optional(const std::string& name) { return name == "planar"; }
+bool scope_group_is_optional(const std::string& name) {
+  return name == "planar" || name == "wind" || name == "position_error";
+}
 
 namespace {
 
@@ -159,6 +188,11 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
     return from_specs(table, {name, "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
                       triple({"theta"}, {"theta"}, true));
   }
+  if (name == "wind") {
+    return from_specs(table, {name, "Wind (world)", "wind [m/s]", {}, {}, {}, ""},
+                      triple({"wind_x", "wind_y", "wind_z"}, {"wind_x", "wind_y", "wind_z"}, false));
+  }
+  if (name == "position_error") return position_error(table);
   throw std::invalid_argument("unknown scope group '" + name + "'");
 }
 

@@ -14,6 +14,7 @@ const Eigen::Vector4f kTrailColor{0.98f, 0.76f, 0.08f, 1.0f};
 const Eigen::Vector4f kReferenceColor{0.58f, 0.34f, 0.90f, 1.0f};
 const Eigen::Vector4f kWaypointColor{0.70f, 0.50f, 0.98f, 1.0f};
 const Eigen::Vector4f kGroundColor{0.80f, 0.80f, 0.77f, 1.0f};
+const Eigen::Vector3f kWindColor{0.10f, 0.72f, 0.86f};  // cyan: apart from the axes, trail and reference
 constexpr float kDiscAlpha = 0.65f;
 
 Instance instance(const Eigen::Affine3d& world_from_mesh, const Eigen::Vector3f& rgb, float alpha = 1.0f) {
@@ -123,6 +124,7 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   frame_dt_s_ = settings.playback_speed / settings.fps;
   fps_ = settings.fps;
   speed_segments_ = settings.speed_segments;
+  have_wind_ = trajectory.has("wind_x") && trajectory.has("wind_y") && trajectory.has("wind_z");
   have_rotor_speeds_ = !airframe.rotors.empty();
   for (size_t i = 0; i < airframe.rotors.size(); ++i) {
     have_rotor_speeds_ = have_rotor_speeds_ && trajectory.has("w" + std::to_string(i + 1));
@@ -226,6 +228,21 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
   }
 }
 
+// Wind: an arrow along the wind whose tip stops short of the airframe on its upwind side, 0.12 m long per
+// m/s (a 6 m/s gust: 0.72 m), at most 1.5 m; none below 0.05 m/s.
+void DrawScene::add_wind_arrow(double t_s, const Eigen::Vector3d& position_m, FrameBatches& out) const {
+  if (!have_wind_) return;
+  const Eigen::Vector3d wind_m_s(trajectory_.value("wind_x", t_s), trajectory_.value("wind_y", t_s),
+                                 trajectory_.value("wind_z", t_s));
+  const double speed_m_s = wind_m_s.norm();
+  if (!(speed_m_s > 0.05)) return;
+  const Eigen::Vector3d along = wind_m_s / speed_m_s;
+  const double length_m = std::min(0.12 * speed_m_s, 1.5);
+  Eigen::Affine3d base = Eigen::Affine3d::Identity();
+  base.translate(position_m - along * (1.2 * model_.radius_m + length_m));
+  batch_for(out.opaque, arrow_).instances.push_back(instance(arrow_along(base, along, length_m), kWindColor));
+}
+
 void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatches& out) const {
   out.opaque.clear();
   out.blended.clear();
@@ -245,6 +262,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
     batch_for(out.opaque, world_mesh_[i]).instances.push_back(instance(m, w.color_rgb.cast<float>()));
   }
   add_markers(t_s, world_from_body, out);
+  add_wind_arrow(t_s, pose.position_m, out);
   // Ground: a large square under the camera, wider than the fog distance, so its edge is never seen.
   Eigen::Affine3d g = Eigen::Affine3d::Identity();
   g.translate(Eigen::Vector3d(eye_m.x(), eye_m.y(), 0.0));

@@ -2,7 +2,8 @@
 // DrawScene: everything the 3D view shows, as mesh batches at time t. It loads the meshes once (handing
 // them to `add_mesh`, which returns an id: the renderer's MeshBuffer) and, per frame, only places
 // instances: the airframe at the sampled pose with spinning propellers (or blurred discs), scene parts on
-// their joints, world objects, axes, waypoints, and the flown trail up to t. No GL here.
+// their joints, world objects, axes, waypoints, the flown trail up to t, and the wind as an arrow blowing
+// at the airframe when the trajectory has wind_x, wind_y, wind_z. No GL here.
 #include <Eigen/Geometry>
 #include <functional>
 #include <map>
@@ -51,6 +52,7 @@ class DrawScene {
   void add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+  void add_wind_arrow(double t_s, const Eigen::Vector3d& position_m, FrameBatches& out) const;
 
   const RenderSettings settings_;
   const TrajectorySampler& trajectory_;
@@ -67,6 +69,7 @@ class DrawScene {
   std::vector<double> times_s_;
   std::vector<std::vector<double>> rotor_angle_;  // [rotor][row]
   bool have_rotor_speeds_ = false;
+  bool have_wind_ = false;                        // wind_x, wind_y, wind_z in the trajectory
   double frame_dt_s_ = 1.0 / 30.0;               // trajectory time per frame outside speed segments
   double fps_ = 30.0;
   std::vector<SpeedSegment> speed_segments_;      // inside one, a frame covers segment speed / fps

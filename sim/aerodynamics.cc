@@ -2,8 +2,8 @@
 
 namespace rotorlab {
 
-Aerodynamics::Aerodynamics(const AerodynamicsConfig& config, const WindConfig& wind)
-    : config_(config), wind_(wind) {}
+Aerodynamics::Aerodynamics(const AerodynamicsConfig& config, const WindConfig& wind, double step_s)
+    : config_(config), wind_(wind, step_s) {}
 
 Eigen::Vector3d Aerodynamics::body_airspeed_m_s(const ForceInput& in) const {
   const Eigen::Vector3d air_m_s = StateLayout::velocity(in.x) - wind_.velocity_m_s(in.t_s, in.state);

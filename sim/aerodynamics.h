@@ -25,7 +25,8 @@ namespace rotorlab {
 
 class Aerodynamics final : public ForceElement {
  public:
-  Aerodynamics(const AerodynamicsConfig& config, const WindConfig& wind);
+  // `step_s`: the run's dynamics step (the turbulence filter's coefficients are computed for it once).
+  Aerodynamics(const AerodynamicsConfig& config, const WindConfig& wind, double step_s = 0.0);
 
   const char* name() const override { return "aerodynamics"; }
   void add_forces(const ForceInput& in, ForceAccumulator& acc) const override;

@@ -32,31 +32,49 @@ double exp_tail3(double x) {
   return sum;
 }
 
-// One step of the second-order filter (double pole -1/T, zero -1/(sqrt(3) T)) in coordinates where its
-// stationary covariance is I: Phi = e^-a [[1 + a, a], [-a, 1 - a]] with a = h / T, and noise covariance
+// The second-order filter (double pole -1/T, zero -1/(sqrt(3) T)) in coordinates where its stationary
+// covariance is I: Phi = e^-a [[1 + a, a], [-a, 1 - a]] with a = h / T, and noise covariance
 // Q = I - Phi Phi^T, whose entries are written without cancellation (x = 2a):
-//   q11 = e^-x (e^x - 1 - x - x^2/2),  q22 = q11 + 2 x e^-x,  q12 = 2 a^2 e^-x.
-void second_order_step(double a, double n1, double n2, double& x1, double& x2) {
+//   q11 = e^-x (e^x - 1 - x - x^2/2),  q22 = q11 + 2 x e^-x,  q12 = 2 a^2 e^-x;
+// chol is Q's lower Cholesky factor.
+void second_order(double a, Eigen::Matrix2d& phi, Eigen::Matrix2d& chol) {
   const double e = std::exp(-a), ex = e * e, x = 2.0 * a;
+  phi << e * (1.0 + a), e * a, -e * a, e * (1.0 - a);
   const double q11 = ex * exp_tail3(x), q22 = q11 + 2.0 * x * ex, q12 = 2.0 * a * a * ex;
   const double l11 = std::sqrt(q11), l21 = l11 > 0.0 ? q12 / l11 : 0.0;
-  const double l22 = std::sqrt(std::max(q22 - l21 * l21, 0.0));
-  const double y1 = e * ((1.0 + a) * x1 + a * x2), y2 = e * (-a * x1 + (1.0 - a) * x2);
-  x1 = y1 + l11 * n1;
-  x2 = y2 + l21 * n1 + l22 * n2;
+  chol << l11, 0.0, l21, std::sqrt(std::max(q22 - l21 * l21, 0.0));
 }
 
 }  // namespace
 
-double counter_normal(std::uint64_t seed, std::uint64_t counter, unsigned index) {
-  const unsigned pair = index / 2u;
+// Box-Muller: draws 2 pair and 2 pair + 1 of the stream from one pair of uniforms.
+void counter_normal_pair(std::uint64_t seed, std::uint64_t counter, unsigned pair, double& even, double& odd) {
   const double radius = std::sqrt(-2.0 * std::log(counter_uniform(seed, counter, 2u * pair)));
   const double angle = 2.0 * kPi * counter_uniform(seed, counter, 2u * pair + 1u);
-  return radius * (index % 2u == 0u ? std::cos(angle) : std::sin(angle));
+  even = radius * std::cos(angle);
+  odd = radius * std::sin(angle);
 }
 
-DrydenTurbulence::DrydenTurbulence(const DrydenConfig& config)
-    : config_(config), time_constant_s_(config.length_scale_m / config.airspeed_m_s) {}
+double counter_normal(std::uint64_t seed, std::uint64_t counter, unsigned index) {
+  double even = 0.0, odd = 0.0;
+  counter_normal_pair(seed, counter, index / 2u, even, odd);
+  return index % 2u == 0u ? even : odd;
+}
+
+DrydenTurbulence::DrydenTurbulence(const DrydenConfig& config, double step_s)
+    : config_(config), time_constant_s_(config.length_scale_m / config.airspeed_m_s), step_s_(step_s) {
+  if (step_s_ > 0.0) at_step_ = coefficients(step_s_);
+}
+
+DrydenTurbulence::Coefficients DrydenTurbulence::coefficients(double h_s) const {
+  Coefficients c;
+  const double a_u = h_s / time_constant_s_[0];
+  c.u_decay = std::exp(-a_u);  // u: first order, exactly x <- e^-a x + sqrt(1 - e^-2a) n
+  c.u_gain = std::sqrt(-std::expm1(-2.0 * a_u));
+  second_order(h_s / time_constant_s_[1], c.phi[0], c.chol[0]);
+  second_order(h_s / time_constant_s_[2], c.phi[1], c.chol[1]);
+  return c;
+}
 
 void DrydenTurbulence::init(Eigen::Ref<Eigen::VectorXd> state) const {
   state[0] = 0.0;
@@ -64,15 +82,17 @@ void DrydenTurbulence::init(Eigen::Ref<Eigen::VectorXd> state) const {
 }
 
 void DrydenTurbulence::step(double h_s, Eigen::Ref<Eigen::VectorXd> state) const {
+  const Coefficients c = h_s == step_s_ ? at_step_ : coefficients(h_s);
   const double counter = state[0] + 1.0;
   state[0] = counter;
   const auto k = static_cast<std::uint64_t>(counter);
-  const std::uint64_t seed = config_.seed;
-  // u: first order, exactly x <- e^-a x + sqrt(1 - e^-2a) n.
-  const double a_u = h_s / time_constant_s_[0];
-  state[1] = std::exp(-a_u) * state[1] + std::sqrt(-std::expm1(-2.0 * a_u)) * counter_normal(seed, k, 0);
-  second_order_step(h_s / time_constant_s_[1], counter_normal(seed, k, 1), counter_normal(seed, k, 2), state[2], state[3]);
-  second_order_step(h_s / time_constant_s_[2], counter_normal(seed, k, 3), counter_normal(seed, k, 4), state[4], state[5]);
+  double n[6];
+  for (unsigned pair = 0; pair < 3; ++pair) counter_normal_pair(config_.seed, k, pair, n[2 * pair], n[2 * pair + 1]);
+  state[1] = c.u_decay * state[1] + c.u_gain * n[0];
+  for (int i = 0; i < 2; ++i) {
+    auto x = state.segment<2>(2 + 2 * i);
+    x = c.phi[i] * Eigen::Vector2d(x) + c.chol[i] * Eigen::Vector2d(n[1 + 2 * i], n[2 + 2 * i]);
+  }
 }
 
 Eigen::Vector3d DrydenTurbulence::velocity_m_s(const Eigen::Ref<const Eigen::VectorXd>& state) const {

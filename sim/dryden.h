@@ -28,18 +28,27 @@ class DrydenTurbulence {
   // State: [step counter, x_u, x_v1, x_v2, x_w1, x_w2], each filter normalised to unit stationary covariance.
   static constexpr Eigen::Index kStateSize = 6;
 
-  explicit DrydenTurbulence(const DrydenConfig& config);
+  // `step_s`: the step most calls use (the dynamics step); its filter coefficients are computed once.
+  explicit DrydenTurbulence(const DrydenConfig& config, double step_s = 0.0);
 
   // A draw from the stationary distribution (counter 0).
   void init(Eigen::Ref<Eigen::VectorXd> state) const;
-  // Advance by h_s (> 0) with the step's own noise.
+  // Advance by h_s (> 0) with the step's own noise (any h_s; the coefficients of step_s are kept).
   void step(double h_s, Eigen::Ref<Eigen::VectorXd> state) const;
   // Gust velocity (u, v, w) [m/s] of a state.
   Eigen::Vector3d velocity_m_s(const Eigen::Ref<const Eigen::VectorXd>& state) const;
 
  private:
+  // One step's filter coefficients: u's decay and noise gain; v's and w's transition Phi and noise factor L.
+  struct Coefficients {
+    double u_decay = 0.0, u_gain = 0.0;
+    Eigen::Matrix2d phi[2], chol[2];
+  };
+  Coefficients coefficients(double h_s) const;
   DrydenConfig config_;
   Eigen::Vector3d time_constant_s_;  // T = L / V per component
+  double step_s_;
+  Coefficients at_step_;
 };
 
 // Standard normal draw number `index` of stream (seed, counter): same value on every platform.

@@ -20,8 +20,8 @@ Eigen::Matrix3d turbulence_axes(const Eigen::Vector3d& mean_m_s) {
 
 }  // namespace
 
-Wind::Wind(const WindConfig& config)
-    : config_(config), turbulence_(config.dryden), turbulence_axes_(turbulence_axes(config.constant_m_s)) {}
+Wind::Wind(const WindConfig& config, double step_s)
+    : config_(config), turbulence_(config.dryden, step_s), turbulence_axes_(turbulence_axes(config.constant_m_s)) {}
 
 void Wind::init(Eigen::Ref<Eigen::VectorXd> state) const {
   if (config_.dryden.enabled) turbulence_.init(state);

@@ -32,7 +32,8 @@ struct WindConfig {
 
 class Wind {
  public:
-  explicit Wind(const WindConfig& config);
+  // `step_s`: the dynamics step, for which the turbulence filter keeps its coefficients (dryden.h).
+  explicit Wind(const WindConfig& config, double step_s = 0.0);
 
   const WindConfig& config() const { return config_; }
   // The turbulence state (0 without Dryden), its start and its update after a step of h_s.

@@ -14,8 +14,8 @@ TEST(PlotGroups, FullTrajectoryGivesEveryMultirotorGroup) {
   const TrajectoryTable table = testing::analytic_trajectory();
   for (const std::string& name : scope_group_names()) {
     const GroupResult g = build_scope_group(name, table, {});
-    if (name == "planar") {
-      EXPECT_FALSE(g.data);
+    if (name == "planar" || name == "wind" || name == "position_error") {  // no wind in this trajectory
+      EXPECT_FALSE(g.data) << name;
       EXPECT_TRUE(scope_group_is_optional(name));
       continue;
     }
@@ -33,6 +33,22 @@ TEST(PlotGroups, PositionHasStatesAndDashedReferencesInTheSameColours) {
   EXPECT_EQ(g.data->series[1].kind, LineKind::kDashed);
   EXPECT_EQ(g.data->series[1].color, g.data->series[0].color);
   EXPECT_EQ(g.data->y_label, "position [m]");
+}
+
+TEST(PlotGroups, WindRunsAlsoShowTheWindAndThePositionError) {
+  TrajectoryTable table({"t", "x", "y", "z", "x_ref", "y_ref", "z_ref", "wind_x", "wind_y", "wind_z"});
+  table.append({0.0, 1.0, 2.0, 3.0, 0.5, 2.5, 3.0, 4.0, 0.0, -1.0});
+  table.append({0.1, 1.5, 2.0, 3.0, 0.5, 2.5, 3.5, 5.0, 0.0, -1.0});
+  const GroupResult wind = build_scope_group("wind", table, {});
+  ASSERT_TRUE(wind.data) << wind.skipped_reason;
+  EXPECT_EQ(wind.data->y_label, "wind [m/s]");
+  EXPECT_EQ(wind.data->series[0].y, std::vector<double>({4.0, 5.0}));
+  const GroupResult error = build_scope_group("position_error", table, {});
+  ASSERT_TRUE(error.data) << error.skipped_reason;
+  ASSERT_EQ(error.data->series.size(), 3u);
+  EXPECT_EQ(error.data->series[0].y, std::vector<double>({0.5, 1.0}));    // x - x_ref
+  EXPECT_EQ(error.data->series[1].y, std::vector<double>({-0.5, -0.5}));  // y - y_ref
+  EXPECT_EQ(error.data->series[2].y, std::vector<double>({0.0, -0.5}));   // z - z_ref
 }
 
 TEST(PlotGroups, AnglesAndRatesAreShownInDegrees) {

@@ -58,6 +58,43 @@ TEST(DrawScene, WorldAxesFollowTheirLengthAndCanBeHidden) {
   EXPECT_TRUE(world_x_axis_tips_m(batches).empty());
 }
 
+// Instances in the wind arrow's cyan.
+std::vector<Eigen::Matrix4f> wind_arrows(const FrameBatches& batches) {
+  std::vector<Eigen::Matrix4f> arrows;
+  for (const auto& b : batches.opaque) {
+    for (const auto& i : b.instances) {
+      if (std::abs(i.color_rgba.x() - 0.10f) < 1e-6f && std::abs(i.color_rgba.z() - 0.86f) < 1e-6f) arrows.push_back(i.model);
+    }
+  }
+  return arrows;
+}
+
+TEST(DrawScene, WindColumnsDrawAnArrowBlowingAtTheAirframe) {
+  // Wind from 0 to (0, 6, 0) m/s over 1 s, hovering at (1, 2, 1.5): at t = 0.5 s the arrow points along +y,
+  // 0.12 m per m/s long (0.36 m), its tip 1.2 radii short of the airframe.
+  TrajectoryTable table({"t", "x", "y", "z", "qw", "qx", "qy", "qz", "wind_x", "wind_y", "wind_z"});
+  table.append({0.0, 1, 2, 1.5, 1, 0, 0, 0, 0, 0, 0});
+  table.append({1.0, 1, 2, 1.5, 1, 0, 0, 0, 0, 6, 0});
+  const TrajectorySampler traj(table, "windy");
+  Fixture f;
+  RenderSettings settings;
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+  FrameBatches batches;
+  scene.batches_at(0.0, {-3, -3, 2}, batches);
+  EXPECT_TRUE(wind_arrows(batches).empty());  // still air: no arrow
+  scene.batches_at(0.5, {-3, -3, 2}, batches);
+  const auto arrows = wind_arrows(batches);
+  ASSERT_EQ(arrows.size(), 1u);
+  const Eigen::Vector3f axis = arrows[0].col(2).head<3>(), base = arrows[0].col(3).head<3>();
+  EXPECT_TRUE(axis.isApprox(Eigen::Vector3f(0, 0.36f, 0), 1e-5f)) << axis.transpose();
+  const float gap = static_cast<float>(1.2 * scene.airframe_model().radius_m);
+  EXPECT_TRUE((base + axis).isApprox(Eigen::Vector3f(1, 2 - gap, 1.5f), 1e-5f)) << (base + axis).transpose();
+  // A trajectory without wind columns draws none.
+  const TrajectorySampler still(hover_table({1, 2, 1.5}, {0, 0, 0}, 4, 600.0), "hover");
+  DrawScene(settings, demo_airframe("quad_x"), still, f.add()).batches_at(0.5, {-3, -3, 2}, batches);
+  EXPECT_TRUE(wind_arrows(batches).empty());
+}
+
 TEST(DrawScene, RotorAngleIsTheIntegralOfTheSpeed) {
   const TrajectorySampler traj(hover_table({0, 0, 1}, {0, 0, 0}, 4, 50.0, 2.0), "hover");
   Fixture f;

@@ -101,6 +101,22 @@ TEST(Dryden, TheSeedGivesTheSameGustsAndTheStateIsAllThereIs) {
   EXPECT_NE(x0.tail<5>(), z.tail<5>());
 }
 
+TEST(Dryden, TheKeptStepCoefficientsAreTheComputedOnes) {
+  // Built for the dynamics step (coefficients kept) or not (computed each step): the same numbers.
+  const DrydenTurbulence kept(config(), 0.001), computed(config());
+  Eigen::VectorXd x(DrydenTurbulence::kStateSize), y(DrydenTurbulence::kStateSize);
+  kept.init(x);
+  computed.init(y);
+  for (int k = 0; k < 200; ++k) {
+    kept.step(0.001, x);
+    computed.step(0.001, y);
+  }
+  EXPECT_EQ(x, y);
+  kept.step(0.004, x);  // another step size still works
+  computed.step(0.004, y);
+  EXPECT_EQ(x, y);
+}
+
 TEST(Dryden, CounterNormalIsStandard) {
   // Mean 0, variance 1 and kurtosis 3 over 400k draws (standard errors 0.0016, 0.0022, 0.0077).
   double m1 = 0, m2 = 0, m4 = 0;
