@@ -1,14 +1,14 @@
 # Fast straight legs at 5 m/s out (60 m) and 8 m/s back (100 m), with RotorPy's Hummingbird drag. At a
 # steady speed the thrust must be tilted forward to balance the drag (rotor drag k_d w v dominates frame
 # drag c_D v^2 at these speeds), so the nose stays down through each leg: 14.4 degrees at 5 m/s and
-# 26.4 degrees at 8 m/s, where without aerodynamics the vehicle cruises level. Compare: delete the
+# 24.3 degrees at 8 m/s, where without aerodynamics the vehicle cruises level. Compare: delete the
 # aerodynamics section.
 airframe:
   preset: quad_x
 controller:
   type: cascade_pid
   velocity: {kp: [2.5, 2.5, 4.0], ki: [1.0, 1.0, 0.3], integral_limit: [4, 4, 2]}  # integral holds the drag
-  max_speed_xy_m_s: 9
+  max_speed_xy_m_s: 12   # room to catch up on the lag after each turn
   max_tilt_deg: 35
 reference:
   interpolation: linear
@@ -27,7 +27,9 @@ simulation:
   log_rate_hz: 100
 render:
   title: "forward flight with drag: 5 and 8 m/s"
-  camera: {mode: follow, distance_m: 3.0, height_m: 1.0}
+  camera: {mode: side}   # seen from the side the tilt reads directly; the view moves along with the vehicle
+  trail: false           # along the legs, the trail and reference tubes would cover the airframe
+  reference_path: false
   msaa: 4
   shadows: true
 panels:

@@ -23,7 +23,7 @@ simulation:
   dynamics_step_s: 0.001
   log_rate_hz: 100
 render:
-  title: "gust: 1-cosine, 6 m/s peak"
+  title: "1-cosine gust, 6 m/s"
   camera: {mode: follow, distance_m: 2.5, height_m: 1.0}
   msaa: 4
   shadows: true

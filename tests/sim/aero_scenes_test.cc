@@ -86,10 +86,10 @@ TEST(AeroScenes, DragForwardFlightTiltBalancesTheDragAtEachSpeed) {
   struct Leg {
     double from_s, to_s, speed_m_s;
   };
-  for (const Leg& leg : {Leg{10.0, 13.5, 5.0}, Leg{26.0, 30.0, -8.0}}) {
+  for (const Leg& leg : {Leg{10.0, 13.5, 5.0}, Leg{27.0, 30.0, -8.0}}) {
     const double vx = mean(with.trajectory, "vx", leg.from_s, leg.to_s);
-    // Cruising near the leg's speed (the 8 m/s leg still catches up on its lag from the turn), level:
-    EXPECT_NEAR(vx, leg.speed_m_s, 0.1 * std::abs(leg.speed_m_s));
+    // Cruising at the leg's speed:
+    EXPECT_NEAR(vx, leg.speed_m_s, 0.01 * std::abs(leg.speed_m_s));
     const double expected = std::copysign(hand_tilt_rad(std::abs(vx)), vx);
     const double pitch = mean(with.trajectory, "pitch", leg.from_s, leg.to_s);
     EXPECT_NEAR(pitch, expected, 0.01 * std::abs(expected)) << "leg at " << leg.speed_m_s << " m/s";
