@@ -1,8 +1,8 @@
 # Fast straight legs at 5 m/s out (60 m) and 8 m/s back (100 m), with RotorPy's Hummingbird drag. At a
 # steady speed the thrust must be tilted forward to balance the drag (rotor drag k_d w v dominates frame
-# drag c_D v^2 at these speeds), so the nose stays down through each leg: 14.4 degrees at 5 m/s and
-# 24.3 degrees at 8 m/s, where without aerodynamics the vehicle cruises level. Compare: delete the
-# aerodynamics section.
+# drag c_D v^2 at these speeds), so the airframe stays tilted into the direction of flight through each
+# leg: 14.4 degrees at 5 m/s (nose down) and 24.3 degrees at 8 m/s (the way back is flown tail first, yaw 0:
+# nose up), where without aerodynamics it cruises level. Compare: delete the aerodynamics section.
 airframe:
   preset: quad_x
 controller:
@@ -30,6 +30,7 @@ render:
   camera: {mode: side}   # seen from the side the tilt reads directly; the view moves along with the vehicle
   trail: false           # along the legs, the trail and reference tubes would cover the airframe
   reference_path: false
+  body_axes: true        # the red body x arrow shows the nose-down tilt
   msaa: 4
   shadows: true
 panels:

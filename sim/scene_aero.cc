@@ -108,6 +108,9 @@ AerodynamicsConfig read_aerodynamics(const YamlSection& root) {
   AerodynamicsConfig c;
   if (!present(root, "aerodynamics")) return c;
   const YamlSection s = section(root, "aerodynamics");
+  if (root.has("model") && root.text("model") == "planar") {
+    s.fail("", "is read only with 'model: multirotor' (the planar lab model has no aerodynamics)");
+  }
   s.check_keys({"c_Dx", "c_Dy", "c_Dz", "k_d", "k_z", "k_h", "k_flap"});
   c.enabled = true;
   c.c_Dx = non_negative(s, "c_Dx", kHummingbirdCDx);

@@ -122,6 +122,7 @@ TEST(SceneAeroErrors, EveryBadInputNamesItsField) {
   EXPECT_HAS(error_of("aerodynamics: {}\nwind: {constant_m_s: [1, 0, 0], dryden: {sigma_m_s: [1, 1, 1], length_scale_m: [1, 0, 1]}}"),
              "field 'wind.dryden.length_scale_m': must be > 0");
   EXPECT_HAS(error_of("aerodynamics: {}\nwind: {constant: [1, 0, 0]}"), "did you mean 'constant_m_s'?");
+  EXPECT_HAS(error_of("model: planar\naerodynamics: {}"), "field 'aerodynamics': is read only with 'model: multirotor'");
 }
 
 }  // namespace
