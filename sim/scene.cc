@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "sim/angles.h"
-#include "sim/input_error.h"
 #include "sim/controller_registry.h"
+#include "sim/input_error.h"
 #include "sim/mixer.h"
+#include "sim/scene_aero.h"
 #include "sim/scene_document.h"
 #include "sim/scene_planar.h"
 #include "sim/scene_world.h"
@@ -342,7 +343,8 @@ Scene load_scene(const std::string& path) {
   }
   check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "world", "render", "panels"});
+                   "world", "render", "panels",
+                   "aerodynamics", "wind"});
   Scene scene;
   scene.file = path;
   scene.document = std::make_shared<const SceneDocument>(SceneDocument{root});
@@ -358,6 +360,8 @@ Scene load_scene(const std::string& path) {
   if (scene.model == ModelKind::kPlanar) scene.planar = read_planar(section_or_empty(root, "planar"), scene.airframe);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   scene.world = read_world(root, dir.empty() ? "." : dir);
+  scene.aerodynamics = read_aerodynamics(root);
+  scene.wind = read_wind(root, scene.aerodynamics);
   const YamlSection initial = section_or_empty(root, "initial");
   check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
                            initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");

@@ -2,16 +2,17 @@
 // Scene: everything a simulation run needs, read from a YAML scene file (sections airframe,
 // controller, reference, initial, simulation; the render and panels sections belong to render/ and plot/).
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <memory>
-
+#include "sim/aerodynamics_config.h"
 #include "sim/airframe.h"
 #include "sim/controller_spec.h"
 #include "sim/integrator.h"
 #include "sim/planar_setup.h"
 #include "sim/reference.h"
+#include "sim/wind.h"
 #include "sim/world.h"
 
 namespace rotorlab {
@@ -50,6 +51,8 @@ struct Scene {
   // The parsed document, for the layers that own the other sections (render, panels; checked at load by
   // app/scene_loading.h). Only the scene layer looks inside: sim/scene_document.h.
   std::shared_ptr<const SceneDocument> document;
+  AerodynamicsConfig aerodynamics;  // `aerodynamics:` (off when absent), sim/scene_aero.h
+  WindConfig wind;                  // `wind:` (still air when absent)
 };
 
 // Reads and validates a scene file. Throws InputError ("FILE:LINE: field '...': ...") on bad input:
