@@ -6,6 +6,8 @@
 // A new controller is one more line here (its factory lives in its own file).
 #define ROTORLAB_CONTROLLERS(X)                    \
   X("cascade_pid", make_cascade_pid_controller)    \
+  X("geometric", make_geometric_controller)        \
+  X("backstepping", make_backstepping_controller)  \
   X("open_loop", make_open_loop_controller)        \
   X("pd_hover", make_pd_hover_controller)
 

@@ -31,20 +31,25 @@ ReferenceSample Reference::at(double t_s) const {
   }
   const double duration_s = w[i + 1].t_s - w[i].t_s;
   const double tau = (t_s - w[i].t_s) / duration_s;
-  double s = tau, ds = 1.0 / duration_s, dds = 0.0;
+  double s = tau, ds = 1.0 / duration_s, dds = 0.0, d3s = 0.0, d4s = 0.0;
   if (config_.interpolation == Interpolation::kMinimumJerk) {
     const double t2 = tau * tau, t3 = t2 * tau;
     s = t3 * (10.0 - 15.0 * tau + 6.0 * t2);
     ds = 30.0 * t2 * (1.0 - 2.0 * tau + t2) / duration_s;
     dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2) / (duration_s * duration_s);
+    d3s = 60.0 * (1.0 - 6.0 * tau + 6.0 * t2) / (duration_s * duration_s * duration_s);
+    d4s = 360.0 * (2.0 * tau - 1.0) / (duration_s * duration_s * duration_s * duration_s);
   }
   const Eigen::Vector3d dp = w[i + 1].position_m - w[i].position_m;
   const double dyaw = unwrapped_yaw_rad_[i + 1] - unwrapped_yaw_rad_[i];
   out.position_m = w[i].position_m + s * dp;
   out.velocity_m_s = ds * dp;
   out.acceleration_m_s2 = dds * dp;
+  out.jerk_m_s3 = d3s * dp;
+  out.snap_m_s4 = d4s * dp;
   out.yaw_rad = wrap_angle_rad(unwrapped_yaw_rad_[i] + s * dyaw);
   out.yaw_rate_rad_s = ds * dyaw;
+  out.yaw_acceleration_rad_s2 = dds * dyaw;
   return out;
 }
 

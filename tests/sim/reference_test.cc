@@ -59,6 +59,21 @@ TEST(Reference, MinimumJerkBoundaryConditions) {
               r.at(0.7).acceleration_m_s2.x(), 1e-5);
 }
 
+TEST(Reference, MinimumJerkJerkAndSnap) {
+  const Reference r(config(Interpolation::kMinimumJerk));
+  // s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5: third derivative 60 and fourth -360 at tau = 0, over T = 2 s and
+  // dp = (4, -2, 2).
+  EXPECT_TRUE(r.at(0.0).jerk_m_s3.isApprox(60.0 / 8.0 * Eigen::Vector3d(4, -2, 2), 1e-12));
+  EXPECT_TRUE(r.at(0.0).snap_m_s4.isApprox(-360.0 / 16.0 * Eigen::Vector3d(4, -2, 2), 1e-12));
+  // Each is the derivative of the one before (central differences), yaw acceleration of yaw rate.
+  const double e = 1e-6, t = 0.7;
+  EXPECT_NEAR((r.at(t + e).acceleration_m_s2.x() - r.at(t - e).acceleration_m_s2.x()) / (2 * e), r.at(t).jerk_m_s3.x(), 1e-5);
+  EXPECT_NEAR((r.at(t + e).jerk_m_s3.y() - r.at(t - e).jerk_m_s3.y()) / (2 * e), r.at(t).snap_m_s4.y(), 1e-4);
+  EXPECT_NEAR((r.at(t + e).yaw_rate_rad_s - r.at(t - e).yaw_rate_rad_s) / (2 * e), r.at(t).yaw_acceleration_rad_s2, 1e-5);
+  // Step and linear references have none.
+  EXPECT_EQ(Reference(config(Interpolation::kLinear)).at(t).jerk_m_s3, Eigen::Vector3d::Zero());
+}
+
 TEST(Reference, YawGoesTheShortWayRound) {
   ReferenceConfig c;
   c.interpolation = Interpolation::kLinear;
