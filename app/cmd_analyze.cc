@@ -1,11 +1,13 @@
 // rotorlab analyze: step-response figures (rise, 63 % time constant, overshoot, 2 % settling, steady-state
 // error) of every reference channel in a trajectory CSV, as a text table (default), CSV or JSON; with -o DIR
 // also DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
+#include "app/multi_run.h"
 #include "app/output_folder.h"
 #include "plot/step_response.h"
 #include "sim/input_error.h"
@@ -14,25 +16,68 @@
 namespace rotorlab {
 namespace {
 
-constexpr const char* kUsage = "analyze --trajectory CSV [--json|--csv] [-o DIR]";
-const std::vector<std::string> kValued = {"--trajectory", "-o"};
+constexpr const char* kUsage = "analyze --trajectory CSV [--trajectory CSV ... [--label L ...]] [--json|--csv] [-o DIR]";
+const std::vector<std::string> kValued = {"--trajectory", "-o", "--label"};
 const std::vector<std::string> kSwitches = {"--json", "--csv"};
 constexpr const char* kHelp =
     "Step-response figures of every reference channel (x, y, z, yaw) of a trajectory CSV: rise time (s), 63 %\n"
     "time constant (s), overshoot (%), 2 % settling time (s), steady-state error (m, or rad for angles; the text\n"
     "table gives angles in degrees too: 0.5236 (30.00 deg)).\n"
-    "  --trajectory CSV       the trajectory table to analyse (required)\n"
+    "  --trajectory CSV       the trajectory table to analyse (required); give it several times to compare runs:\n"
+    "                         one table with a first column 'run', the same step of every run on adjacent rows\n"
+    "                         (-o DIR then writes the report files only, no figures)\n"
+    "  --label TEXT           several runs: one name per --trajectory, in order (default: the CSV's folder\n"
+    "                         name, out/geometric/trajectory.csv -> geometric, else its file stem)\n"
     "  --json                 print JSON instead of the text table (default: text)\n"
     "  --csv                  print CSV instead of the text table\n"
     "  -o DIR                 also write DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png\n"
     "                         (default: print only; DIR is created first, exit 1 if it cannot be)\n";
 
+void print_report(const std::vector<std::string>& args, const std::vector<StepMetrics>& steps,
+                  const std::vector<std::string>& channels) {
+  const std::string out = has_flag(args, "--json")  ? step_report_json(steps)
+                          : has_flag(args, "--csv") ? step_report_csv(steps)
+                                                    : step_report_text(steps, channels);
+  std::fputs(out.c_str(), stdout);
+}
+
+// Several runs: one report, run by run within each step (plot/step_response.h compare_runs).
+int analyze_several(const std::vector<std::string>& args, const std::vector<std::string>& csvs) {
+  std::vector<std::string> labels = flag_values(args, "--label");
+  if (!labels.empty() && labels.size() != csvs.size()) {
+    throw InputError("--label given " + std::to_string(labels.size()) + " times for " + std::to_string(csvs.size()) +
+                     " trajectories: give one per --trajectory, in the same order");
+  }
+  std::vector<std::vector<StepMetrics>> per_run;
+  std::vector<std::string> channels;
+  for (size_t i = 0; i < csvs.size(); ++i) {
+    const TrajectoryTable table = TrajectoryTable::read_csv(csvs[i]);
+    if (!table.has("t")) throw InputError(csvs[i] + ": no column 't' (time), needed for step responses");
+    per_run.push_back(analyze_steps(table));
+    for (const std::string& c : step_channels(table)) {
+      if (std::find(channels.begin(), channels.end(), c) == channels.end()) channels.push_back(c);
+    }
+    if (labels.size() < csvs.size()) labels.push_back(run_label_from_csv(csvs[i]));
+  }
+  const std::vector<StepMetrics> steps = compare_runs(labels, per_run);
+  const std::string dir = flag_value(args, "-o", "");
+  if (!dir.empty()) {
+    prepare_output_folder(dir);
+    for (const std::string& f : write_step_tables(steps, channels, dir)) std::fprintf(stderr, "wrote %s\n", f.c_str());
+  }
+  print_report(args, steps, channels);
+  return 0;
+}
+
 int run_analyze(const std::vector<std::string>& args) {
   const std::vector<std::string> extra = positionals(args, kValued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra.front() + "'");
-  const std::string csv = flag_value(args, "--trajectory", "");
-  if (csv.empty()) throw InputError("analyze needs --trajectory CSV");
+  const std::vector<std::string> csvs = flag_values(args, "--trajectory");
+  if (csvs.empty()) throw InputError("analyze needs --trajectory CSV");
   if (has_flag(args, "--json") && has_flag(args, "--csv")) throw InputError("choose one of --json and --csv");
+  if (csvs.size() > 1) return analyze_several(args, csvs);
+  if (has_flag(args, "--label")) throw InputError("--label names runs when --trajectory is given more than once");
+  const std::string& csv = csvs[0];
 
   // -o DIR: also the report files and one figure per channel, as `run` writes next to its plots. Checked
   // after the CSV (a bad file leaves no empty folder) and before the analysis.
@@ -41,15 +86,7 @@ int run_analyze(const std::vector<std::string>& args) {
   if (!dir.empty()) prepare_output_folder(dir);
   const std::vector<StepMetrics> steps = analyze_steps(table);
   if (!dir.empty()) write_step_report(table, steps, dir);
-  std::string out;
-  if (has_flag(args, "--json")) {
-    out = step_report_json(steps);
-  } else if (has_flag(args, "--csv")) {
-    out = step_report_csv(steps);
-  } else {
-    out = step_report_text(steps, step_channels(table));
-  }
-  std::fputs(out.c_str(), stdout);
+  print_report(args, steps, step_channels(table));
   return 0;
 }
 

@@ -17,6 +17,7 @@
 
 #include "app/command.h"
 #include "app/flight_report.h"
+#include "app/multi_run.h"
 #include "app/output_folder.h"
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
@@ -49,7 +50,8 @@ std::vector<std::string> with_render_switches(std::vector<std::string> switches)
   return switches;
 }
 
-const std::vector<std::string> kRenderValued = with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels"});
+const std::vector<std::string> kRenderValued =
+    with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels", "--label", "--layout"});
 const std::vector<std::string> kRenderSwitches = with_render_switches({"--frames", "--quiet", "--ned"});
 const std::vector<std::string> kRunValued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
 const std::vector<std::string> kRunSwitches = with_render_switches({"--frames", "--quiet", "--no-plots", "--strict"});
@@ -129,7 +131,7 @@ std::string required_out_dir(const std::vector<std::string>& args, const std::st
 }
 
 constexpr const char* kRenderUsage =
-    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
+    "render --trajectory CSV [--trajectory CSV ... --layout overlay|split --label L ...] -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
     "[--width W --height H --fps F --speed X --slow A:B@X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
     "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--strict] "
@@ -149,7 +151,12 @@ std::string shared_help() {
 std::string render_help() {
   return "Draws a trajectory CSV to DIR/video.mp4 (H.264); with --frames also DIR/frames/NNNNN.png, with --still T\n"
          "only DIR/still_T.TTTs.png. Exit codes: 0 done, 2 bad input, 1 render failure, 130 interrupted.\n"
-         "  --trajectory CSV       the trajectory table (required; README \"Trajectory CSV\" lists the columns)\n"
+         "  --trajectory CSV       the trajectory table (required; README \"Trajectory CSV\" lists the columns);\n"
+         "                         give it 2 to 4 times for one video of several runs (same clock)\n"
+         "  --layout L             several runs: overlay (one view, a colour and legend per run; default) | split\n"
+         "                         (one pane per run, own camera, same time)\n"
+         "  --label TEXT           several runs: one per --trajectory (default: scene title or file, else the\n"
+         "                         CSV's folder name); --scene may be given once for all or once per run\n"
          "  -o DIR                 output folder (required)\n"
          "  --scene SCENE.yaml     airframe and render: section (default: a quad_x/hexa_x/octo_x by rotor columns)\n"
          "  --ned                  the CSV is NED (x north, y east, z down; body FRD), as PX4 and MATLAB's UAV\n"
@@ -170,8 +177,47 @@ std::string run_help() {
          shared_help();
 }
 
+// Several --trajectory: one video of all the runs (app/multi_run.h).
+int render_several(const std::vector<std::string>& args) {
+  const std::string layout = flag_value(args, "--layout", "overlay");
+  if (layout != "overlay" && layout != "split") {
+    throw InputError("option --layout '" + layout + "': allowed: overlay (all vehicles in one view) | split (one pane "
+                     "per run, 2 to " + std::to_string(kMaxRuns) + ")");
+  }
+  if (has_flag(args, "--panels") && flag_value(args, "--panels", "") != "none") {
+    throw InputError("option --panels: scope panels are drawn for one run only; with several --trajectory use "
+                     "--panels none (or rotorlab plot for the runs' curves on one set of axes)");
+  }
+  RenderJob job;
+  job.out_dir = required_out_dir(args, "video.mp4");
+  const std::vector<RunInput> runs = load_runs(args);
+  job.settings = runs[0].settings;
+  job.trajectory = runs[0].trajectory.get();
+  job.airframe = runs[0].airframe;
+  MultiRunJob multi = multi_run_job(runs, layout, job.settings.width_px, job.settings.height_px);
+  job.views = std::move(multi.views);
+  job.layout = multi.layout;
+  for (const auto& o : multi.overlays) job.overlays.push_back(o.get());
+  job.frames = has_flag(args, "--frames");
+  job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),
+                            std::numeric_limits<double>::max(), "a trajectory time in seconds");
+  job.quiet = has_flag(args, "--quiet");
+  prepare_output_folder(job.out_dir);
+  try {
+    print_summary(job, render_trajectory(job));
+  } catch (const RenderInterrupted& e) {
+    std::fprintf(stderr, "rotorlab: %s\n", e.what());
+    return kExitInterrupted;
+  }
+  return 0;
+}
+
 int run_render(const std::vector<std::string>& args) {
   check_combinations(args);
+  if (flag_values(args, "--trajectory").size() > 1) return render_several(args);
+  if (has_flag(args, "--label") || has_flag(args, "--layout")) {
+    throw InputError("--label and --layout are for several runs in one video (give --trajectory more than once)");
+  }
   const auto extra = positionals(args, kRenderValued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra[0] + "'; the CSV goes after --trajectory");
   const std::string csv = flag_value(args, "--trajectory", "");

@@ -117,6 +117,23 @@ void write_atomically(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+// A label as one CSV cell (quoted when it has a comma or quote) and as a JSON string.
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string json_text(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) q += c;
+  }
+  return q + "\"";
+}
+
 }  // namespace
 
 std::vector<std::string> step_channels(const TrajectoryTable& table) {
@@ -162,9 +179,14 @@ std::string step_report_text(const std::vector<StepMetrics>& steps, const std::v
   const bool any_angle =
       std::any_of(steps.begin(), steps.end(), [](const StepMetrics& m) { return m.unit == "rad"; });
   const int value_w = any_angle ? 22 : 10, error_w = any_angle ? 27 : 11;
+  size_t run_w = 0;
+  for (const StepMetrics& m : steps) run_w = std::max(run_w, m.run.size());
+  const auto run_cell = [&](const std::string& run) {
+    return run_w == 0 ? std::string() : run + std::string(std::max(run_w, size_t{3}) - run.size() + 1, ' ');
+  };
   std::snprintf(line, sizeof(line), "%-8s %4s %9s %*s %*s %9s %9s %10s %10s %*s\n", "channel", "unit", "t_step_s",
                 value_w, "from", value_w, "to", "rise_s", "tau63_s", "overshoot%", "settle2%_s", error_w, "ss_error");
-  out += line;
+  out += run_cell(run_w ? "run" : "") + line;
   for (const StepMetrics& m : steps) {
     auto cell = [](const std::optional<double>& v) { return v ? number(v, "%.4f") : std::string("-"); };
     const bool angle = m.unit == "rad";
@@ -175,17 +197,18 @@ std::string step_report_text(const std::vector<StepMetrics>& steps, const std::v
                   m.unit.c_str(), m.t_step_s, value_w, from.c_str(), value_w, to.c_str(), cell(m.rise_time_s).c_str(),
                   cell(m.time_constant_s).c_str(), m.overshoot_percent,
                   m.settling_time_s ? cell(m.settling_time_s).c_str() : "unsettled", error_w, error.c_str());
-    out += line;
+    out += run_cell(m.run) + line;
   }
   return out;
 }
 
 std::string step_report_csv(const std::vector<StepMetrics>& steps) {
-  std::string out =
+  const bool runs = std::any_of(steps.begin(), steps.end(), [](const StepMetrics& m) { return !m.run.empty(); });
+  std::string out = std::string(runs ? "run," : "") +
       "channel,unit,t_step_s,t_end_s,from,to,rise_time_s,time_constant_s,overshoot_percent,settling_time_s,"
       "steady_state_error\n";
   for (const StepMetrics& m : steps) {
-    out += m.channel + "," + m.unit + "," + number(m.t_step_s, "%.9g") + "," + number(m.t_end_s, "%.9g") + "," +
+    out += (runs ? csv_text(m.run) + "," : std::string()) + m.channel + "," + m.unit + "," + number(m.t_step_s, "%.9g") + "," + number(m.t_end_s, "%.9g") + "," +
            number(m.start_value, "%.9g") + "," + number(m.reference, "%.9g") + "," + number(m.rise_time_s, "%.9g") +
            "," + number(m.time_constant_s, "%.9g") + "," + number(m.overshoot_percent, "%.9g") + "," +
            number(m.settling_time_s, "%.9g") + "," + number(m.steady_state_error, "%.9g") + "\n";
@@ -198,7 +221,8 @@ std::string step_report_json(const std::vector<StepMetrics>& steps) {
   std::string out = "[";
   for (size_t i = 0; i < steps.size(); ++i) {
     const StepMetrics& m = steps[i];
-    out += std::string(i ? ",\n " : "\n ") + "{\"channel\": \"" + m.channel + "\", \"unit\": \"" + m.unit +
+    const std::string run = m.run.empty() ? "" : "\"run\": " + json_text(m.run) + ", ";
+    out += std::string(i ? ",\n " : "\n ") + "{" + run + "\"channel\": \"" + m.channel + "\", \"unit\": \"" + m.unit +
            "\", \"t_step_s\": " + value(m.t_step_s) + ", \"t_end_s\": " + value(m.t_end_s) +
            ", \"from\": " + value(m.start_value) + ", \"to\": " + value(m.reference) +
            ", \"rise_time_s\": " + value(m.rise_time_s) + ", \"time_constant_s\": " + value(m.time_constant_s) +
@@ -209,14 +233,46 @@ std::string step_report_json(const std::vector<StepMetrics>& steps) {
   return out + (steps.empty() ? "]\n" : "\n]\n");
 }
 
-std::vector<std::string> write_step_report(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
-                                           const std::string& dir) {
+std::vector<StepMetrics> compare_runs(const std::vector<std::string>& labels,
+                                      const std::vector<std::vector<StepMetrics>>& steps_per_run) {
+  std::vector<std::string> channel_order;
+  struct Keyed {
+    size_t channel, run;
+    StepMetrics m;
+  };
+  std::vector<Keyed> all;
+  for (size_t r = 0; r < steps_per_run.size(); ++r) {
+    for (StepMetrics m : steps_per_run[r]) {
+      auto it = std::find(channel_order.begin(), channel_order.end(), m.channel);
+      if (it == channel_order.end()) it = channel_order.insert(channel_order.end(), m.channel);
+      m.run = labels[r];
+      all.push_back({static_cast<size_t>(it - channel_order.begin()), r, std::move(m)});
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.channel != b.channel) return a.channel < b.channel;
+    if (a.m.t_step_s != b.m.t_step_s) return a.m.t_step_s < b.m.t_step_s;
+    return a.run < b.run;
+  });
+  std::vector<StepMetrics> out;
+  for (Keyed& k : all) out.push_back(std::move(k.m));
+  return out;
+}
+
+std::vector<std::string> write_step_tables(const std::vector<StepMetrics>& steps,
+                                           const std::vector<std::string>& channels, const std::string& dir) {
   std::filesystem::create_directories(dir);
   const std::string base = (std::filesystem::path(dir) / "step_response").string();
   std::vector<std::string> written = {base + ".txt", base + ".csv", base + ".json"};
-  write_atomically(written[0], step_report_text(steps, step_channels(table)));
+  write_atomically(written[0], step_report_text(steps, channels));
   write_atomically(written[1], step_report_csv(steps));
   write_atomically(written[2], step_report_json(steps));
+  return written;
+}
+
+std::vector<std::string> write_step_report(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
+                                           const std::string& dir) {
+  std::vector<std::string> written = write_step_tables(steps, step_channels(table), dir);
   for (std::string& figure : write_step_figures(table, steps, dir)) written.push_back(std::move(figure));
   return written;
 }

@@ -25,6 +25,7 @@ struct StepOptions {
 };
 
 struct StepMetrics {
+  std::string run;              // the run's label when several runs are compared ("" for one run)
   std::string channel;          // "x", "yaw", "theta"
   std::string unit;             // "m" or "rad" (CSV units)
   double t_step_s = 0.0;        // first sample with the new reference
@@ -44,10 +45,20 @@ std::vector<std::string> step_channels(const TrajectoryTable& table);
 // Every step of every channel, in channel order then time order. Needs column t (InputError otherwise).
 std::vector<StepMetrics> analyze_steps(const TrajectoryTable& table, const StepOptions& options = {});
 
-// Plain text table, CSV (header + one row per step, empty cells for missing values) and JSON array.
+// Plain text table, CSV (header + one row per step, empty cells for missing values) and JSON array. When
+// any step has a run label, each gains a first column / key "run".
 std::string step_report_text(const std::vector<StepMetrics>& steps, const std::vector<std::string>& channels);
 std::string step_report_csv(const std::vector<StepMetrics>& steps);
 std::string step_report_json(const std::vector<StepMetrics>& steps);
+
+// Several runs in one report: each run's steps labelled with its name, ordered by channel (the table's column
+// order of the first run that has it), then step time, then run, so the same step of every run is adjacent.
+std::vector<StepMetrics> compare_runs(const std::vector<std::string>& labels,
+                                      const std::vector<std::vector<StepMetrics>>& steps_per_run);
+
+// dir/step_response.txt, .csv and .json of `steps` (no figures: for reports of several runs). Returns the paths.
+std::vector<std::string> write_step_tables(const std::vector<StepMetrics>& steps,
+                                           const std::vector<std::string>& channels, const std::string& dir);
 
 // Writes the report of `steps` (from analyze_steps(table)): dir/step_response.txt, .csv and .json (each via
 // a temporary file and rename) and one figure dir/step_<channel>.png per channel with steps

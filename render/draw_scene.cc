@@ -11,6 +11,13 @@ namespace rotorlab {
 namespace {
 
 const Eigen::Vector4f kTrailColor{0.98f, 0.76f, 0.08f, 1.0f};
+
+// A part of a run drawn in its run's colour: the colour at the part's own brightness, so shading between
+// body, arms and motors still reads.
+Eigen::Vector3f run_tint(const Eigen::Vector3f& part_rgb, const Eigen::Vector3d& run_rgb) {
+  const float brightness = std::clamp(0.4f + part_rgb.mean(), 0.5f, 1.2f);
+  return (run_rgb.cast<float>() * brightness).cwiseMin(1.0f);
+}
 const Eigen::Vector4f kReferenceColor{0.58f, 0.34f, 0.90f, 1.0f};
 const Eigen::Vector4f kWaypointColor{0.70f, 0.50f, 0.98f, 1.0f};
 const Eigen::Vector4f kGroundColor{0.80f, 0.80f, 0.77f, 1.0f};
@@ -159,8 +166,9 @@ double DrawScene::rotation_per_frame_rad(size_t rotor, const PoseSample& pose) c
 
 void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
   for (const PlacedPart& p : model_.parts) {
+    const Eigen::Vector3f color = settings_.run_color_rgb ? run_tint(p.color_rgb, *settings_.run_color_rgb) : p.color_rgb;
     batch_for(out.opaque, part_mesh_[static_cast<int>(p.mesh)]).instances.push_back(
-        instance(world_from_body * p.body_from_part, p.color_rgb));
+        instance(world_from_body * p.body_from_part, color));
   }
   for (const PropellerPlacement& prop : model_.propellers) {
     const auto rotor = static_cast<size_t>(prop.rotor);
@@ -211,7 +219,7 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
   }
   if (settings_.trail && trail_ >= 0) {
     const auto kept = std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin();
-    if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * 6 * kTubeSides, {instance(origin, kTrailColor.head<3>())}});
+    if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * 6 * kTubeSides, {instance(origin, settings_.run_color_rgb ? settings_.run_color_rgb->cast<float>() : Eigen::Vector3f(kTrailColor.head<3>()))}});
   }
   if (settings_.reference_path) {
     if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});

@@ -115,6 +115,9 @@ struct FrameRenderer::Impl {
   RenderSettings settings;
   std::optional<MeshBuffer> meshes;
   std::optional<DrawScene> scene;
+  std::vector<std::unique_ptr<DrawScene>> companions;  // other runs in this view (overlay)
+  Eigen::AlignedBox3d bounds;                           // of all of them
+  FrameBatches companion_frame;
   ShaderProgram* mesh_program = nullptr;
   ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
@@ -125,7 +128,7 @@ struct FrameRenderer::Impl {
   // seen from the sun, so the shadow
   // map's texels are as small as they can be (thin trails keep solid shadows).
   Eigen::Matrix4f light_view_proj(const Eigen::Vector3d& airframe_m) const {
-    const Eigen::AlignedBox3d& b = scene->bounds();
+    const Eigen::AlignedBox3d& b = bounds;
     const double radius = 0.5 * b.diagonal().norm() + 0.5;
     if (radius > kMaxShadowRadius_m) {
       // Large flights: a window around the airframe, snapped to texels so its shadow edge does not crawl.
@@ -241,17 +244,17 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& air
                              const TrajectorySampler& trajectory)
     : impl_(std::make_unique<Impl>()) {
   impl_->owned_device = std::make_unique<GlDevice>(settings.backend);
-  init(*impl_->owned_device, settings, airframe, trajectory);
+  init(*impl_->owned_device, settings, airframe, trajectory, {});
 }
 
 FrameRenderer::FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-                             const TrajectorySampler& trajectory)
+                             const TrajectorySampler& trajectory, const std::vector<Companion>& companions)
     : impl_(std::make_unique<Impl>()) {
-  init(device, settings, airframe, trajectory);
+  init(device, settings, airframe, trajectory, companions);
 }
 
 void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-                         const TrajectorySampler& trajectory) {
+                         const TrajectorySampler& trajectory, const std::vector<Companion>& companions) {
   Impl& m = *impl_;
   m.device = &device;
   device.make_current();
@@ -260,6 +263,13 @@ void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const
   m.scene.emplace(
       settings, airframe, trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); },
       [&device](const std::string& path) { return device.mesh_file(path); });
+  m.bounds = m.scene->bounds();
+  for (const Companion& c : companions) {
+    m.companions.push_back(std::make_unique<DrawScene>(
+        c.settings, c.airframe, *c.trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); },
+        [&device](const std::string& path) { return device.mesh_file(path); }));
+    m.bounds.extend(m.companions.back()->bounds());
+  }
   m.meshes->upload();
   m.mesh_program = &device.mesh_program(settings.shadows);
   if (settings.shadows) m.shadow_map = &device.shadow_map();
@@ -284,6 +294,11 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
   // is what makes the airframe's shadow readable from the back of the room.
   m.scene->batches_at(t_s, camera.eye_m, m.frame);
+  for (const auto& c : m.companions) {  // their ground is the view's: only their meshes are added
+    c->batches_at(t_s, camera.eye_m, m.companion_frame);
+    m.frame.opaque.insert(m.frame.opaque.end(), m.companion_frame.opaque.begin(), m.companion_frame.opaque.end());
+    m.frame.blended.insert(m.frame.blended.end(), m.companion_frame.blended.begin(), m.companion_frame.blended.end());
+  }
   m.all_batches = m.frame.opaque;
   const size_t opaque_end = m.all_batches.size();
   m.all_batches.insert(m.all_batches.end(), m.frame.blended.begin(), m.frame.blended.end());

@@ -4,6 +4,7 @@
 // Static geometry (part meshes, world objects, trail and reference tubes) is uploaded once; each frame
 // uploads only the instance transforms, renders a shadow map and the MSAA scene, resolves and reads back.
 #include <memory>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/gl_device.h"
@@ -17,6 +18,14 @@ namespace rotorlab {
 // Unit vector from the ground towards the sun (world frame): shadows fall along its negative.
 Eigen::Vector3d sun_direction();
 
+// Another run drawn into the same view (the `overlay` layout of several runs): its own airframe, trajectory
+// and look (its run_color_rgb); the ground, sky and lighting are the view's.
+struct Companion {
+  RenderSettings settings;
+  Airframe airframe;
+  const TrajectorySampler* trajectory = nullptr;  // must outlive the renderer
+};
+
 class FrameRenderer {
  public:
   // Creates the GL context of settings.backend (OSMesa default, EGL second) on the calling thread — the pipeline
@@ -26,7 +35,7 @@ class FrameRenderer {
   FrameRenderer(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory);
   // A view on a shared device (which must outlive it; settings.backend is the device's).
   FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-                const TrajectorySampler& trajectory);
+                const TrajectorySampler& trajectory, const std::vector<Companion>& companions = {});
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -37,7 +46,7 @@ class FrameRenderer {
 
  private:
   void init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-            const TrajectorySampler& trajectory);
+            const TrajectorySampler& trajectory, const std::vector<Companion>& companions);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -125,10 +125,16 @@ class FramePool {
 };
 
 // ---- The default views: OpenGL through FrameRenderer, every view on the job's one device.
+std::vector<Companion> companions_of(const RunView& view) {
+  std::vector<Companion> out;
+  for (const RunView::Companion& c : view.companions) out.push_back({c.settings, c.airframe, c.trajectory});
+  return out;
+}
+
 class GlView : public ViewSource {
  public:
   GlView(GlDevice& device, const RunView& view)
-      : release_{device}, renderer_(device, view.settings, view.airframe, *view.trajectory) {}
+      : release_{device}, renderer_(device, view.settings, view.airframe, *view.trajectory, companions_of(view)) {}
   void render(double t_s, const CameraPose& camera, int w, int h, Image& out) override {
     renderer_.render(t_s, camera, w, h, out);
   }
@@ -420,9 +426,14 @@ std::vector<PixelRect> view_viewports(const std::vector<RunView>& views, ViewLay
     } else if (layout == ViewLayout::kColumns) {  // cell edges rounded down, so the cells tile the area
       const int x0 = area.x + area.width * i / n, x1 = area.x + area.width * (i + 1) / n;
       rects.push_back({x0, area.y, x1 - x0, area.height});
-    } else {
+    } else if (layout == ViewLayout::kRows) {
       const int y0 = area.y + area.height * i / n, y1 = area.y + area.height * (i + 1) / n;
       rects.push_back({area.x, y0, area.width, y1 - y0});
+    } else {  // grid: 2 columns, (n + 1) / 2 rows
+      const int rows = (n + 1) / 2, c = i % 2, r = i / 2;
+      const int x0 = area.x + area.width * c / 2, x1 = area.x + area.width * (c + 1) / 2;
+      const int y0 = area.y + area.height * r / rows, y1 = area.y + area.height * (r + 1) / rows;
+      rects.push_back({x0, y0, x1 - x0, y1 - y0});
     }
   }
   return rects;

@@ -42,10 +42,19 @@ struct RunView {
   Airframe airframe;
   RenderSettings settings;                 // look (parts, world, trail, ...) and camera; not the output keys
   std::optional<PixelRect> viewport_px;    // in the frame; default: the view's cell of the layout
+  // Other runs drawn into this view, in the same world and seen by this view's camera (the `overlay` layout of
+  // rotorlab render with several trajectories); each brings its own look (settings.run_color_rgb).
+  struct Companion {
+    const TrajectorySampler* trajectory = nullptr;  // must outlive the call
+    Airframe airframe;
+    RenderSettings settings;
+  };
+  std::vector<Companion> companions;
 };
 
 // How views without a viewport share the 3D area (the whole frame, or what the first overlay leaves).
-enum class ViewLayout { kColumns, kRows };
+// kGrid: two columns, as many rows as needed (2x2 for 3 or 4 views).
+enum class ViewLayout { kColumns, kRows, kGrid };
 
 struct RenderJob {
   RenderSettings settings;                 // the output: size, fps, encoder, backend (and the one view's look)

@@ -2,6 +2,7 @@
 // RenderSettings: the scene's `render:` section plus command-line overrides.
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct RenderSettings {
   std::vector<Obstacle> world;                 // the scene's world (Scene::world), drawn
   std::vector<PartSettings> parts;
   bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe
+  // Several runs in one video (rotorlab render --trajectory A --trajectory B): this run's colour for its
+  // airframe body and trail (unset: the usual colours). Set by the command, not by the render: section.
+  std::optional<Eigen::Vector3d> run_color_rgb;
   std::string scene_dir;                        // for resolving relative mesh paths
 };
 

@@ -77,9 +77,11 @@ ControlOutput BacksteppingController::update(const State& s, const ReferenceSamp
   const Eigen::Vector3d f_d = tilt_limited_force(mass_kg_ * a_d + Eigen::Vector3d(0.0, 0.0, weight_N), weight_N,
                                             config_.max_tilt_rad);
   const Eigen::Vector3d b = f_d.normalized();
-  const double yaw_d = ref.yaw_rad, cy = std::cos(yaw_d), sy = std::sin(yaw_d);
+  // Inverted with the MEASURED yaw: the translational dynamics x'' = (cos r sin p cos y + sin r sin y) U1/m, ...
+  // hold the real yaw, so during a yaw step the tilt still points where the force is wanted.
+  const double yaw = s.roll_pitch_yaw_rad.z(), cy = std::cos(yaw), sy = std::sin(yaw);
   const Eigen::Vector3d eta_d(std::asin(std::clamp(b.x() * sy - b.y() * cy, -1.0, 1.0)),
-                              std::atan2(b.x() * cy + b.y() * sy, b.z()), yaw_d);
+                              std::atan2(b.x() * cy + b.y() * sy, b.z()), ref.yaw_rad);
   // B&S's altitude law U1 = m (z'' + g) / (cos roll cos pitch); faded out past 60 degrees so an upside-down
   // vehicle does not push itself into the ground.
   const Eigen::Vector3d& eta = s.roll_pitch_yaw_rad;

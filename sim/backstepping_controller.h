@@ -8,7 +8,7 @@
 //   position (x, y, z): u = desired acceleration a_d; F_d = m (a_d + g e3) (tilt limited as the cascade's);
 //     U1 = F_d,z / (cos roll cos pitch) (B&S's altitude law), faded to 0 past 60 degrees of tilt;
 //     roll_d = asin(b_x sin yaw - b_y cos yaw), pitch_d = atan2(b_x cos yaw + b_y sin yaw, b_z), b = F_d/|F_d|
-//     (B&S's u_x, u_y inverted for the desired angles);
+//     (B&S's u_x, u_y inverted for the desired angles, with the measured yaw, which is what those dynamics hold);
 //   attitude (roll, pitch, yaw): u = Euler-angle acceleration eta''; B&S's small-angle model (Euler rates =
 //     body rates, coupling a1 q r + ...) is replaced by the exact Euler kinematics w = W(eta) eta', so
 //     w' = W eta'' + W' eta' and tau = J w' + w x J w (singular only at pitch = +-90 degrees).

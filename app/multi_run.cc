@@ -1,0 +1,153 @@
+#include "app/multi_run.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+#include "app/command.h"
+#include "app/render_setup.h"
+#include "app/scene_loading.h"
+#include "app/trajectory_import.h"
+#include "render/airframe_model.h"
+#include "render/hud_overlay.h"
+#include "render/render_overrides.h"
+#include "render/run_legend.h"
+#include "sim/input_error.h"
+#include "sim/yaml_fields.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x).
+Airframe airframe_by_rotor_columns(const TrajectorySampler& trajectory) {
+  int rotors = 0;
+  while (trajectory.has("w" + std::to_string(rotors + 1))) ++rotors;
+  const std::string preset = rotors == 6 ? "hexa_x" : rotors == 8 ? "octo_x" : "quad_x";
+  Airframe a;
+  a.name = preset;
+  a.arm_length_m = 0.17;
+  RotorDefaults defaults;
+  defaults.propeller_radius_m = 0.1;
+  a.rotors = preset_rotors(preset, a.arm_length_m, defaults);
+  return a;
+}
+
+std::string span_text(const TrajectorySampler& t) {
+  return "[" + format_number(t.start_s()) + ", " + format_number(t.end_s()) + "] s";
+}
+
+// A pane's rectangle as the view an overlay (its HUD) is placed in.
+class FixedView : public FrameOverlay {
+ public:
+  explicit FixedView(PixelRect rect) : rect_(rect) {}
+  PixelRect view_rect(int, int) const override { return rect_; }
+  void draw(double, Image&) const override {}
+
+ private:
+  PixelRect rect_;
+};
+
+}  // namespace
+
+std::string default_run_label(const std::string& csv, const std::string& scene_file, const RenderSettings& settings) {
+  if (!settings.title.empty() || !scene_file.empty()) return hud_title(settings, scene_file, csv);
+  return run_label_from_csv(csv);
+}
+
+std::string run_label_from_csv(const std::string& csv) {
+  const fs::path p(csv);
+  if (p.stem() == "trajectory" && p.has_parent_path() && !p.parent_path().filename().empty()) {
+    return p.parent_path().filename().string();
+  }
+  return p.stem().string();
+}
+
+std::vector<RunInput> load_runs(const std::vector<std::string>& args) {
+  const std::vector<std::string> csvs = flag_values(args, "--trajectory");
+  const std::vector<std::string> scenes = flag_values(args, "--scene");
+  const std::vector<std::string> labels = flag_values(args, "--label");
+  if (csvs.size() > kMaxRuns) {
+    throw InputError("--trajectory given " + std::to_string(csvs.size()) + " times: at most " +
+                     std::to_string(kMaxRuns) + " runs in one video (split shows at most " + std::to_string(kMaxRuns) +
+                     " panes, overlay " + std::to_string(kMaxRuns) + " colours)");
+  }
+  if (scenes.size() > 1 && scenes.size() != csvs.size()) {
+    throw InputError("--scene given " + std::to_string(scenes.size()) + " times for " + std::to_string(csvs.size()) +
+                     " trajectories: give one scene for all, or one per --trajectory, in the same order");
+  }
+  if (!labels.empty() && labels.size() != csvs.size()) {
+    throw InputError("--label given " + std::to_string(labels.size()) + " times for " + std::to_string(csvs.size()) +
+                     " trajectories: give one per --trajectory, in the same order");
+  }
+  std::vector<RunInput> runs;
+  for (size_t i = 0; i < csvs.size(); ++i) {
+    RunInput r;
+    r.csv = csvs[i];
+    if (!scenes.empty()) {
+      r.scene_file = scenes.size() == 1 ? scenes[0] : scenes[i];
+      r.scene = load_checked_scene(r.scene_file, "render");
+      r.settings = settings_from_scene(*r.scene);
+    }
+    apply_render_overrides(r.settings, args);
+    r.trajectory = std::make_unique<TrajectorySampler>(import_for_drawing(r.csv, has_flag(args, "--ned")), r.csv);
+    r.airframe = r.scene ? r.scene->airframe : airframe_by_rotor_columns(*r.trajectory);
+    r.label = labels.empty() ? default_run_label(r.csv, r.scene_file, r.settings) : labels[i];
+    if (i > 0) {
+      const TrajectorySampler& first = *runs[0].trajectory;
+      if (r.trajectory->end_s() < first.start_s() || r.trajectory->start_s() > first.end_s()) {
+        throw InputError(r.csv + ": its time span " + span_text(*r.trajectory) + " does not overlap the first run's " +
+                         span_text(first) + " (" + runs[0].csv + "): runs in one video share one clock");
+      }
+    }
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& layout, int width_px, int height_px) {
+  MultiRunJob job;
+  if (layout == "overlay") {
+    std::vector<LegendEntry> legend;
+    for (size_t i = 0; i < runs.size(); ++i) legend.push_back({runs[i].label, run_color(i)});
+    RunView view;
+    view.trajectory = runs[0].trajectory.get();
+    view.airframe = runs[0].airframe;
+    view.settings = runs[0].settings;
+    view.settings.run_color_rgb = run_color(0);
+    for (size_t i = 1; i < runs.size(); ++i) {
+      RunView::Companion c{runs[i].trajectory.get(), runs[i].airframe, runs[i].settings};
+      c.settings.run_color_rgb = run_color(i);
+      // The world, its axes and the waypoints are the first run's: drawn once.
+      c.settings.world.clear();
+      c.settings.world_axes = false;
+      c.settings.reference_path = false;
+      view.companions.push_back(std::move(c));
+    }
+    job.views.push_back(std::move(view));
+    job.overlays.push_back(std::make_unique<RunLegend>(std::move(legend), std::vector<PixelRect>{}));
+    std::string title;
+    for (const RunInput& r : runs) title += (title.empty() ? "" : " vs ") + r.label;
+    job.overlays.push_back(make_hud_overlay(runs[0].settings, *runs[0].trajectory, title));
+    return job;
+  }
+  job.layout = runs.size() == 2 ? ViewLayout::kColumns : ViewLayout::kGrid;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    RunView v;
+    v.trajectory = runs[i].trajectory.get();
+    v.airframe = runs[i].airframe;
+    v.settings = runs[i].settings;
+    v.settings.run_color_rgb = run_color(i);
+    job.views.push_back(std::move(v));
+  }
+  const std::vector<PixelRect> panes = view_viewports(job.views, job.layout, {0, 0, width_px, height_px});
+  for (size_t i = 0; i < runs.size(); ++i) {
+    auto pane = std::make_unique<FixedView>(panes[i]);
+    job.overlays.push_back(make_hud_overlay(runs[i].settings, *runs[i].trajectory, runs[i].label, pane.get()));
+    job.overlays.push_back(std::move(pane));
+  }
+  return job;  // each pane's HUD title is its label; its trail has the run's colour
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,25 @@
+# Recovery from upside down (README "Comparing controllers"): released at rest at 170 degrees of roll, 6 m up,
+# asked to hover where it is (2.5 s). The geometric controller (Lee et al. 2010) rights itself in about 1.4 s and
+# loses about 2 m; the cascade PID cannot: its thrust F_d . z_B is 0 while z_B points down, so the mixer
+# has nothing to make torque from, and it falls (the flight check warns that it went below the floor).
+#   for c in geometric cascade_pid; do ./build/rotorlab simulate scenes/recovery/$c.yaml -o out/recovery/$c; done
+#   ./build/rotorlab render --layout split -o out/recovery/video --scene scenes/recovery/geometric.yaml \
+#     --scene scenes/recovery/cascade_pid.yaml --trajectory out/recovery/geometric/trajectory.csv \
+#     --trajectory out/recovery/cascade_pid/trajectory.csv
+model: multirotor
+airframe:
+  preset: quad_x
+controller:
+  type: geometric
+reference:
+  waypoints:
+    - {t: 0.0, position: [0.0, 0.0, 6.0], yaw_deg: 0}
+initial:
+  position: [0, 0, 6]
+  roll_pitch_yaw_deg: [170, 0, 0]
+simulation:
+  duration_s: 2.5
+  log_rate_hz: 100
+render:
+  title: "geometric from 170 deg roll"
+  camera: {mode: fixed, position_m: [-3, -4.5, 6.5], target_m: [0, 0, 5]}
