@@ -152,3 +152,68 @@ TEST(MultiView, OneViewJobIsFrameRenderersPictureAndADeviceServesJobsInTurn) {
 
 }  // namespace
 }  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// Pixels in [x0, x1) with the hue of a vermillion run colour (red well above green, green above blue).
+int vermillion_pixels(const Image& im, int x0, int x1) {
+  int n = 0;
+  for (int y = 0; y < im.height; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* p = im.pixel(x, y);
+      if (p[0] > p[1] + 40 && p[1] > p[2] + 15) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(MultiView, OverlayDrawsACompanionRunInTheSameViewInItsColour) {
+  // Two hovers 80 px apart at 3 m (f = 217.28 px for 180 px and 45 deg): 1.1046 m. The camera looks at their
+  // midpoint, so run A appears at x = 160 - 40 and its companion B at 160 + 40, both on row 90.
+  const double apart_m = 3.0 * 80.0 / (90.0 / std::tan(22.5 * M_PI / 180.0));
+  const Eigen::Vector3d hover_a(0.0, 0.0, 1.5), hover_b(apart_m, 0.0, 1.5);
+  const TrajectorySampler run_a(hover_table(hover_a, {0, 0, 0}, 4, 600.0), "a");
+  const TrajectorySampler run_b(hover_table(hover_b, {0, 0, 0}, 4, 600.0), "b");
+  RenderJob job;
+  job.settings = bare_settings();
+  RunView v;
+  v.trajectory = &run_a;
+  v.airframe = demo_airframe("quad_x");
+  v.settings = bare_settings();
+  v.settings.camera = camera_beside(0.5 * (hover_a + hover_b), 3.0, 0.0);
+  RunView::Companion c{&run_b, demo_airframe("quad_x"), bare_settings()};
+  c.settings.run_color_rgb = Eigen::Vector3d(0.84, 0.37, 0.0);
+  v.companions.push_back(c);
+  job.views.push_back(v);
+  job.still_s = 1.0;
+  job.quiet = true;
+  const Image frame = still_of(job, "overlay");
+  job.views[0].settings.hide_default_airframe = true;
+  job.views[0].companions[0].settings.hide_default_airframe = true;
+  const Image background = still_of(job, "overlay_background");
+  const Extent a = vehicle_extent(frame, background, 0, 160), b = vehicle_extent(frame, background, 160, 320);
+  EXPECT_NEAR(a.centre_x(), 120.0, 1.0);
+  EXPECT_NEAR(b.centre_x(), 200.0, 1.0);
+  EXPECT_LT(b.first_y, 90);
+  EXPECT_GT(b.last_y, 90);
+  EXPECT_GT(vermillion_pixels(frame, 160, 320), 20);  // the companion's body in its run colour
+  EXPECT_EQ(vermillion_pixels(frame, 0, 160), 0);     // the first run keeps its own colours
+}
+
+TEST(MultiView, GridPutsThreeOrFourViewsInTwoColumns) {
+  std::vector<RunView> views(3);
+  const auto cells = view_viewports(views, ViewLayout::kGrid, PixelRect{0, 0, 101, 51});
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[0].x, 0);
+  EXPECT_EQ(cells[0].width, 50);
+  EXPECT_EQ(cells[1].x, 50);
+  EXPECT_EQ(cells[1].width, 51);
+  EXPECT_EQ(cells[0].height, 25);
+  EXPECT_EQ(cells[2].y, 25);
+  EXPECT_EQ(cells[2].height, 26);
+  EXPECT_EQ(cells[2].x, 0);
+}
+
+}  // namespace
+}  // namespace rotorlab
