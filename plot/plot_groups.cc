@@ -164,6 +164,11 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
 
 }  // namespace
 
+GroupResult build_scope_group_base_units(const std::string& name, const TrajectoryTable& table,
+                                         const RotorLimits& limits) {
+  return group_in_base_units(name, table, limits);
+}
+
 GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
   GroupResult r = group_in_base_units(name, table, limits);
   if (r.data) apply_axis_unit(&*r.data);  // e.g. torques of a few mN·m in mN·m, not "(x10^-3)"

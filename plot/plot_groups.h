@@ -34,5 +34,9 @@ struct GroupResult {
 // mN·m in mN·m).
 // Throws std::invalid_argument for a name not in scope_group_names().
 GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits);
+// The same before apply_axis_unit (the CSV's units converted to display units only): for combining runs whose
+// axes must share one unit prefix.
+GroupResult build_scope_group_base_units(const std::string& name, const TrajectoryTable& table,
+                                         const RotorLimits& limits);
 
 }  // namespace rotorlab

@@ -105,6 +105,16 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
   return report;
 }
 
+std::vector<std::string> write_scope_sheet(const std::vector<ScopeData>& cells, const PlotOptions& options,
+                                           const std::string& path_stem) {
+  std::vector<std::string> files;
+  for (const Output& out : outputs(options.vector_format)) {
+    files.push_back(path_stem + out.extension);
+    write_sheet(cells, options, out, files.back());
+  }
+  return files;
+}
+
 PlotReport write_run_plots(const Scene& scene, const std::string& render_title, const TrajectoryTable& table,
                            const std::string& run_dir) {
   const std::string dir = (std::filesystem::path(run_dir) / "plots").string();

@@ -43,6 +43,10 @@ struct PlotReport {
 // once complete. Throws std::invalid_argument for a bad vector_format, std::runtime_error on write errors.
 PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& options, const std::string& out_dir);
 
+// One sheet of scopes (two columns under options.title) as path_stem.png (+ .svg/.pdf); returns the files.
+std::vector<std::string> write_scope_sheet(const std::vector<ScopeData>& cells, const PlotOptions& options,
+                                           const std::string& path_stem);
+
 // What `rotorlab run` writes after simulating `scene`: run_dir/plots/ with the state figures (title and
 // rotor limits from the scene) and the step report (step_response.txt/.csv/.json, step_<channel>.png).
 // The report's files list includes the step files.
