@@ -184,19 +184,17 @@ int render_several(const std::vector<std::string>& args) {
     throw InputError("option --layout '" + layout + "': allowed: overlay (all vehicles in one view) | split (one pane "
                      "per run, 2 to " + std::to_string(kMaxRuns) + ")");
   }
-  if (has_flag(args, "--panels") && flag_value(args, "--panels", "") != "none") {
-    throw InputError("option --panels: scope panels are drawn for one run only; with several --trajectory use "
-                     "--panels none (or rotorlab plot for the runs' curves on one set of axes)");
-  }
   RenderJob job;
   job.out_dir = required_out_dir(args, "video.mp4");
   const std::vector<RunInput> runs = load_runs(args);
   job.settings = runs[0].settings;
   job.trajectory = runs[0].trajectory.get();
   job.airframe = runs[0].airframe;
-  MultiRunJob multi = multi_run_job(runs, layout, job.settings.width_px, job.settings.height_px);
+  const std::unique_ptr<FrameOverlay> panels = compared_panels(runs, args);
+  MultiRunJob multi = multi_run_job(runs, layout, job.settings.width_px, job.settings.height_px, panels.get());
   job.views = std::move(multi.views);
   job.layout = multi.layout;
+  if (panels) job.overlays.push_back(panels.get());  // first: it places the 3D area
   for (const auto& o : multi.overlays) job.overlays.push_back(o.get());
   job.frames = has_flag(args, "--frames");
   job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),

@@ -12,6 +12,8 @@
 #include "render/hud_overlay.h"
 #include "render/render_overrides.h"
 #include "render/run_legend.h"
+#include "plot/run_comparison.h"
+#include "plot/scope_panels.h"
 #include "sim/input_error.h"
 #include "sim/yaml_fields.h"
 
@@ -106,7 +108,26 @@ std::vector<RunInput> load_runs(const std::vector<std::string>& args) {
   return runs;
 }
 
-MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& layout, int width_px, int height_px) {
+std::unique_ptr<FrameOverlay> compared_panels(const std::vector<RunInput>& runs, const std::vector<std::string>& args) {
+  const std::string spec = flag_value(args, "--panels", "");
+  PanelLayout layout;
+  std::string where = "option --panels '" + spec + "'";
+  if (!spec.empty()) {
+    layout = parse_panels_option(spec, "--panels");
+  } else if (runs[0].scene && runs[0].scene->root["panels"]) {
+    const YamlSection section(runs[0].scene->root["panels"], runs[0].scene->file, "panels");
+    layout = read_panel_layout(section);
+    where = section.where();
+  } else {
+    return nullptr;
+  }
+  std::vector<ComparedRun> compared;
+  for (const RunInput& r : runs) compared.push_back({r.label, &r.trajectory->table()});
+  return make_compared_scope_panels(layout, compared, where, runs[0].settings.width_px, runs[0].settings.height_px);
+}
+
+MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& layout, int width_px, int height_px,
+                          const FrameOverlay* panels) {
   MultiRunJob job;
   if (layout == "overlay") {
     std::vector<LegendEntry> legend;
@@ -126,10 +147,10 @@ MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& 
       view.companions.push_back(std::move(c));
     }
     job.views.push_back(std::move(view));
-    job.overlays.push_back(std::make_unique<RunLegend>(std::move(legend), std::vector<PixelRect>{}));
+    job.overlays.push_back(std::make_unique<RunLegend>(std::move(legend), std::vector<PixelRect>{}, panels));
     std::string title;
     for (const RunInput& r : runs) title += (title.empty() ? "" : " vs ") + r.label;
-    job.overlays.push_back(make_hud_overlay(runs[0].settings, *runs[0].trajectory, title));
+    job.overlays.push_back(make_hud_overlay(runs[0].settings, *runs[0].trajectory, title, panels));
     return job;
   }
   job.layout = runs.size() == 2 ? ViewLayout::kColumns : ViewLayout::kGrid;
@@ -141,7 +162,8 @@ MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& 
     v.settings.run_color_rgb = run_color(i);
     job.views.push_back(std::move(v));
   }
-  const std::vector<PixelRect> panes = view_viewports(job.views, job.layout, {0, 0, width_px, height_px});
+  const PixelRect area = panels ? panels->view_rect(width_px, height_px) : PixelRect{0, 0, width_px, height_px};
+  const std::vector<PixelRect> panes = view_viewports(job.views, job.layout, area);
   for (size_t i = 0; i < runs.size(); ++i) {
     auto pane = std::make_unique<FixedView>(panes[i]);
     job.overlays.push_back(make_hud_overlay(runs[i].settings, *runs[i].trajectory, runs[i].label, pane.get()));

@@ -50,6 +50,11 @@ struct MultiRunJob {
   ViewLayout layout = ViewLayout::kColumns;
   std::vector<std::unique_ptr<FrameOverlay>> overlays;
 };
-MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& layout, int width_px, int height_px);
+// `panels` (may be null: none) is the first overlay and places the 3D area; the panes and the legend go in it.
+MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& layout, int width_px, int height_px,
+                          const FrameOverlay* panels);
+// The scope panels of several runs (plot/run_comparison.h): --panels SPEC, else the first run's scene's
+// panels: section, else none (nullptr).
+std::unique_ptr<FrameOverlay> compared_panels(const std::vector<RunInput>& runs, const std::vector<std::string>& args);
 
 }  // namespace rotorlab

@@ -56,7 +56,9 @@ std::vector<ScopeData> compare_group(const std::string& group, const std::vector
     ScopeData cell;
     cell.name = group + "_" + signal.label;
     cell.title = first.title + ": " + signal.label;
-    cell.y_label = first.y_label;
+    // "position [m]" -> "x [m]": the panels of a video show no title, so the axis names the signal.
+    const size_t unit_at = first.y_label.rfind(" [");
+    cell.y_label = signal.label + (unit_at == std::string::npos ? "" : first.y_label.substr(unit_at));
     cell.t_s = first.t_s;
     cell.flat_span = first.flat_span;
     cell.limits = first.limits;
@@ -75,6 +77,24 @@ std::vector<ScopeData> compare_group(const std::string& group, const std::vector
     cells.push_back(std::move(cell));
   }
   return cells;
+}
+
+std::unique_ptr<FrameOverlay> make_compared_scope_panels(PanelLayout layout, const std::vector<ComparedRun>& runs,
+                                                         const std::string& where, int frame_w, int frame_h) {
+  if (!layout.enabled || runs.empty()) return nullptr;
+  std::vector<ScopeData> cells;
+  for (const std::string& group : layout.groups) {
+    std::vector<ScopeData> g = compare_group(group, runs, {});
+    if (g.empty()) throw InputError(where + ": panel '" + group + "' cannot be drawn from " + runs[0].label);
+    for (ScopeData& c : g) cells.push_back(std::move(c));
+  }
+  if (cells.size() > 3) cells.resize(3);  // as many panels as one run's video has at most
+  layout.groups.clear();
+  for (const ScopeData& c : cells) layout.groups.push_back(c.name);
+  const std::string problem = panel_size_problem(layout, frame_w, frame_h);
+  if (!problem.empty()) throw InputError(where + ": " + problem);
+  const std::vector<double>& t = runs[0].table->column("t");
+  return std::make_unique<ScopePanels>(layout, std::move(cells), t.front(), t.back());
 }
 
 PlotReport write_comparison_plots(const std::vector<ComparedRun>& runs, const PlotOptions& options,

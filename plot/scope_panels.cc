@@ -152,6 +152,12 @@ ScopePanels::ScopePanels(const PanelLayout& layout, const TrajectoryTable& table
   t1_s_ = t.back() > t.front() ? t.back() : t.front() + 1.0;
 }
 
+ScopePanels::ScopePanels(const PanelLayout& layout, std::vector<ScopeData> scopes, double t0_s, double t1_s)
+    : layout_(layout), scopes_(std::move(scopes)), t0_s_(t0_s), t1_s_(t1_s > t0_s ? t1_s : t0_s + 1.0),
+      cache_(std::make_shared<Cache>()) {
+  if (scopes_.size() != layout_.groups.size()) throw std::invalid_argument("ScopePanels: one scope per panel");
+}
+
 namespace {
 
 PixelRect panel_view_rect(const PanelLayout& layout, int frame_w, int frame_h) {

@@ -53,6 +53,9 @@ class ScopePanels : public FrameOverlay {
   // Throws InputError "<where>: panel 'rotors' cannot be drawn from this trajectory: ..." if a group has
   // none of its columns in the table. `where` says where the layout came from (file:line: field, or flag).
   ScopePanels(const PanelLayout& layout, const TrajectoryTable& table, const std::string& where);
+  // Panels of ready-made scopes (one per entry of layout.groups, in order) over the time axis [t0_s, t1_s]:
+  // several runs on the same axes (plot/run_comparison.h).
+  ScopePanels(const PanelLayout& layout, std::vector<ScopeData> scopes, double t0_s, double t1_s);
   PixelRect view_rect(int frame_w, int frame_h) const override;
   // Thread-safe; the first call for a frame size renders the layers (tens of ms), later calls only copy.
   void draw(double t_s, Image& frame) const override;

@@ -64,6 +64,11 @@ TEST(MultiRunCli, OverlayAndSplitVideosOfSeveralRuns) {
                    " --still 1" + kSmall);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "split" / "still_1.000s.png"));
+  // Scope panels of the runs on the same axes (position -> x, y, z).
+  r = run_rotorlab("render" + runs + " --panels right:position -o " + (dir / "panels").string() + " --still 2" +
+                   " --width 320 --height 180 --quiet --msaa 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "panels" / "still_2.000s.png"));
 }
 
 TEST(MultiRunCli, BadInputIsRefusedBeforeAnyOutput) {
@@ -81,7 +86,10 @@ TEST(MultiRunCli, BadInputIsRefusedBeforeAnyOutput) {
                "--label given 1 times for 2");
   expect_error(run_rotorlab("render --trajectory " + a + " --trajectory " + b + " --layout mosaic" + out),
                "overlay");
-  expect_error(run_rotorlab("render --trajectory " + a + " --trajectory " + b + " --panels right" + out), "--panels");
+  expect_error(run_rotorlab("render --trajectory " + a + " --trajectory " + b + " --panels right:rotors" + out),
+               "panel 'rotors' cannot be drawn");
+  expect_error(run_rotorlab("render --trajectory " + a + " --trajectory " + b + " --panels right@0.6 --width 16" + out),
+               "--panels");
   expect_error(run_rotorlab("render --trajectory " + a + " --layout split" + out), "more than once");
   EXPECT_FALSE(fs::exists(dir / "out" / "video.mp4"));
   expect_error(run_rotorlab("analyze --trajectory " + a + " --trajectory " + timeless), "'t'");

@@ -37,6 +37,7 @@ TEST(RunComparison, EachSignalIsACellWithOneCurvePerRunAndTheReferenceOnce) {
   ASSERT_EQ(cells.size(), 3u);  // x, y, z
   const ScopeData& x = cells[0];
   EXPECT_EQ(x.title, "Position: x");
+  EXPECT_EQ(x.y_label, "x [m]");
   ASSERT_EQ(x.series.size(), 3u);  // A, B, reference
   EXPECT_EQ(x.series[0].label, "A");
   EXPECT_EQ(x.series[1].label, "B");
