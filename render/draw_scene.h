@@ -42,6 +42,7 @@ class DrawScene {
   double rotation_per_frame_rad(size_t rotor, double t_s) const;
   const AirframeModel& airframe_model() const { return model_; }
   double trail_radius_m() const { return trail_radius_m_; }
+  int trail_mesh() const { return trail_; }  // the trail batch's mesh id (-1: none)
 
   static constexpr double kDiscThreshold_rad = 0.6;
 

@@ -118,6 +118,7 @@ struct FrameRenderer::Impl {
   std::vector<std::unique_ptr<DrawScene>> companions;  // other runs in this view (overlay)
   Eigen::AlignedBox3d bounds;                           // of all of them
   FrameBatches companion_frame;
+  std::vector<Batch> uncast;  // companions' trails: drawn, but cast no shadow (their cost, not their picture)
   ShaderProgram* mesh_program = nullptr;
   ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
@@ -203,7 +204,7 @@ struct FrameRenderer::Impl {
   // and whole triangles of it then hid the patch (shadows flickered off for a frame).
   // Nothing drawn later can be hidden by the ground, so it needs no depth: with 4x MSAA on a CPU that
   // saves a quarter of the frame's memory traffic.
-  void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
+  void ground_pass(const Eigen::Matrix4f& light, size_t ground, size_t casters_end) {
     glDepthMask(GL_FALSE);
     device->plain_ground_program().use();
     meshes->draw(ground, ground + 1);
@@ -211,7 +212,7 @@ struct FrameRenderer::Impl {
     device->ground_program().use();
     const Instance whole = all_batches[ground].instances[0];
     meshes->set_instance(ground, 0,
-                         shadow_patch(caster_box(all_batches, ground, *meshes, light), light, whole.color_rgba));
+                         shadow_patch(caster_box(all_batches, casters_end, *meshes, light), light, whole.color_rgba));
     meshes->draw(ground, ground + 1);
     meshes->set_instance(ground, 0, whole);
   }
@@ -294,14 +295,18 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
   // is what makes the airframe's shadow readable from the back of the room.
   m.scene->batches_at(t_s, camera.eye_m, m.frame);
+  m.uncast.clear();
   for (const auto& c : m.companions) {  // their ground is the view's: only their meshes are added
     c->batches_at(t_s, camera.eye_m, m.companion_frame);
-    m.frame.opaque.insert(m.frame.opaque.end(), m.companion_frame.opaque.begin(), m.companion_frame.opaque.end());
+    for (Batch& b : m.companion_frame.opaque) (b.mesh == c->trail_mesh() ? m.uncast : m.frame.opaque).push_back(b);
     m.frame.blended.insert(m.frame.blended.end(), m.companion_frame.blended.begin(), m.companion_frame.blended.end());
   }
+  // Buffer order: opaque casters, translucent discs (both cast shadows), opaque non-casters, ground.
   m.all_batches = m.frame.opaque;
   const size_t opaque_end = m.all_batches.size();
   m.all_batches.insert(m.all_batches.end(), m.frame.blended.begin(), m.frame.blended.end());
+  const size_t casters_end = m.all_batches.size();
+  m.all_batches.insert(m.all_batches.end(), m.uncast.begin(), m.uncast.end());
   const size_t ground = m.all_batches.size();
   m.all_batches.push_back(m.frame.ground);
   m.meshes->set_batches(m.all_batches);
@@ -310,7 +315,7 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
-  if (m.shadow_map) m.shadow_pass(light, ground);
+  if (m.shadow_map) m.shadow_pass(light, casters_end);
 
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
@@ -328,7 +333,8 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   m.mesh_program->use();
   m.mesh_program->set("u_disc", 0);
   m.meshes->draw(0, opaque_end);
-  m.ground_pass(light, ground);
+  m.meshes->draw(casters_end, ground);
+  m.ground_pass(light, ground, casters_end);
   // Translucent discs last, over everything opaque, without writing depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
