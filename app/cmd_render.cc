@@ -66,17 +66,10 @@ void check_combinations(const std::vector<std::string>& args) {
   }
 }
 
-// Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x).
+// Without a scene: the airframe by rotor columns (app/render_setup.h), saying so.
 Airframe default_airframe(const TrajectorySampler& trajectory, bool quiet) {
-  int rotors = 0;
-  while (trajectory.has("w" + std::to_string(rotors + 1))) ++rotors;
-  const std::string preset = rotors == 6 ? "hexa_x" : rotors == 8 ? "octo_x" : "quad_x";
-  Airframe a;
-  a.name = preset;
-  a.arm_length_m = 0.17;  // the default scene's Hummingbird
-  RotorDefaults defaults;
-  defaults.propeller_radius_m = 0.1;
-  a.rotors = preset_rotors(preset, a.arm_length_m, defaults);
+  const Airframe a = airframe_by_rotor_columns(trajectory);
+  const std::string preset = a.name;
   if (!quiet) {
     std::fprintf(stderr, "rotorlab render: no --scene given: drawing a %s airframe (arm 0.17 m) with default render "
                  "settings; pass --scene SCENE.yaml for the scene's airframe and render section\n", preset.c_str());

@@ -22,20 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x).
-Airframe airframe_by_rotor_columns(const TrajectorySampler& trajectory) {
-  int rotors = 0;
-  while (trajectory.has("w" + std::to_string(rotors + 1))) ++rotors;
-  const std::string preset = rotors == 6 ? "hexa_x" : rotors == 8 ? "octo_x" : "quad_x";
-  Airframe a;
-  a.name = preset;
-  a.arm_length_m = 0.17;
-  RotorDefaults defaults;
-  defaults.propeller_radius_m = 0.1;
-  a.rotors = preset_rotors(preset, a.arm_length_m, defaults);
-  return a;
-}
-
 std::string span_text(const TrajectorySampler& t) {
   return "[" + format_number(t.start_s()) + ", " + format_number(t.end_s()) + "] s";
 }

@@ -42,6 +42,19 @@ void check_panels_fit(const Scene* scene, const RenderSettings& settings, const 
   if (!problem.empty()) throw InputError(where + ": " + problem);
 }
 
+Airframe airframe_by_rotor_columns(const TrajectorySampler& trajectory) {
+  int rotors = 0;
+  while (trajectory.has("w" + std::to_string(rotors + 1))) ++rotors;
+  const std::string preset = rotors == 6 ? "hexa_x" : rotors == 8 ? "octo_x" : "quad_x";
+  Airframe a;
+  a.name = preset;
+  a.arm_length_m = 0.17;  // the default scene's Hummingbird
+  RotorDefaults defaults;
+  defaults.propeller_radius_m = 0.1;
+  a.rotors = preset_rotors(preset, a.arm_length_m, defaults);
+  return a;
+}
+
 std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv) {
   if (!settings.title.empty()) return settings.title;
   return std::filesystem::path(scene_file.empty() ? csv : scene_file).stem().string();

@@ -20,6 +20,9 @@ std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySam
 // Throws InputError (naming --panels or the scene's panels: line) when the frame is too small for the panels
 // and the 3D view beside them (plot/scope_panels.h kMinPanelSide_px): checked before simulating or rendering.
 void check_panels_fit(const Scene* scene, const RenderSettings& settings, const std::vector<std::string>& args);
+// Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x),
+// Hummingbird-sized (arm 0.17 m, propellers 0.1 m).
+Airframe airframe_by_rotor_columns(const TrajectorySampler& trajectory);
 // The HUD title: render.title when set, else the scene file's stem, else the trajectory file's stem.
 std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv);
 

@@ -1,6 +1,7 @@
 #include "sim/cascade_pid_controller.h"
 
 #include "sim/angles.h"
+#include "sim/tracking_limits.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -120,12 +121,7 @@ Eigen::Vector3d CascadePidController::limited_velocity(const Eigen::Vector3d& v_
 
 Eigen::Vector3d CascadePidController::limited_force(const Eigen::Vector3d& force_N) const {
   // Keep some upward force (never command a flip), then cap the horizontal part to the tilt limit.
-  Eigen::Vector3d f = force_N;
-  f.z() = std::max(f.z(), 0.2 * mass_kg_ * gravity_m_s2_);
-  const double horizontal_max = f.z() * std::tan(config_.max_tilt_rad);
-  const double horizontal = f.head<2>().norm();
-  if (horizontal > horizontal_max) f.head<2>() *= horizontal_max / horizontal;
-  return f;
+  return tilt_limited_force(force_N, mass_kg_ * gravity_m_s2_, config_.max_tilt_rad);
 }
 
 ControlOutput CascadePidController::update(const State& s, const ReferenceSample& ref, double dt_s) {

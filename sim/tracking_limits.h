@@ -1,5 +1,5 @@
 #pragma once
-// Limits shared by the geometric and backstepping controllers (the cascade has the same tilt limit).
+// Limits shared by the tracking controllers (cascade PID, geometric, backstepping).
 #include <Eigen/Core>
 #include <string>
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "sim/simulator.h"
 
@@ -127,6 +128,35 @@ TEST(ShippedScenes, ExerciseHandOutsCarryNoTunedGain) {
     }
     EXPECT_GE(loops, 2) << name;
   }
+}
+
+}  // namespace
+}  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// scenes/compare_controllers/: the same step waypoints, each controller at every waypoint (5 cm) before the next.
+TEST(ShippedScenes, CompareControllersEachReachEveryWaypoint) {
+  for (const char* c : {"cascade_pid", "geometric", "backstepping"}) {
+    const TrajectoryTable t = run(std::string("compare_controllers/") + c + ".yaml").trajectory;
+    for (const auto& [time_s, x, y, z] : {std::tuple{5.99, 2.0, 0.0, 1.0}, {10.99, 2.0, 2.0, 2.0}, {16.0, 0.0, 0.0, 1.0}}) {
+      const double e = std::hypot(at(t, "x", time_s) - x, at(t, "y", time_s) - y, at(t, "z", time_s) - z);
+      EXPECT_LT(e, 0.05) << c << " at " << time_s;
+    }
+  }
+}
+
+// scenes/recovery/: from 170 degrees of roll the geometric controller is upright (within 10 degrees) from 1.5 s
+// on and back within 10 cm of where it started by the end (it drifts 0.9 m sideways while it turns over);
+// the cascade is still upside down and falling (free fall from rest: 6 - g t^2 / 2 = -24.7 m at 2.5 s).
+TEST(ShippedScenes, RecoveryGeometricRightsItselfTheCascadeFalls) {
+  const TrajectoryTable g = run("recovery/geometric.yaml").trajectory;
+  for (const double time_s : {1.5, 2.0, 2.5}) EXPECT_LT(std::abs(at(g, "roll", time_s)), 10.0 * M_PI / 180.0) << time_s;
+  EXPECT_LT(std::hypot(at(g, "x", 2.5), at(g, "y", 2.5), at(g, "z", 2.5) - 6.0), 0.1);
+  const TrajectoryTable c = run("recovery/cascade_pid.yaml").trajectory;
+  EXPECT_GT(std::abs(at(c, "roll", 2.5)), 2.5);
+  EXPECT_NEAR(at(c, "z", 2.5), 6.0 - 0.5 * 9.81 * 2.5 * 2.5, 1.0);
 }
 
 }  // namespace
