@@ -71,6 +71,20 @@ TEST(MultiRunCli, OverlayAndSplitVideosOfSeveralRuns) {
   EXPECT_TRUE(fs::exists(dir / "panels" / "still_2.000s.png"));
 }
 
+// Different rotor counts are fine: a quad (w1..w4) and a hexa (w1..w6) in one overlay, each drawn as its own.
+TEST(MultiRunCli, RunsWithDifferentRotorCountsShareAVideo) {
+  const fs::path dir = dir_for("rotors");
+  TrajectoryTable hexa({"t", "x", "y", "z", "roll", "pitch", "yaw", "w1", "w2", "w3", "w4", "w5", "w6"});
+  for (int i = 0; i <= 20; ++i) hexa.append({0.1 * i, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 500, 500, 500, 500, 500, 500});
+  fs::create_directories(dir / "hexa");
+  hexa.write_csv((dir / "hexa" / "trajectory.csv").string());
+  const CliRun r = run_rotorlab("render --trajectory tests/render/data/rpy_short.csv --trajectory " +
+                                (dir / "hexa" / "trajectory.csv").string() + " -o " + (dir / "out").string() +
+                                " --still 1" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "still_1.000s.png"));
+}
+
 TEST(MultiRunCli, BadInputIsRefusedBeforeAnyOutput) {
   const fs::path dir = dir_for("bad");
   const std::string a = step_run(dir, "a", 0.2), b = step_run(dir, "b", 0.3);
