@@ -7,7 +7,8 @@
 #     --trajectory out/compare/cascade_pid/trajectory.csv --trajectory out/compare/geometric/trajectory.csv \
 #     --trajectory out/compare/backstepping/trajectory.csv --scene scenes/compare_controllers/cascade_pid.yaml \
 #     --scene scenes/compare_controllers/geometric.yaml --scene scenes/compare_controllers/backstepping.yaml
-#   ./build/rotorlab analyze out/compare/*/trajectory.csv -o out/compare/report
+#   ./build/rotorlab analyze -o out/compare/report --trajectory out/compare/cascade_pid/trajectory.csv \
+#     --trajectory out/compare/geometric/trajectory.csv --trajectory out/compare/backstepping/trajectory.csv
 model: multirotor
 airframe:
   preset: quad_x
