@@ -18,6 +18,7 @@
 #include "app/command.h"
 #include "app/interrupt_signals.h"
 #include "app/flight_report.h"
+#include "app/multi_run.h"
 #include "app/output_folder.h"
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
@@ -50,7 +51,8 @@ std::vector<std::string> with_render_switches(std::vector<std::string> switches)
   return switches;
 }
 
-const std::vector<std::string> kRenderValued = with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels"});
+const std::vector<std::string> kRenderValued =
+    with_render_flags({"-o", "--scene", "--trajectory", "--still", "--panels", "--label", "--layout"});
 const std::vector<std::string> kRenderSwitches = with_render_switches({"--frames", "--quiet", "--ned"});
 const std::vector<std::string> kRunValued = with_render_flags({"-o", "--duration", "--log-rate", "--still", "--panels"});
 const std::vector<std::string> kRunSwitches = with_render_switches({"--frames", "--quiet", "--no-plots", "--strict"});
@@ -65,17 +67,10 @@ void check_combinations(const std::vector<std::string>& args) {
   }
 }
 
-// Without a scene: a preset airframe matching the CSV's rotor columns (4 -> quad_x, 6 -> hexa_x, 8 -> octo_x).
+// Without a scene: the airframe by rotor columns (app/render_setup.h), saying so.
 Airframe default_airframe(const TrajectorySampler& trajectory, bool quiet) {
-  int rotors = 0;
-  while (trajectory.has("w" + std::to_string(rotors + 1))) ++rotors;
-  const std::string preset = rotors == 6 ? "hexa_x" : rotors == 8 ? "octo_x" : "quad_x";
-  Airframe a;
-  a.name = preset;
-  a.arm_length_m = 0.17;  // the default scene's Hummingbird
-  RotorDefaults defaults;
-  defaults.propeller_radius_m = 0.1;
-  a.rotors = preset_rotors(preset, a.arm_length_m, defaults);
+  const Airframe a = airframe_by_rotor_columns(trajectory);
+  const std::string preset = a.name;
   if (!quiet) {
     std::fprintf(stderr, "rotorlab render: no --scene given: drawing a %s airframe (arm 0.17 m) with default render "
                  "settings; pass --scene SCENE.yaml for the scene's airframe and render section\n", preset.c_str());
@@ -132,7 +127,7 @@ std::string required_out_dir(const std::vector<std::string>& args, const std::st
 }
 
 constexpr const char* kRenderUsage =
-    "render --trajectory CSV -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
+    "render --trajectory CSV [--trajectory CSV ... --layout overlay|split --label L ...] -o DIR [--scene SCENE.yaml] [--ned] [--frames] [--still T] [--panels SPEC] [--quiet] "
     "[--width W --height H --fps F --speed X --slow A:B@X --start S --end S --crf N --preset P --gl osmesa|egl ...]";
 constexpr const char* kRunUsage =
     "run SCENE.yaml -o DIR [--duration S] [--log-rate HZ] [--frames] [--still T] [--panels SPEC] [--no-plots] [--strict] "
@@ -152,7 +147,12 @@ std::string shared_help() {
 std::string render_help() {
   return "Draws a trajectory CSV to DIR/video.mp4 (H.264); with --frames also DIR/frames/NNNNN.png, with --still T\n"
          "only DIR/still_T.TTTs.png. Exit codes: 0 done, 2 bad input, 1 render failure, 130 interrupted.\n"
-         "  --trajectory CSV       the trajectory table (required; README \"Trajectory CSV\" lists the columns)\n"
+         "  --trajectory CSV       the trajectory table (required; README \"Trajectory CSV\" lists the columns);\n"
+         "                         give it 2 to 4 times for one video of several runs (same clock)\n"
+         "  --layout L             several runs: overlay (one view, a colour and legend per run; default) | split\n"
+         "                         (one pane per run, own camera, same time)\n"
+         "  --label TEXT           several runs: one per --trajectory (default: scene title or file, else the\n"
+         "                         CSV's folder name); --scene may be given once for all or once per run\n"
          "  -o DIR                 output folder (required)\n"
          "  --scene SCENE.yaml     airframe and render: section (default: a quad_x/hexa_x/octo_x by rotor columns)\n"
          "  --ned                  the CSV is NED (x north, y east, z down; body FRD), as PX4 and MATLAB's UAV\n"
@@ -173,8 +173,45 @@ std::string run_help() {
          shared_help();
 }
 
+// Several --trajectory: one video of all the runs (app/multi_run.h).
+int render_several(const std::vector<std::string>& args) {
+  const std::string layout = flag_value(args, "--layout", "overlay");
+  if (layout != "overlay" && layout != "split") {
+    throw InputError("option --layout '" + layout + "': allowed: overlay (all vehicles in one view) | split (one pane "
+                     "per run, 2 to " + std::to_string(kMaxRuns) + ")");
+  }
+  RenderJob job;
+  job.out_dir = required_out_dir(args, "video.mp4");
+  const std::vector<RunInput> runs = load_runs(args);
+  job.settings = runs[0].settings;
+  job.trajectory = runs[0].trajectory.get();
+  job.airframe = runs[0].airframe;
+  const std::unique_ptr<FrameOverlay> panels = compared_panels(runs, args);
+  MultiRunJob multi = multi_run_job(runs, layout, job.settings.width_px, job.settings.height_px, panels.get());
+  job.views = std::move(multi.views);
+  job.layout = multi.layout;
+  if (panels) job.overlays.push_back(panels.get());  // first: it places the 3D area
+  for (const auto& o : multi.overlays) job.overlays.push_back(o.get());
+  job.frames = has_flag(args, "--frames");
+  job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),
+                            std::numeric_limits<double>::max(), "a trajectory time in seconds");
+  job.quiet = has_flag(args, "--quiet");
+  prepare_output_folder(job.out_dir);
+  try {
+    print_summary(job, render_trajectory(job));
+  } catch (const RenderInterrupted& e) {
+    std::fprintf(stderr, "rotorlab: %s\n", e.what());
+    return kExitInterrupted;
+  }
+  return 0;
+}
+
 int run_render(const std::vector<std::string>& args) {
   check_combinations(args);
+  if (flag_values(args, "--trajectory").size() > 1) return render_several(args);
+  if (has_flag(args, "--label") || has_flag(args, "--layout")) {
+    throw InputError("--label and --layout are for several runs in one video (give --trajectory more than once)");
+  }
   const auto extra = positionals(args, kRenderValued);
   if (!extra.empty()) throw InputError("unexpected argument '" + extra[0] + "'; the CSV goes after --trajectory");
   const std::string csv = flag_value(args, "--trajectory", "");

@@ -8,6 +8,8 @@
 // A new controller is one more line here (its reader lives in its own file).
 #define ROTORLAB_CONTROLLERS(X)                    \
   X("cascade_pid", read_cascade_pid_controller)    \
+  X("geometric", read_geometric_controller)        \
+  X("backstepping", read_backstepping_controller)  \
   X("open_loop", read_open_loop_controller)        \
   X("pd_hover", read_pd_hover_controller)
 
