@@ -18,7 +18,7 @@ int report_flight_checks(const std::string& command, const Scene& scene, const T
     std::fprintf(stderr, "rotorlab %s: --strict: exit %d (README \"Flight checks\")\n", command.c_str(), kExitDiverged);
     return kExitDiverged;
   }
-  std::fprintf(stderr, "rotorlab %s: the ground is not physical yet; --strict makes this exit %d\n", command.c_str(),
+  std::fprintf(stderr, "rotorlab %s: without a contact section the ground is not physical; --strict makes this exit %d\n", command.c_str(),
                kExitDiverged);
   return 0;
 }

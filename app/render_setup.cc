@@ -14,6 +14,11 @@ RenderSettings settings_from_scene(const Scene& scene) {
   RenderSettings r = parse_render_settings(
       YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"), dir.empty() ? "." : dir);
   r.world = scene.world.obstacles;  // drawn from the model's world, the one the vehicle flies in
+  if (scene.contact.enabled) {
+    for (const ContactShape& c : scene.contact.shapes) {
+      r.forces.contact_shapes.push_back({c.name, 0.5 * (c.from_m + c.to_m)});
+    }
+  }
   return r;
 }
 

@@ -16,9 +16,10 @@ std::string line_of(const YAML::Node& node) {
   return std::to_string(node && node.Mark().line >= 0 ? node.Mark().line + 1 : 1);
 }
 
-std::string floor_note(const FlightLimits& limits) {
-  return ", below the floor (z = " + format_number(*limits.floor_z_m) +
-         " m); the ground is not physical yet, so the vehicle would fly through it";
+std::string floor_note(const FlightLimits& limits, bool contact) {
+  return ", below the floor (z = " + format_number(*limits.floor_z_m) + " m)" +
+         (contact ? std::string("; the contact shapes stop the vehicle on the floor, so it cannot get there")
+                  : std::string("; without a contact section the ground is not physical, so the vehicle would fly through it"));
 }
 
 }  // namespace
@@ -40,14 +41,14 @@ std::vector<std::string> floor_warnings(const Scene& scene) {
     for (size_t i : waypoints_below_floor(scene.reference, limits)) {
       const Waypoint& w = scene.reference.waypoints[i];
       out.push_back(scene.file + ":" + line_of(waypoints[i]) + ": reference waypoint " + std::to_string(i + 1) +
-                    " (t = " + format_number(w.t_s) + " s) is at z = " + format_number(w.position_m.z()) + " m" + floor_note(limits));
+                    " (t = " + format_number(w.t_s) + " s) is at z = " + format_number(w.position_m.z()) + " m" + floor_note(limits, scene.contact.enabled));
     }
   }
   const double z0_m = scene.initial.position_m.z();
   if (z0_m < *limits.floor_z_m - limits.floor_tolerance_m) {
     const YAML::Node initial = scene.root["initial"] ? scene.root["initial"]["position"] : YAML::Node();
     out.push_back(scene.file + ":" + line_of(initial) + ": initial.position is at z = " + format_number(z0_m) + " m" +
-                  floor_note(limits));
+                  floor_note(limits, scene.contact.enabled));
   }
   return out;
 }

@@ -8,7 +8,7 @@
 //   render      parse_render_settings (render/render_settings.h);
 //   panels      read_panel_layout (plot/scope_panels.h).
 // It also warns on stderr about reference waypoints (and an initial position) below the floor: the
-// ground is not physical yet, so such a target is flown underground.
+// ground is not physical without a contact section, so such a target is flown underground.
 #include <string>
 #include <vector>
 

@@ -119,13 +119,34 @@ GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
   return r;
 }
 
+// Every column matching `pattern` (one capture: the series' number or name), solid, in table order.
+std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string& pattern) {
+  std::vector<ColumnSpec> specs;
+  const std::regex re(pattern);
+  for (const std::string& c : table.columns()) {
+    std::smatch m;
+    if (std::regex_match(c, m, re)) specs.push_back({c, c, static_cast<int>(specs.size()), LineKind::kSolid});
+  }
+  return specs;
+}
+
+GroupResult matching_group(const TrajectoryTable& table, ScopeData d, const std::string& pattern,
+                           const std::string& missing) {
+  const std::vector<ColumnSpec> specs = matching(table, pattern);
+  GroupResult r = from_specs(table, std::move(d), specs);
+  if (specs.empty()) r.skipped_reason = missing;
+  return r;
+}
+
 }  // namespace
 
 std::vector<std::string> scope_group_names() {
-  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar"};
+  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar", "contact", "ground_effect"};
 }
 
-bool scope_group_is_optional(const std::string& name) { return name == "planar"; }
+bool scope_group_is_optional(const std::string& name) {
+  return name == "planar" || name == "contact" || name == "ground_effect";
+}
 
 namespace {
 
@@ -158,6 +179,15 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
   if (name == "planar") {
     return from_specs(table, {name, "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
                       triple({"theta"}, {"theta"}, true));
+  }
+  if (name == "contact") {
+    // The vertical force on each contact shape (world z): what holds the vehicle up on the floor.
+    return matching_group(table, {name, "Contact forces (world z)", "force [N]", {}, {}, {}, ""}, "c_(.+)_fz",
+                          "no contact force columns c_NAME_fz");
+  }
+  if (name == "ground_effect") {
+    return matching_group(table, {name, "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, "ge([0-9]+)",
+                          "no ground-effect columns ge1..geN");
   }
   throw std::invalid_argument("unknown scope group '" + name + "'");
 }

@@ -69,7 +69,19 @@ int DrawScene::mesh_file(const std::string& path) {
 DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory,
                      const AddMesh& add_mesh, const LoadMesh& load)
     : settings_(settings), trajectory_(trajectory), add_mesh_(add_mesh), load_mesh_(load),
-      model_(build_airframe_model(airframe)) {
+      model_(build_airframe_model(airframe)), rotors_(airframe.rotors) {
+  if (settings.forces.contact) {
+    if (settings.forces.contact_shapes.empty()) {
+      throw InputError("render.forces.contact: the scene has no contact shapes to draw forces for (add a contact: "
+                       "section, or set forces.contact: false)");
+    }
+    for (const ContactMarker& c : settings.forces.contact_shapes) {
+      if (!trajectory.has("c_" + c.name + "_fx")) {
+        throw InputError("render.forces.contact: the trajectory has no column 'c_" + c.name +
+                         "_fx' (simulate the scene with its contact section)");
+      }
+    }
+  }
   for (int m = 0; m < static_cast<int>(PartMesh::kCount); ++m) {
     part_mesh_[m] = mesh_file(part_mesh_path(part_mesh_file(static_cast<PartMesh>(m))));
   }
@@ -226,6 +238,41 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
   }
 }
 
+// Force arrows: a shaft of fixed thickness (legible at any length) along the force, length scale * |F|.
+void DrawScene::add_force_arrows(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
+  const ForceArrows& f = settings_.forces;
+  if (!f.contact && !f.rotors) return;
+  Batch& arrows = batch_for(out.opaque, arrow_);
+  const auto add = [&](const Eigen::Vector3d& from_m, const Eigen::Vector3d& force_N, const Eigen::Vector3f& rgb) {
+    const double length_m = f.scale_m_per_N * force_N.norm();
+    if (!(length_m > 1e-3)) return;
+    Eigen::Affine3d a = Eigen::Affine3d::Identity();
+    a.translate(from_m);
+    a.rotate(rotation_z_to(force_N.normalized()));
+    a.scale(Eigen::Vector3d(kArrowWidthScale, kArrowWidthScale, length_m));
+    arrows.instances.push_back(instance(a, rgb));
+  };
+  if (f.contact) {
+    for (const ContactMarker& c : f.contact_shapes) {
+      const std::string prefix = "c_" + c.name + "_f";
+      const Eigen::Vector3d force(trajectory_.value(prefix + "x", t_s), trajectory_.value(prefix + "y", t_s),
+                                  trajectory_.value(prefix + "z", t_s));
+      add(world_from_body * c.body_point_m, force, Eigen::Vector3f(0.95f, 0.35f, 0.08f));
+    }
+  }
+  if (f.rotors && have_rotor_speeds_) {
+    const PoseSample pose = trajectory_.at(t_s);
+    for (size_t i = 0; i < rotors_.size(); ++i) {
+      const std::string ge = "ge" + std::to_string(i + 1);
+      const double ratio = trajectory_.has(ge) ? trajectory_.value(ge, t_s) : 1.0;
+      const double w = pose.rotor_speeds_rad_s[i];
+      const double thrust_N = ratio * rotors_[i].thrust_factor_N_s2 * w * w;
+      add(world_from_body * rotors_[i].position_m, thrust_N * (world_from_body.linear() * rotors_[i].axis),
+          Eigen::Vector3f(0.10f, 0.78f, 0.92f));
+    }
+  }
+}
+
 void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatches& out) const {
   out.opaque.clear();
   out.blended.clear();
@@ -241,10 +288,13 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
     Eigen::Affine3d m = Eigen::Affine3d::Identity();
     m.translate(w.position_m);
     m.rotate(quaternion_from_roll_pitch_yaw(w.roll_pitch_yaw_rad).toRotationMatrix());
+    // A plane is drawn as a slab of size_m whose top face is the plane (the solid lies behind it).
+    if (w.shape == Obstacle::Shape::kPlane) m.translate(Eigen::Vector3d(0, 0, -0.5 * w.size_m.z()));
     m.scale(w.size_m);
     batch_for(out.opaque, world_mesh_[i]).instances.push_back(instance(m, w.color_rgb.cast<float>()));
   }
   add_markers(t_s, world_from_body, out);
+  add_force_arrows(t_s, world_from_body, out);
   // Ground: a large square under the camera, wider than the fog distance, so its edge is never seen.
   Eigen::Affine3d g = Eigen::Affine3d::Identity();
   g.translate(Eigen::Vector3d(eye_m.x(), eye_m.y(), 0.0));

@@ -51,12 +51,15 @@ class DrawScene {
   void add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+  void add_force_arrows(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+  static constexpr double kArrowWidthScale = 0.3;  // the 1 m arrow mesh's shaft radius 25 mm -> 7.5 mm
 
   const RenderSettings settings_;
   const TrajectorySampler& trajectory_;
   AddMesh add_mesh_;
   LoadMesh load_mesh_;
   AirframeModel model_;
+  std::vector<Rotor> rotors_;  // thrust arrows: hub, axis, C_T
   std::map<std::string, int> mesh_by_path_;
   int part_mesh_[static_cast<int>(PartMesh::kCount)] = {};
   int box_ = 0, sphere_ = 0, arrow_ = 0, ground_ = 0, trail_ = -1, reference_ = -1;

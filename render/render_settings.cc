@@ -164,7 +164,7 @@ double playback_speed_at(double base_speed, const std::vector<SpeedSegment>& seg
 RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
   s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "shadows",
                 "hud", "title", "trail", "reference_path", "body_axes", "world_axes", "hide_default_airframe", "camera",
-                "world", "parts", "slow"});
+                "world", "parts", "slow", "forces"});
   RenderSettings r;
   r.scene_dir = scene_dir;
   r.width_px = frame_side(s, "width", r.width_px);
@@ -195,6 +195,13 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
     r.world_axes_length_m = axes.positive("length_m", r.world_axes_length_m);
   }
   r.hide_default_airframe = s.boolean("hide_default_airframe", r.hide_default_airframe);
+  if (s.has("forces")) {
+    const YamlSection f = s.child("forces");
+    f.check_keys({"contact", "rotors", "scale_m_per_N"});
+    r.forces.contact = f.boolean("contact", r.forces.contact);
+    r.forces.rotors = f.boolean("rotors", r.forces.rotors);
+    r.forces.scale_m_per_N = f.positive("scale_m_per_N", r.forces.scale_m_per_N);
+  }
   if (s.has("camera")) r.camera = parse_camera(s.child("camera"));
   if (s.has("parts")) {
     const std::vector<YamlSection> items = s.items("parts");

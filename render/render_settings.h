@@ -48,6 +48,20 @@ struct SpeedSegment {
 constexpr double kMinSegmentSpeed = 0.01;   // bounds the frame count: 1 s at 0.01 is 100 s of video
 constexpr double kMaxSegmentSpeed = 100.0;
 
+// `render.forces`: arrows drawn to scale (scale_m_per_N metres per newton) for each contact shape's force
+// (trajectory columns c_NAME_fx/fy/fz, at the shape on the body) and each rotor's thrust (C_T w^2 along its
+// axis at the hub, times geN where the run logged ground effect).
+struct ContactMarker {
+  std::string name;                                   // the shape: columns c_NAME_fx, _fy, _fz
+  Eigen::Vector3d body_point_m = Eigen::Vector3d::Zero();  // where the arrow starts, body frame
+};
+struct ForceArrows {
+  bool contact = false;
+  bool rotors = false;
+  double scale_m_per_N = 0.05;
+  std::vector<ContactMarker> contact_shapes;  // filled from the scene's contact section
+};
+
 struct RenderSettings {
   // Output
   int width_px = 1280;
@@ -72,6 +86,7 @@ struct RenderSettings {
   double world_axes_length_m = 1.0;
   CameraSettings camera;
   std::vector<Obstacle> world;                 // the scene's world (Scene::world), drawn
+  ForceArrows forces;                           // `forces:` contact and thrust arrows
   std::vector<PartSettings> parts;
   bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe
   std::string scene_dir;                        // for resolving relative mesh paths

@@ -1,5 +1,6 @@
 #pragma once
-// Flight checks after a run: the ground is not physical yet (nothing stops the vehicle at z = 0), so a
+// Flight checks after a run: without a contact section the ground is not physical (nothing stops the
+// vehicle at z = 0), so a
 // trajectory that sinks below the floor or flies far away from where the scene flies is reported instead
 // of passing silently as a "successful" run (issue 8 item 3).
 //

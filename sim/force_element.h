@@ -54,6 +54,9 @@ class ForceElement {
   virtual const char* name() const = 0;
   virtual void scale_rotors(const ForceInput& /*in*/, ForceAccumulator& /*acc*/) const {}
   virtual void add_forces(const ForceInput& in, ForceAccumulator& acc) const = 0;
+  // An effect the controller's inverse mixer is told about (ground effect with `compensate`) corrects the
+  // controller's rotor speed commands at each tick, before the motors saturate them.
+  virtual void adjust_commands(const ForceInput& /*in*/, RotorVector& /*command_rad_s*/) const {}
 
   // Discrete state: its size, its value at the start of a run, and its update after each dynamics step
   // of h_s (in: the plant state at the end of the step; `state` is updated in place, in.state points at it).

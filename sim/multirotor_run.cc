@@ -77,7 +77,10 @@ bool MultirotorRun::advance(SimulationResult& result) {
     if (control_tick) {
       data_.reference = reference_.at(t_s);
       data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
-      data_.command_rad_s = plant_.motors().saturate(data_.control.rotor_speed_cmd_rad_s);
+      RotorVector asked = data_.control.rotor_speed_cmd_rad_s;
+      const ForceInput in{plant_.model(), t_s, data_.x};
+      for (const auto& element : plant_.force_elements()) element->adjust_commands(in, asked);
+      data_.command_rad_s = plant_.motors().saturate(asked);
       plant_.settle_ideal_motors(data_.x, data_.command_rad_s);
       s.rotor_speeds_rad_s = plant_.layout().rotor_speeds(data_.x);  // ideal motors jump to the command
     }

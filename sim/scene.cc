@@ -12,6 +12,7 @@
 #include "sim/angles.h"
 #include "sim/input_error.h"
 #include "sim/mixer.h"
+#include "sim/scene_contact.h"
 #include "sim/scene_world.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
@@ -339,7 +340,7 @@ Scene load_scene(const std::string& path) {
   }
   check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "world", "render", "panels"});
+                   "world", "contact", "ground_effect", "render", "panels"});
   Scene scene;
   scene.file = path;
   scene.root = root.node();
@@ -356,9 +357,17 @@ Scene load_scene(const std::string& path) {
   scene.reference = read_reference(section_or_empty(root, "reference"), scene.initial);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   scene.world = read_world(root, dir.empty() ? "." : dir);
+  scene.contact = read_contact(root, scene.airframe, scene.simulation);
+  scene.ground_effect = read_ground_effect(root, scene.airframe);
   const YamlSection initial = section_or_empty(root, "initial");
-  check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
-                           initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");
+  const std::string initial_where = initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]";
+  // With contact on, the shapes decide what may touch (a landed vehicle sits on the floor or a box);
+  // without it, nothing may be within the vehicle's radius.
+  if (scene.contact.enabled) {
+    check_contact_start(scene, initial_where);
+  } else {
+    check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe), initial_where);
+  }
   return scene;
 }
 

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "sim/airframe.h"
+#include "sim/contact.h"
+#include "sim/ground_effect.h"
 #include "sim/world.h"
 #include "sim/yaml_fields.h"
 
@@ -55,6 +57,8 @@ struct Scene {
   InitialState initial;
   SimulationConfig simulation;
   World world;                      // `world.objects` (or the older `render.world`), drawn and simulated
+  ContactConfig contact;            // `contact:` (off without the section: shipped scenes fly as before)
+  GroundEffectConfig ground_effect;  // `ground_effect:` (model none by default)
   YAML::Node root;                  // the whole document (render/ and plot/ read their sections)
 };
 

@@ -1,10 +1,19 @@
 #include "sim/scene_force_elements.h"
 
+#include <memory>
+
+#include "sim/contact.h"
+#include "sim/ground_effect.h"
+
 namespace rotorlab {
 
-ForceElementList scene_force_elements(const Scene& /*scene*/) {
+ForceElementList scene_force_elements(const Scene& scene) {
   ForceElementList elements;
   // Each element the scene turns on is appended here, in the order its forces are summed.
+  if (scene.ground_effect.model != GroundEffectModel::kNone) {
+    elements.push_back(std::make_shared<GroundEffect>(scene.ground_effect, scene.world, scene.airframe.rotors));
+  }
+  if (scene.contact.enabled) elements.push_back(std::make_shared<Contact>(scene.contact, scene.world, scene.airframe.mass_kg));
   return elements;
 }
 

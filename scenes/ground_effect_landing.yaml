@@ -1,0 +1,37 @@
+# Ground effect on a slow landing (issue 10, the paper's ground-effect project): the Hummingbird descends
+# from 1 m at 0.1 m/s onto the floor. Near the floor each rotor's thrust grows by the Sanchez-Cuevas
+# multirotor ratio (logged as ge1..ge4); the cascade PID does not know (compensate: false), so the descent
+# slows and z lags the reference until the integrators catch up. Compare with `model: none` (no effect) and
+# `compensate: true` (the inverse mixer divides each command by sqrt(ratio)).
+airframe:
+  preset: quad_x
+
+ground_effect:
+  model: sanchez_cuevas        # none | cheeseman_bennett | sanchez_cuevas
+  body_lift_coefficient: 2     # K_b
+  min_height_over_radius: 0.5  # the ratio is held below z/R = 0.5
+  compensate: false
+
+contact: {}   # the landing feet stop it on the floor
+
+initial:
+  position: [0, 0, 1.0]
+
+reference:
+  interpolation: linear
+  waypoints:
+    - {t: 0,  position: [0, 0, 1.0]}
+    - {t: 1,  position: [0, 0, 1.0]}
+    - {t: 10.5, position: [0, 0, 0.05]}
+
+simulation:
+  duration_s: 14
+
+render:
+  title: "ground effect landing (sanchez_cuevas)"
+  camera: {mode: fixed, position_m: [-1.6, -2.2, 0.9], target_m: [0, 0, 0.4]}
+  forces: {rotors: true, contact: true}
+
+panels:
+  layout: right
+  groups: [position, rotors, ground_effect]

@@ -1,0 +1,138 @@
+// Tests the scene layer's contact, ground-effect and world readers (sim/scene_contact.h, sim/scene_world.h):
+// defaults, and each bad input with its FILE:LINE, field and what is allowed.
+#include "sim/scene_contact.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "sim/input_error.h"
+
+namespace rotorlab {
+namespace {
+
+std::string write_scene(const std::string& yaml) {
+  static int counter = 0;
+  const std::string path = ::testing::TempDir() + "scene_contact_" + std::to_string(getpid()) + "_" +
+                           std::to_string(++counter) + ".yaml";
+  std::ofstream(path) << yaml;
+  return path;
+}
+
+Scene load_text(const std::string& yaml) {
+  const std::string path = write_scene(yaml);
+  Scene scene = load_scene(path);
+  std::remove(path.c_str());
+  return scene;
+}
+
+std::string error_of(const std::string& yaml) {
+  const std::string path = write_scene(yaml);
+  try {
+    load_scene(path);
+  } catch (const InputError& e) {
+    std::remove(path.c_str());
+    std::string message = e.what();
+    for (size_t at = message.find(path); at != std::string::npos; at = message.find(path)) message.replace(at, path.size(), "S");
+    return message;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << yaml;
+  return "";
+}
+
+#define EXPECT_HAS(message, text) EXPECT_NE((message).find(text), std::string::npos) << (message)
+
+constexpr const char* kOnTheFloor = "initial: {position: [0, 0, 0.0632]}\n";
+
+TEST(SceneContact, OffWithoutTheSectionAndTheGroundOnByDefault) {
+  const Scene s = load_text("# defaults\n");
+  EXPECT_FALSE(s.contact.enabled);
+  EXPECT_EQ(s.ground_effect.model, GroundEffectModel::kNone);
+  EXPECT_TRUE(s.world.ground.enabled);
+  EXPECT_EQ(s.world.ground.height_m, 0.0);
+}
+
+TEST(SceneContact, AnEmptySectionGivesTheAirframesShapesWithTheDefaults) {
+  const Scene s = load_text(std::string("contact: {}\n") + kOnTheFloor);
+  EXPECT_TRUE(s.contact.enabled);
+  ASSERT_EQ(s.contact.shapes.size(), 9u);  // 4 feet, 4 motors, body
+  EXPECT_EQ(s.contact.shapes[0].stiffness_N_m, 5000.0);
+  EXPECT_EQ(s.contact.shapes[8].name, "body");
+}
+
+TEST(SceneContact, ToolShapesAndTheirOwnStiffness) {
+  const Scene s = load_text(std::string("contact:\n  airframe_shapes: false\n  shapes:\n") +
+                            "    - {name: roller, shape: capsule, from_m: [0.3, -0.1, 0], to_m: [0.3, 0.1, 0], radius_m: 0.02, stiffness_N_m: 800}\n" +
+                            "    - {name: tip, position_m: [0, 0, 0.2], radius_m: 0.01}\n" + "initial: {position: [0, 0, 1]}\n");
+  ASSERT_EQ(s.contact.shapes.size(), 2u);
+  EXPECT_EQ(s.contact.shapes[0].kind, ContactShape::Kind::kCapsule);
+  EXPECT_EQ(s.contact.shapes[0].stiffness_N_m, 800.0);
+  EXPECT_EQ(s.contact.shapes[1].kind, ContactShape::Kind::kSphere);
+}
+
+TEST(SceneContact, BadInputNamesTheLineTheFieldAndWhatIsAllowed) {
+  EXPECT_HAS(error_of("contact: {stiffness_N_m: -5}\n"), "S:1: field 'contact.stiffness_N_m': must be > 0 N/m, got -5");
+  EXPECT_HAS(error_of("contact: {damping_s_m: -1}\n"), "field 'contact.damping_s_m': must be >= 0 s/m");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: r, radius_m: 0, position_m: [0, 0, 1]}\n"),
+             "S:3: field 'contact.shapes[0].radius_m': must be > 0 m, got 0");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: r, shape: capsule, from_m: [0, 0, 1], to_m: [0, 0, 1]}\n"),
+             "equals from_m");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: foot1, position_m: [0, 0, 1]}\n"), "'foot1' is used twice");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: a-b, position_m: [0, 0, 1]}\n"), "allowed: letters, digits and _");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: a, shape: cube, position_m: [0, 0, 1]}\n"), "sphere, capsule");
+  EXPECT_HAS(error_of("world: {ground: {friction: -0.1}}\n"), "field 'world.ground.friction': must be >= 0");
+  EXPECT_HAS(error_of("world: {ground: {friction: 0.5, friction_static: 0.4}}\n"),
+             "field 'world.ground.friction_static': (0.4) is below friction (0.5)");
+  EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: box, position_m: [5, 0, 1], friction: -1}\n"),
+             "S:3: field 'world.objects[0].friction': must be >= 0");
+  EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: plane, position_m: [5, 0, 1], normal: [0, 0, 0]}\n"),
+             "field 'world.objects[0].normal': must not be zero");
+  EXPECT_HAS(error_of("ground_effect: {model: hover}\n"), "none, cheeseman_bennett, sanchez_cuevas");
+  EXPECT_HAS(error_of("ground_effect: {model: cheeseman_bennett, min_height_over_radius: 0.2}\n"), "allowed: > 0.25");
+  EXPECT_HAS(error_of("ground_effect: {model: sanchez_cuevas, body_lift_coefficient: -1}\n"), "must be >= 0");
+  EXPECT_HAS(error_of("ground_effect: {model: sanchez_cuevas, body_lift_coefficient: 50}\n"),
+             "field 'ground_effect.body_lift_coefficient': the sanchez_cuevas ratio at z/R = 0.5 is");
+}
+
+TEST(SceneContact, AStiffnessTheStepCannotIntegrateSaysWhichValueToChange) {
+  // 9 shapes; the stiffest mode at k = 1e6 N/m: one motor, k (1/m + r^2 / J_min) -> ~3100 rad/s, x 1 ms > 0.5.
+  const std::string e = error_of("contact: {stiffness_N_m: 1.0e6}\n" + std::string(kOnTheFloor));
+  EXPECT_HAS(e, "S:1: field 'contact.stiffness_N_m'");
+  EXPECT_HAS(e, "too fast for simulation.dynamics_step_s 0.001 s (rk4 needs omega h <= 0.5)");
+  EXPECT_HAS(e, "allowed: contact stiffness_N_m <= ");
+  EXPECT_HAS(e, "or simulation.dynamics_step_s <= ");
+  // What the message offers works: the step it names loads.
+  const size_t at = e.find("dynamics_step_s <= ") + 19;
+  const double step = std::stod(e.substr(at));
+  EXPECT_NO_THROW(load_text("contact: {stiffness_N_m: 1.0e6}\nsimulation: {dynamics_step_s: " + std::to_string(step * 0.999) +
+                            ", duration_s: 1}\n" + kOnTheFloor));
+}
+
+TEST(SceneContact, AVehicleStartingInsideTheFloorIsRefusedWithHowFarToMoveIt) {
+  const std::string e = error_of("contact: {}\ninitial: {position: [0, 0, 0]}\n");
+  EXPECT_HAS(e, "S:2: field 'initial.position': contact shape 'foot1' starts 0.06324 m inside ground");
+  EXPECT_HAS(e, "move it 0.06324 m along [0, 0, 1]");
+  EXPECT_NO_THROW(load_text(std::string("contact: {}\n") + kOnTheFloor));
+  EXPECT_NO_THROW(load_text("contact: {}\nworld: {ground: false}\ninitial: {position: [0, 0, 0]}\n"));
+}
+
+TEST(SceneContact, PlanesAndAMovedGround) {
+  const Scene s = load_text(
+      "world:\n  ground: {height_m: -1, friction: 0.8, friction_static: 0.9}\n  objects:\n"
+      "    - {shape: plane, position_m: [2, 0, 0], normal: [-1, 0, 0], friction: 0.3}\n");
+  EXPECT_EQ(s.world.ground.height_m, -1.0);
+  EXPECT_EQ(s.world.ground.friction_static, 0.9);
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  EXPECT_EQ(s.world.obstacles[0].shape, Obstacle::Shape::kPlane);
+  EXPECT_NEAR(s.world.obstacles[0].signed_distance_m({1.5, 0, 0}), 0.5, 1e-12);  // in front of the wall
+  EXPECT_NEAR(s.world.obstacles[0].signed_distance_m({2.5, 0, 0}), -0.5, 1e-12);
+  EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: plane, position_m: [0.1, 0, 0], normal: [-1, 0, 0]}\n"),
+             "the plane overlaps the vehicle at its start");
+}
+
+}  // namespace
+}  // namespace rotorlab
