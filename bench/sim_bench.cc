@@ -1,11 +1,15 @@
 // Closed-loop simulation speed: cascade PID + inverse mixer + motors + mixer + RK4 rigid body, logging
 // off, one core. Prints steps per second for quad_x and hexa_x (target >= 1,000,000), per wall-clock second
-// and per second of this process's CPU time (the fair figure when other jobs share the cores).
+// and per second of this process's CPU time (the fair figure when other jobs share the cores); then quad_x
+// with the floor and its four feet as contact shapes (target >= 1,000,000 too), flying from the floor and
+// standing on it, and with all the airframe's nine shapes.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <string>
+#include <vector>
 
+#include "sim/contact.h"
 #include "sim/simulator.h"
 
 namespace {
@@ -38,11 +42,36 @@ rotorlab::Scene bench_scene(const std::string& preset) {
   return s;
 }
 
+// The same flight from the floor (feet just touching), with contact on: `shapes` of the airframe's nine
+// (the first four are the feet); `standing`: the reference stays on the floor, every foot touches throughout.
+rotorlab::Scene contact_scene(size_t shapes, bool standing) {
+  rotorlab::Scene s = bench_scene("quad_x");
+  s.contact.enabled = true;
+  s.contact.shapes = rotorlab::airframe_shapes(s.airframe, rotorlab::ContactShape{});
+  s.contact.shapes.resize(shapes);
+  const double floor_z = -s.contact.shapes[0].from_m.z() + s.contact.shapes[0].radius_m;
+  s.initial.position_m.z() = floor_z;
+  for (rotorlab::Waypoint& w : s.reference.waypoints) w.position_m.z() += floor_z;
+  if (standing) s.reference.waypoints.resize(1);
+  return s;
+}
+
+struct Case {
+  std::string name;
+  rotorlab::Scene scene;
+};
+
 }  // namespace
 
 int main() {
-  for (const std::string preset : {"quad_x", "hexa_x"}) {
-    const rotorlab::Scene scene = bench_scene(preset);
+  const std::vector<Case> cases = {{"quad_x", bench_scene("quad_x")},
+                                   {"hexa_x", bench_scene("hexa_x")},
+                                   {"quad_x + floor + 4 feet, flying", contact_scene(4, false)},
+                                   {"quad_x + floor + 4 feet, standing", contact_scene(4, true)},
+                                   {"quad_x + floor + 9 shapes, standing", contact_scene(9, true)}};
+  for (const Case& c : cases) {
+    const rotorlab::Scene& scene = c.scene;
+    const std::string& preset = c.name;
     const long long steps_per_run = std::llround(scene.simulation.duration_s / scene.simulation.dynamics_step_s);
     rotorlab::SimulateOptions options;
     options.log = false;
@@ -59,7 +88,7 @@ int main() {
     } while (elapsed_s < 2.0);
     const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const double steps = static_cast<double>(steps_per_run) * runs;
-    std::printf("%-8s closed-loop RK4 steps/s (logging off): %.0f per wall second, %.0f per CPU second"
+    std::printf("%-36s closed-loop RK4 steps/s (logging off): %.0f per wall second, %.0f per CPU second"
                 "  (%d runs of %lld steps%s)\n",
                 preset.c_str(), steps / elapsed_s, steps / cpu_s, runs, steps_per_run, diverged ? ", DIVERGED" : "");
   }

@@ -22,6 +22,10 @@ Axes convention for every part (the renderer relies on it):
   arrow.obj      arrow along +z from z = 0 to z = 1 m (world and body axes).
   examples/arm_link.obj  a 0.40 m manipulator / window-cleaner link along +x, joint at the origin.
   examples/brush.obj     a window-cleaning brush head, mounted at the origin, bristles towards +x.
+  examples/roller.obj    window-cleaner roller: cylinder radius 25 mm, 0.16 m long along +z, centred, with
+                         grooves so its turning shows.
+  examples/foam.obj      window-cleaner foam (squeegee) block 0.03 x 0.20 x 0.04 m, centred.
+  examples/tank.obj      window-cleaner water tank: cylinder radius 35 mm, 30 mm high along +z, centred.
 """
 import math
 import os
@@ -271,6 +275,26 @@ def brush():
     return head.merge(bristles)
 
 
+def roller():
+    core = cylinder(0.025, -0.08, 0.08, 24)
+    ribs = Mesh()
+    for k in range(6):  # six ribs along the roller: they show it turning
+        a = 2.0 * math.pi * k / 6.0
+        rib = box(0.022, 0.029, -0.004, 0.004, -0.078, 0.078)
+        c, s = math.cos(a), math.sin(a)
+        rot = lambda p, c=c, s=s: (c * p[0] - s * p[1], s * p[0] + c * p[1], p[2])
+        ribs.merge(rib.transformed(rot, rot))
+    return core.merge(ribs)
+
+
+def foam():
+    return box(-0.015, 0.015, -0.10, 0.10, -0.02, 0.02)
+
+
+def tank():
+    return cylinder(0.035, -0.015, 0.015, 24)
+
+
 def main():
     body().write("body.obj", "centre plate + canopy, origin at the CoG, plate top at z=0, nose at +x")
     arm().write("arm.obj", "unit-length arm from x=0 to x=1 (scaled to the hub distance)")
@@ -285,6 +309,9 @@ def main():
     arrow().write("arrow.obj", "arrow along +z from z=0 to z=1 m")
     arm_link().write("examples/arm_link.obj", "manipulator link 0.40 m along +x, joint (about y) at the origin")
     brush().write("examples/brush.obj", "window-cleaning brush head at the origin, bristles towards +x")
+    roller().write("examples/roller.obj", "window-cleaner roller, radius 25 mm, 0.16 m along +z, centred, ribbed")
+    foam().write("examples/foam.obj", "window-cleaner foam block 0.03 x 0.20 x 0.04 m, centred")
+    tank().write("examples/tank.obj", "window-cleaner water tank, radius 35 mm, 30 mm high along +z, centred")
 
 
 if __name__ == "__main__":

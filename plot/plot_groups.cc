@@ -130,13 +130,6 @@ std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string
   return specs;
 }
 
-GroupResult matching_group(const TrajectoryTable& table, ScopeData d, const std::string& pattern,
-                           const std::string& missing) {
-  const std::vector<ColumnSpec> specs = matching(table, pattern);
-  GroupResult r = from_specs(table, std::move(d), specs);
-  if (specs.empty()) r.skipped_reason = missing;
-  return r;
-}
 
 }  // namespace
 
@@ -181,13 +174,18 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
                       triple({"theta"}, {"theta"}, true));
   }
   if (name == "contact") {
-    // The vertical force on each contact shape (world z): what holds the vehicle up on the floor.
-    return matching_group(table, {name, "Contact forces (world z)", "force [N]", {}, {}, {}, ""}, "c_(.+)_fz",
-                          "no contact force columns c_NAME_fz");
+    // The normal force on each contact shape, and (dashed) a force controller's command where logged.
+    std::vector<ColumnSpec> specs = matching(table, "c_(.+)_fn");
+    if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", 0, LineKind::kDashed});
+    GroupResult r = from_specs(table, {name, "Contact normal forces", "force [N]", {}, {}, {}, "commanded"}, specs);
+    if (specs.empty()) r.skipped_reason = "no contact force columns c_NAME_fn";
+    return r;
   }
   if (name == "ground_effect") {
-    return matching_group(table, {name, "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, "ge([0-9]+)",
-                          "no ground-effect columns ge1..geN");
+    const std::vector<ColumnSpec> specs = matching(table, "ge([0-9]+)");
+    GroupResult r = from_specs(table, {name, "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, specs);
+    if (specs.empty()) r.skipped_reason = "no ground-effect columns ge1..geN";
+    return r;
   }
   throw std::invalid_argument("unknown scope group '" + name + "'");
 }

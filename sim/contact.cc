@@ -23,6 +23,7 @@ struct Contact::Touch {
   size_t point = 0, surface = 0;
   Eigen::Vector3d point_m;   // on the surface, world frame
   Eigen::Vector3d normal;    // outward, world frame
+  Eigen::Vector3d roll_axis = Eigen::Vector3d::Zero();  // a roller's axis in the tangent plane (unit), else 0
   Eigen::Vector3d tangential_velocity_m_s;
   double penetration_rate_m_s;
   double normal_force_N;
@@ -60,8 +61,10 @@ std::vector<ContactPoint> contact_points(const std::vector<ContactShape>& shapes
   std::vector<ContactPoint> points;
   for (size_t i = 0; i < shapes.size(); ++i) {
     const ContactShape& s = shapes[i];
-    points.push_back({s.from_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i});
-    if (s.kind == ContactShape::Kind::kCapsule) points.push_back({s.to_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i});
+    const bool rolls = s.rolls && s.kind == ContactShape::Kind::kCapsule;
+    const Eigen::Vector3d axis = rolls ? Eigen::Vector3d((s.to_m - s.from_m).normalized()) : Eigen::Vector3d::Zero();
+    points.push_back({s.from_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis});
+    if (s.kind == ContactShape::Kind::kCapsule) points.push_back({s.to_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis});
   }
   // Critical tangential damping for one point's share of the mass (what keeps a stuck point from ringing).
   const double share_kg = mass_kg / static_cast<double>(std::max<size_t>(points.size(), 1));
@@ -88,10 +91,17 @@ double contact_frequency_rad_s(const std::vector<ContactPoint>& points, double m
 Contact::Contact(ContactConfig config, const World& world, double mass_kg)
     : config_(std::move(config)),
       points_(contact_points(config_.shapes, mass_kg)),
-      surfaces_(collision_surfaces(world)) {}
+      surfaces_(collision_surfaces(world)) {
+  for (const ContactShape& c : config_.shapes) {
+    channel_base_.push_back(channel_count_);
+    channel_count_ += c.rolls ? 6 : 5;
+  }
+}
 
 Eigen::Index Contact::discrete_state_size() const {
-  return static_cast<Eigen::Index>(points_.size() * surfaces_.size()) * kSlot + 1;
+  // ... then the touchdown speed, then each shape's roll angle.
+  return static_cast<Eigen::Index>(points_.size() * surfaces_.size()) * kSlot + 1 +
+         static_cast<Eigen::Index>(config_.shapes.size());
 }
 
 bool Contact::touch(const ForceInput& in, const Eigen::Matrix3d& world_from_body, size_t point, size_t surface,
@@ -108,6 +118,11 @@ bool Contact::touch(const ForceInput& in, const Eigen::Matrix3d& world_from_body
   const Eigen::Vector3d v = StateLayout::velocity(in.x) + omega_world.cross(out.point_m - position);
   out.penetration_rate_m_s = -v.dot(out.normal);
   out.tangential_velocity_m_s = v + out.penetration_rate_m_s * out.normal;
+  if (p.roll_axis_body.squaredNorm() > 0.0) {
+    const Eigen::Vector3d a = world_from_body * p.roll_axis_body;
+    const Eigen::Vector3d along = a - a.dot(out.normal) * out.normal;
+    if (along.norm() > 1e-9) out.roll_axis = along.normalized();
+  }
   if (!touching) return false;
   out.normal_force_N = std::max(0.0, p.stiffness_N_m * penetration * (1.0 + p.damping_s_m * out.penetration_rate_m_s));
   return true;
@@ -119,10 +134,14 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   const ContactPoint& p = points_[t.point];
   const Surface& s = surfaces_[t.surface];
   const double mode = slot ? slot[3] : kApart;
+  // A roller resists only along its axis (it turns freely across it).
+  const bool roller = p.roll_axis_body.squaredNorm() > 0.0;
+  const auto sliding = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return roller ? Eigen::Vector3d(v.dot(t.roll_axis) * t.roll_axis) : v; };
+  const Eigen::Vector3d v_t = sliding(t.tangential_velocity_m_s);
   if (mode == kStick) {
     Eigen::Vector3d stretch = t.point_m - Eigen::Vector3d(slot[0], slot[1], slot[2]);
-    stretch -= stretch.dot(t.normal) * t.normal;
-    Eigen::Vector3d f = -p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * t.tangential_velocity_m_s;
+    stretch = sliding(stretch - stretch.dot(t.normal) * t.normal);
+    Eigen::Vector3d f = -p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * v_t;
     const double limit = s.friction_static * t.normal_force_N;
     const double size = f.norm();
     if (clamp && size > limit) f *= limit / size;
@@ -131,8 +150,7 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   // Sliding, or touching since within this step (no mode yet): kinetic Coulomb, smoothed below the stick
   // speed in the latter case so a touchdown does not start with a full-size reversal.
   const double floor_m_s = mode == kSlip ? 1e-6 : config_.stick_speed_m_s;
-  const double speed = t.tangential_velocity_m_s.norm();
-  return -s.friction * t.normal_force_N / std::max(speed, floor_m_s) * t.tangential_velocity_m_s;
+  return -s.friction * t.normal_force_N / std::max(v_t.norm(), floor_m_s) * v_t;
 }
 
 template <class Visit>
@@ -157,10 +175,13 @@ void Contact::add_forces(const ForceInput& in, ForceAccumulator& acc) const {
   });
 }
 
-void Contact::update_discrete(const ForceInput& in, double /*h_s*/, Eigen::VectorXd& state) const {
+void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const {
   const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
   const size_t n = surfaces_.size();
+  const Eigen::Index touchdown_slot = static_cast<Eigen::Index>(points_.size() * n) * kSlot;
   double touchdown_m_s = -1.0;
+  Eigen::VectorXd roll_rate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config_.shapes.size()));
+  Eigen::VectorXd rolling_points = roll_rate;
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < n; ++j) {
       double* slot = state.data() + static_cast<Eigen::Index>(i * n + j) * kSlot;
@@ -172,7 +193,12 @@ void Contact::update_discrete(const ForceInput& in, double /*h_s*/, Eigen::Vecto
         slot[3] = kApart;
         continue;
       }
-      const bool slow = t.tangential_velocity_m_s.norm() < config_.stick_speed_m_s;
+      const auto shape = static_cast<Eigen::Index>(points_[i].shape);
+      if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
+        roll_rate[shape] += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
+        rolling_points[shape] += 1.0;
+      }
+      const bool slow = friction_speed(t) < config_.stick_speed_m_s;
       if (slot[3] == kApart) touchdown_m_s = std::max(touchdown_m_s, slot[0]);
       bool stick = slow;
       if (slot[3] == kStick) {
@@ -185,16 +211,25 @@ void Contact::update_discrete(const ForceInput& in, double /*h_s*/, Eigen::Vecto
       slot[3] = stick ? kStick : kSlip;
     }
   }
-  if (touchdown_m_s >= 0.0) state[state.size() - 1] = touchdown_m_s;
+  if (touchdown_m_s >= 0.0) state[touchdown_slot] = touchdown_m_s;
+  for (Eigen::Index k = 0; k < roll_rate.size(); ++k) {
+    if (rolling_points[k] > 0.0) state[touchdown_slot + 1 + k] += h_s * roll_rate[k] / rolling_points[k];
+  }
+}
+
+double Contact::friction_speed(const Touch& t) const {
+  if (t.roll_axis.squaredNorm() > 0.0) return std::abs(t.tangential_velocity_m_s.dot(t.roll_axis));
+  return t.tangential_velocity_m_s.norm();
 }
 
 std::vector<Channel> Contact::channels() const {
   std::vector<Channel> channels;
   for (const ContactShape& s : config_.shapes) {
-    for (const char* axis : {"fx", "fy", "fz"}) {
+    for (const char* axis : {"fx", "fy", "fz", "fn"}) {
       channels.push_back({"c_" + s.name + "_" + axis, "N", ChannelKind::kForce, "contact"});
     }
     channels.push_back({"c_" + s.name + "_on", "", ChannelKind::kScalar, "contact"});
+    if (s.rolls) channels.push_back({"c_" + s.name + "_roll", "rad", ChannelKind::kScalar, "contact"});
   }
   channels.push_back({"touchdown_speed", "m/s", ChannelKind::kVelocity, "contact"});
   return channels;
@@ -202,11 +237,18 @@ std::vector<Channel> Contact::channels() const {
 
 void Contact::log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const {
   for_each_touch(in, [&](const Touch& t, const double* slot) {
-    const auto base = static_cast<Eigen::Index>(points_[t.point].shape) * 4;
+    const Eigen::Index base = channel_base_[points_[t.point].shape];
     values.segment<3>(base) += t.normal_force_N * t.normal + friction(t, slot, true);
-    values[base + 3] = 1.0;
+    values[base + 3] += t.normal_force_N;
+    values[base + 4] = 1.0;
   });
-  if (in.state) values[values.size() - 1] = (*in.state)[in.state->size() - 1];
+  if (!in.state) return;
+  const Eigen::Index touchdown_slot = static_cast<Eigen::Index>(points_.size() * surfaces_.size()) * kSlot;
+  values[channel_count_] = (*in.state)[touchdown_slot];
+  for (size_t k = 0; k < config_.shapes.size(); ++k) {
+    // The roll angle (unwrapped, rad) where the renderer's joint reads it.
+    if (config_.shapes[k].rolls) values[channel_base_[k] + 5] = (*in.state)[touchdown_slot + 1 + static_cast<Eigen::Index>(k)];
+  }
 }
 
 }  // namespace rotorlab

@@ -24,27 +24,11 @@
 #include <vector>
 
 #include "sim/airframe.h"
+#include "sim/contact_config.h"
 #include "sim/force_element.h"
 #include "sim/world.h"
 
 namespace rotorlab {
-
-struct ContactShape {
-  enum class Kind { kSphere, kCapsule };
-  std::string name;  // CSV channels c_<name>_fx, _fy, _fz, _on
-  Kind kind = Kind::kSphere;
-  Eigen::Vector3d from_m = Eigen::Vector3d::Zero();  // body frame: the sphere's centre, a capsule's first end
-  Eigen::Vector3d to_m = Eigen::Vector3d::Zero();    // a capsule's second end
-  double radius_m = 0.005;
-  double stiffness_N_m = 5000.0;  // k per end sphere
-  double damping_s_m = 50.0;      // Hunt-Crossley d [s/m]: a lossy foot, e = 0.1 at a 0.2 m/s touchdown
-};
-
-struct ContactConfig {
-  bool enabled = false;
-  std::vector<ContactShape> shapes;
-  double stick_speed_m_s = 0.01;  // below this tangential speed a sliding point sticks
-};
 
 // The shapes of the airframe the renderer draws, so a vehicle can neither stand on nothing nor fall through
 // the floor upside down (together they surround the CoG):
@@ -64,6 +48,7 @@ struct ContactPoint {
   double damping_s_m;
   double tangential_damping_N_s_m;
   size_t shape;
+  Eigen::Vector3d roll_axis_body = Eigen::Vector3d::Zero();  // a roller's unit axis (body frame), else 0
 };
 std::vector<ContactPoint> contact_points(const std::vector<ContactShape>& shapes, double mass_kg);
 
@@ -81,12 +66,13 @@ class Contact final : public ForceElement {
   void add_forces(const ForceInput& in, ForceAccumulator& acc) const override;
 
   // Per point and surface [anchor x, y, z, mode (0 apart, 1 stick, 2 slip)] (apart: x holds the approach
-  // speed at the end of the last step), then the touchdown speed.
+  // speed at the end of the last step), then the touchdown speed, then each shape's roll angle.
   Eigen::Index discrete_state_size() const override;
   void update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const override;
 
-  // c_<name>_fx, _fy, _fz (N, world frame, on the vehicle), c_<name>_on (0/1) per shape, then
-  // touchdown_speed (m/s, the approach speed along the normal at the latest touchdown of any point).
+  // c_<name>_fx, _fy, _fz (N, world frame, on the vehicle), _fn (N, the normal force's size), _on (0/1)
+  // and, for a roller, _roll (rad) per shape, then touchdown_speed (m/s, the approach speed along the
+  // normal at the latest touchdown of any point).
   std::vector<Channel> channels() const override;
   void log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const override;
 
@@ -98,12 +84,15 @@ class Contact final : public ForceElement {
   bool touch(const ForceInput& in, const Eigen::Matrix3d& world_from_body, size_t point, size_t surface,
              Touch& out, bool always_velocity = false) const;
   Eigen::Vector3d friction(const Touch& t, const double* slot, bool clamp) const;
+  double friction_speed(const Touch& t) const;  // the tangential speed friction acts against
   template <class Visit>
   void for_each_touch(const ForceInput& in, Visit visit) const;
 
   ContactConfig config_;
   std::vector<ContactPoint> points_;
   std::vector<Surface> surfaces_;
+  std::vector<Eigen::Index> channel_base_;  // each shape's first channel
+  Eigen::Index channel_count_ = 0;          // the shapes' channels (touchdown_speed follows)
 };
 
 }  // namespace rotorlab

@@ -7,7 +7,8 @@
 #define ROTORLAB_CONTROLLERS(X)                    \
   X("cascade_pid", make_cascade_pid_controller)    \
   X("open_loop", make_open_loop_controller)        \
-  X("pd_hover", make_pd_hover_controller)
+  X("pd_hover", make_pd_hover_controller)          \
+  X("window_cleaner", make_window_cleaner_controller)
 
 namespace rotorlab {
 

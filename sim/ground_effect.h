@@ -18,18 +18,10 @@
 
 #include "sim/airframe.h"
 #include "sim/force_element.h"
+#include "sim/ground_effect_config.h"
 #include "sim/world.h"
 
 namespace rotorlab {
-
-enum class GroundEffectModel { kNone, kCheesemanBennett, kSanchezCuevas };
-
-struct GroundEffectConfig {
-  GroundEffectModel model = GroundEffectModel::kNone;
-  double min_height_over_radius = 0.5;  // z/R floor
-  double body_lift_coefficient = 2.0;   // K_b (sanchez_cuevas)
-  bool compensate = false;
-};
 
 // The geometry the multirotor model needs, from the rotor layout: d = the mean distance from each rotor
 // to its nearest neighbour, b = the mean hub distance from the CoG (in the body's x-y plane).

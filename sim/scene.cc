@@ -204,10 +204,36 @@ void check_hover(const YamlSection& s, const Airframe& a) {
   }
 }
 
+// payloads: [{name, mass_kg, position_m, inertia_kg_m2 [Ixx, Iyy, Izz] about its own CoG, body axes}]
+// (a tool, a tank): added to the airframe's mass, and to its inertia about the body origin by the
+// parallel-axis theorem, J += J_i + m_i (|p_i|^2 I - p_i p_i^T). Their first moment must balance
+// (|sum m_i p_i| / m_total <= 1 mm): the body origin stays the CoG, as the rigid body and mixer assume.
+void add_payloads(const YamlSection& s, Airframe& a) {
+  if (!s.has("payloads")) return;
+  Eigen::Vector3d moment_kg_m = Eigen::Vector3d::Zero();
+  for (const YamlSection& p : s.items("payloads")) {
+    p.check_keys({"name", "mass_kg", "position_m", "inertia_kg_m2"});
+    p.text("name");
+    const double m = p.positive("mass_kg", 1.0);
+    const Eigen::Vector3d r = p.vec3("position_m", Eigen::Vector3d::Zero());
+    const Eigen::Vector3d own = p.vec3("inertia_kg_m2", Eigen::Vector3d::Zero());
+    if (own.minCoeff() < 0.0) p.fail("inertia_kg_m2", "moments must be >= 0 kg m^2 ([Ixx, Iyy, Izz] about its own CoG)");
+    a.inertia_kg_m2 += Eigen::Matrix3d(own.asDiagonal()) + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    a.mass_kg += m;
+    moment_kg_m += m * r;
+  }
+  const Eigen::Vector3d cog_m = moment_kg_m / a.mass_kg;
+  if (cog_m.norm() > 1e-3) {
+    s.fail("payloads", "move the body's CoG to [" + format_number(cog_m.x()) + ", " + format_number(cog_m.y()) + ", " +
+                           format_number(cog_m.z()) + "] m; allowed: payloads that balance (sum of mass_kg * position_m "
+                           "within 1 mm of the body origin times the total mass)");
+  }
+}
+
 Airframe read_airframe(const YamlSection& s) {
   s.check_keys({"preset", "mass_kg", "inertia_kg_m2", "arm_length_m", "thrust_factor", "drag_factor",
                 "min_speed_rad_s", "max_speed_rad_s", "motor_time_constant_s", "gravity_m_s2", "rotors",
-                "propeller_radius_m"});
+                "propeller_radius_m", "payloads"});
   std::vector<std::string> presets = preset_names();
   presets.push_back("custom");
   Airframe a;
@@ -225,6 +251,7 @@ Airframe read_airframe(const YamlSection& s) {
     if (s.has("rotors")) s.fail("rotors", "is only allowed with preset 'custom' (preset is '" + a.name + "')");
     a.rotors = preset_rotors(a.name, a.arm_length_m, defaults);
   }
+  add_payloads(s, a);
   check_hover(s, a);
   return a;
 }

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "sim/airframe.h"
-#include "sim/contact.h"
-#include "sim/ground_effect.h"
+#include "sim/contact_config.h"
+#include "sim/ground_effect_config.h"
 #include "sim/world.h"
 #include "sim/yaml_fields.h"
 

@@ -27,8 +27,9 @@ ContactShape read_shape(const YamlSection& s, const ContactShape& defaults, cons
   ContactShape c = defaults;
   const bool capsule = s.choice("shape", {"sphere", "capsule"}, "sphere") == "capsule";
   if (capsule) {
-    s.check_keys({"name", "shape", "from_m", "to_m", "radius_m", "stiffness_N_m", "damping_s_m"});
+    s.check_keys({"name", "shape", "from_m", "to_m", "radius_m", "stiffness_N_m", "damping_s_m", "rolls"});
     c.kind = ContactShape::Kind::kCapsule;
+    c.rolls = s.boolean("rolls", false);
     c.from_m = s.vec3("from_m");
     c.to_m = s.vec3("to_m");
     if (!((c.to_m - c.from_m).norm() > 0.0)) s.fail("to_m", "equals from_m: a capsule needs two different ends (or use shape: sphere)");

@@ -208,7 +208,7 @@ TEST(Contact, FarFromEverySurfaceItAddsNothingAndTheRunIsUnchanged) {
   s.contact.shapes = airframe_shapes(s.airframe, ContactShape{});
   const SimulationResult with = simulate(s);
   const size_t contract = without.trajectory.columns().size();
-  ASSERT_EQ(with.trajectory.columns().size(), contract + 9 * 4 + 1);
+  ASSERT_EQ(with.trajectory.columns().size(), contract + 9 * 5 + 1);
   for (size_t j = 0; j < contract; ++j) ASSERT_EQ(with.trajectory.column(j), without.trajectory.column(j));
 }
 

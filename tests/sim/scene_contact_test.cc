@@ -134,5 +134,22 @@ TEST(SceneContact, PlanesAndAMovedGround) {
              "the plane overlaps the vehicle at its start");
 }
 
+TEST(SceneContact, PayloadsAddMassAndInertiaAboutTheCoG) {
+  // Two 0.1 kg points at x = +-0.2 m balance; J gains 2 m x^2 = 0.008 about y and z, nothing about x.
+  const Scene s = load_text(
+      "airframe:\n  payloads:\n    - {name: a, mass_kg: 0.1, position_m: [0.2, 0, 0]}\n"
+      "    - {name: b, mass_kg: 0.1, position_m: [-0.2, 0, 0], inertia_kg_m2: [1e-4, 2e-4, 3e-4]}\n");
+  EXPECT_NEAR(s.airframe.mass_kg, 0.7, 1e-12);
+  EXPECT_NEAR(s.airframe.inertia_kg_m2(0, 0), 3.65e-3 + 1e-4, 1e-12);
+  EXPECT_NEAR(s.airframe.inertia_kg_m2(1, 1), 3.68e-3 + 0.008 + 2e-4, 1e-12);
+  EXPECT_NEAR(s.airframe.inertia_kg_m2(2, 2), 7.03e-3 + 0.008 + 3e-4, 1e-12);
+  // Off-diagonal: -m x z for a point at (x, 0, z): two points (0.1, 0, 0.1) and (-0.1, 0, -0.1) balance too.
+  const Scene d = load_text("airframe:\n  payloads:\n    - {name: a, mass_kg: 0.1, position_m: [0.1, 0, 0.1]}\n"
+                            "    - {name: b, mass_kg: 0.1, position_m: [-0.1, 0, -0.1]}\n");
+  EXPECT_NEAR(d.airframe.inertia_kg_m2(0, 2), -2 * 0.1 * 0.1 * 0.1, 1e-12);
+  EXPECT_HAS(error_of("airframe:\n  payloads:\n    - {name: a, mass_kg: 0.1, position_m: [0.2, 0, 0]}\n"),
+             "field 'airframe.payloads': move the body's CoG to [0.0333333, 0, 0] m; allowed: payloads that balance");
+}
+
 }  // namespace
 }  // namespace rotorlab
