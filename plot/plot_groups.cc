@@ -175,8 +175,14 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
   }
   if (name == "contact") {
     // The normal force on each contact shape, and (dashed) a force controller's command where logged.
-    std::vector<ColumnSpec> specs = matching(table, "c_(.+)_fn");
-    if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", 0, LineKind::kDashed});
+    // Shapes that never touched are left out (the airframe's nine would crowd out the tool's line).
+    std::vector<ColumnSpec> specs;
+    for (const ColumnSpec& c : matching(table, "c_(.+)_fn")) {
+      const std::vector<double>& v = table.column(c.column);
+      if (std::any_of(v.begin(), v.end(), [](double f) { return f != 0.0; })) specs.push_back(c);
+    }
+    for (size_t i = 0; i < specs.size(); ++i) specs[i].color = static_cast<int>(i);
+    if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", static_cast<int>(specs.size()), LineKind::kDashed});
     GroupResult r = from_specs(table, {name, "Contact normal forces", "force [N]", {}, {}, {}, "commanded"}, specs);
     if (specs.empty()) r.skipped_reason = "no contact force columns c_NAME_fn";
     return r;

@@ -1,8 +1,10 @@
 # Ground effect on a slow landing (issue 10, the paper's ground-effect project): the Hummingbird descends
-# from 1 m at 0.1 m/s onto the floor. Near the floor each rotor's thrust grows by the Sanchez-Cuevas
-# multirotor ratio (logged as ge1..ge4); the cascade PID does not know (compensate: false), so the descent
-# slows and z lags the reference until the integrators catch up. Compare with `model: none` (no effect) and
-# `compensate: true` (the inverse mixer divides each command by sqrt(ratio)).
+# from 1 m at 0.1 m/s towards the floor. Near the floor each rotor's thrust grows by the Sanchez-Cuevas
+# multirotor ratio (logged as ge1..ge4: 1.01 at 1 m, 1.14 at 0.2 m). The cascade PID does not know
+# (compensate: false): z lags the reference more and more, and the descent stalls about 0.2 m above the
+# floor (its slow velocity integrator cannot take out the extra lift within the run). With
+# `compensate: true` (the inverse mixer divides each command by sqrt(ratio)) or `model: none` it lands on
+# its feet at t = 10.5 s: try both and compare the plots.
 airframe:
   preset: quad_x
 

@@ -27,4 +27,5 @@ simulation:
 
 render:
   title: "take-off and landing"
-  forces: {contact: true, rotors: true}
+  camera: {mode: follow, distance_m: 1.4, height_m: 0.5}
+  forces: {contact: true, rotors: true, scale_m_per_N: 0.1}   # arrows: 0.1 m per newton

@@ -66,7 +66,7 @@ world:  # the model's surroundings: sim/ and the renderer read the same list
 
 render:
   title: "window cleaner"
-  camera: {mode: follow, distance_m: 1.6, height_m: 0.5}
+  camera: {mode: follow, distance_m: 1.2, height_m: 0.35}
   forces: {contact: true, scale_m_per_N: 0.08}
   parts:
     # meshes/examples: arm_link.obj is a 0.40 m boom along +x with its joint at the origin (scaled to 0.30 m,

@@ -387,7 +387,8 @@ Scene load_scene(const std::string& path) {
   scene.contact = read_contact(root, scene.airframe, scene.simulation);
   scene.ground_effect = read_ground_effect(root, scene.airframe);
   const YamlSection initial = section_or_empty(root, "initial");
-  const std::string initial_where = initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]";
+  const std::string initial_where = initial.has("position") ? initial.where("position")
+                                                         : path + ":1: the default start [0, 0, 0] (no initial.position)";
   // With contact on, the shapes decide what may touch (a landed vehicle sits on the floor or a box);
   // without it, nothing may be within the vehicle's radius.
   if (scene.contact.enabled) {

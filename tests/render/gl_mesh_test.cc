@@ -26,7 +26,8 @@ TEST(LoadMesh, UnitCubeHasTwelveTrianglesAndItsCorners) {
 
 TEST(LoadMesh, EveryPartMeshLoadsInMetres) {
   for (const char* name : {"body.obj", "arm.obj", "motor.obj", "prop_cw.obj", "prop_ccw.obj", "prop_disc.obj",
-                           "gear.obj", "sphere.obj", "arrow.obj", "examples/arm_link.obj", "examples/brush.obj"}) {
+                           "gear.obj", "sphere.obj", "arrow.obj", "examples/arm_link.obj", "examples/brush.obj",
+                           "examples/roller.obj", "examples/foam.obj", "examples/tank.obj"}) {
     const MeshData m = load_mesh(part_mesh_path(name));
     EXPECT_GT(m.indices.size(), 0u) << name;
     EXPECT_LT(m.bounds.diagonal().norm(), 1.8f) << name;  // metres, not millimetres
