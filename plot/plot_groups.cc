@@ -146,14 +146,26 @@ GroupResult position_error(const TrajectoryTable& table) {
   return r;
 }
 
+// Every column matching `pattern` (one capture: the series' number or name), solid, in table order.
+std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string& pattern) {
+  std::vector<ColumnSpec> specs;
+  const std::regex re(pattern);
+  for (const std::string& c : table.columns()) {
+    std::smatch m;
+    if (std::regex_match(c, m, re)) specs.push_back({c, c, static_cast<int>(specs.size()), LineKind::kSolid});
+  }
+  return specs;
+}
+
 }  // namespace
 
 std::vector<std::string> scope_group_names() {
-  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar", "wind", "position_error"};
+  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar",
+          "wind", "position_error", "contact", "ground_effect"};
 }
 
 bool scope_group_is_optional(const std::string& name) {
-  return name == "planar" || name == "wind" || name == "position_error";
+  return name == "planar" || name == "wind" || name == "position_error" || name == "contact" || name == "ground_effect";
 }
 
 namespace {
@@ -193,6 +205,26 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
                       triple({"wind_x", "wind_y", "wind_z"}, {"wind_x", "wind_y", "wind_z"}, false));
   }
   if (name == "position_error") return position_error(table);
+  if (name == "contact") {
+    // The normal force on each contact shape, and (dashed) a force controller's command where logged.
+    // Shapes that never touched are left out (the airframe's nine would crowd out the tool's line).
+    std::vector<ColumnSpec> specs;
+    for (const ColumnSpec& c : matching(table, "c_(.+)_fn")) {
+      const std::vector<double>& v = table.column(c.column);
+      if (std::any_of(v.begin(), v.end(), [](double f) { return f != 0.0; })) specs.push_back(c);
+    }
+    for (size_t i = 0; i < specs.size(); ++i) specs[i].color = static_cast<int>(i);
+    if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", static_cast<int>(specs.size()), LineKind::kDashed});
+    GroupResult r = from_specs(table, {name, "Contact normal forces", "force [N]", {}, {}, {}, "commanded"}, specs);
+    if (specs.empty()) r.skipped_reason = "no contact force columns c_NAME_fn";
+    return r;
+  }
+  if (name == "ground_effect") {
+    const std::vector<ColumnSpec> specs = matching(table, "ge([0-9]+)");
+    GroupResult r = from_specs(table, {name, "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, specs);
+    if (specs.empty()) r.skipped_reason = "no ground-effect columns ge1..geN";
+    return r;
+  }
   throw std::invalid_argument("unknown scope group '" + name + "'");
 }
 

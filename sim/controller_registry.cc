@@ -11,7 +11,8 @@
   X("geometric", read_geometric_controller)        \
   X("backstepping", read_backstepping_controller)  \
   X("open_loop", read_open_loop_controller)        \
-  X("pd_hover", read_pd_hover_controller)
+  X("pd_hover", read_pd_hover_controller)          \
+  X("window_cleaner", read_window_cleaner_controller)
 
 namespace rotorlab {
 

@@ -14,6 +14,7 @@
 #include "sim/input_error.h"
 #include "sim/mixer.h"
 #include "sim/scene_aero.h"
+#include "sim/scene_contact.h"
 #include "sim/scene_document.h"
 #include "sim/scene_planar.h"
 #include "sim/scene_world.h"
@@ -207,10 +208,36 @@ void check_hover(const YamlSection& s, const Airframe& a) {
   }
 }
 
+// payloads: [{name, mass_kg, position_m, inertia_kg_m2 [Ixx, Iyy, Izz] about its own CoG, body axes}]
+// (a tool, a tank): added to the airframe's mass, and to its inertia about the body origin by the
+// parallel-axis theorem, J += J_i + m_i (|p_i|^2 I - p_i p_i^T). Their first moment must balance
+// (|sum m_i p_i| / m_total <= 1 mm): the body origin stays the CoG, as the rigid body and mixer assume.
+void add_payloads(const YamlSection& s, Airframe& a) {
+  if (!s.has("payloads")) return;
+  Eigen::Vector3d moment_kg_m = Eigen::Vector3d::Zero();
+  for (const YamlSection& p : s.items("payloads")) {
+    p.check_keys({"name", "mass_kg", "position_m", "inertia_kg_m2"});
+    p.text("name");
+    const double m = p.positive("mass_kg", 1.0);
+    const Eigen::Vector3d r = p.vec3("position_m", Eigen::Vector3d::Zero());
+    const Eigen::Vector3d own = p.vec3("inertia_kg_m2", Eigen::Vector3d::Zero());
+    if (own.minCoeff() < 0.0) p.fail("inertia_kg_m2", "moments must be >= 0 kg m^2 ([Ixx, Iyy, Izz] about its own CoG)");
+    a.inertia_kg_m2 += Eigen::Matrix3d(own.asDiagonal()) + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    a.mass_kg += m;
+    moment_kg_m += m * r;
+  }
+  const Eigen::Vector3d cog_m = moment_kg_m / a.mass_kg;
+  if (cog_m.norm() > 1e-3) {
+    s.fail("payloads", "move the body's CoG to [" + format_number(cog_m.x()) + ", " + format_number(cog_m.y()) + ", " +
+                           format_number(cog_m.z()) + "] m; allowed: payloads that balance (sum of mass_kg * position_m "
+                           "within 1 mm of the body origin times the total mass)");
+  }
+}
+
 Airframe read_airframe(const YamlSection& s) {
   s.check_keys({"preset", "mass_kg", "inertia_kg_m2", "arm_length_m", "thrust_factor", "drag_factor",
                 "min_speed_rad_s", "max_speed_rad_s", "motor_time_constant_s", "gravity_m_s2", "rotors",
-                "propeller_radius_m"});
+                "propeller_radius_m", "payloads"});
   std::vector<std::string> presets = preset_names();
   presets.push_back("custom");
   Airframe a;
@@ -228,6 +255,7 @@ Airframe read_airframe(const YamlSection& s) {
     if (s.has("rotors")) s.fail("rotors", "is only allowed with preset 'custom' (preset is '" + a.name + "')");
     a.rotors = preset_rotors(a.name, a.arm_length_m, defaults);
   }
+  add_payloads(s, a);
   check_hover(s, a);
   return a;
 }
@@ -343,8 +371,7 @@ Scene load_scene(const std::string& path) {
   }
   check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "world", "render", "panels",
-                   "aerodynamics", "wind"});
+                   "world", "contact", "ground_effect", "render", "panels", "aerodynamics", "wind"});
   Scene scene;
   scene.file = path;
   scene.document = std::make_shared<const SceneDocument>(SceneDocument{root});
@@ -362,9 +389,18 @@ Scene load_scene(const std::string& path) {
   scene.world = read_world(root, dir.empty() ? "." : dir);
   scene.aerodynamics = read_aerodynamics(root);
   scene.wind = read_wind(root, scene.aerodynamics);
+  scene.contact = read_contact(root, scene.airframe, scene.simulation);
+  scene.ground_effect = read_ground_effect(root, scene.airframe);
   const YamlSection initial = section_or_empty(root, "initial");
-  check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
-                           initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");
+  const std::string initial_where = initial.has("position") ? initial.where("position")
+                                                         : path + ":1: the default start [0, 0, 0] (no initial.position)";
+  // With contact on, the shapes decide what may touch (a landed vehicle sits on the floor or a box);
+  // without it, nothing may be within the vehicle's radius.
+  if (scene.contact.enabled) {
+    check_contact_start(scene, initial_where);
+  } else {
+    check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe), initial_where);
+  }
   // Last: a controller's reader may check the section against the airframe (rank of H, rotor count).
   scene.controller = read_controller(section_or_empty(root, "controller"), scene);
   return scene;

@@ -8,7 +8,9 @@
 
 #include "sim/aerodynamics_config.h"
 #include "sim/airframe.h"
+#include "sim/contact_config.h"
 #include "sim/controller_spec.h"
+#include "sim/ground_effect_config.h"
 #include "sim/integrator.h"
 #include "sim/planar_setup.h"
 #include "sim/reference.h"
@@ -53,6 +55,8 @@ struct Scene {
   std::shared_ptr<const SceneDocument> document;
   AerodynamicsConfig aerodynamics;  // `aerodynamics:` (off when absent), sim/scene_aero.h
   WindConfig wind;                  // `wind:` (still air when absent)
+  ContactConfig contact;            // `contact:` (off without the section: shipped scenes fly as before)
+  GroundEffectConfig ground_effect;  // `ground_effect:` (model none by default)
 };
 
 // Reads and validates a scene file. Throws InputError ("FILE:LINE: field '...': ...") on bad input:

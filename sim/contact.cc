@@ -1,0 +1,254 @@
+#include "sim/contact.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace rotorlab {
+namespace {
+
+constexpr Eigen::Index kSlot = 4;  // anchor x, y, z, mode
+constexpr double kApart = 0.0, kStick = 1.0, kSlip = 2.0;
+// Gear mesh dimensions (meshes/generate_meshes.py, modelled for a 0.25 m arm).
+constexpr double kGearReferenceArm_m = 0.25;
+constexpr double kSkidHalfLength_m = 0.075, kSkidHalfSpacing_m = 0.055, kSkidCentreDepth_m = 0.088;
+constexpr double kSkidRadius_m = 0.005;
+constexpr double kMotorRadius_m = 0.0125, kBodyRadius_m = 0.040;
+constexpr double kStandingGroupM = 0.01;  // shapes this close to the lowest one stand on a floor together
+
+}  // namespace
+
+struct Contact::Touch {
+  size_t point = 0, surface = 0;
+  Eigen::Vector3d point_m;   // on the surface, world frame
+  Eigen::Vector3d normal;    // outward, world frame
+  Eigen::Vector3d roll_axis = Eigen::Vector3d::Zero();  // a roller's axis in the tangent plane (unit), else 0
+  Eigen::Vector3d tangential_velocity_m_s;
+  double penetration_rate_m_s;
+  double normal_force_N;
+};
+
+std::vector<ContactShape> airframe_shapes(const Airframe& airframe, const ContactShape& defaults) {
+  // The renderer's scale for the gear (render/airframe_model.cc): mean hub distance over the reference arm.
+  double mean_hub_m = 0.0;
+  for (const Rotor& r : airframe.rotors) mean_hub_m += r.position_m.head<2>().norm();
+  mean_hub_m /= static_cast<double>(airframe.rotors.size());
+  const double s = std::clamp(mean_hub_m / kGearReferenceArm_m, 0.1, 20.0);
+  std::vector<ContactShape> shapes;
+  const auto sphere = [&](const std::string& name, const Eigen::Vector3d& centre_m, double radius_m) {
+    ContactShape c = defaults;
+    c.name = name;
+    c.kind = ContactShape::Kind::kSphere;
+    c.from_m = c.to_m = centre_m;
+    c.radius_m = radius_m;
+    shapes.push_back(c);
+  };
+  const double xs[] = {1.0, 1.0, -1.0, -1.0}, ys[] = {1.0, -1.0, 1.0, -1.0};
+  for (int i = 0; i < 4; ++i) {
+    sphere("foot" + std::to_string(i + 1),
+           s * Eigen::Vector3d(xs[i] * kSkidHalfLength_m, ys[i] * kSkidHalfSpacing_m, -kSkidCentreDepth_m), s * kSkidRadius_m);
+  }
+  for (size_t i = 0; i < airframe.rotors.size(); ++i) {
+    const Rotor& r = airframe.rotors[i];
+    sphere("motor" + std::to_string(i + 1), r.position_m + s * kMotorRadius_m * r.axis, s * kMotorRadius_m);
+  }
+  sphere("body", Eigen::Vector3d::Zero(), s * kBodyRadius_m);
+  return shapes;
+}
+
+std::vector<ContactPoint> contact_points(const std::vector<ContactShape>& shapes, double mass_kg) {
+  std::vector<ContactPoint> points;
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const ContactShape& s = shapes[i];
+    const bool rolls = s.rolls && s.kind == ContactShape::Kind::kCapsule;
+    const Eigen::Vector3d axis = rolls ? Eigen::Vector3d((s.to_m - s.from_m).normalized()) : Eigen::Vector3d::Zero();
+    points.push_back({s.from_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis});
+    if (s.kind == ContactShape::Kind::kCapsule) points.push_back({s.to_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis});
+  }
+  // Critical tangential damping for one point's share of the mass (what keeps a stuck point from ringing).
+  const double share_kg = mass_kg / static_cast<double>(std::max<size_t>(points.size(), 1));
+  for (ContactPoint& p : points) p.tangential_damping_N_s_m = 2.0 * std::sqrt(p.stiffness_N_m * share_kg);
+  return points;
+}
+
+double contact_frequency_rad_s(const std::vector<ContactPoint>& points, double mass_kg,
+                               const Eigen::Matrix3d& inertia_kg_m2) {
+  const double j_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia_kg_m2).eigenvalues().minCoeff();
+  double lowest_m = 0.0;
+  for (const ContactPoint& p : points) lowest_m = std::min(lowest_m, p.position_m.z() - p.radius_m);
+  double group_k = 0.0, group_k_r2 = 0.0, single = 0.0;
+  for (const ContactPoint& p : points) {
+    const double r2 = p.position_m.squaredNorm();
+    single = std::max(single, p.stiffness_N_m * (1.0 / mass_kg + r2 / j_min));
+    if (p.position_m.z() - p.radius_m > lowest_m + kStandingGroupM) continue;
+    group_k += p.stiffness_N_m;
+    group_k_r2 += p.stiffness_N_m * r2;
+  }
+  return std::sqrt(std::max({single, group_k / mass_kg, group_k_r2 / j_min}));
+}
+
+Contact::Contact(ContactConfig config, const World& world, double mass_kg)
+    : config_(std::move(config)),
+      points_(contact_points(config_.shapes, mass_kg)),
+      surfaces_(collision_surfaces(world)) {
+  for (const ContactShape& c : config_.shapes) {
+    channel_base_.push_back(channel_count_);
+    channel_count_ += c.rolls ? 6 : 5;
+  }
+}
+
+Eigen::Index Contact::discrete_state_size() const {
+  // ... then the touchdown speed, then each shape's roll angle.
+  return static_cast<Eigen::Index>(points_.size() * surfaces_.size()) * kSlot + 1 +
+         static_cast<Eigen::Index>(config_.shapes.size());
+}
+
+bool Contact::touch(const ForceInput& in, const Eigen::Matrix3d& world_from_body, size_t point, size_t surface,
+                    Touch& out, bool always_velocity) const {
+  const ContactPoint& p = points_[point];
+  const Eigen::Vector3d position = StateLayout::position(in.x);
+  const Eigen::Vector3d centre = position + world_from_body * p.position_m;
+  const double distance = surfaces_[surface].closest(centre, out.normal);
+  const double penetration = p.radius_m - distance;
+  const bool touching = penetration > 0.0;
+  if (!touching && !always_velocity) return false;
+  out.point_m = centre - distance * out.normal;
+  const Eigen::Vector3d omega_world = world_from_body * StateLayout::body_rates(in.x);
+  const Eigen::Vector3d v = StateLayout::velocity(in.x) + omega_world.cross(out.point_m - position);
+  out.penetration_rate_m_s = -v.dot(out.normal);
+  out.tangential_velocity_m_s = v + out.penetration_rate_m_s * out.normal;
+  if (p.roll_axis_body.squaredNorm() > 0.0) {
+    const Eigen::Vector3d a = world_from_body * p.roll_axis_body;
+    const Eigen::Vector3d along = a - a.dot(out.normal) * out.normal;
+    if (along.norm() > 1e-9) out.roll_axis = along.normalized();
+  }
+  if (!touching) return false;
+  out.normal_force_N = std::max(0.0, p.stiffness_N_m * penetration * (1.0 + p.damping_s_m * out.penetration_rate_m_s));
+  return true;
+}
+
+// The tangential force of a touch in its friction mode; `clamp` limits a stuck point to mu_s F_n (the
+// force the body feels), without it the spring force the stick needs (what decides a slip).
+Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp) const {
+  const ContactPoint& p = points_[t.point];
+  const Surface& s = surfaces_[t.surface];
+  const double mode = slot ? slot[3] : kApart;
+  // A roller resists only along its axis (it turns freely across it).
+  const bool roller = p.roll_axis_body.squaredNorm() > 0.0;
+  const auto sliding = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return roller ? Eigen::Vector3d(v.dot(t.roll_axis) * t.roll_axis) : v; };
+  const Eigen::Vector3d v_t = sliding(t.tangential_velocity_m_s);
+  if (mode == kStick) {
+    Eigen::Vector3d stretch = t.point_m - Eigen::Vector3d(slot[0], slot[1], slot[2]);
+    stretch = sliding(stretch - stretch.dot(t.normal) * t.normal);
+    Eigen::Vector3d f = -p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * v_t;
+    const double limit = s.friction_static * t.normal_force_N;
+    const double size = f.norm();
+    if (clamp && size > limit) f *= limit / size;
+    return f;
+  }
+  // Sliding, or touching since within this step (no mode yet): kinetic Coulomb, smoothed below the stick
+  // speed in the latter case so a touchdown does not start with a full-size reversal.
+  const double floor_m_s = mode == kSlip ? 1e-6 : config_.stick_speed_m_s;
+  return -s.friction * t.normal_force_N / std::max(v_t.norm(), floor_m_s) * v_t;
+}
+
+template <class Visit>
+void Contact::for_each_touch(const ForceInput& in, Visit visit) const {
+  const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
+  const double* state = in.state ? in.state->data() : nullptr;
+  const size_t n = surfaces_.size();
+  for (size_t i = 0; i < points_.size(); ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      Touch t;
+      t.point = i;
+      t.surface = j;
+      if (!touch(in, world_from_body, i, j, t)) continue;
+      visit(t, state ? state + static_cast<Eigen::Index>(i * n + j) * kSlot : nullptr);
+    }
+  }
+}
+
+void Contact::add_forces(const ForceInput& in, ForceAccumulator& acc) const {
+  for_each_touch(in, [&](const Touch& t, const double* slot) {
+    acc.add_world_force_at(in, t.normal_force_N * t.normal + friction(t, slot, true), t.point_m);
+  });
+}
+
+void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const {
+  const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
+  const size_t n = surfaces_.size();
+  const Eigen::Index touchdown_slot = static_cast<Eigen::Index>(points_.size() * n) * kSlot;
+  double touchdown_m_s = -1.0;
+  Eigen::VectorXd roll_rate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config_.shapes.size()));
+  Eigen::VectorXd rolling_points = roll_rate;
+  for (size_t i = 0; i < points_.size(); ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      double* slot = state.data() + static_cast<Eigen::Index>(i * n + j) * kSlot;
+      Touch t;
+      t.point = i;
+      t.surface = j;
+      if (!touch(in, world_from_body, i, j, t, true)) {
+        slot[0] = t.penetration_rate_m_s;  // apart: the approach speed, which a touchdown next step logs
+        slot[3] = kApart;
+        continue;
+      }
+      const auto shape = static_cast<Eigen::Index>(points_[i].shape);
+      if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
+        roll_rate[shape] += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
+        rolling_points[shape] += 1.0;
+      }
+      const bool slow = friction_speed(t) < config_.stick_speed_m_s;
+      if (slot[3] == kApart) touchdown_m_s = std::max(touchdown_m_s, slot[0]);
+      bool stick = slow;
+      if (slot[3] == kStick) {
+        stick = friction(t, slot, false).norm() <= surfaces_[j].friction_static * t.normal_force_N;
+      }
+      if (stick && slot[3] == kStick) continue;  // keeps its anchor
+      slot[0] = t.point_m.x();
+      slot[1] = t.point_m.y();
+      slot[2] = t.point_m.z();
+      slot[3] = stick ? kStick : kSlip;
+    }
+  }
+  if (touchdown_m_s >= 0.0) state[touchdown_slot] = touchdown_m_s;
+  for (Eigen::Index k = 0; k < roll_rate.size(); ++k) {
+    if (rolling_points[k] > 0.0) state[touchdown_slot + 1 + k] += h_s * roll_rate[k] / rolling_points[k];
+  }
+}
+
+double Contact::friction_speed(const Touch& t) const {
+  if (t.roll_axis.squaredNorm() > 0.0) return std::abs(t.tangential_velocity_m_s.dot(t.roll_axis));
+  return t.tangential_velocity_m_s.norm();
+}
+
+std::vector<Channel> Contact::channels() const {
+  std::vector<Channel> channels;
+  for (const ContactShape& s : config_.shapes) {
+    for (const char* axis : {"fx", "fy", "fz", "fn"}) {
+      channels.push_back({"c_" + s.name + "_" + axis, "N", ChannelKind::kForce, "contact"});
+    }
+    channels.push_back({"c_" + s.name + "_on", "", ChannelKind::kScalar, "contact"});
+    if (s.rolls) channels.push_back({"c_" + s.name + "_roll", "rad", ChannelKind::kScalar, "contact"});
+  }
+  channels.push_back({"touchdown_speed", "m/s", ChannelKind::kVelocity, "contact"});
+  return channels;
+}
+
+void Contact::log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const {
+  for_each_touch(in, [&](const Touch& t, const double* slot) {
+    const Eigen::Index base = channel_base_[points_[t.point].shape];
+    values.segment<3>(base) += t.normal_force_N * t.normal + friction(t, slot, true);
+    values[base + 3] += t.normal_force_N;
+    values[base + 4] = 1.0;
+  });
+  if (!in.state) return;
+  const Eigen::Index touchdown_slot = static_cast<Eigen::Index>(points_.size() * surfaces_.size()) * kSlot;
+  values[channel_count_] = (*in.state)[touchdown_slot];
+  for (size_t k = 0; k < config_.shapes.size(); ++k) {
+    // The roll angle (unwrapped, rad) where the renderer's joint reads it.
+    if (config_.shapes[k].rolls) values[channel_base_[k] + 5] = (*in.state)[touchdown_slot + 1 + static_cast<Eigen::Index>(k)];
+  }
+}
+
+}  // namespace rotorlab
