@@ -15,6 +15,7 @@ PACKAGES=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 (libx264 inside libavcodec)
   libfreetype-dev libfontconfig-dev fonts-dejavu-core  # HUD text (fontconfig finds the font file)
   libplplot-dev plplot-driver-cairo  # plots
+  libmujoco-dev            # test-only: MuJoCo, the oracle of the arm dynamics (tests/sim/multibody_mujoco_test.cc)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

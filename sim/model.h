@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "sim/airframe.h"
+#include "sim/arm.h"
 #include "sim/mixer.h"
 #include "sim/state_layout.h"
 #include "sim/world.h"
 
 namespace rotorlab {
 
-constexpr int kMaxJoints = 8;
 // The plant state (see StateLayout), fixed capacity so a step allocates nothing.
 using PlantVector =
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, StateLayout::kBaseSize + 2 * kMaxJoints + kMaxRotors, 1>;

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "sim/airframe.h"
+#include "sim/arm.h"
+#include "sim/interpolation.h"
 #include "sim/world.h"
 #include "sim/yaml_fields.h"
 
@@ -17,7 +19,6 @@ struct Waypoint {
   double yaw_rad = 0.0;
 };
 
-enum class Interpolation { kStep, kLinear, kMinimumJerk };
 
 struct ReferenceConfig {
   std::vector<Waypoint> waypoints;  // times strictly increasing
@@ -54,6 +55,7 @@ struct Scene {
   ReferenceConfig reference;
   InitialState initial;
   SimulationConfig simulation;
+  ArmConfig arm;                    // `arm:` (no links: no arm)
   World world;                      // `world.objects` (or the older `render.world`), drawn and simulated
   YAML::Node root;                  // the whole document (render/ and plot/ read their sections)
 };

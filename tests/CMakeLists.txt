@@ -23,3 +23,15 @@ if(TARGET rotorlab_plot)
   rotorlab_tests_in(plot rotorlab_plot rotorlab_render)  # the golden checks render
 endif()
 rotorlab_tests_in(app rotorlab_app)
+
+# MuJoCo is the oracle of the coupled vehicle + arm dynamics (tests/sim/multibody_mujoco_test.cc): an
+# optional, test-only dependency (Debian's libmujoco-dev, installed by .ci/install-deps.sh). Without it
+# the test skips with a message; with it the test links MuJoCo, and so does the arm benchmark.
+find_package(mujoco CONFIG QUIET)
+if(mujoco_FOUND)
+  message(STATUS "MuJoCo ${mujoco_VERSION} found: the multibody oracle test runs")
+  target_link_libraries(sim_multibody_mujoco_test PRIVATE mujoco::mujoco)
+  target_compile_definitions(sim_multibody_mujoco_test PRIVATE ROTORLAB_HAVE_MUJOCO)
+else()
+  message(STATUS "MuJoCo not found (libmujoco-dev): the multibody oracle test will skip")
+endif()

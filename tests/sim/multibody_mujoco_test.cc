@@ -1,0 +1,238 @@
+// MuJoCo as the oracle for the coupled vehicle + arm dynamics (sim/multibody.h): the same vehicle and
+// 2-link arm written as MJCF, driven open loop by the same body wrench and joint torques (held over each
+// step), RK4 at 1 ms in both for 2 s. MuJoCo is an optional, test-only dependency (Debian's
+// libmujoco-dev, installed by .ci/install-deps.sh): without it this test skips with a message.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "sim/integrator.h"
+#include "sim/model.h"
+#include "sim/multibody.h"
+#include "tests/sim/test_arm.h"
+
+#ifdef ROTORLAB_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
+namespace rotorlab {
+namespace {
+
+#ifdef ROTORLAB_HAVE_MUJOCO
+
+std::string vec(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v.x() << ' ' << v.y() << ' ' << v.z();
+  return out.str();
+}
+
+std::string quat(const Eigen::Quaterniond& q) {
+  std::ostringstream out;
+  out.precision(17);
+  out << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+  return out.str();
+}
+
+// <inertial>'s attributes for an inertia tensor about the CoM: principal moments (diaginertia) and the
+// principal frame (quat). MuJoCo's own fullinertia decomposition is iterative and only good to ~1e-7
+// relative, which alone moves the joints by ~1e-5 rad in 2 s; Eigen's solver is exact to rounding.
+std::string inertia_attributes(const Eigen::Matrix3d& I) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) *= -1.0;  // a rotation, not a reflection
+  std::ostringstream out;
+  out.precision(17);
+  out << "quat=\"" << quat(Eigen::Quaterniond(axes)) << "\" diaginertia=\"" << eig.eigenvalues().x() << ' '
+      << eig.eigenvalues().y() << ' ' << eig.eigenvalues().z() << "\"";
+  return out.str();
+}
+
+// The vehicle and arm as MJCF: a free base (CoG at its origin), one hinge body per link, six site
+// actuators giving the body-frame wrench at the CoG and one motor per joint. No contact, no damping, no
+// armature: only what sim/multibody.h models.
+std::string mjcf(const ArmConfig& arm, double gravity_m_s2, double h) {
+  std::ostringstream x;
+  x.precision(17);
+  x << "<mujoco>\n<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+    << "<option timestep=\"" << h << "\" integrator=\"RK4\" gravity=\"0 0 " << -gravity_m_s2 << "\">\n"
+    << "  <flag contact=\"disable\"/>\n</option>\n<worldbody>\n"
+    << "<body name=\"base\">\n<joint type=\"free\"/>\n"
+    << "<inertial pos=\"0 0 0\" mass=\"" << test::kTestBaseMassKg << "\" "
+    << inertia_attributes(test::test_base_inertia()) << "/>\n<site name=\"cog\" pos=\"0 0 0\"/>\n";
+  const Eigen::Vector3d& rpy = arm.mount_roll_pitch_yaw_rad;
+  const Eigen::Quaterniond mount(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
+  for (size_t j = 0; j < arm.links.size(); ++j) {
+    const ArmLink& l = arm.links[j];
+    const Eigen::Vector3d pos = j == 0 ? arm.mount_position_m : arm.links[j - 1].offset_m;
+    const Eigen::Quaterniond q = j == 0 ? mount : Eigen::Quaterniond::Identity();
+    x << "<body name=\"" << l.name << "\" pos=\"" << vec(pos) << "\" quat=\"" << quat(q) << "\">\n"
+      << "<joint name=\"" << l.name << "\" type=\"hinge\" axis=\"" << vec(l.axis) << "\"/>\n"
+      << "<inertial pos=\"" << vec(l.com_m) << "\" mass=\"" << l.mass_kg << "\" "
+      << inertia_attributes(l.inertia_kg_m2) << "/>\n";
+  }
+  for (size_t j = 0; j < arm.links.size(); ++j) x << "</body>\n";
+  x << "</body>\n</worldbody>\n<actuator>\n";
+  const char* gears[6] = {"1 0 0 0 0 0", "0 1 0 0 0 0", "0 0 1 0 0 0", "0 0 0 1 0 0", "0 0 0 0 1 0", "0 0 0 0 0 1"};
+  for (const char* g : gears) x << "<motor site=\"cog\" gear=\"" << g << "\"/>\n";
+  for (const ArmLink& l : arm.links) x << "<motor joint=\"" << l.name << "\" gear=\"1\"/>\n";
+  x << "</actuator>\n</mujoco>\n";
+  return x.str();
+}
+
+// The open-loop inputs at time t: body force (N), body torque (N m) and joint torques (N m), chosen to
+// move every coordinate (climb, tumble, swing both joints through large angles).
+void inputs(double t, double gravity_m_s2, Eigen::Vector3d& force, Eigen::Vector3d& torque, JointVector& tau) {
+  const double weight = 1.4 * gravity_m_s2;
+  force = Eigen::Vector3d(0.4 * std::sin(1.3 * t), -0.3 * std::cos(2.1 * t), weight * (1.0 + 0.1 * std::sin(3.0 * t)) + 0.5);
+  torque = Eigen::Vector3d(0.01 * std::sin(2.0 * t), -0.008 * std::cos(1.5 * t), 0.005 * std::sin(0.7 * t));
+  tau.resize(2);
+  tau << 0.03 * std::sin(2.5 * t), -0.015 * std::cos(3.1 * t);
+}
+
+struct Deviation {
+  double position_m = 0.0;
+  double joint_rad = 0.0;
+};
+
+Deviation compare_with_mujoco(double gravity_m_s2, double h = 1e-3, double* acceleration_error = nullptr) {
+  const ArmConfig arm = test::two_link_arm();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("rotorlab_arm_" + std::to_string(::getpid()) + ".xml")).string();
+  std::ofstream(path) << mjcf(arm, gravity_m_s2, h);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  std::filesystem::remove(path);
+  EXPECT_NE(m, nullptr) << error;
+  if (m == nullptr) return {1e9, 1e9};
+  mjData* d = mj_makeData(m);
+
+  const Multibody body(test::kTestBaseMassKg, test::test_base_inertia(), arm_links(arm), gravity_m_s2);
+  const StateLayout layout(2, 0);
+  PlantVector x = PlantVector::Zero(layout.size());
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.2, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
+  StateLayout::position(x) = Eigen::Vector3d(0.5, -0.2, 1.0);
+  StateLayout::velocity(x) = Eigen::Vector3d(0.1, 0.2, -0.1);
+  StateLayout::set_quaternion(x, q0);
+  StateLayout::body_rates(x) = Eigen::Vector3d(0.15, -0.2, 0.25);
+  layout.joint_q(x) << 0.4, -0.7;
+  layout.joint_qd(x) << 0.5, -0.3;
+  // MuJoCo's free joint: qpos = position, quaternion (w x y z); qvel = world linear velocity, body rates.
+  for (int i = 0; i < 3; ++i) d->qpos[i] = x[i];
+  for (int i = 0; i < 4; ++i) d->qpos[3 + i] = x[StateLayout::kQuaternion + i];
+  d->qpos[7] = layout.joint_q(x)[0];
+  d->qpos[8] = layout.joint_q(x)[1];
+  for (int i = 0; i < 3; ++i) d->qvel[i] = x[StateLayout::kVelocity + i];
+  for (int i = 0; i < 3; ++i) d->qvel[3 + i] = x[StateLayout::kBodyRates + i];
+  d->qvel[6] = layout.joint_qd(x)[0];
+  d->qvel[7] = layout.joint_qd(x)[1];
+
+  Deviation worst;
+  if (acceleration_error != nullptr) {  // d(qvel)/dt at the initial state, before any integration
+    Eigen::Vector3d force, torque;
+    JointVector tau;
+    inputs(0.0, gravity_m_s2, force, torque, tau);
+    for (int i = 0; i < 3; ++i) {
+      d->ctrl[i] = force[i];
+      d->ctrl[3 + i] = torque[i];
+    }
+    d->ctrl[6] = tau[0];
+    d->ctrl[7] = tau[1];
+    mj_forward(m, d);
+    SpatialVector wrench;
+    wrench << torque, force;
+    PlantVector xdot = PlantVector::Zero(layout.size());
+    body.derivative(layout, x, wrench, tau, xdot);
+    Eigen::Matrix<double, 8, 1> ours, theirs;
+    ours << xdot.segment<3>(StateLayout::kVelocity), xdot.segment<3>(StateLayout::kBodyRates), layout.joint_qd(xdot);
+    for (int i = 0; i < 8; ++i) theirs[i] = d->qacc[i];
+    *acceleration_error = (ours - theirs).norm() / theirs.norm();
+  }
+  const int steps = static_cast<int>(std::lround(2.0 / h));
+  for (int k = 0; k < steps; ++k) {
+    Eigen::Vector3d force, torque;
+    JointVector tau;
+    inputs(k * h, gravity_m_s2, force, torque, tau);
+    for (int i = 0; i < 3; ++i) {
+      d->ctrl[i] = force[i];
+      d->ctrl[3 + i] = torque[i];
+    }
+    d->ctrl[6] = tau[0];
+    d->ctrl[7] = tau[1];
+    mj_step(m, d);
+    SpatialVector wrench;
+    wrench << torque, force;
+    const auto f = [&](double, const PlantVector& xs, PlantVector& xdot) {
+      body.derivative(layout, xs, wrench, tau, xdot);
+    };
+    rk4_step(f, k * h, h, x);
+    StateLayout::quaternion_coeffs(x).normalize();
+    const Eigen::Vector3d p_mj(d->qpos[0], d->qpos[1], d->qpos[2]);
+    worst.position_m = std::max(worst.position_m, (Eigen::Vector3d(StateLayout::position(x)) - p_mj).norm());
+    worst.joint_rad = std::max({worst.joint_rad, std::abs(layout.joint_q(x)[0] - d->qpos[7]),
+                                std::abs(layout.joint_q(x)[1] - d->qpos[8])});
+  }
+  // The run must really have moved: a climb of metres and joint swings of a radian or so.
+  EXPECT_GT((Eigen::Vector3d(d->qpos[0], d->qpos[1], d->qpos[2]) - Eigen::Vector3d(0.5, -0.2, 1.0)).norm(), 0.3);
+  EXPECT_GT(std::abs(d->qpos[7] - 0.4) + std::abs(d->qpos[8] + 0.7), 0.5);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return worst;
+}
+
+TEST(MultibodyMujoco, MatchesMujocoWithGravity) {
+  const Deviation dev = compare_with_mujoco(9.81);
+  std::printf("with gravity: max |dp| = %.3g m, max |dq| = %.3g rad over 2 s\n", dev.position_m, dev.joint_rad);
+  EXPECT_LE(dev.position_m, 1e-6);
+  EXPECT_LE(dev.joint_rad, 1e-6);
+}
+
+// The accelerations (qacc: the world-frame base acceleration, the body angular acceleration, the joint
+// accelerations) agree to rounding: the models are the same.
+TEST(MultibodyMujoco, AccelerationsAgreeToRounding) {
+  for (double g : {9.81, 0.0}) {
+    double error = 1.0;
+    compare_with_mujoco(g, 1e-3, &error);
+    EXPECT_LT(error, 1e-12) << "gravity " << g;
+  }
+}
+
+// What is left of the position difference is MuJoCo's RK4 on the quaternion: it turns the attitude by the
+// exponential of the RK-weighted body rate, which is second order in h for a tumbling body, where
+// rotorlab's RK4 on the quaternion's components is fourth order. The joint angles agree to 1e-13 rad, and
+// the position difference falls as h^2 (7.2e-7 m at 1 ms, 2.9e-6 m at 2 ms, 1.8e-7 m at 0.5 ms here).
+TEST(MultibodyMujoco, RemainingDifferenceIsMujocosSecondOrderAttitudeUpdate) {
+  const Deviation coarse = compare_with_mujoco(9.81, 2e-3);
+  const Deviation fine = compare_with_mujoco(9.81, 1e-3);
+  const double ratio = coarse.position_m / fine.position_m;
+  std::printf("|dp| at 2 ms / at 1 ms = %.3g (h^2: 4, h^4: 16)\n", ratio);
+  EXPECT_GT(ratio, 3.5);
+  EXPECT_LT(ratio, 4.5);
+}
+
+TEST(MultibodyMujoco, MatchesMujocoWithoutGravity) {
+  const Deviation dev = compare_with_mujoco(0.0);
+  std::printf("without gravity: max |dp| = %.3g m, max |dq| = %.3g rad over 2 s\n", dev.position_m, dev.joint_rad);
+  EXPECT_LE(dev.position_m, 1e-6);
+  EXPECT_LE(dev.joint_rad, 1e-6);
+}
+
+#else
+
+TEST(MultibodyMujoco, MatchesMujoco) {
+  GTEST_SKIP() << "MuJoCo not found at configure time (install libmujoco-dev, as .ci/install-deps.sh does, "
+                  "and re-run cmake): the MuJoCo oracle comparison is skipped";
+}
+
+#endif
+
+}  // namespace
+}  // namespace rotorlab
