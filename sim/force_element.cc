@@ -2,11 +2,12 @@
 
 namespace rotorlab {
 
-void ForceAccumulator::reset(Eigen::Index rotor_count) {
+void ForceAccumulator::reset(Eigen::Index rotor_count, Eigen::Index joint_count) {
   force_body_N.setZero();
   torque_body_N_m.setZero();
   force_world_N.setZero();
   thrust_scale.setOnes(rotor_count);
+  joint_torque_N_m.setZero(joint_count);
 }
 
 void ForceAccumulator::add_world_force_at(const ForceInput& in, const Eigen::Vector3d& force_world_N_in,
@@ -23,7 +24,7 @@ void accumulate_forces(const ForceElementList& elements, const ForceInput& in, F
 
 void accumulate_forces(const ForceElementList& elements, const ForceInput& in, const ElementStates& states,
                        ForceAccumulator& acc) {
-  acc.reset(in.model.rotor_count());
+  acc.reset(in.model.rotor_count(), in.model.layout().joint_count());
   ForceInput own = in;
   for (size_t i = 0; i < elements.size(); ++i) {
     own.state = states.empty() ? nullptr : &states[i];

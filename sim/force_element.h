@@ -40,8 +40,9 @@ struct ForceAccumulator {
   Eigen::Vector3d torque_body_N_m = Eigen::Vector3d::Zero();  // about the CoG, body frame
   Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();    // world frame (contact, drag, pushes)
   RotorVector thrust_scale;                                   // per rotor; 1 in free air
+  JointVector joint_torque_N_m;                               // per arm joint (damping, limits); none without an arm
 
-  void reset(Eigen::Index rotor_count);
+  void reset(Eigen::Index rotor_count, Eigen::Index joint_count = 0);
   // A world-frame force applied at a world point: the force, and its moment about the CoG in body frame.
   void add_world_force_at(const ForceInput& in, const Eigen::Vector3d& force_world_N,
                           const Eigen::Vector3d& point_world_m);

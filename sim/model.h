@@ -29,9 +29,9 @@ struct Body {
 
 class Model {
  public:
-  // The base-only tree of an airframe. Throws InputError for a rotor count outside 1..kMaxRotors, before
-  // anything is sized by it.
-  explicit Model(const Airframe& airframe, World world = {});
+  // The tree of an airframe and its arm (none by default: the base alone). Throws InputError for a rotor
+  // count outside 1..kMaxRotors, before anything is sized by it.
+  explicit Model(const Airframe& airframe, World world = {}, ArmConfig arm = {});
 
   const std::vector<Body>& bodies() const { return bodies_; }
   const Body& base() const { return bodies_.front(); }
@@ -40,6 +40,7 @@ class Model {
   double motor_time_constant_s() const { return motor_time_constant_s_; }
   double gravity_m_s2() const { return gravity_m_s2_; }
   const World& world() const { return world_; }
+  const ArmConfig& arm() const { return arm_; }  // its links are bodies()[1..]
   const StateLayout& layout() const { return layout_; }
   // H of eq. 8 (6 x N): body wrench per squared rotor speed.
   const MixerMatrix& mixer_matrix() const { return mixer_matrix_; }
@@ -50,6 +51,7 @@ class Model {
   double motor_time_constant_s_;
   double gravity_m_s2_;
   World world_;
+  ArmConfig arm_;
   StateLayout layout_;
   MixerMatrix mixer_matrix_;
 };

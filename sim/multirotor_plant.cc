@@ -7,9 +7,10 @@
 
 namespace rotorlab {
 
-MultirotorPlant::MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra)
-    : model_(airframe, std::move(world)),
+MultirotorPlant::MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra, ArmConfig arm)
+    : model_(airframe, std::move(world), std::move(arm)),
       body_(model_.base().mass_kg, model_.base().inertia_kg_m2, model_.gravity_m_s2()),
+      tree_(model_.base().mass_kg, model_.base().inertia_kg_m2, arm_links(model_.arm()), model_.gravity_m_s2()),
       motors_(model_.rotors(), model_.motor_time_constant_s()),
       elements_{std::make_shared<RotorForces>()} {
   elements_.insert(elements_.end(), extra.begin(), extra.end());
@@ -28,15 +29,45 @@ PlantVector MultirotorPlant::initial_state(const InitialState& initial, double h
     const auto k = static_cast<size_t>(i);
     speeds[i] = initial.rotor_speeds_rad_s.empty() ? hover_speed_rad_s : initial.rotor_speeds_rad_s[k];
   }
+  const std::vector<ArmLink>& links = model_.arm().links;
+  for (size_t j = 0; j < links.size(); ++j) {
+    const auto e = static_cast<Eigen::Index>(j);
+    layout().joint_q(x)[e] = links[j].initial_q_rad;
+    layout().joint_qd(x)[e] = links[j].initial_qd_rad_s;
+  }
   return x;
 }
 
 void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s,
                                  const ElementStates& states, PlantVector& xdot) const {
+  if (has_arm()) {  // the arm's motors off
+    derivative(t_s, x, command_rad_s, JointVector::Zero(layout().joint_count()), states, xdot);
+    return;
+  }
   ForceAccumulator acc;
   accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
   body_.derivative(StateLayout::base(x), acc.force_body_N, acc.torque_body_N_m,
                    ExternalLoad{acc.force_world_N, Eigen::Vector3d::Zero()}, StateLayout::base(xdot));
+  auto speeds_dot = layout().rotor_speeds(xdot);
+  if (motors_.ideal()) {
+    speeds_dot.setZero();
+  } else {
+    speeds_dot = motors_.derivative(layout().rotor_speeds(x), command_rad_s);
+  }
+}
+
+void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s,
+                                 const JointVector& joint_torque_N_m, const ElementStates& states,
+                                 PlantVector& xdot) const {
+  if (!has_arm()) {
+    derivative(t_s, x, command_rad_s, states, xdot);
+    return;
+  }
+  ForceAccumulator acc;
+  accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
+  SpatialVector wrench;  // on the base, base coordinates: [torque about the CoG; force]
+  wrench << acc.torque_body_N_m, acc.force_body_N + StateLayout::quaternion(x).conjugate() * acc.force_world_N;
+  tree_.derivative(layout(), x, wrench, joint_torque_N_m + acc.joint_torque_N_m, xdot);
   auto speeds_dot = layout().rotor_speeds(xdot);
   if (motors_.ideal()) {
     speeds_dot.setZero();

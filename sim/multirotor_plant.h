@@ -3,11 +3,15 @@
 // (the rotors' mixer wrench, eq. 8, first; then the scene's others) -> rigid body (eq. 9). Its state is the
 // model's StateLayout (base pose and twist, rotor speeds) and its input the saturated rotor speed
 // commands, held over each integration step.
+// With an arm (Model::arm() has links) the rigid body is replaced by the floating-base tree of
+// sim/multibody.h: the elements' base wrench acts on the base, their joint torques (damping, soft limits)
+// and the arm controller's on the joints. Without one the rigid-body path is untouched.
 #include <Eigen/Core>
 
 #include "sim/force_element.h"
 #include "sim/model.h"
 #include "sim/motor.h"
+#include "sim/multibody.h"
 #include "sim/rigid_body.h"
 #include "sim/scene.h"
 
@@ -16,15 +20,18 @@ namespace rotorlab {
 class MultirotorPlant {
  public:
   // `extra` elements act after the rotors (contact, aerodynamics, pushes from tests).
-  MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra);
+  MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra, ArmConfig arm = {});
 
   const Model& model() const { return model_; }
   const StateLayout& layout() const { return model_.layout(); }
   Eigen::Index rotor_count() const { return model_.rotor_count(); }
   const MotorBank& motors() const { return motors_; }
   const ForceElementList& force_elements() const { return elements_; }
+  const Multibody& multibody() const { return tree_; }  // the base alone when there is no arm
+  bool has_arm() const { return layout().joint_count() > 0; }
 
-  // Initial state; empty initial rotor speeds mean "hover speed" for every rotor.
+  // Initial state; empty initial rotor speeds mean "hover speed" for every rotor; the arm's joints start
+  // at their initial angles and rates.
   PlantVector initial_state(const InitialState& initial, double hover_speed_rad_s) const;
 
   // dx/dt for saturated commands (rad/s). With an ideal motor (tau_M = 0) the rotor speeds are the
@@ -36,6 +43,9 @@ class MultirotorPlant {
   void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, PlantVector& xdot) const {
     derivative(t_s, x, command_rad_s, ElementStates{}, xdot);
   }
+  // The same with the arm's joint motor torques (held like the rotor commands; one per joint).
+  void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, const JointVector& joint_torque_N_m,
+                  const ElementStates& states, PlantVector& xdot) const;
   // Unit-norm quaternion after a step (integration drifts it off the unit sphere).
   static void normalize(PlantVector& x);
   void settle_ideal_motors(PlantVector& x, const RotorVector& command_rad_s) const;
@@ -43,6 +53,7 @@ class MultirotorPlant {
  private:
   Model model_;  // first: it validates the airframe before anything is sized by it
   RigidBody body_;
+  Multibody tree_;
   MotorBank motors_;
   ForceElementList elements_;
 };

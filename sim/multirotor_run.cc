@@ -41,24 +41,41 @@ ForceElementList run_elements(const Scene& scene, const SimulateOptions& options
   return elements;
 }
 
+// What the vehicle's controller is told about the vehicle: with an arm, the airframe's mass plus the
+// links' (what the student weighs: the vehicle carries its arm), so that hover thrust is right and the
+// arm's motion, not its weight, is what the decoupled controller has to reject. Without an arm, the scene.
+Scene controller_scene(const Scene& scene) {
+  Scene s = scene;
+  for (const ArmLink& l : scene.arm.links) s.airframe.mass_kg += l.mass_kg;
+  return s;
+}
+
 }  // namespace
 
 MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
-    : plant_(scene.airframe, scene.world, run_elements(scene, options)),
+    : plant_(scene.airframe, scene.world, run_elements(scene, options), scene.arm),
       reference_(scene.reference),
-      controller_(make_controller(scene)),
+      controller_(make_controller(scene.arm.present() ? controller_scene(scene) : scene)),
       integrator_(scene.simulation.integrator),
       grid_(step_grid(scene.simulation)),
       step_s_(scene.simulation.dynamics_step_s),
       log_(options.log),
       channels_(schema_, plant_.rotor_count()),
+      arm_channels_(schema_, scene.arm),
+      arm_reference_(scene.arm.reference, plant_.initial_state(scene.initial, 0.0).segment(
+                                              plant_.layout().joint_q_index(0), plant_.layout().joint_count())),
+      arm_controller_(scene.arm.controller, plant_.multibody()),
+      inverse_mixer_(scene.airframe.rotors),
       first_extra_((register_element_channels(), add_extra_channels(schema_, *controller_))),
       extra_count_(static_cast<Eigen::Index>(schema_.channels().size() - first_extra_)),
       row_(schema_) {
-  const Airframe& a = scene.airframe;
+  const Airframe& a = scene.arm.present() ? controller_scene(scene).airframe : scene.airframe;  // hover with the arm
   data_.x = plant_.initial_state(scene.initial, std::min(hover_speed_rad_s(a), a.rotors[0].max_speed_rad_s));
   data_.command_rad_s.resize(plant_.rotor_count());
   data_.element_states = initial_element_states(plant_.force_elements(), ForceInput{plant_.model(), 0.0, data_.x});
+  data_.joint_torque_N_m = JointVector::Zero(plant_.layout().joint_count());
+  data_.arm_integral = JointVector::Zero(plant_.layout().joint_count());
+  data_.arm_reference = arm_reference_.at(0.0);
   controller_->reset(state_of(plant_.layout(), data_.x, 0.0));
 }
 
@@ -77,6 +94,7 @@ bool MultirotorRun::advance(SimulationResult& result) {
     if (control_tick) {
       data_.reference = reference_.at(t_s);
       data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
+      if (plant_.has_arm()) control_arm(s, static_cast<double>(grid_.control_every) * step_s_);
       data_.command_rad_s = plant_.motors().saturate(data_.control.rotor_speed_cmd_rad_s);
       plant_.settle_ideal_motors(data_.x, data_.command_rad_s);
       s.rotor_speeds_rad_s = plant_.layout().rotor_speeds(data_.x);  // ideal motors jump to the command
@@ -88,20 +106,50 @@ bool MultirotorRun::advance(SimulationResult& result) {
                                " values for its " + std::to_string(extra_count_) + " extra channels");
       }
       row_.set_vector(first_extra_, data_.control.logged);
+      if (plant_.has_arm()) {
+        arm_channels_.write(plant_.multibody(), multibody_state(plant_.layout(), data_.x), data_.joint_torque_N_m,
+                            data_.arm_reference, row_);
+      }
       log_elements(t_s);
       result.trajectory.append(row_.row());
     }
   }
   if (k >= grid_.total_steps) return false;
-  const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
-    plant_.derivative(t, xs, data_.command_rad_s, data_.element_states, xdot);
-  };
-  integrate_step(integrator_, f, t_s, step_s_, data_.x);
+  if (plant_.has_arm()) {
+    const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
+      plant_.derivative(t, xs, data_.command_rad_s, data_.joint_torque_N_m, data_.element_states, xdot);
+    };
+    integrate_step(integrator_, f, t_s, step_s_, data_.x);
+  } else {
+    const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
+      plant_.derivative(t, xs, data_.command_rad_s, data_.element_states, xdot);
+    };
+    integrate_step(integrator_, f, t_s, step_s_, data_.x);
+  }
   MultirotorPlant::normalize(data_.x);
   ++data_.step;
   update_element_states(plant_.force_elements(), ForceInput{plant_.model(), time_s(), data_.x}, step_s_,
                         data_.element_states);
   return true;
+}
+
+// The arm's tick, after the vehicle's: its joint torques, and with compensate_arm the vehicle's thrust and
+// torques plus the arm's predicted reaction, cancelled (-W: the rotors push back what the arm pulls), then
+// allocated again by the inverse mixer. The vehicle's controller already holds the arm's weight as if it
+// were at the CoG (controller_scene), so that part is taken out of W: what is fed forward is the moment
+// of the weight about the CoG and everything the arm's motion adds. The body-frame sideways force cannot
+// be cancelled by thrust along z, so it is left to the position loop.
+void MultirotorRun::control_arm(const State& s, double dt_s) {
+  const MultibodyState ms = multibody_state(plant_.layout(), data_.x);
+  data_.arm_reference = arm_reference_.at(s.t_s);
+  data_.joint_torque_N_m = arm_controller_.update(ms, data_.arm_reference, dt_s, data_.arm_integral);
+  if (!arm_controller_.config().compensate_arm) return;
+  SpatialVector reaction = arm_controller_.predicted_reaction(ms, data_.arm_reference);
+  const double arm_mass_kg = plant_.multibody().total_mass_kg() - plant_.model().base().mass_kg;
+  reaction.tail<3>() -= ms.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, -arm_mass_kg * plant_.model().gravity_m_s2());
+  data_.control.thrust_N -= reaction[5];
+  data_.control.torque_N_m -= reaction.head<3>();
+  data_.control.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(data_.control.thrust_N, data_.control.torque_N_m);
 }
 
 void MultirotorRun::register_element_channels() {

@@ -8,6 +8,9 @@
 // the last step it checks divergence, runs the controller and logs; then it integrates unless done.
 #include <memory>
 
+#include "sim/arm_channels.h"
+#include "sim/arm_controller.h"
+#include "sim/arm_reference.h"
 #include "sim/controller.h"
 #include "sim/multirotor_channels.h"
 #include "sim/multirotor_plant.h"
@@ -24,6 +27,11 @@ struct RunData {
   ControlOutput control;      // what the controller asked for at that tick (logged)
   ReferenceSample reference;  // the reference at that tick
   ElementStates element_states;  // the force elements' discrete states (force_element.h), in list order
+  // The arm (empty vectors without one): motor torques held since the last tick, the arm PID's
+  // integrator, the joint reference at that tick.
+  JointVector joint_torque_N_m;
+  JointVector arm_integral;
+  ArmReferenceSample arm_reference;
 };
 
 class MultirotorRun {
@@ -51,6 +59,7 @@ class MultirotorRun {
 
  private:
   void register_element_channels();
+  void control_arm(const State& s, double dt_s);
   void log_elements(double t_s);
 
   MultirotorPlant plant_;
@@ -62,6 +71,10 @@ class MultirotorRun {
   bool log_;
   TrajectorySchema schema_;
   MultirotorChannels channels_;
+  ArmChannels arm_channels_;  // after the contract's channels, before the elements'
+  ArmReference arm_reference_;
+  ArmController arm_controller_;
+  InverseMixer inverse_mixer_;  // re-allocates the vehicle's output with the arm's feed-forward
   struct ElementLog {  // one force element's channels in the row
     size_t element;
     TrajectorySchema::Handle first;

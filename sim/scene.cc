@@ -12,6 +12,7 @@
 #include "sim/angles.h"
 #include "sim/input_error.h"
 #include "sim/mixer.h"
+#include "sim/scene_arm.h"
 #include "sim/scene_world.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
@@ -88,49 +89,8 @@ Eigen::Vector3d angles3(const YamlSection& s, const std::string& key, const std:
 
 // ---- airframe ---------------------------------------------------------------------------------
 
-// inertia_kg_m2: [Ixx, Iyy, Izz] (principal axes = body axes) or a full 3x3 list of lists.
 Eigen::Matrix3d read_inertia(const YamlSection& s) {
-  const std::string key = "inertia_kg_m2";
-  if (!s.has(key)) return Eigen::Vector3d(kDefaultIxx, kDefaultIyy, kDefaultIzz).asDiagonal();
-  const YamlSection m = s.child(key);
-  const std::string allowed = "expected [Ixx, Iyy, Izz] or a 3x3 list of lists [[Ixx, Ixy, Ixz], [..], [..]] in kg m^2";
-  if (!m.node().IsSequence() || m.node().size() == 0) s.fail(key, allowed);
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  if (!m.node()[0].IsSequence()) {
-    const std::vector<double> d = s.numbers(key);
-    if (d.size() != 3) s.fail(key, allowed + ", got " + std::to_string(d.size()) + " numbers");
-    inertia = Eigen::Vector3d(d[0], d[1], d[2]).asDiagonal();
-  } else {
-    if (m.node().size() != 3) s.fail(key, allowed);
-    for (int i = 0; i < 3; ++i) {
-      const YAML::Node row = m.node()[static_cast<size_t>(i)];
-      if (!row.IsSequence() || row.size() != 3) s.fail(key, allowed);
-      for (int j = 0; j < 3; ++j) {
-        double v = 0.0;
-        const YAML::Node cell = row[static_cast<size_t>(j)];
-        if (!cell.IsScalar() || !YAML::convert<double>::decode(cell, v) || !std::isfinite(v)) {
-          s.fail(key, allowed + "; row " + std::to_string(i + 1) + " has a non-number");
-        }
-        inertia(i, j) = v;
-      }
-    }
-  }
-  const double scale = inertia.cwiseAbs().maxCoeff();
-  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
-    s.fail(key, "must be symmetric (Ixy = Iyx, ...); allowed: a symmetric positive definite matrix");
-  }
-  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
-  if (!(moments.minCoeff() > 0.0)) {
-    s.fail(key, "is not positive definite (smallest principal moment " + format_number(moments.minCoeff()) +
-                    " kg m^2); allowed: a symmetric positive definite matrix (all Ixx, Iyy, Izz > 0)");
-  }
-  // Any rigid body has I1 + I2 >= I3 for its principal moments (I3 = integral of x^2 + y^2, and
-  // I1 + I2 adds 2 z^2 to it); a violation is a typo, not a vehicle. Sorted ascending by Eigen.
-  if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-9)) {
-    s.fail(key, "principal moments " + format_number(moments[0]) + ", " + format_number(moments[1]) + ", " + format_number(moments[2]) +
-                    " kg m^2 are not those of a rigid body; allowed: each moment <= the sum of the other two");
-  }
-  return inertia;
+  return read_inertia_tensor(s, "inertia_kg_m2", Eigen::Vector3d(kDefaultIxx, kDefaultIyy, kDefaultIzz).asDiagonal());
 }
 
 Spin read_spin(const YamlSection& s) {
@@ -330,6 +290,51 @@ Airframe default_airframe(const std::string& file) {
 
 }  // namespace
 
+// inertia tensor under `key`: [Ixx, Iyy, Izz] (principal axes = body axes) or a full 3x3 list of lists,
+// symmetric positive definite with principal moments that satisfy the triangle inequality.
+Eigen::Matrix3d read_inertia_tensor(const YamlSection& s, const std::string& key, const Eigen::Matrix3d& fallback) {
+  if (!s.has(key)) return fallback;
+  const YamlSection m = s.child(key);
+  const std::string allowed = "expected [Ixx, Iyy, Izz] or a 3x3 list of lists [[Ixx, Ixy, Ixz], [..], [..]] in kg m^2";
+  if (!m.node().IsSequence() || m.node().size() == 0) s.fail(key, allowed);
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  if (!m.node()[0].IsSequence()) {
+    const std::vector<double> d = s.numbers(key);
+    if (d.size() != 3) s.fail(key, allowed + ", got " + std::to_string(d.size()) + " numbers");
+    inertia = Eigen::Vector3d(d[0], d[1], d[2]).asDiagonal();
+  } else {
+    if (m.node().size() != 3) s.fail(key, allowed);
+    for (int i = 0; i < 3; ++i) {
+      const YAML::Node row = m.node()[static_cast<size_t>(i)];
+      if (!row.IsSequence() || row.size() != 3) s.fail(key, allowed);
+      for (int j = 0; j < 3; ++j) {
+        double v = 0.0;
+        const YAML::Node cell = row[static_cast<size_t>(j)];
+        if (!cell.IsScalar() || !YAML::convert<double>::decode(cell, v) || !std::isfinite(v)) {
+          s.fail(key, allowed + "; row " + std::to_string(i + 1) + " has a non-number");
+        }
+        inertia(i, j) = v;
+      }
+    }
+  }
+  const double scale = inertia.cwiseAbs().maxCoeff();
+  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
+    s.fail(key, "must be symmetric (Ixy = Iyx, ...); allowed: a symmetric positive definite matrix");
+  }
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+  if (!(moments.minCoeff() > 0.0)) {
+    s.fail(key, "is not positive definite (smallest principal moment " + format_number(moments.minCoeff()) +
+                    " kg m^2); allowed: a symmetric positive definite matrix (all Ixx, Iyy, Izz > 0)");
+  }
+  // Any rigid body has I1 + I2 >= I3 for its principal moments (I3 = integral of x^2 + y^2, and
+  // I1 + I2 adds 2 z^2 to it); a violation is a typo, not a vehicle. Sorted ascending by Eigen.
+  if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-9)) {
+    s.fail(key, "principal moments " + format_number(moments[0]) + ", " + format_number(moments[1]) + ", " + format_number(moments[2]) +
+                    " kg m^2 are not those of a rigid body; allowed: each moment <= the sum of the other two");
+  }
+  return inertia;
+}
+
 Scene load_scene(const std::string& path) {
   const YamlSection root = load_yaml_file(path);
   // A file with only comments is an empty map: every default (Hummingbird hovering at the origin).
@@ -339,7 +344,7 @@ Scene load_scene(const std::string& path) {
   }
   check_no_duplicate_keys(root);
   root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "world", "render", "panels"});
+                   "world", "render", "panels", "arm"});
   Scene scene;
   scene.file = path;
   scene.root = root.node();
@@ -356,6 +361,10 @@ Scene load_scene(const std::string& path) {
   scene.reference = read_reference(section_or_empty(root, "reference"), scene.initial);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   scene.world = read_world(root, dir.empty() ? "." : dir);
+  scene.arm = read_arm(root, scene.airframe, dir.empty() ? "." : dir);
+  if (scene.model == ModelKind::kPlanar && scene.arm.present()) {
+    root.fail("arm", "is only simulated with the multirotor model (this scene's model is planar)");
+  }
   const YamlSection initial = section_or_empty(root, "initial");
   check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe),
                            initial.has("position") ? initial.where("position") : "the default start [0, 0, 0]");

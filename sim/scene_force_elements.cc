@@ -1,10 +1,15 @@
 #include "sim/scene_force_elements.h"
 
+#include <memory>
+
+#include "sim/arm_joint_forces.h"
+
 namespace rotorlab {
 
-ForceElementList scene_force_elements(const Scene& /*scene*/) {
+ForceElementList scene_force_elements(const Scene& scene) {
   ForceElementList elements;
   // Each element the scene turns on is appended here, in the order its forces are summed.
+  if (scene.arm.present()) elements.push_back(std::make_shared<ArmJointForces>());
   return elements;
 }
 
