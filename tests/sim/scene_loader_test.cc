@@ -422,5 +422,64 @@ TEST(SceneLoader, RotorCountBeyondTheCapacityIsRefusedAtItsLine) {
   EXPECT_HAS(e, "40 rotors; allowed 1 to 32");
 }
 
+// ---- arm: section (sim/scene_arm.cc) ----------------------------------------------------------------
+
+// A valid 2-link arm; `link2` replaces the second link's lines (at line 9 of the file).
+std::string arm_scene(const std::string& link2, const std::string& reference = "") {
+  return "arm:\n"                                                     // 1
+         "  links:\n"                                                 // 2
+         "    - name: shoulder\n"                                     // 3
+         "      limits_deg: [-10, 150]\n"                             // 4
+         "      initial_deg: 90\n"                                    // 5
+         "      mass_kg: 0.1\n"                                       // 6
+         "      inertia_kg_m2: [1.0e-5, 3.4e-4, 3.4e-4]\n"            // 7
+         "      offset_m: [0.2, 0, 0]\n"                              // 8
+         "    - " + link2 + "\n" + reference;                        // 9
+}
+
+const std::string kElbow = "{name: elbow, mass_kg: 0.08, inertia_kg_m2: [8.0e-6, 2.2e-4, 2.2e-4], limits: [-2, 2]}";
+
+TEST(SceneLoader, ReadsTheArm) {
+  const Scene s = load_text(arm_scene(kElbow, "  reference:\n    waypoints:\n      - {t: 1, q_deg: [45, 10]}\n"));
+  ASSERT_EQ(s.arm.links.size(), 2u);
+  EXPECT_EQ(s.arm.links[0].name, "shoulder");
+  EXPECT_NEAR(s.arm.links[0].initial_q_rad, kPi / 2, 1e-15);
+  EXPECT_NEAR(s.arm.links[0].lower_rad, -10 * kPi / 180, 1e-15);
+  EXPECT_EQ(s.arm.links[1].upper_rad, 2.0);
+  EXPECT_TRUE(s.arm.links[1].axis.isApprox(Eigen::Vector3d::UnitY()));
+  ASSERT_EQ(s.arm.reference.waypoints.size(), 1u);
+  EXPECT_NEAR(s.arm.reference.waypoints[0].q_rad[1], 10 * kPi / 180, 1e-15);
+  EXPECT_FALSE(load_text("").arm.present());
+}
+
+TEST(SceneLoaderErrors, ArmBadInputNamesTheLine) {
+  const std::string elbow = "{name: elbow, mass_kg: 0.08, ";
+  const std::string not_pd = error_of(arm_scene(elbow + "inertia_kg_m2: [1e-4, -1e-4, 1e-4]}"));
+  EXPECT_HAS(not_pd, "S:9: field 'arm.links[1].inertia_kg_m2'");
+  EXPECT_HAS(not_pd, "not positive definite");
+  const std::string triangle = error_of(arm_scene(elbow + "inertia_kg_m2: [1e-5, 1e-5, 5e-5]}"));
+  EXPECT_HAS(triangle, "S:9: field 'arm.links[1].inertia_kg_m2'");
+  EXPECT_HAS(triangle, "each moment <= the sum of the other two");
+  const std::string axis = error_of(arm_scene(elbow + "inertia_kg_m2: [8.0e-6, 2.2e-4, 2.2e-4], axis: [0, 0, 0]}"));
+  EXPECT_HAS(axis, "S:9: field 'arm.links[1].axis'");
+  EXPECT_HAS(axis, "must not be zero");
+  const std::string order = error_of(arm_scene(elbow + "inertia_kg_m2: [8.0e-6, 2.2e-4, 2.2e-4], limits: [1, -1]}"));
+  EXPECT_HAS(order, "S:9: field 'arm.links[1].limits'");
+  EXPECT_HAS(order, "lower < upper");
+  const std::string ref = error_of(arm_scene(kElbow, "  reference:\n    waypoints:\n      - {t: 1, q_deg: [160, 0]}\n"));
+  EXPECT_HAS(ref, "S:12: field 'arm.reference.waypoints[0].q_deg'");
+  EXPECT_HAS(ref, "joint 'shoulder'");
+  EXPECT_HAS(ref, "outside its limits");
+  const std::string count = error_of(arm_scene(kElbow, "  reference:\n    waypoints:\n      - {t: 1, q: [0.1]}\n"));
+  EXPECT_HAS(count, "has 1 angles; allowed: one per joint (2)");
+  EXPECT_HAS(error_of(arm_scene("{name: shoulder, mass_kg: 0.1, inertia_kg_m2: [1e-5, 1e-4, 1e-4]}")), "unique names");
+  EXPECT_HAS(error_of(arm_scene("{name: x, mass_kg: 0.1, inertia_kg_m2: [1e-5, 1e-4, 1e-4]}")), "not x, y or z");
+  EXPECT_HAS(error_of(arm_scene("{name: e, mass_kg: 0, inertia_kg_m2: [1e-5, 1e-4, 1e-4]}")), "must be > 0 kg");
+  EXPECT_HAS(error_of(arm_scene("{name: e, mass_kg: 30, inertia_kg_m2: [1e-5, 1e-4, 1e-4]}")), "rotors lift at most");
+  EXPECT_HAS(error_of(arm_scene("{name: e, mass_kg: 0.1, inertia_kg_m2: [1e-5, 1e-4, 1e-4], initial: 4}")),
+             "outside the limits");
+  EXPECT_HAS(error_of(arm_scene(kElbow) + "  controler: {}\n"), "did you mean 'controller'");
+}
+
 }  // namespace
 }  // namespace rotorlab
