@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/command.h"
+#include "render/arm_parts.h"
 #include "plot/scope_panels.h"
 #include "sim/input_error.h"
 
@@ -14,6 +15,8 @@ RenderSettings settings_from_scene(const Scene& scene) {
   RenderSettings r = parse_render_settings(
       YamlSection(section ? section : YAML::Node(YAML::NodeType::Map), scene.file, "render"), dir.empty() ? "." : dir);
   r.world = scene.world.obstacles;  // drawn from the model's world, the one the vehicle flies in
+  const std::vector<PartSettings> arm = arm_parts(scene.arm);  // and its arm, moved by the q_<joint> columns
+  r.parts.insert(r.parts.end(), arm.begin(), arm.end());
   return r;
 }
 
