@@ -12,3 +12,12 @@ foreach(src ${ROTORLAB_BENCHES})
   endforeach()
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+# The arm benchmark reads the shipped scene and, when MuJoCo is installed (the test oracle), compares
+# against it.
+target_compile_definitions(bench_arm_bench PRIVATE ROTORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_arm_bench PRIVATE ${PROJECT_SOURCE_DIR})
+find_package(mujoco CONFIG QUIET)
+if(mujoco_FOUND)
+  target_link_libraries(bench_arm_bench PRIVATE mujoco::mujoco)
+  target_compile_definitions(bench_arm_bench PRIVATE ROTORLAB_HAVE_MUJOCO)
+endif()

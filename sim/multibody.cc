@@ -15,11 +15,7 @@ struct Transform {
   Eigen::Vector3d r = Eigen::Vector3d::Zero();
 };
 
-struct BodyInertia {
-  double m = 0.0;
-  Eigen::Vector3d h = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d Ibar = Eigen::Matrix3d::Zero();
-};
+using BodyInertia = Multibody::Inertia;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d s;
@@ -57,7 +53,11 @@ BodyInertia transform_inertia(const Transform& X, const BodyInertia& I) {
   out.m = I.m;
   const Eigen::Vector3d Eh = X.E.transpose() * I.h;
   out.h = Eh + I.m * X.r;
-  out.Ibar = X.E.transpose() * I.Ibar * X.E - skew(X.r) * skew(Eh) - skew(out.h) * skew(X.r);
+  // skew(a) skew(b) = b a^T - (a.b) 1, so the two skew products need no 3x3 multiplications.
+  const double rr = X.r.dot(Eh) + out.h.dot(X.r);
+  out.Ibar.noalias() = X.E.transpose() * (I.Ibar * X.E);
+  out.Ibar -= Eh * X.r.transpose() + X.r * out.h.transpose();
+  out.Ibar.diagonal().array() += rr;
   return out;
 }
 
@@ -102,9 +102,7 @@ struct Multibody::Kinematics {
   std::array<Transform, kMaxJoints> X;        // parent -> link i
   std::array<SpatialVector, kMaxJoints> v;    // link velocity, link coordinates
   std::array<SpatialVector, kMaxJoints> c;    // v_i x s_i qd_i (velocity-product acceleration)
-  std::array<BodyInertia, kMaxJoints> I;      // link inertia, link coordinates
   SpatialVector v0;                           // base twist
-  BodyInertia I0;
   SpatialVector lift;                         // -g (upwards), base coordinates: the world's fictitious acceleration
 };
 
@@ -141,7 +139,9 @@ Multibody::Multibody(double base_mass_kg, const Eigen::Matrix3d& base_inertia_kg
   }
   for (size_t i = 0; i < links_.size(); ++i) {
     if (links_[i].parent >= static_cast<int>(i)) throw std::logic_error("Multibody: a link's parent must come first");
+    I_[i] = body_inertia(links_[i].mass_kg, links_[i].com_m, links_[i].inertia_kg_m2);
   }
+  I0_ = body_inertia(base_mass_kg_, Eigen::Vector3d::Zero(), base_inertia_);
 }
 
 double Multibody::total_mass_kg() const {
@@ -152,7 +152,6 @@ double Multibody::total_mass_kg() const {
 
 void Multibody::kinematics(const MultibodyState& s, Kinematics& k) const {
   k.v0 << s.base_rates_rad_s, s.base_velocity_m_s;
-  k.I0 = body_inertia(base_mass_kg_, Eigen::Vector3d::Zero(), base_inertia_);
   k.lift << Eigen::Vector3d::Zero(), s.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, gravity_m_s2_);
   for (size_t i = 0; i < links_.size(); ++i) {
     const MultibodyLink& l = links_[i];
@@ -164,7 +163,6 @@ void Multibody::kinematics(const MultibodyState& s, Kinematics& k) const {
     const SpatialVector vj = joint_motion(l.axis) * s.qd_rad_s[e];
     k.v[i] = apply_motion(k.X[i], vp) + vj;
     k.c[i] = cross_motion(k.v[i], vj);
-    k.I[i] = body_inertia(l.mass_kg, l.com_m, l.inertia_kg_m2);
   }
 }
 
@@ -203,8 +201,8 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
   Kinematics k;
   kinematics(s, k);
   // Composite inertias, leaves first (CRBA, Featherstone Table 6.2 with the base as a 6-DoF joint).
-  std::array<BodyInertia, kMaxJoints> Ic = k.I;
-  BodyInertia Ic0 = k.I0;
+  std::array<BodyInertia, kMaxJoints> Ic = I_;
+  BodyInertia Ic0 = I0_;
   const auto n = links_.size();
   for (size_t i = n; i-- > 0;) {
     const BodyInertia up = transform_inertia(k.X[i], Ic[i]);
@@ -237,23 +235,85 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
   return H;
 }
 
+// One pass of each algorithm over one kinematics evaluation: the RNEA bias forces and the CRBA composite
+// inertias in the same backward sweep, then H [a_b; qdd] = rhs solved by blocks. The base block of H is
+// the whole tree's composite rigid-body inertia Ic0, whose inverse is closed form (solve_composite), so
+// only the n x n Schur complement S = H_jj - F^T Ic0^-1 F needs a factorisation:
+//   qdd = S^-1 (rhs_j - F^T Ic0^-1 rhs_b),   a_b = Ic0^-1 (rhs_b - F qdd).
 void Multibody::forward_dynamics(const MultibodyState& s, const SpatialVector& base_wrench, const JointVector& tau_N_m,
                                  MultibodyAcceleration& out) const {
-  // C = ID(q, qd, 0) with gravity: inverse dynamics at zero acceleration.
-  MultibodyAcceleration zero;
-  zero.base.setZero();
-  zero.qdd_rad_s2 = JointVector::Zero(joint_count());
-  SpatialVector bias_base;
-  JointVector bias_joints;
-  inverse_dynamics(s, zero, bias_base, bias_joints);
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1> rhs(dof());
-  rhs.head<6>() = base_wrench - bias_base;
-  rhs.tail(joint_count()) = tau_N_m - bias_joints;
-  const MassMatrix H = mass_matrix(s.q_rad);
-  const Eigen::LLT<MassMatrix> llt(H);
-  rhs = llt.solve(rhs);
-  out.base = rhs.head<6>();
-  out.qdd_rad_s2 = rhs.tail(joint_count());
+  Kinematics k;
+  kinematics(s, k);
+  const auto n = links_.size();
+  const auto nj = joint_count();
+  const SpatialVector a0 = k.lift;
+  SpatialVector f0 = apply_inertia(I0_, a0) + cross_force(k.v0, apply_inertia(I0_, k.v0));
+  std::array<SpatialVector, kMaxJoints> a, f;
+  for (size_t i = 0; i < n; ++i) {
+    const int p = links_[i].parent;
+    a[i] = apply_motion(k.X[i], p < 0 ? a0 : a[static_cast<size_t>(p)]) + k.c[i];
+    f[i] = apply_inertia(I_[i], a[i]) + cross_force(k.v[i], apply_inertia(I_[i], k.v[i]));
+  }
+  std::array<BodyInertia, kMaxJoints> Ic = I_;
+  BodyInertia Ic0 = I0_;
+  JointVector rhs_j = tau_N_m;
+  for (size_t i = n; i-- > 0;) {
+    rhs_j[static_cast<Eigen::Index>(i)] -= links_[i].axis.dot(f[i].head<3>());
+    const SpatialVector up = apply_force_transpose(k.X[i], f[i]);
+    const BodyInertia Iup = transform_inertia(k.X[i], Ic[i]);
+    const int p = links_[i].parent;
+    if (p < 0) {
+      f0 += up;
+      add_inertia(Ic0, Iup);
+    } else {
+      f[static_cast<size_t>(p)] += up;
+      add_inertia(Ic[static_cast<size_t>(p)], Iup);
+    }
+  }
+  // F (6 x n, base coordinates) and H_jj.
+  std::array<SpatialVector, kMaxJoints> F;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints> Hjj(nj, nj);
+  for (size_t i = 0; i < n; ++i) {
+    SpatialVector Fi = apply_inertia(Ic[i], joint_motion(links_[i].axis));
+    const auto row = static_cast<Eigen::Index>(i);
+    Hjj(row, row) = links_[i].axis.dot(Fi.head<3>());
+    size_t j = i;
+    while (links_[j].parent >= 0) {
+      Fi = apply_force_transpose(k.X[j], Fi);
+      j = static_cast<size_t>(links_[j].parent);
+      const auto col = static_cast<Eigen::Index>(j);
+      Hjj(row, col) = Hjj(col, row) = links_[j].axis.dot(Fi.head<3>());
+    }
+    F[i] = apply_force_transpose(k.X[j], Fi);
+  }
+  // Ic0^-1 y for Ic0 = (m, h = m c, Ibar): w = Ic^-1 (n - c x f) with Ic the inertia about the composite
+  // CoM, v = (f + h x w) / m (the two block rows of Ic0 [w; v] = [n; f]).
+  const double m = Ic0.m;
+  const Eigen::Vector3d c = Ic0.h / m;
+  Eigen::Matrix3d Ic_com = Ic0.Ibar + m * c * c.transpose();  // Ibar + m skew(c) skew(c)
+  Ic_com.diagonal().array() -= m * c.squaredNorm();
+  const Eigen::Matrix3d Ic_com_inverse = Ic_com.inverse();
+  const auto solve_composite = [&](const SpatialVector& y) {
+    SpatialVector x;
+    x.head<3>() = Ic_com_inverse * (y.head<3>() - c.cross(y.tail<3>()));
+    x.tail<3>() = (y.tail<3>() + Ic0.h.cross(x.head<3>())) / m;
+    return x;
+  };
+  const SpatialVector z = solve_composite(base_wrench - f0);
+  std::array<SpatialVector, kMaxJoints> Y;
+  for (size_t i = 0; i < n; ++i) Y[i] = solve_composite(F[i]);
+  for (size_t i = 0; i < n; ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    rhs_j[r] -= F[i].dot(z);
+    for (size_t j = 0; j <= i; ++j) {
+      const auto col = static_cast<Eigen::Index>(j);
+      Hjj(r, col) -= F[i].dot(Y[j]);
+      if (j != i) Hjj(col, r) = Hjj(r, col);
+    }
+  }
+  out.qdd_rad_s2 = Hjj.llt().solve(rhs_j);
+  out.base = z;
+  for (size_t i = 0; i < n; ++i) out.base -= Y[i] * out.qdd_rad_s2[static_cast<Eigen::Index>(i)];
 }
 
 void Multibody::inverse_dynamics(const MultibodyState& s, const MultibodyAcceleration& acc, SpatialVector& base_wrench,
@@ -262,14 +322,14 @@ void Multibody::inverse_dynamics(const MultibodyState& s, const MultibodyAcceler
   kinematics(s, k);
   // RNEA (Featherstone Table 5.1): gravity as an upward acceleration of the world under the base.
   const SpatialVector a0 = acc.base + k.lift;
-  SpatialVector f0 = apply_inertia(k.I0, a0) + cross_force(k.v0, apply_inertia(k.I0, k.v0));
+  SpatialVector f0 = apply_inertia(I0_, a0) + cross_force(k.v0, apply_inertia(I0_, k.v0));
   std::array<SpatialVector, kMaxJoints> a, f;
   const auto n = links_.size();
   for (size_t i = 0; i < n; ++i) {
     const MultibodyLink& l = links_[i];
     const SpatialVector& ap = l.parent < 0 ? a0 : a[static_cast<size_t>(l.parent)];
     a[i] = apply_motion(k.X[i], ap) + joint_motion(l.axis) * acc.qdd_rad_s2[static_cast<Eigen::Index>(i)] + k.c[i];
-    f[i] = apply_inertia(k.I[i], a[i]) + cross_force(k.v[i], apply_inertia(k.I[i], k.v[i]));
+    f[i] = apply_inertia(I_[i], a[i]) + cross_force(k.v[i], apply_inertia(I_[i], k.v[i]));
   }
   tau_N_m.resize(joint_count());
   SpatialVector on_base = SpatialVector::Zero();

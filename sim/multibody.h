@@ -102,11 +102,19 @@ class Multibody {
   Poses link_poses(const MultibodyState& s) const;
   MultibodyMomentum momentum(const MultibodyState& s) const;
 
+  struct Inertia {  // Featherstone's compact rigid-body inertia (m, h = m c, inertia about the origin)
+    double m = 0.0;
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d Ibar = Eigen::Matrix3d::Zero();
+  };
+
  private:
   struct Kinematics;  // per-link transforms and velocities at one state
   void kinematics(const MultibodyState& s, Kinematics& k) const;
 
   std::vector<MultibodyLink> links_;
+  std::array<Inertia, kMaxJoints> I_;  // each link's, in its own coordinates
+  Inertia I0_;                          // the base's
   double base_mass_kg_;
   Eigen::Matrix3d base_inertia_;
   double gravity_m_s2_;
