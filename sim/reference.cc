@@ -31,13 +31,8 @@ ReferenceSample Reference::at(double t_s) const {
   }
   const double duration_s = w[i + 1].t_s - w[i].t_s;
   const double tau = (t_s - w[i].t_s) / duration_s;
-  double s = tau, ds = 1.0 / duration_s, dds = 0.0;
-  if (config_.interpolation == Interpolation::kMinimumJerk) {
-    const double t2 = tau * tau, t3 = t2 * tau;
-    s = t3 * (10.0 - 15.0 * tau + 6.0 * t2);
-    ds = 30.0 * t2 * (1.0 - 2.0 * tau + t2) / duration_s;
-    dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2) / (duration_s * duration_s);
-  }
+  const SegmentProgress progress = segment_progress(config_.interpolation, tau, duration_s);
+  const double s = progress.s, ds = progress.ds, dds = progress.dds;
   const Eigen::Vector3d dp = w[i + 1].position_m - w[i].position_m;
   const double dyaw = unwrapped_yaw_rad_[i + 1] - unwrapped_yaw_rad_[i];
   out.position_m = w[i].position_m + s * dp;

@@ -67,6 +67,10 @@ Channel known_channel(const std::string& name) {
         {"tau", "N m", ChannelKind::kTorque, "planar"},
         {"joint[0-9]+_q", "rad", ChannelKind::kAngle, "joints"},
         {"joint[0-9]+_qd", "rad/s", ChannelKind::kRate, "joints"},
+        {"q_[A-Za-z][A-Za-z0-9_]*", "rad", ChannelKind::kAngle, "arm"},  // q_<joint>, q_<joint>_ref
+        {"dq_[A-Za-z][A-Za-z0-9_]*", "rad/s", ChannelKind::kRate, "arm"},
+        {"tau_[A-Za-z][A-Za-z0-9_]*", "N m", ChannelKind::kTorque, "arm"},
+        {"ee_x|ee_y|ee_z", "m", ChannelKind::kPosition, "arm"},
     };
     std::vector<std::pair<std::regex, Known>> t;
     for (const Known& k : known) t.emplace_back(std::regex(k.pattern), k);

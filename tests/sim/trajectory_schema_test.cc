@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "sim/arm_channels.h"
 #include "sim/multirotor_channels.h"
 #include "sim/simulator.h"
 
@@ -44,6 +45,23 @@ TEST(TrajectorySchema, KnownChannelsOfAnyCsvAgreeWithWhatTheLoggersRegister) {
   EXPECT_EQ(known_channel("theta").kind, ChannelKind::kAngle);
   EXPECT_EQ(known_channel("joint2_q").kind, ChannelKind::kAngle);
   EXPECT_EQ(known_channel("brush_force").kind, ChannelKind::kScalar);
+}
+
+TEST(TrajectorySchema, ArmChannelsReadBackWithTheKindsTheyWereLoggedWith) {
+  ArmConfig arm;
+  arm.links.resize(2);
+  arm.links[0].name = "shoulder";
+  arm.links[1].name = "elbow_2";
+  TrajectorySchema logged;
+  const MultirotorChannels contract(logged, 4);
+  const ArmChannels channels(logged, arm);
+  for (const Channel& c : logged.channels()) {
+    const Channel k = known_channel(c.name);
+    EXPECT_EQ(k.kind, c.kind) << c.name;
+    EXPECT_EQ(k.unit, c.unit) << c.name;
+    EXPECT_EQ(k.group, c.group) << c.name;
+  }
+  EXPECT_EQ(known_channel("tau_x").group, "control");  // the contract's torques stay the vehicle's
 }
 
 TEST(TrajectorySchema, AChannelRegisteredTwiceIsALoggerBug) {
