@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/command.h"
+#include "render/arm_parts.h"
 #include "plot/scope_panels.h"
 #include "sim/input_error.h"
 #include "sim/scene_document.h"
@@ -21,6 +22,8 @@ RenderSettings settings_from_scene(const Scene& scene) {
       r.forces.contact_shapes.push_back({c.name, 0.5 * (c.from_m + c.to_m)});
     }
   }
+  const std::vector<PartSettings> arm = arm_parts(scene.arm);  // and its arm, moved by the q_<joint> columns
+  r.parts.insert(r.parts.end(), arm.begin(), arm.end());
   return r;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/angles.h"
+#include "sim/interpolation.h"
 
 namespace rotorlab {
 
@@ -21,8 +22,6 @@ struct Waypoint {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
 };
-
-enum class Interpolation { kStep, kLinear, kMinimumJerk };
 
 struct ReferenceConfig {
   std::vector<Waypoint> waypoints;  // times strictly increasing

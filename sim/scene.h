@@ -8,6 +8,7 @@
 
 #include "sim/aerodynamics_config.h"
 #include "sim/airframe.h"
+#include "sim/arm.h"
 #include "sim/contact_config.h"
 #include "sim/controller_spec.h"
 #include "sim/ground_effect_config.h"
@@ -49,6 +50,7 @@ struct Scene {
   ReferenceConfig reference;
   InitialState initial;
   SimulationConfig simulation;
+  ArmConfig arm;                    // `arm:` (no links: no arm)
   World world;                      // `world.objects` (or the older `render.world`), drawn and simulated
   // The parsed document, for the layers that own the other sections (render, panels; checked at load by
   // app/scene_loading.h). Only the scene layer looks inside: sim/scene_document.h.
@@ -63,5 +65,10 @@ struct Scene {
 // unknown keys (with the closest valid name), wrong types, mass <= 0, inertia not positive definite,
 // max rotor speed below hover speed, waypoint times not increasing, ...
 Scene load_scene(const std::string& path);
+
+// An inertia tensor under `key` of s ([Ixx, Iyy, Izz] or a 3x3 list of lists), or `fallback` if absent.
+// Throws InputError (file:line) unless symmetric positive definite with each principal moment at most the
+// sum of the other two (a rigid body's triangle inequality). Airframe and arm links use it.
+Eigen::Matrix3d read_inertia_tensor(const YamlSection& s, const std::string& key, const Eigen::Matrix3d& fallback);
 
 }  // namespace rotorlab

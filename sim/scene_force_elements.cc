@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "sim/aerodynamics.h"
+#include "sim/arm_joint_forces.h"
 #include "sim/contact.h"
 #include "sim/ground_effect.h"
 
@@ -11,6 +12,7 @@ namespace rotorlab {
 ForceElementList scene_force_elements(const Scene& scene) {
   ForceElementList elements;
   // Each element the scene turns on is appended here, in the order its forces are summed.
+  if (scene.arm.present()) elements.push_back(std::make_shared<ArmJointForces>());
   if (scene.ground_effect.model != GroundEffectModel::kNone) {
     elements.push_back(std::make_shared<GroundEffect>(scene.ground_effect, scene.world, scene.airframe.rotors));
   }
