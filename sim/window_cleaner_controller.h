@@ -36,8 +36,7 @@ class WindowCleanerController : public Controller {
   CascadePidController cascade_;
 };
 
-// Registry factory: `controller: {type: window_cleaner, wall_normal, press_force_N, damping_N_s_m,
-// press_from_s, cascade: {the cascade_pid keys}}`.
-std::unique_ptr<Controller> make_window_cleaner_controller(const Scene& scene);
+// Registry reader (controller_registry.cc): `controller: {type: window_cleaner, wall_normal, press_force_N,
+// damping_N_s_m, press_from_s, cascade: {the cascade_pid keys}}`.
 
 }  // namespace rotorlab
