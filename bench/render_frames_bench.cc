@@ -1,19 +1,22 @@
 // Frames per second of FrameRenderer (3D view only, no encoding) for the demo flight:
-// 1280x720 with/without MSAA and shadows, on each GL backend. Optional: --png DIR writes a few frames.
+// 1280x720 in each anti-aliasing mode (--aa), with and without shadows, on each GL backend. Optional:
+// --png DIR writes a few frames; --aa MODE measures that mode only.
 //   build/bench/bench_render_frames_bench [--frames N] [--png DIR] [--only osmesa|egl] [--size WxH]
-//                                         [--trajectory CSV]   (quad_x airframe, auto camera)
+//                                         [--trajectory CSV] [--aa MODE]  (quad_x airframe, auto camera)
 #include <time.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "render/camera.h"
 #include "render/draw_demo_flight.h"
 #include "render/frame_renderer.h"
 #include "render/gl_context.h"
 #include "render/png_io.h"
+#include "render/render_overrides.h"
 
 using namespace rotorlab;
 
@@ -28,10 +31,11 @@ double cpu_seconds() {
 
 std::string g_trajectory_csv;  // --trajectory: a real flight instead of the demo one
 
-double run(GlBackendKind backend, int msaa, bool shadows, int frames, const std::string& png_dir, int w, int h) {
+double run(GlBackendKind backend, const std::string& aa, bool shadows, int frames, const std::string& png_dir, int w,
+           int h) {
   RenderSettings settings;
   settings.backend = backend;
-  settings.msaa_samples = msaa;
+  set_aa_mode(settings, aa);
   settings.shadows = shadows;
   const TrajectorySampler trajectory(
       g_trajectory_csv.empty() ? demo_flight_table({}) : TrajectoryTable::read_csv(g_trajectory_csv), "flight");
@@ -52,8 +56,8 @@ double run(GlBackendKind backend, int msaa, bool shadows, int frames, const std:
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu_ms = 1e3 * (cpu_seconds() - cpu_start) / frames;
-  std::printf("%-7s %4dx%-4d msaa %d shadows %-3s  %6.1f frames/s  %6.1f ms CPU/frame (all threads)  (%s)\n",
-              backend_name(backend).c_str(), w, h, msaa, shadows ? "on" : "off", frames / s, cpu_ms,
+  std::printf("%-7s %4dx%-4d aa %-17s shadows %-3s  %6.1f frames/s  %6.1f ms CPU/frame (all threads)  (%s)\n",
+              backend_name(backend).c_str(), w, h, aa.c_str(), shadows ? "on" : "off", frames / s, cpu_ms,
               renderer.backend_description().c_str());
   return frames / s;
 }
@@ -62,11 +66,12 @@ double run(GlBackendKind backend, int msaa, bool shadows, int frames, const std:
 
 int main(int argc, char** argv) {
   int frames = 60, w = 1280, h = 720;
-  std::string png_dir, only;
+  std::string png_dir, only, aa;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--png")) png_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--aa")) aa = argv[i + 1];
     if (!std::strcmp(argv[i], "--trajectory")) g_trajectory_csv = argv[i + 1];
     if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
   }
@@ -75,10 +80,11 @@ int main(int argc, char** argv) {
   for (GlBackendKind b : {GlBackendKind::kOsmesa, GlBackendKind::kEgl}) {
     if (!only.empty() && only != backend_name(b)) continue;
     try {
-      run(b, 4, true, frames, png_dir, w, h);
-      run(b, 4, false, frames, "", w, h);
-      run(b, 1, true, frames, "", w, h);
-      run(b, 1, false, frames, "", w, h);
+      bool first = true;
+      for (const char* mode : {"msaa4", "msaa4-whole-frame", "fxaa", "none"}) {
+        if (!aa.empty() && aa != mode) continue;
+        for (bool shadows : {true, false}) run(b, mode, shadows, frames, std::exchange(first, false) ? png_dir : "", w, h);
+      }
     } catch (const std::exception& e) {
       std::printf("%s: %s\n", backend_name(b).c_str(), e.what());
     }

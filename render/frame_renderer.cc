@@ -85,6 +85,33 @@ Eigen::Vector4f caster_box(const std::vector<Batch>& batches, size_t end, const 
   return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
 }
 
+// Pixels (GL rows) that the first `end` batches can cover, a pixel of margin around: their mesh bounds
+// projected. The whole frame when a bound reaches behind the camera (its projection is unbounded there).
+PixelRect screen_rect(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes,
+                      const Eigen::Matrix4f& view_proj, int width_px, int height_px) {
+  const PixelRect whole{0, 0, width_px, height_px};
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(1e30f), hi = Eigen::Vector2f::Constant(-1e30f);
+  for (size_t b = 0; b < end; ++b) {
+    const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
+    for (const Instance& i : batches[b].instances) {
+      const Eigen::Matrix4f m = view_proj * i.model;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector4f p = m * box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).homogeneous();
+        if (p.w() < 1e-4f) return whole;
+        lo = lo.cwiseMin(p.head<2>() / p.w());
+        hi = hi.cwiseMax(p.head<2>() / p.w());
+      }
+    }
+  }
+  if (lo.x() > hi.x()) return {0, 0, 0, 0};
+  const auto pixel = [](float ndc, int size, float round_by) {
+    return static_cast<int>(std::clamp(std::floor((ndc * 0.5f + 0.5f) * float(size) + round_by), -1.0f, float(size) + 1.0f));
+  };
+  const int x0 = pixel(lo.x(), width_px, -1.0f), x1 = pixel(hi.x(), width_px, 2.0f);
+  const int y0 = pixel(lo.y(), height_px, -1.0f), y1 = pixel(hi.y(), height_px, 2.0f);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 // The ground patch (z = 0) under a light clip-space box: its corners traced along the light to the ground.
 // An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
 Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color) {
@@ -198,19 +225,41 @@ struct FrameRenderer::Impl {
   // never has to win a depth test against the coplanar ground: the rasteriser interpolates the huge,
   // near-clipped ground quad's depth with errors larger than any polygon offset on some camera poses,
   // and whole triangles of it then hid the patch (shadows flickered off for a frame).
-  // Nothing drawn later can be hidden by the ground, so it needs no depth: with 4x MSAA on a CPU that
-  // saves a quarter of the frame's memory traffic.
+  // It is drawn first, right after the sky, and the meshes (clipped at its plane) come over it: it needs
+  // no depth at all.
   void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
-    glDepthMask(GL_FALSE);
+    glDisable(GL_DEPTH_TEST);
     device->plain_ground_program().use();
     meshes->draw(ground, ground + 1);
-    if (!shadow_map) return;
-    device->ground_program().use();
-    const Instance whole = all_batches[ground].instances[0];
-    meshes->set_instance(ground, 0,
-                         shadow_patch(caster_box(all_batches, ground, *meshes, light), light, whole.color_rgba));
-    meshes->draw(ground, ground + 1);
-    meshes->set_instance(ground, 0, whole);
+    if (shadow_map) {
+      device->ground_program().use();
+      const Instance whole = all_batches[ground].instances[0];
+      meshes->set_instance(ground, 0,
+                           shadow_patch(caster_box(all_batches, ground, *meshes, light), light, whole.color_rgba));
+      meshes->draw(ground, ground + 1);
+      meshes->set_instance(ground, 0, whole);
+    }
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  // Opaque meshes [begin, opaque_end), then the translucent discs [opaque_end, ground) over everything
+  // opaque, without writing depth.
+  void mesh_pass(size_t begin, size_t opaque_end, size_t ground) {
+    glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
+    mesh_program->use();
+    mesh_program->set("u_clip_at_ground", 1);
+    if (begin < opaque_end) {
+      mesh_program->set("u_disc", 0);
+      meshes->draw(begin, opaque_end);
+    }
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    mesh_program->set("u_disc", 1);
+    if (opaque_end < ground) meshes->draw(opaque_end, ground);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CLIP_DISTANCE0);
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
@@ -278,7 +327,8 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   Impl& m = *impl_;
   m.device->make_current();
   if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
-  m.targets->ensure(width_px, height_px, m.settings.msaa_samples);
+  m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
+                    !m.settings.msaa_whole_frame);
 
   // One instance upload per frame, in buffer order: opaque, translucent discs, ground (the draw order differs:
   // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
@@ -310,18 +360,16 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
       flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
   m.set_lighting(view_proj, light, camera.eye_m.cast<float>(), distance_m);
   m.sky_pass(view_proj, width_px, height_px);
-  m.mesh_program->use();
-  m.mesh_program->set("u_disc", 0);
-  m.meshes->draw(0, opaque_end);
+  // Sky and ground first (with layered MSAA once per pixel), then the meshes (multisampled) over them,
+  // clipped at the ground plane. The ground drawn after the meshes and depth-tested against them (before
+  // issue 16) hid a strip of their base where its interpolated depth erred (a wall's foot, the axes).
   m.ground_pass(light, ground);
-  // Translucent discs last, over everything opaque, without writing depth.
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  m.mesh_program->use();
-  m.mesh_program->set("u_disc", 1);
-  m.meshes->draw(opaque_end, ground);
   glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
+  if (m.targets->layered()) {
+    m.targets->begin_layer(screen_rect(m.all_batches, ground, *m.meshes, view_proj, width_px, height_px));
+  }
+  m.mesh_pass(0, opaque_end, ground);
+  m.targets->end_layer();
   m.targets->read(out);
 }
 

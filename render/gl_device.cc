@@ -37,6 +37,7 @@ GlDevice::~GlDevice() {
   plain_ground_program_.reset();
   sky_program_.reset();
   depth_program_.reset();
+  fxaa_program_.reset();
   shadow_map_.reset();
   if (t_current == this) t_current = nullptr;
 }
@@ -67,6 +68,14 @@ ShaderProgram& GlDevice::mesh_program(bool shadows) {
     bind_shadow_sampler(*p);
   }
   return *p;
+}
+
+ShaderProgram& GlDevice::fxaa_program() {
+  if (!fxaa_program_) {
+    make_current();
+    fxaa_program_ = std::make_unique<ShaderProgram>(shaders::kSkyVertex, shaders::kFxaaFragment, "fxaa");
+  }
+  return *fxaa_program_;
 }
 
 ShadowMap& GlDevice::shadow_map() {

@@ -38,6 +38,7 @@ class GlDevice {
   ShaderProgram& plain_ground_program() { return *plain_ground_program_; }
   ShaderProgram& sky_program() { return *sky_program_; }
   ShaderProgram& depth_program() { return *depth_program_; }
+  ShaderProgram& fxaa_program();  // the post-process anti-aliasing pass; compiled on first use
   ShadowMap& shadow_map();  // made on first use; a view renders its own shadows into it each frame
 
   // The contents of a mesh file, read once per device (assimp's parsing is the slow part of a new view).
@@ -48,7 +49,7 @@ class GlDevice {
   std::unique_ptr<GlContext> context_;  // first member: destroyed last, after every GL object
   GlBackendKind backend_;
   std::unique_ptr<ShaderProgram> mesh_program_[2], ground_program_, plain_ground_program_, sky_program_,
-      depth_program_;
+      depth_program_, fxaa_program_;
   std::unique_ptr<ShadowMap> shadow_map_;
   std::map<std::string, MeshData> mesh_files_;
 };

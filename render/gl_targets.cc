@@ -8,10 +8,15 @@ namespace rotorlab {
 void FrameTargets::release() {
   glDeleteFramebuffers(1, &draw_fbo_);
   glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteFramebuffers(1, &post_fbo_);
   glDeleteRenderbuffers(1, &color_rb_);
   glDeleteRenderbuffers(1, &depth_rb_);
   glDeleteRenderbuffers(1, &resolve_rb_);
-  draw_fbo_ = resolve_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = 0;
+  glDeleteRenderbuffers(1, &post_rb_);
+  glDeleteTextures(1, &scene_texture_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  draw_fbo_ = resolve_fbo_ = post_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = post_rb_ = scene_texture_ = 0;
+  empty_vao_ = 0;
 }
 
 namespace {
@@ -28,6 +33,20 @@ GLuint renderbuffer(GLenum format, int samples, int w, int h) {
   return rb;
 }
 
+// The FXAA pass's input: bilinear (its edge search and final tap sample between pixels), clamped at the border.
+GLuint scene_texture(int w, int h) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  return t;
+}
+
 void check_complete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -37,38 +56,107 @@ void check_complete(const char* what) {
 
 }  // namespace
 
-void FrameTargets::ensure(int width_px, int height_px, int samples) {
+void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa, bool layered) {
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
-  if (width_px == width_ && height_px == height_ && samples == samples_) return;
+  layered = layered && samples > 1;
+  if (width_px == width_ && height_px == height_ && samples == samples_ && fxaa == fxaa_ && layered == layered_) return;
   release();
   width_ = width_px;
   height_ = height_px;
   samples_ = samples;
+  fxaa_ = fxaa;
+  layered_ = layered;
+  if (fxaa) scene_texture_ = scene_texture(width_px, height_px);
   glGenFramebuffers(1, &draw_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, height_px);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
+  if (fxaa && samples == 1) {  // drawn straight into the filter's input
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_texture_, 0);
+  } else {
+    color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, height_px);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
+  }
   depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, width_px, height_px);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   check_complete("scene");
   if (samples > 1) {
     glGenFramebuffers(1, &resolve_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    resolve_rb_ = renderbuffer(GL_RGBA8, 1, width_px, height_px);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
+    if (fxaa) {
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_texture_, 0);
+    } else {
+      resolve_rb_ = renderbuffer(GL_RGBA8, 1, width_px, height_px);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
+    }
     check_complete("resolve");
+  }
+  if (fxaa) {
+    glGenFramebuffers(1, &post_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, post_fbo_);
+    post_rb_ = renderbuffer(GL_RGBA8, 1, width_px, height_px);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, post_rb_);
+    check_complete("post-process");
+    glGenVertexArrays(1, &empty_vao_);  // the full-screen triangle comes from gl_VertexID; core GL needs a VAO
   }
 }
 
+void FrameTargets::run_fxaa() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, post_fbo_);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glActiveTexture(GL_TEXTURE1);  // unit 0 is the shadow map's
+  glBindTexture(GL_TEXTURE_2D, scene_texture_);
+  fxaa_->use();
+  fxaa_->set("u_scene", 1);
+  fxaa_->set("u_rcp_frame", Eigen::Vector2f(1.0f / float(width_), 1.0f / float(height_)));
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glEnable(GL_DEPTH_TEST);
+}
+
 void FrameTargets::bind_for_drawing() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, layered_ ? resolve_fbo_ : draw_fbo_);
   glViewport(0, 0, width_, height_);
 }
 
+PixelRect FrameTargets::clamp_rect(const PixelRect& r) const {
+  const int x0 = std::clamp(r.x, 0, width_), y0 = std::clamp(r.y, 0, height_);
+  const int x1 = std::clamp(r.x + r.width, x0, width_), y1 = std::clamp(r.y + r.height, y0, height_);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+void FrameTargets::begin_layer(const PixelRect& rect) {
+  if (!layered_) return;
+  layer_ = clamp_rect(rect);
+  if (layer_.width == 0 || layer_.height == 0) return;
+  const int x1 = layer_.x + layer_.width, y1 = layer_.y + layer_.height;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fbo_);
+  glBlitFramebuffer(layer_.x, layer_.y, x1, y1, layer_.x, layer_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glEnable(GL_SCISSOR_TEST);  // nothing outside the rectangle is copied back
+  glScissor(layer_.x, layer_.y, layer_.width, layer_.height);
+  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void FrameTargets::end_layer() const {
+  if (!layered_) return;
+  glDisable(GL_SCISSOR_TEST);
+  if (layer_.width == 0 || layer_.height == 0) return;
+  const int x1 = layer_.x + layer_.width, y1 = layer_.y + layer_.height;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(layer_.x, layer_.y, x1, y1, layer_.x, layer_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 void FrameTargets::read(Image& out) const {
-  if (samples_ > 1) {
+  if (layered_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);  // end_layer() resolved into the base
+  } else if (samples_ > 1) {
     // Measured on llvmpipe: the blit resolve is faster than a shader pass averaging texelFetch samples.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
@@ -76,6 +164,10 @@ void FrameTargets::read(Image& out) const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  }
+  if (fxaa_) {
+    run_fxaa();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, post_fbo_);
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());

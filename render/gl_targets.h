@@ -1,9 +1,11 @@
 #pragma once
-// Off-screen render targets: the multisampled colour+depth framebuffer the scene is drawn into, the
-// single-sample one it is resolved to before read-back, and the shadow map (a depth texture).
+// Off-screen render targets: the (multisampled) colour+depth framebuffer the scene is drawn into, the
+// single-sample one it is resolved to, the post-process anti-aliasing pass (FXAA) into the one read back,
+// and the shadow map (a depth texture).
 #include <glad/gl.h>
 
 #include "render/image.h"
+#include "render/shader.h"
 
 namespace rotorlab {
 
@@ -14,18 +16,36 @@ class FrameTargets {
   FrameTargets(const FrameTargets&) = delete;
   FrameTargets& operator=(const FrameTargets&) = delete;
 
-  // (Re)creates the buffers when the size or sample count changes; samples <= 1 means no MSAA.
-  void ensure(int width_px, int height_px, int samples);
+  // (Re)creates the buffers when the size, sample count or post filter changes; samples <= 1 means no
+  // MSAA; `fxaa` (the device's FXAA program, nullptr for none) filters the resolved image before read-back.
+  // `layered` (with samples > 1): only what is drawn between begin_layer() and end_layer() is multisampled.
+  void ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa = nullptr, bool layered = false);
+  // The framebuffer drawn into first: the single-sample base when layered, else the only one.
   void bind_for_drawing() const;
-  // Resolves MSAA and reads the pixels into `out` (already width x height) in GL row order.
+  // Layered: copies the base into the multisampled buffer (every sample) and binds it with a cleared depth;
+  // end_layer() resolves it back into the base. What is drawn in between is anti-aliased; the base (sky and
+  // ground, smooth by their own shaders) was drawn once per pixel instead of once per sample.
+  // Only `rect` (GL pixel rows, bottom-up; clamped to the frame) is copied, drawn and resolved: where the
+  // meshes are on screen (the copy and the resolve cost a CPU rasteriser most of what MSAA costs).
+  void begin_layer(const PixelRect& rect);
+  void end_layer() const;
+  // Resolves MSAA, runs the post filter and reads the pixels into `out` (already width x height) in GL row order.
   void read(Image& out) const;
   int samples() const { return samples_; }
+  bool layered() const { return layered_; }
 
  private:
   void release();
+  void run_fxaa() const;
+  PixelRect clamp_rect(const PixelRect& r) const;
+  PixelRect layer_;
   int width_ = 0, height_ = 0, samples_ = -1;
-  GLuint draw_fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
-  GLuint resolve_fbo_ = 0, resolve_rb_ = 0;
+  bool layered_ = false;
+  ShaderProgram* fxaa_ = nullptr;
+  GLuint draw_fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;  // layered: the multisampled layer
+  GLuint resolve_fbo_ = 0, resolve_rb_ = 0;           // layered: the single-sample base
+  GLuint scene_texture_ = 0;  // with FXAA: the single-sample scene (drawn into or resolved to), its input
+  GLuint post_fbo_ = 0, post_rb_ = 0, empty_vao_ = 0;  // with FXAA: its output, read back
 };
 
 class ShadowMap {

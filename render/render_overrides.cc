@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 #include <utility>
 
 #include "sim/input_error.h"
@@ -109,9 +110,46 @@ bool is_valid_msaa(int samples) {
   return samples == 0 || samples == 1 || samples == 2 || samples == 4 || samples == 8;
 }
 
+const std::vector<AaMode>& aa_modes() {
+  // Measured quality and cost of each: README "Anti-aliasing" (tests/app/aa_quality_test.cc, bench/).
+  static const std::vector<AaMode> modes = {{"none", 1, false, false},  {"fxaa", 1, true, false},
+                                            {"msaa2", 2, false, false},  {"msaa4", 4, false, false},
+                                            {"msaa8", 8, false, false},  {"msaa4-whole-frame", 4, false, true}};
+  return modes;
+}
+
+const std::vector<std::string>& aa_mode_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const AaMode& m : aa_modes()) n.push_back(m.name);
+    return n;
+  }();
+  return names;
+}
+
+void set_aa_mode(RenderSettings& settings, const std::string& name) {
+  for (const AaMode& m : aa_modes()) {
+    if (name == m.name) {
+      settings.msaa_samples = m.msaa_samples;
+      settings.fxaa = m.fxaa;
+      settings.msaa_whole_frame = m.whole_frame;
+      return;
+    }
+  }
+  throw std::invalid_argument("unknown anti-aliasing mode '" + name + "'");
+}
+
+std::string aa_mode_name(const RenderSettings& settings) {
+  const int samples = std::max(1, settings.msaa_samples);
+  if (samples == 1) return settings.fxaa ? "fxaa" : "none";
+  return "msaa" + std::to_string(samples) + (settings.fxaa ? "+fxaa" : "") +
+         (settings.msaa_whole_frame ? "-whole-frame" : "");
+}
+
 const std::vector<std::string>& render_override_valued_flags() {
   static const std::vector<std::string> flags = {"--width", "--height", "--fps",  "--speed", "--start", "--end",
-                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera", "--slow"};
+                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera", "--slow",
+                                                 "--aa"};
   return flags;
 }
 
@@ -131,7 +169,9 @@ std::string render_overrides_help() {
          "  --crf N                H.264 quality 0..51, lower is better (default 23)\n"
          "  --preset P             x264 preset: " + join(x264_presets()) + " (default veryfast)\n"
          "  --gl osmesa|egl        OpenGL backend (default osmesa)\n"
-         "  --msaa N               multisampling: 0, 1, 2, 4 or 8 (default 4)\n"
+         "  --aa MODE              anti-aliasing: " + join(aa_mode_names()) + " (default " +
+             aa_mode_name(RenderSettings{}) + ")\n"
+         "  --msaa N               the same as --aa msaaN: multisampling only, 0, 1, 2, 4 or 8 (0 and 1: none)\n"
          "  --camera MODE          " + join(camera_mode_names()) + " (default auto)\n"
          "  --no-shadows --no-hud --no-trail   leave out shadows, the HUD box, the flown trail (default: drawn)\n";
 }
@@ -159,8 +199,9 @@ void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& a
     if (flag == "--crf" && (r.crf < 0 || r.crf > 51)) bad(flag, v, "expected an integer 0..51");
     if (flag == "--preset") r.x264_preset = x264_presets()[static_cast<size_t>(pick(flag, v, x264_presets()))];
     if (flag == "--gl") r.backend = static_cast<GlBackendKind>(pick(flag, v, gl_backend_names()));
-    if (flag == "--msaa") r.msaa_samples = to_integer(flag, v);
+    if (flag == "--msaa") r.msaa_samples = to_integer(flag, v), r.fxaa = false, r.msaa_whole_frame = false;
     if (flag == "--msaa" && !is_valid_msaa(r.msaa_samples)) bad(flag, v, "allowed: 0, 1, 2, 4, 8");
+    if (flag == "--aa") set_aa_mode(r, aa_mode_names()[static_cast<size_t>(pick(flag, v, aa_mode_names()))]);
     if (flag == "--camera") r.camera.mode = static_cast<CameraMode>(pick(flag, v, camera_mode_names()));
   }
   if (!std::isnan(r.start_s) && !std::isnan(r.end_s) && !(r.end_s > r.start_s)) {

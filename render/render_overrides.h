@@ -5,7 +5,8 @@
 //   --slow FROM:TO@SPEED        play FROM..TO s at SPEED in the same video (repeatable; replaces render.slow)
 //   --start S --end S           trajectory time span to render, seconds
 //   --crf N --preset P          H.264 quality 0..51 (lower is better) and x264 preset
-//   --gl osmesa|egl --msaa N    OpenGL backend; multisampling 0, 1, 2, 4 or 8
+//   --gl osmesa|egl             OpenGL backend
+//   --aa MODE --msaa N          anti-aliasing (aa_mode_names()); --msaa N is --aa msaaN (0, 1: none)
 //   --camera MODE               auto, fixed, follow, orbit, chase, top or side
 //   --no-shadows --no-hud --no-trail
 #include <string>
@@ -30,6 +31,20 @@ const std::vector<std::string>& x264_presets();
 const std::vector<std::string>& camera_mode_names();  // in CameraMode order
 const std::vector<std::string>& gl_backend_names();   // in GlBackendKind order
 bool is_valid_msaa(int samples);                       // 0, 1, 2, 4 or 8
+
+// Anti-aliasing modes: multisampling and/or the FXAA post-process pass, by name ("fxaa", "msaa4", ...).
+// msaaN multisamples the meshes only (sky and ground are smooth by their own shaders), msaa4-whole-frame
+// everything, as before issue 16; llvmpipe has 4 samples only (2 gives 4, 8 is clamped to 4).
+struct AaMode {
+  const char* name;
+  int msaa_samples;
+  bool fxaa;
+  bool whole_frame;
+};
+const std::vector<AaMode>& aa_modes();
+const std::vector<std::string>& aa_mode_names();  // in aa_modes() order
+void set_aa_mode(RenderSettings& settings, const std::string& name);  // name must be one of aa_mode_names()
+std::string aa_mode_name(const RenderSettings& settings);             // e.g. "msaa2+fxaa"
 constexpr int kMaxFrameSide_px = 8192;
 bool is_valid_frame_side(int px);                      // even, 2 .. kMaxFrameSide_px (H.264 yuv420p)
 

@@ -162,7 +162,7 @@ double playback_speed_at(double base_speed, const std::vector<SpeedSegment>& seg
 }
 
 RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
-  s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "shadows",
+  s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "aa", "shadows",
                 "hud", "title", "trail", "reference_path", "body_axes", "world_axes", "hide_default_airframe", "camera",
                 "world", "parts", "slow"});
   RenderSettings r;
@@ -182,6 +182,9 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.backend = static_cast<GlBackendKind>(index_of(gl_backend_names(), s.choice("gl", gl_backend_names(), "osmesa")));
   r.msaa_samples = s.integer("msaa", r.msaa_samples);
   if (!is_valid_msaa(r.msaa_samples)) s.fail("msaa", "allowed: 0, 1, 2, 4, 8 (samples per pixel)");
+  if (s.has("msaa")) r.fxaa = r.msaa_whole_frame = false;  // msaa: N is aa: msaaN, as --msaa N is
+  if (s.has("aa") && s.has("msaa")) s.fail("aa", "give either aa: or the older msaa:, not both");
+  if (s.has("aa")) set_aa_mode(r, s.choice("aa", aa_mode_names(), aa_mode_name(r)));
   r.shadows = s.boolean("shadows", r.shadows);
   r.hud = s.boolean("hud", r.hud);
   r.title = s.text("title", r.title);

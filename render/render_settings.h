@@ -61,7 +61,9 @@ struct RenderSettings {
   std::string x264_preset = "veryfast";
   GlBackendKind backend = GlBackendKind::kOsmesa;
   // Look
-  int msaa_samples = 4;
+  int msaa_samples = 4;                         // 0 or 1: none
+  bool fxaa = false;                            // FXAA 3.11 post-process pass after the (resolved) scene
+  bool msaa_whole_frame = false;                // multisample sky and ground too (before issue 16: the only way)
   bool shadows = true;
   bool hud = true;
   std::string title;                            // HUD title ("" = scene file name)

@@ -12,6 +12,7 @@ layout(location = 2) in mat4 i_model;
 layout(location = 6) in vec4 i_color;
 uniform mat4 u_view_proj;
 uniform mat4 u_light_view_proj;
+uniform int u_clip_at_ground;  // 1 for meshes, 0 (the default) for the ground itself
 out vec3 v_world;
 out vec3 v_normal;
 out vec4 v_color;
@@ -24,6 +25,10 @@ void main() {
   v_color = i_color;
   v_light = u_light_view_proj * world;
   v_local = a_position;
+  // Meshes are clipped at the ground plane: exactly and the same way whether the ground is drawn after them
+  // (and depth-tested) or before them (multisampled layer over it). 1 mm up, so a face lying on the ground
+  // does not fight it. (llvmpipe clips by a written gl_ClipDistance even with GL_CLIP_DISTANCE0 off.)
+  gl_ClipDistance[0] = u_clip_at_ground == 1 ? world.z - 1e-3 : 1.0;
   gl_Position = u_view_proj * world;
 }
 )";
@@ -161,6 +166,88 @@ void main() {
   frag_color = vec4(mix(u_horizon, u_zenith, sqrt(up)), 1.0);
   // An orthographic side view sees the ground plane edge-on: show what lies below it as ground.
   if (a.z / a.w < 0.0 && abs(dir.z) < 1e-3) frag_color = vec4(u_below_ground, 1.0);
+}
+)";
+
+// FXAA 3.11 (Lottes 2011, "FXAA", NVIDIA white paper; the "quality" pixel shader), written from the paper's
+// algorithm: a pixel whose 3x3 neighbourhood has little luma contrast is passed through (most of a frame:
+// one cheap test); on an edge, the edge's direction and the side of steeper gradient are found, the edge
+// is followed both ways until its luma leaves the pair's average (search steps kSteps), and the pixel is
+// re-sampled with a bilinear tap moved towards the neighbour across the edge by how far the pixel is from
+// the nearer end of the span; single-pixel features (subpixel aliasing) get a low-pass blend instead.
+// The scene is drawn upside down in y; the filter is symmetric, so that does not matter.
+inline constexpr const char* kFxaaFragment = R"(#version 330 core
+uniform sampler2D u_scene;
+uniform vec2 u_rcp_frame;  // 1 / size in pixels
+out vec4 frag_color;
+const float kEdgeThreshold = 0.125;     // minimum local contrast, relative to the brightest luma
+const float kEdgeThresholdMin = 0.0312; // ... and absolute: dark noise is left alone
+const float kSubpix = 0.75;             // strength of the subpixel low-pass
+const int kStepCount = 8;
+const float kSteps[8] = float[8](1.0, 1.5, 2.0, 2.0, 2.0, 2.0, 4.0, 8.0);
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+float luma_at(vec2 uv) { return luma(textureLod(u_scene, uv, 0.0).rgb); }
+void main() {
+  ivec2 size = textureSize(u_scene, 0);
+  ivec2 ip = ivec2(gl_FragCoord.xy);
+  ivec2 top = size - 1;
+  vec3 rgbM = texelFetch(u_scene, ip, 0).rgb;
+  float lumaM = luma(rgbM);
+  float lumaS = luma(texelFetch(u_scene, clamp(ip + ivec2(0, 1), ivec2(0), top), 0).rgb);
+  float lumaE = luma(texelFetch(u_scene, clamp(ip + ivec2(1, 0), ivec2(0), top), 0).rgb);
+  float lumaN = luma(texelFetch(u_scene, clamp(ip + ivec2(0, -1), ivec2(0), top), 0).rgb);
+  float lumaW = luma(texelFetch(u_scene, clamp(ip + ivec2(-1, 0), ivec2(0), top), 0).rgb);
+  float rangeMax = max(max(lumaN, lumaW), max(lumaE, max(lumaS, lumaM)));
+  float rangeMin = min(min(lumaN, lumaW), min(lumaE, min(lumaS, lumaM)));
+  float range = rangeMax - rangeMin;
+  if (range < max(kEdgeThresholdMin, rangeMax * kEdgeThreshold)) {
+    frag_color = vec4(rgbM, 1.0);
+    return;
+  }
+  float lumaNW = luma(texelFetch(u_scene, clamp(ip + ivec2(-1, -1), ivec2(0), top), 0).rgb);
+  float lumaSE = luma(texelFetch(u_scene, clamp(ip + ivec2(1, 1), ivec2(0), top), 0).rgb);
+  float lumaNE = luma(texelFetch(u_scene, clamp(ip + ivec2(1, -1), ivec2(0), top), 0).rgb);
+  float lumaSW = luma(texelFetch(u_scene, clamp(ip + ivec2(-1, 1), ivec2(0), top), 0).rgb);
+  // Edge direction: second differences across rows (horizontal edge) against across columns.
+  float lumaNS = lumaN + lumaS, lumaWE = lumaW + lumaE;
+  float edgeHorz = abs(-2.0 * lumaW + lumaNW + lumaSW) + 2.0 * abs(-2.0 * lumaM + lumaNS) +
+                   abs(-2.0 * lumaE + lumaNE + lumaSE);
+  float edgeVert = abs(-2.0 * lumaN + lumaNW + lumaNE) + 2.0 * abs(-2.0 * lumaM + lumaWE) +
+                   abs(-2.0 * lumaS + lumaSW + lumaSE);
+  bool horzSpan = edgeHorz >= edgeVert;
+  float lengthSign = horzSpan ? u_rcp_frame.y : u_rcp_frame.x;  // the step across the edge
+  if (!horzSpan) { lumaN = lumaW; lumaS = lumaE; }
+  float gradientN = lumaN - lumaM, gradientS = lumaS - lumaM;
+  bool pairN = abs(gradientN) >= abs(gradientS);
+  float gradientScaled = 0.25 * max(abs(gradientN), abs(gradientS));
+  float lumaNN = (pairN ? lumaN : lumaS) + lumaM;  // twice the average of the pair across the edge
+  if (pairN) lengthSign = -lengthSign;
+  // Subpixel aliasing: how far the centre stands out of its 3x3 low-pass.
+  float subpixA = 2.0 * (lumaNS + lumaWE) + (lumaNW + lumaSW + lumaNE + lumaSE);
+  float subpixC = clamp(abs(subpixA * (1.0 / 12.0) - lumaM) / range, 0.0, 1.0);
+  float subpixF = (-2.0 * subpixC + 3.0) * subpixC * subpixC;
+  // Walk along the edge, half a pixel towards the pair, both ways.
+  vec2 posM = (vec2(ip) + 0.5) * u_rcp_frame;
+  vec2 posB = posM;
+  vec2 offNP = horzSpan ? vec2(u_rcp_frame.x, 0.0) : vec2(0.0, u_rcp_frame.y);
+  if (horzSpan) posB.y += 0.5 * lengthSign; else posB.x += 0.5 * lengthSign;
+  vec2 posN = posB - offNP * kSteps[0], posP = posB + offNP * kSteps[0];
+  float lumaEndN = luma_at(posN) - 0.5 * lumaNN, lumaEndP = luma_at(posP) - 0.5 * lumaNN;
+  bool doneN = abs(lumaEndN) >= gradientScaled, doneP = abs(lumaEndP) >= gradientScaled;
+  for (int i = 1; i < kStepCount && !(doneN && doneP); ++i) {
+    if (!doneN) { posN -= offNP * kSteps[i]; lumaEndN = luma_at(posN) - 0.5 * lumaNN; doneN = abs(lumaEndN) >= gradientScaled; }
+    if (!doneP) { posP += offNP * kSteps[i]; lumaEndP = luma_at(posP) - 0.5 * lumaNN; doneP = abs(lumaEndP) >= gradientScaled; }
+  }
+  float dstN = horzSpan ? posM.x - posN.x : posM.y - posN.y;
+  float dstP = horzSpan ? posP.x - posM.x : posP.y - posM.y;
+  bool lumaMLTZero = lumaM - 0.5 * lumaNN < 0.0;
+  bool directionN = dstN < dstP;
+  // Blend only when the nearer end's luma lies on the other side of the average than the centre's.
+  bool goodSpan = ((directionN ? lumaEndN : lumaEndP) < 0.0) != lumaMLTZero;
+  float pixelOffset = goodSpan ? 0.5 - min(dstN, dstP) / (dstN + dstP) : 0.0;
+  float offset = max(pixelOffset, subpixF * subpixF * kSubpix);
+  if (horzSpan) posM.y += offset * lengthSign; else posM.x += offset * lengthSign;
+  frag_color = vec4(textureLod(u_scene, posM, 0.0).rgb, 1.0);
 }
 )";
 
