@@ -85,31 +85,62 @@ Eigen::Vector4f caster_box(const std::vector<Batch>& batches, size_t end, const 
   return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
 }
 
-// Pixels (GL rows) that the first `end` batches can cover, a pixel of margin around: their mesh bounds
-// projected. The whole frame when a bound reaches behind the camera (its projection is unbounded there).
-PixelRect screen_rect(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes,
-                      const Eigen::Matrix4f& view_proj, int width_px, int height_px) {
-  const PixelRect whole{0, 0, width_px, height_px};
+// Pixels (GL rows) that the projections of `points` span, a pixel of margin around. The whole frame when a
+// point lies behind the camera (a projection is unbounded there).
+PixelRect screen_rect(const std::vector<Eigen::Vector3f>& points, const Eigen::Matrix4f& view_proj, int width_px,
+                      int height_px) {
   Eigen::Vector2f lo = Eigen::Vector2f::Constant(1e30f), hi = Eigen::Vector2f::Constant(-1e30f);
-  for (size_t b = 0; b < end; ++b) {
-    const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
-    for (const Instance& i : batches[b].instances) {
-      const Eigen::Matrix4f m = view_proj * i.model;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector4f p = m * box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).homogeneous();
-        if (p.w() < 1e-4f) return whole;
-        lo = lo.cwiseMin(p.head<2>() / p.w());
-        hi = hi.cwiseMax(p.head<2>() / p.w());
-      }
-    }
+  for (const Eigen::Vector3f& q : points) {
+    const Eigen::Vector4f p = view_proj * q.homogeneous();
+    if (p.w() < 1e-4f) return {0, 0, width_px, height_px};
+    lo = lo.cwiseMin(p.head<2>() / p.w());
+    hi = hi.cwiseMax(p.head<2>() / p.w());
   }
-  if (lo.x() > hi.x()) return {0, 0, 0, 0};
+  if (points.empty()) return {0, 0, 0, 0};
   const auto pixel = [](float ndc, int size, float round_by) {
     return static_cast<int>(std::clamp(std::floor((ndc * 0.5f + 0.5f) * float(size) + round_by), -1.0f, float(size) + 1.0f));
   };
   const int x0 = pixel(lo.x(), width_px, -1.0f), x1 = pixel(hi.x(), width_px, 2.0f);
   const int y0 = pixel(lo.y(), height_px, -1.0f), y1 = pixel(hi.y(), height_px, 2.0f);
   return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// Corners of the first `end` batches' instance bounds, in the world.
+std::vector<Eigen::Vector3f> bound_corners(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes) {
+  std::vector<Eigen::Vector3f> corners;
+  for (size_t b = 0; b < end; ++b) {
+    const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
+    for (const Instance& i : batches[b].instances) {
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c));
+        corners.push_back((i.model * p.homogeneous()).head<3>());
+      }
+    }
+  }
+  return corners;
+}
+
+// Where a shadow can fall: the caster box (light clip-space xy) through the light's whole depth range,
+// corners in the world.
+std::vector<Eigen::Vector3f> shadow_volume(const Eigen::Vector4f& box, const Eigen::Matrix4f& light) {
+  const Eigen::Matrix4f inverse = light.inverse();
+  std::vector<Eigen::Vector3f> corners;
+  for (float x : {box.x(), box.z()}) {
+    for (float y : {box.y(), box.w()}) {
+      for (float z : {-1.0f, 1.0f}) {
+        const Eigen::Vector4f p = inverse * Eigen::Vector4f(x, y, z, 1.0f);
+        corners.push_back(p.head<3>() / p.w());
+      }
+    }
+  }
+  return corners;
+}
+
+// Intersection of two rectangles (empty: zero width or height).
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
 // The ground patch (z = 0) under a light clip-space box: its corners traced along the light to the ground.
@@ -142,7 +173,9 @@ struct FrameRenderer::Impl {
   RenderSettings settings;
   std::optional<MeshBuffer> meshes;
   std::optional<DrawScene> scene;
-  ShaderProgram* mesh_program = nullptr;
+  ShaderProgram* mesh_program = nullptr;        // with the shadow lookup when the view has shadows
+  ShaderProgram* plain_mesh_program = nullptr;  // without it
+  Eigen::Vector4f casters = Eigen::Vector4f::Zero();  // this frame's caster box (light clip-space xy)
   ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
   FrameBatches frame;
@@ -199,7 +232,8 @@ struct FrameRenderer::Impl {
     const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
     const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
     if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
-    for (ShaderProgram* p : {mesh_program, &device->ground_program(), &device->plain_ground_program()}) {
+    for (ShaderProgram* p :
+         {mesh_program, plain_mesh_program, &device->ground_program(), &device->plain_ground_program()}) {
       p->use();
       p->set("u_view_proj", view_proj);
       p->set("u_light_view_proj", light);
@@ -234,24 +268,35 @@ struct FrameRenderer::Impl {
     if (shadow_map) {
       device->ground_program().use();
       const Instance whole = all_batches[ground].instances[0];
-      meshes->set_instance(ground, 0,
-                           shadow_patch(caster_box(all_batches, ground, *meshes, light), light, whole.color_rgba));
+      meshes->set_instance(ground, 0, shadow_patch(casters, light, whole.color_rgba));
       meshes->draw(ground, ground + 1);
       meshes->set_instance(ground, 0, whole);
     }
     glEnable(GL_DEPTH_TEST);
   }
 
-  // Opaque meshes [begin, opaque_end), then the translucent discs [opaque_end, ground) over everything
-  // opaque, without writing depth.
-  void mesh_pass(size_t begin, size_t opaque_end, size_t ground) {
+  // Opaque meshes [0, opaque_end), then the translucent discs [opaque_end, ground) over everything opaque,
+  // without writing depth; all inside `layer`. The shadow lookup runs only inside `shadowed` (where the
+  // shadow volume is on screen): the opaque meshes are drawn there with it first, then everywhere without
+  // it, where the depth test (equal depth fails GL_LESS) leaves what was drawn already. The discs, next to
+  // the casters, always look it up.
+  void mesh_pass(size_t opaque_end, size_t ground, const PixelRect& layer, const PixelRect& shadowed) {
     glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
+    glEnable(GL_SCISSOR_TEST);
+    if (shadowed.width > 0 && shadowed.height > 0) {
+      glScissor(shadowed.x, shadowed.y, shadowed.width, shadowed.height);
+      mesh_program->use();
+      mesh_program->set("u_clip_at_ground", 1);
+      mesh_program->set("u_disc", 0);
+      meshes->draw(0, opaque_end);
+    }
+    glScissor(layer.x, layer.y, layer.width, layer.height);
+    plain_mesh_program->use();
+    plain_mesh_program->set("u_clip_at_ground", 1);
+    plain_mesh_program->set("u_disc", 0);
+    meshes->draw(0, opaque_end);
     mesh_program->use();
     mesh_program->set("u_clip_at_ground", 1);
-    if (begin < opaque_end) {
-      mesh_program->set("u_disc", 0);
-      meshes->draw(begin, opaque_end);
-    }
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -260,6 +305,7 @@ struct FrameRenderer::Impl {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_SCISSOR_TEST);
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
@@ -311,6 +357,7 @@ void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const
       [&device](const std::string& path) { return device.mesh_file(path); });
   m.meshes->upload();
   m.mesh_program = &device.mesh_program(settings.shadows);
+  m.plain_mesh_program = &device.mesh_program(false);
   if (settings.shadows) m.shadow_map = &device.shadow_map();
   m.targets.emplace();
 }
@@ -345,7 +392,10 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
-  if (m.shadow_map) m.shadow_pass(light, ground);
+  if (m.shadow_map) {
+    m.casters = caster_box(m.all_batches, ground, *m.meshes, light);
+    m.shadow_pass(light, ground);
+  }
 
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
@@ -365,10 +415,16 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   // issue 16) hid a strip of their base where its interpolated depth erred (a wall's foot, the axes).
   m.ground_pass(light, ground);
   glDepthMask(GL_TRUE);
+  const PixelRect frame{0, 0, width_px, height_px};
+  PixelRect layer = frame;
   if (m.targets->layered()) {
-    m.targets->begin_layer(screen_rect(m.all_batches, ground, *m.meshes, view_proj, width_px, height_px));
+    layer = intersect(frame, screen_rect(bound_corners(m.all_batches, ground, *m.meshes), view_proj, width_px, height_px));
+    m.targets->begin_layer(layer);
   }
-  m.mesh_pass(0, opaque_end, ground);
+  const PixelRect shadowed =
+      m.shadow_map ? intersect(layer, screen_rect(shadow_volume(m.casters, light), view_proj, width_px, height_px))
+                   : PixelRect{};
+  m.mesh_pass(opaque_end, ground, layer, shadowed);
   m.targets->end_layer();
   m.targets->read(out);
 }

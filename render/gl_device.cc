@@ -21,7 +21,7 @@ GlDevice::GlDevice(GlBackendKind backend) : context_(create_gl_context(backend))
   t_current = this;
   const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
   ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex,
-                          std::string(shaders::kSoftShadowsOn) + shaders::kLighting + shaders::kGroundFragment,
+                          std::string(shaders::kShadowsOn) + shaders::kLighting + shaders::kGroundFragment,
                           "ground");
   plain_ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex, plain_lighting + shaders::kGroundFragment, "ground");
   sky_program_ = std::make_unique<ShaderProgram>(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
@@ -63,6 +63,8 @@ ShaderProgram& GlDevice::mesh_program(bool shadows) {
   std::unique_ptr<ShaderProgram>& p = mesh_program_[shadows ? 1 : 0];
   if (!p) {
     make_current();
+    // Every receiver gets the soft kernel (walls were stair-stepped with a single 2x2 PCF tap); it runs only
+    // where a shadow can fall (FrameRenderer's shadowed rectangle).
     const std::string lighting = std::string(shadows ? shaders::kShadowsOn : shaders::kShadowsOff) + shaders::kLighting;
     p = std::make_unique<ShaderProgram>(shaders::kMeshVertex, lighting + shaders::kMeshFragment, "mesh");
     bind_shadow_sampler(*p);

@@ -18,6 +18,7 @@ out vec3 v_normal;
 out vec4 v_color;
 out vec4 v_light;
 out vec3 v_local;
+invariant gl_Position;  // the same depth in the programs with and without shadows (drawn over each other)
 void main() {
   vec4 world = i_model * vec4(a_position, 1.0);
   v_world = world.xyz;
@@ -36,12 +37,8 @@ void main() {
 // Shared lighting: sun with PCF shadow, sky/ground hemisphere ambient, a little specular, distance fog.
 // Prefixed by kShadowsOn or kShadowsOff: a CPU rasteriser runs both sides of a branch, so the shadow
 // lookup is compiled in or out rather than switched by a uniform.
-inline constexpr const char* kShadowsOn =
-    "#version 330 core\n#define ROTORLAB_SHADOWS 1\n#define ROTORLAB_SOFT_SHADOWS 0\n";
-inline constexpr const char* kSoftShadowsOn =
-    "#version 330 core\n#define ROTORLAB_SHADOWS 1\n#define ROTORLAB_SOFT_SHADOWS 1\n";
-inline constexpr const char* kShadowsOff =
-    "#version 330 core\n#define ROTORLAB_SHADOWS 0\n#define ROTORLAB_SOFT_SHADOWS 0\n";
+inline constexpr const char* kShadowsOn = "#version 330 core\n#define ROTORLAB_SHADOWS 1\n";
+inline constexpr const char* kShadowsOff = "#version 330 core\n#define ROTORLAB_SHADOWS 0\n";
 inline constexpr const char* kLighting = R"(
 uniform sampler2DShadow u_shadow_map;
 uniform vec3 u_light_dir;
@@ -63,7 +60,6 @@ float sun_visibility() {
   if (p.z >= 1.0) return 1.0;
   vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
   float z = p.z - u_shadow_bias;
-#if ROTORLAB_SOFT_SHADOWS
   // Four rotated-grid taps of hardware 2x2 PCF: soft edges about three texels wide (on the ground).
   // textureLod: the map has one level, and skipping the derivative (LOD) work is faster on llvmpipe.
   float s = textureLod(u_shadow_map, vec3(p.xy + vec2(-0.9, -0.4) * texel, z), 0.0);
@@ -71,9 +67,6 @@ float sun_visibility() {
   s += textureLod(u_shadow_map, vec3(p.xy + vec2(0.9, 0.4) * texel, z), 0.0);
   s += textureLod(u_shadow_map, vec3(p.xy + vec2(-0.4, 0.9) * texel, z), 0.0);
   return s * 0.25;
-#else
-  return textureLod(u_shadow_map, vec3(p.xy, z), 0.0);  // one hardware 2x2 PCF tap (self-shadowing of meshes)
-#endif
 #endif
 }
 vec3 shade(vec3 srgb, vec3 n, float specular) {
