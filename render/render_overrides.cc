@@ -146,10 +146,28 @@ std::string aa_mode_name(const RenderSettings& settings) {
          (settings.msaa_whole_frame ? "-whole-frame" : "");
 }
 
+const std::vector<QualityPreset>& quality_presets() {
+  static const std::vector<QualityPreset> presets = {
+      {"draft", "none", false, "ultrafast", 28},    // a quick look while tuning
+      {"lecture", "msaa4", true, "veryfast", 23},   // the defaults
+      {"final", "msaa4", true, "medium", 18},       // the clip for the lecture: smaller steps, sharper
+  };
+  return presets;
+}
+
+const std::vector<std::string>& quality_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const QualityPreset& q : quality_presets()) n.push_back(q.name);
+    return n;
+  }();
+  return names;
+}
+
 const std::vector<std::string>& render_override_valued_flags() {
   static const std::vector<std::string> flags = {"--width", "--height", "--fps",  "--speed", "--start", "--end",
                                                  "--crf",   "--preset", "--gl",   "--msaa",  "--camera", "--slow",
-                                                 "--aa"};
+                                                 "--aa",    "--quality"};
   return flags;
 }
 
@@ -172,12 +190,24 @@ std::string render_overrides_help() {
          "  --aa MODE              anti-aliasing: " + join(aa_mode_names()) + " (default " +
              aa_mode_name(RenderSettings{}) + ")\n"
          "  --msaa N               the same as --aa msaaN: multisampling only, 0, 1, 2, 4 or 8 (0 and 1: none)\n"
+         "  --quality Q            " + join(quality_names()) + ": sets --aa, shadows, --preset and --crf together\n"
+         "                         (draft: --aa none, no shadows, ultrafast, CRF 28; lecture, the default:\n"
+         "                         msaa4, shadows, veryfast, CRF 23; final: msaa4, shadows, medium, CRF 18);\n"
+         "                         --aa, --no-shadows, --preset and --crf given as well win\n"
          "  --camera MODE          " + join(camera_mode_names()) + " (default auto)\n"
          "  --no-shadows --no-hud --no-trail   leave out shadows, the HUD box, the flown trail (default: drawn)\n";
 }
 
 void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& args) {
   const auto& valued = render_override_valued_flags();
+  for (size_t i = 0; i + 1 < args.size(); ++i) {  // first, so that the flags it stands for override it
+    if (args[i] != "--quality") continue;
+    const QualityPreset& q = quality_presets()[static_cast<size_t>(pick(args[i], args[i + 1], quality_names()))];
+    set_aa_mode(r, q.aa);
+    r.shadows = q.shadows;
+    r.x264_preset = q.x264_preset;
+    r.crf = q.crf;
+  }
   bool first_slow = true;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& flag = args[i];

@@ -7,6 +7,7 @@
 //   --crf N --preset P          H.264 quality 0..51 (lower is better) and x264 preset
 //   --gl osmesa|egl             OpenGL backend
 //   --aa MODE --msaa N          anti-aliasing (aa_mode_names()); --msaa N is --aa msaaN (0, 1: none)
+//   --quality Q                 draft|lecture|final: AA, shadows, preset and CRF together (quality_presets())
 //   --camera MODE               auto, fixed, follow, orbit, chase, top or side
 //   --no-shadows --no-hud --no-trail
 #include <string>
@@ -44,7 +45,19 @@ struct AaMode {
 const std::vector<AaMode>& aa_modes();
 const std::vector<std::string>& aa_mode_names();  // in aa_modes() order
 void set_aa_mode(RenderSettings& settings, const std::string& name);  // name must be one of aa_mode_names()
-std::string aa_mode_name(const RenderSettings& settings);             // e.g. "msaa2+fxaa"
+std::string aa_mode_name(const RenderSettings& settings);             // e.g. "msaa4"
+
+// --quality: one switch for the four settings that trade speed for looks. The other flags, in any order,
+// override the one they name. Measured speed: README "Render speed".
+struct QualityPreset {
+  const char* name;
+  const char* aa;
+  bool shadows;
+  const char* x264_preset;
+  int crf;
+};
+const std::vector<QualityPreset>& quality_presets();  // draft, lecture (the defaults), final
+const std::vector<std::string>& quality_names();
 constexpr int kMaxFrameSide_px = 8192;
 bool is_valid_frame_side(int px);                      // even, 2 .. kMaxFrameSide_px (H.264 yuv420p)
 

@@ -72,6 +72,40 @@ TEST(RenderOverrides, NoFlagsChangeNothing) {
   EXPECT_TRUE(r.hud);
 }
 
+TEST(RenderOverrides, AaSelectsEveryModeAndMsaaIsMultisamplingOnly) {
+  for (const std::string& mode : aa_mode_names()) {
+    RenderSettings r;
+    apply_render_overrides(r, {"--aa", mode});
+    EXPECT_EQ(aa_mode_name(r), mode);
+  }
+  RenderSettings r;
+  apply_render_overrides(r, {"--aa", "fxaa", "--msaa", "4"});
+  EXPECT_EQ(aa_mode_name(r), "msaa4");
+  apply_render_overrides(r, {"--msaa", "0"});
+  EXPECT_EQ(aa_mode_name(r), "none");
+}
+
+TEST(RenderOverrides, QualitySetsAaShadowsPresetAndCrfAndTheFlagsWin) {
+  RenderSettings draft;
+  apply_render_overrides(draft, {"--quality", "draft"});
+  EXPECT_EQ(aa_mode_name(draft), "none");
+  EXPECT_FALSE(draft.shadows);
+  EXPECT_EQ(draft.x264_preset, "ultrafast");
+  EXPECT_EQ(draft.crf, 28);
+  RenderSettings lecture;
+  apply_render_overrides(lecture, {"--quality", "lecture"});
+  const RenderSettings defaults;
+  EXPECT_EQ(aa_mode_name(lecture), aa_mode_name(defaults));
+  EXPECT_EQ(lecture.shadows, defaults.shadows);
+  EXPECT_EQ(lecture.x264_preset, defaults.x264_preset);
+  EXPECT_EQ(lecture.crf, defaults.crf);
+  RenderSettings final_then_crf;  // a flag before --quality still wins
+  apply_render_overrides(final_then_crf, {"--crf", "30", "--quality", "final", "--no-shadows"});
+  EXPECT_EQ(final_then_crf.crf, 30);
+  EXPECT_EQ(final_then_crf.x264_preset, "medium");
+  EXPECT_FALSE(final_then_crf.shadows);
+}
+
 TEST(RenderOverrides, BadValuesNameTheFlagAndWhatIsAllowed) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--width", "641"}, "option --width: '641' is not allowed; expected an even number"},
@@ -82,6 +116,8 @@ TEST(RenderOverrides, BadValuesNameTheFlagAndWhatIsAllowed) {
       {{"--preset", "quick"}, "option --preset: 'quick' is not allowed; allowed: ultrafast"},
       {{"--gl", "vulkan"}, "allowed: osmesa, egl"},
       {{"--msaa", "16"}, "allowed: 0, 1, 2, 4, 8"},
+      {{"--aa", "smaa"}, "option --aa: 'smaa' is not allowed; allowed: none, fxaa, msaa2, msaa4, msaa8, msaa4-whole-frame"},
+      {{"--quality", "best"}, "option --quality: 'best' is not allowed; allowed: draft, lecture, final"},
       {{"--camera", "drone"}, "allowed: auto, fixed, follow, orbit, chase, top, side"},
       {{"--start", "5", "--end", "1"}, "must be after the start time"},
       {{"--width"}, "option --width needs a value"},

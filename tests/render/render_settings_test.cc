@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "render/render_overrides.h"
 #include "sim/input_error.h"
 #include "sim/scene_world.h"
 
@@ -107,6 +108,17 @@ TEST(RenderSettings, WorldAxesCanBeHiddenOrResized) {
   EXPECT_EQ(r.world_axes_length_m, 0.25);
 }
 
+TEST(RenderSettings, AaNamesAModeAndMsaaIsItsOlderSpelling) {
+  const RenderSettings fxaa = parse_text("render:\n  aa: fxaa\n");
+  EXPECT_TRUE(fxaa.fxaa);
+  EXPECT_LE(fxaa.msaa_samples, 1);
+  const RenderSettings whole = parse_text("render:\n  aa: msaa4-whole-frame\n");
+  EXPECT_EQ(whole.msaa_samples, 4);
+  EXPECT_TRUE(whole.msaa_whole_frame);
+  const RenderSettings msaa = parse_text("render:\n  msaa: 2\n");
+  EXPECT_EQ(aa_mode_name(msaa), "msaa2");
+}
+
 TEST(RenderSettings, SlowSegmentsAreReadInTimeOrder) {
   const RenderSettings r = parse_text(
       "render:\n  speed: 2\n  slow:\n    - {from_s: 12, to_s: 14, speed: 0.25}\n    - {from_s: 8, to_s: 12, speed: 0.5}\n");
@@ -150,6 +162,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"render:\n  preset: veryfats\n", {"field 'render.preset'", "did you mean 'veryfast'", "ultrafast"}},
         BadCase{"render:\n  gl: opengl\n", {"field 'render.gl'", "osmesa, egl"}},
         BadCase{"render:\n  msaa: 3\n", {"field 'render.msaa'", "0, 1, 2, 4, 8"}},
+        BadCase{"render:\n  aa: smaa\n", {"scene.yaml:2: field 'render.aa'", "none, fxaa, msaa2"}},
+        BadCase{"render:\n  aa: fxaa\n  msaa: 4\n", {"field 'render.aa'", "not both"}},
         BadCase{"render:\n  hud: maybe\n", {"field 'render.hud'", "true or false"}},
         BadCase{"render:\n  world_axes:\n    lenght_m: 2\n",
                 {"scene.yaml:3: field 'render.world_axes.lenght_m'", "did you mean 'length_m'"}},
