@@ -1,11 +1,14 @@
-// End-to-end recorder benchmark (issue 3 "Speed"): the default scene simulated for 10 s, rendered at
-// 1280x720, 30 fps, MSAA 4x, shadows, HUD, and encoded H.264 CRF 23 preset veryfast — through the
-// same render pipeline as `rotorlab run`. Prints seconds, frames/s and peak memory (RSS), then the
-// x264 encoder alone (swscale + libx264, synthetic frames) for scale.
+// End-to-end recorder benchmark (issues 3 and 16): the default scene simulated for 10 s, rendered at
+// 1280x720, 30 fps, the default look (AA msaa4, shadows, HUD), and encoded H.264 CRF 23 preset veryfast —
+// through the same render pipeline as `rotorlab run`. Prints seconds, frames/s and peak memory (RSS),
+// then each stage alone for its share: the 3D view and HUD (no encoding), and the RGBA->YUV conversion
+// plus x264 (synthetic frames). Any render flag is taken: --aa MODE, --no-shadows, --quality Q, --preset P.
 // Run from the project root:
 //   build/bench/bench_render_bench [--gl osmesa|egl] [--seconds S] [--width W --height H] [--scene F] [--out DIR]
+//                                  [--aa MODE] [--no-shadows] [--quality Q] [--stages 0]
 // Peak memory for a long render: bench_render_bench --seconds 600 --width 1920 --height 1080 (flat by design).
 #include <sys/resource.h>
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -14,6 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "render/airframe_model.h"
+#include "render/camera.h"
+#include "render/frame_renderer.h"
 #include "render/hud_overlay.h"
 #include "render/render_overrides.h"
 #include "render/render_pipeline.h"
@@ -27,6 +33,12 @@ namespace {
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double cpu_s() {  // the whole process, every thread (llvmpipe's, x264's)
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 double peak_rss_mb() {
@@ -53,12 +65,9 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
 
   RenderJob job;
   job.settings.scene_dir = std::filesystem::path(scene_file).parent_path().string();
-  job.settings.msaa_samples = 4;
-  job.settings.shadows = true;
-  job.settings.crf = 23;
-  job.settings.x264_preset = "veryfast";
   std::vector<std::string> overrides = {"--width", arg(args, "--width", "1280"), "--height", arg(args, "--height", "720"),
                                         "--fps", "30", "--gl", arg(args, "--gl", "osmesa")};
+  overrides.insert(overrides.end(), args.begin(), args.end());
   apply_render_overrides(job.settings, overrides);
   job.airframe = scene.airframe;
   job.trajectory = &trajectory;
@@ -66,10 +75,12 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
   job.quiet = true;
   const auto hud = make_hud_overlay(job.settings, trajectory, "default");
   job.overlays = {hud.get()};
+  const double cpu0 = cpu_s();
   const RenderResult r = render_trajectory(job);
   const double t_end = now_s();
-  std::printf("end to end (simulate %.0f s + render + encode), %dx%d, 30 fps, MSAA 4x, shadows, HUD, CRF 23 veryfast\n",
-              seconds, job.settings.width_px, job.settings.height_px);
+  std::printf("end to end (simulate %.0f s + render + encode), %dx%d, 30 fps, aa %s, shadows %s, HUD, CRF %d %s\n",
+              seconds, job.settings.width_px, job.settings.height_px, aa_mode_name(job.settings).c_str(),
+              job.settings.shadows ? "on" : "off", job.settings.crf, job.settings.x264_preset.c_str());
   std::printf("  backend        %s\n", r.backend.c_str());
   std::printf("  simulate       %.3f s\n", t_sim - t0);
   std::printf("  render+encode  %.3f s  (%lld frames, %.1f frames/s)\n", t_end - t_sim, static_cast<long long>(r.frames),
@@ -77,6 +88,22 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
   std::printf("  total          %.3f s  (%.1f frames/s end to end; target <= 3 s, >= 100 frames/s)\n", t_end - t0,
               static_cast<double>(r.frames) / (t_end - t0));
   std::printf("  peak RSS       %.1f MB\n", peak_rss_mb());
+  std::printf("  CPU            %.3f s (all threads, render+encode)\n", cpu_s() - cpu0);
+  if (arg(args, "--stages", "1") == "0") return;
+
+  // The 3D view and the HUD alone, frame by frame on this thread (llvmpipe's threads counted in CPU).
+  const FrameTimes times = frame_times(job.settings, trajectory);
+  const CameraRig rig(job.settings.camera, trajectory, build_airframe_model(job.airframe).radius_m);
+  FrameRenderer renderer(job.settings, job.airframe, trajectory);
+  Image image;
+  const double w0 = now_s(), c0 = cpu_s();
+  for (int64_t k = 0; k < times.count; ++k) {
+    const double t = times.at(k);
+    renderer.render(t, rig.at(t), job.settings.width_px, job.settings.height_px, image);
+    hud->draw(t, image);
+  }
+  std::printf("  stage: 3D view + HUD alone  %.3f s wall, %.3f s CPU (%lld frames)\n", now_s() - w0, cpu_s() - c0,
+              static_cast<long long>(times.count));
 }
 
 // A moving gradient: cheap to make, not trivially compressible.
@@ -99,14 +126,14 @@ void encoder_only(int width, int height, const std::string& out_dir) {
   VideoOptions o;
   o.width_px = width;
   o.height_px = height;
-  const double t0 = now_s();
+  const double t0 = now_s(), c0 = cpu_s();
   VideoEncoder encoder((std::filesystem::path(out_dir) / "encoder_only.mp4").string(), o);
   for (int k = 0; k < kFrames; ++k) encoder.add_frame(frames[static_cast<size_t>(k % 30)]);
   encoder.finish();
   const double dt = now_s() - t0;
-  std::printf("x264 alone (swscale RGBA->yuv420p + libx264 CRF 23 veryfast, %dx%d, %d synthetic frames)\n", width,
-              height, kFrames);
-  std::printf("  %.3f s  (%.1f frames/s)\n", dt, kFrames / dt);
+  std::printf("  stage: x264 alone (swscale RGBA->yuv420p + libx264 CRF 23 veryfast, %dx%d, %d synthetic frames)\n",
+              width, height, kFrames);
+  std::printf("         %.3f s wall, %.3f s CPU (%.1f frames/s)\n", dt, cpu_s() - c0, kFrames / dt);
 }
 
 }  // namespace
@@ -117,7 +144,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out_dir);
   try {
     end_to_end(args, std::stod(arg(args, "--seconds", "10")), out_dir);
-    encoder_only(std::stoi(arg(args, "--width", "1280")), std::stoi(arg(args, "--height", "720")), out_dir);
+    if (arg(args, "--stages", "1") != "0") encoder_only(std::stoi(arg(args, "--width", "1280")), std::stoi(arg(args, "--height", "720")), out_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_render: %s\n", e.what());
     return 1;
