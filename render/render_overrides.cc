@@ -189,7 +189,7 @@ std::string render_overrides_help() {
          "  --gl osmesa|egl        OpenGL backend (default osmesa)\n"
          "  --aa MODE              anti-aliasing: " + join(aa_mode_names()) + " (default " +
              aa_mode_name(RenderSettings{}) + ")\n"
-         "  --msaa N               the same as --aa msaaN: multisampling only, 0, 1, 2, 4 or 8 (0 and 1: none)\n"
+         "  --msaa N               the same as --aa msaaN: 0, 1, 2, 4 or 8 samples (0 and 1: none; default: --aa's)\n"
          "  --quality Q            " + join(quality_names()) + ": sets --aa, shadows, --preset and --crf together\n"
          "                         (draft: --aa none, no shadows, ultrafast, CRF 28; lecture, the default:\n"
          "                         msaa4, shadows, veryfast, CRF 23; final: msaa4, shadows, medium, CRF 18);\n"
