@@ -85,6 +85,64 @@ Eigen::Vector4f caster_box(const std::vector<Batch>& batches, size_t end, const 
   return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
 }
 
+// Pixels (GL rows) that the projections of `points` span, a pixel of margin around. The whole frame when a
+// point lies behind the camera (a projection is unbounded there).
+PixelRect screen_rect(const std::vector<Eigen::Vector3f>& points, const Eigen::Matrix4f& view_proj, int width_px,
+                      int height_px) {
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(1e30f), hi = Eigen::Vector2f::Constant(-1e30f);
+  for (const Eigen::Vector3f& q : points) {
+    const Eigen::Vector4f p = view_proj * q.homogeneous();
+    if (p.w() < 1e-4f) return {0, 0, width_px, height_px};
+    lo = lo.cwiseMin(p.head<2>() / p.w());
+    hi = hi.cwiseMax(p.head<2>() / p.w());
+  }
+  if (points.empty()) return {0, 0, 0, 0};
+  const auto pixel = [](float ndc, int size, float round_by) {
+    return static_cast<int>(std::clamp(std::floor((ndc * 0.5f + 0.5f) * float(size) + round_by), -1.0f, float(size) + 1.0f));
+  };
+  const int x0 = pixel(lo.x(), width_px, -1.0f), x1 = pixel(hi.x(), width_px, 2.0f);
+  const int y0 = pixel(lo.y(), height_px, -1.0f), y1 = pixel(hi.y(), height_px, 2.0f);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// Corners of the first `end` batches' instance bounds, in the world.
+std::vector<Eigen::Vector3f> bound_corners(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes) {
+  std::vector<Eigen::Vector3f> corners;
+  for (size_t b = 0; b < end; ++b) {
+    const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
+    for (const Instance& i : batches[b].instances) {
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c));
+        corners.push_back((i.model * p.homogeneous()).head<3>());
+      }
+    }
+  }
+  return corners;
+}
+
+// Where a shadow can fall: the caster box (light clip-space xy) through the light's whole depth range,
+// corners in the world.
+std::vector<Eigen::Vector3f> shadow_volume(const Eigen::Vector4f& box, const Eigen::Matrix4f& light) {
+  const Eigen::Matrix4f inverse = light.inverse();
+  std::vector<Eigen::Vector3f> corners;
+  for (float x : {box.x(), box.z()}) {
+    for (float y : {box.y(), box.w()}) {
+      for (float z : {-1.0f, 1.0f}) {
+        const Eigen::Vector4f p = inverse * Eigen::Vector4f(x, y, z, 1.0f);
+        corners.push_back(p.head<3>() / p.w());
+      }
+    }
+  }
+  return corners;
+}
+
+// Intersection of two rectangles (empty: zero width or height).
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
 // The ground patch (z = 0) under a light clip-space box: its corners traced along the light to the ground.
 // An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
 Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color) {
@@ -119,7 +177,9 @@ struct FrameRenderer::Impl {
   Eigen::AlignedBox3d bounds;                           // of all of them
   FrameBatches companion_frame;
   std::vector<Batch> uncast;  // companions' trails: drawn, but cast no shadow (their cost, not their picture)
-  ShaderProgram* mesh_program = nullptr;
+  ShaderProgram* mesh_program = nullptr;        // with the shadow lookup when the view has shadows
+  ShaderProgram* plain_mesh_program = nullptr;  // without it
+  Eigen::Vector4f casters = Eigen::Vector4f::Zero();  // this frame's caster box (light clip-space xy)
   ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
   FrameBatches frame;
@@ -176,7 +236,8 @@ struct FrameRenderer::Impl {
     const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
     const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
     if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
-    for (ShaderProgram* p : {mesh_program, &device->ground_program(), &device->plain_ground_program()}) {
+    for (ShaderProgram* p :
+         {mesh_program, plain_mesh_program, &device->ground_program(), &device->plain_ground_program()}) {
       p->use();
       p->set("u_view_proj", view_proj);
       p->set("u_light_view_proj", light);
@@ -202,19 +263,57 @@ struct FrameRenderer::Impl {
   // never has to win a depth test against the coplanar ground: the rasteriser interpolates the huge,
   // near-clipped ground quad's depth with errors larger than any polygon offset on some camera poses,
   // and whole triangles of it then hid the patch (shadows flickered off for a frame).
-  // Nothing drawn later can be hidden by the ground, so it needs no depth: with 4x MSAA on a CPU that
-  // saves a quarter of the frame's memory traffic.
-  void ground_pass(const Eigen::Matrix4f& light, size_t ground, size_t casters_end) {
-    glDepthMask(GL_FALSE);
+  // It is drawn first, right after the sky, and the meshes (clipped at its plane) come over it: it needs
+  // no depth at all.
+  void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
+    glDisable(GL_DEPTH_TEST);
     device->plain_ground_program().use();
     meshes->draw(ground, ground + 1);
-    if (!shadow_map) return;
-    device->ground_program().use();
-    const Instance whole = all_batches[ground].instances[0];
-    meshes->set_instance(ground, 0,
-                         shadow_patch(caster_box(all_batches, casters_end, *meshes, light), light, whole.color_rgba));
-    meshes->draw(ground, ground + 1);
-    meshes->set_instance(ground, 0, whole);
+    if (shadow_map) {
+      device->ground_program().use();
+      const Instance whole = all_batches[ground].instances[0];
+      meshes->set_instance(ground, 0, shadow_patch(casters, light, whole.color_rgba));
+      meshes->draw(ground, ground + 1);
+      meshes->set_instance(ground, 0, whole);
+    }
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  // Opaque meshes [0, opaque_end) and [casters_end, ground) (other runs' trails, which cast no shadow),
+  // then the translucent discs [opaque_end, casters_end) over everything opaque, without writing depth;
+  // all inside `layer`. The shadow lookup runs only inside `shadowed` (where the
+  // shadow volume is on screen): the opaque meshes are drawn there with it first, then everywhere without
+  // it, where the depth test (equal depth fails GL_LESS) leaves what was drawn already. The discs, next to
+  // the casters, always look it up.
+  void mesh_pass(size_t opaque_end, size_t casters_end, size_t ground, const PixelRect& layer,
+                 const PixelRect& shadowed) {
+    glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
+    glEnable(GL_SCISSOR_TEST);
+    if (shadowed.width > 0 && shadowed.height > 0) {
+      glScissor(shadowed.x, shadowed.y, shadowed.width, shadowed.height);
+      mesh_program->use();
+      mesh_program->set("u_clip_at_ground", 1);
+      mesh_program->set("u_disc", 0);
+      meshes->draw(0, opaque_end);
+      meshes->draw(casters_end, ground);
+    }
+    glScissor(layer.x, layer.y, layer.width, layer.height);
+    plain_mesh_program->use();
+    plain_mesh_program->set("u_clip_at_ground", 1);
+    plain_mesh_program->set("u_disc", 0);
+    meshes->draw(0, opaque_end);
+    meshes->draw(casters_end, ground);
+    mesh_program->use();
+    mesh_program->set("u_clip_at_ground", 1);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    mesh_program->set("u_disc", 1);
+    if (opaque_end < casters_end) meshes->draw(opaque_end, casters_end);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_SCISSOR_TEST);
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
@@ -273,6 +372,7 @@ void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const
   }
   m.meshes->upload();
   m.mesh_program = &device.mesh_program(settings.shadows);
+  m.plain_mesh_program = &device.mesh_program(false);
   if (settings.shadows) m.shadow_map = &device.shadow_map();
   m.targets.emplace();
 }
@@ -289,7 +389,8 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   Impl& m = *impl_;
   m.device->make_current();
   if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
-  m.targets->ensure(width_px, height_px, m.settings.msaa_samples);
+  m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
+                    !m.settings.msaa_whole_frame);
 
   // One instance upload per frame, in buffer order: opaque, translucent discs, ground (the draw order differs:
   // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
@@ -315,7 +416,10 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
-  if (m.shadow_map) m.shadow_pass(light, casters_end);
+  if (m.shadow_map) {
+    m.casters = caster_box(m.all_batches, casters_end, *m.meshes, light);
+    m.shadow_pass(light, casters_end);
+  }
 
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
@@ -330,19 +434,22 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
       flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
   m.set_lighting(view_proj, light, camera.eye_m.cast<float>(), distance_m);
   m.sky_pass(view_proj, width_px, height_px);
-  m.mesh_program->use();
-  m.mesh_program->set("u_disc", 0);
-  m.meshes->draw(0, opaque_end);
-  m.meshes->draw(casters_end, ground);
-  m.ground_pass(light, ground, casters_end);
-  // Translucent discs last, over everything opaque, without writing depth.
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  m.mesh_program->use();
-  m.mesh_program->set("u_disc", 1);
-  m.meshes->draw(opaque_end, ground);
+  // Sky and ground first (with layered MSAA once per pixel), then the meshes (multisampled) over them,
+  // clipped at the ground plane. The ground drawn after the meshes and depth-tested against them (before
+  // issue 16) hid a strip of their base where its interpolated depth erred (a wall's foot, the axes).
+  m.ground_pass(light, ground);
   glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
+  const PixelRect frame{0, 0, width_px, height_px};
+  PixelRect layer = frame;
+  if (m.targets->layered()) {
+    layer = intersect(frame, screen_rect(bound_corners(m.all_batches, ground, *m.meshes), view_proj, width_px, height_px));
+    m.targets->begin_layer(layer);
+  }
+  const PixelRect shadowed =
+      m.shadow_map ? intersect(layer, screen_rect(shadow_volume(m.casters, light), view_proj, width_px, height_px))
+                   : PixelRect{};
+  m.mesh_pass(opaque_end, casters_end, ground, layer, shadowed);
+  m.targets->end_layer();
   m.targets->read(out);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 #include <utility>
 
 #include "sim/input_error.h"
@@ -109,9 +110,64 @@ bool is_valid_msaa(int samples) {
   return samples == 0 || samples == 1 || samples == 2 || samples == 4 || samples == 8;
 }
 
+const std::vector<AaMode>& aa_modes() {
+  // Measured quality and cost of each: README "Anti-aliasing" (tests/app/aa_quality_test.cc, bench/).
+  static const std::vector<AaMode> modes = {{"none", 1, false, false},  {"fxaa", 1, true, false},
+                                            {"msaa2", 2, false, false},  {"msaa4", 4, false, false},
+                                            {"msaa8", 8, false, false},  {"msaa4-whole-frame", 4, false, true}};
+  return modes;
+}
+
+const std::vector<std::string>& aa_mode_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const AaMode& m : aa_modes()) n.push_back(m.name);
+    return n;
+  }();
+  return names;
+}
+
+void set_aa_mode(RenderSettings& settings, const std::string& name) {
+  for (const AaMode& m : aa_modes()) {
+    if (name == m.name) {
+      settings.msaa_samples = m.msaa_samples;
+      settings.fxaa = m.fxaa;
+      settings.msaa_whole_frame = m.whole_frame;
+      return;
+    }
+  }
+  throw std::invalid_argument("unknown anti-aliasing mode '" + name + "'");
+}
+
+std::string aa_mode_name(const RenderSettings& settings) {
+  const int samples = std::max(1, settings.msaa_samples);
+  if (samples == 1) return settings.fxaa ? "fxaa" : "none";
+  return "msaa" + std::to_string(samples) + (settings.fxaa ? "+fxaa" : "") +
+         (settings.msaa_whole_frame ? "-whole-frame" : "");
+}
+
+const std::vector<QualityPreset>& quality_presets() {
+  static const std::vector<QualityPreset> presets = {
+      {"draft", "none", false, "ultrafast", 28},    // a quick look while tuning
+      {"lecture", "msaa4", true, "veryfast", 23},   // the defaults
+      {"final", "msaa4", true, "medium", 18},       // the clip for the lecture: smaller steps, sharper
+  };
+  return presets;
+}
+
+const std::vector<std::string>& quality_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const QualityPreset& q : quality_presets()) n.push_back(q.name);
+    return n;
+  }();
+  return names;
+}
+
 const std::vector<std::string>& render_override_valued_flags() {
   static const std::vector<std::string> flags = {"--width", "--height", "--fps",  "--speed", "--start", "--end",
-                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera", "--slow"};
+                                                 "--crf",   "--preset", "--gl",   "--msaa",  "--camera", "--slow",
+                                                 "--aa",    "--quality"};
   return flags;
 }
 
@@ -131,13 +187,27 @@ std::string render_overrides_help() {
          "  --crf N                H.264 quality 0..51, lower is better (default 23)\n"
          "  --preset P             x264 preset: " + join(x264_presets()) + " (default veryfast)\n"
          "  --gl osmesa|egl        OpenGL backend (default osmesa)\n"
-         "  --msaa N               multisampling: 0, 1, 2, 4 or 8 (default 4)\n"
+         "  --aa MODE              anti-aliasing: " + join(aa_mode_names()) + " (default " +
+             aa_mode_name(RenderSettings{}) + ")\n"
+         "  --msaa N               the same as --aa msaaN: 0, 1, 2, 4 or 8 samples (0 and 1: none; default: --aa's)\n"
+         "  --quality Q            " + join(quality_names()) + ": sets --aa, shadows, --preset and --crf together\n"
+         "                         (draft: --aa none, no shadows, ultrafast, CRF 28; lecture, the default:\n"
+         "                         msaa4, shadows, veryfast, CRF 23; final: msaa4, shadows, medium, CRF 18);\n"
+         "                         --aa, --no-shadows, --preset and --crf given as well win\n"
          "  --camera MODE          " + join(camera_mode_names()) + " (default auto)\n"
          "  --no-shadows --no-hud --no-trail   leave out shadows, the HUD box, the flown trail (default: drawn)\n";
 }
 
 void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& args) {
   const auto& valued = render_override_valued_flags();
+  for (size_t i = 0; i + 1 < args.size(); ++i) {  // first, so that the flags it stands for override it
+    if (args[i] != "--quality") continue;
+    const QualityPreset& q = quality_presets()[static_cast<size_t>(pick(args[i], args[i + 1], quality_names()))];
+    set_aa_mode(r, q.aa);
+    r.shadows = q.shadows;
+    r.x264_preset = q.x264_preset;
+    r.crf = q.crf;
+  }
   bool first_slow = true;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& flag = args[i];
@@ -159,8 +229,9 @@ void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& a
     if (flag == "--crf" && (r.crf < 0 || r.crf > 51)) bad(flag, v, "expected an integer 0..51");
     if (flag == "--preset") r.x264_preset = x264_presets()[static_cast<size_t>(pick(flag, v, x264_presets()))];
     if (flag == "--gl") r.backend = static_cast<GlBackendKind>(pick(flag, v, gl_backend_names()));
-    if (flag == "--msaa") r.msaa_samples = to_integer(flag, v);
+    if (flag == "--msaa") r.msaa_samples = to_integer(flag, v), r.fxaa = false, r.msaa_whole_frame = false;
     if (flag == "--msaa" && !is_valid_msaa(r.msaa_samples)) bad(flag, v, "allowed: 0, 1, 2, 4, 8");
+    if (flag == "--aa") set_aa_mode(r, aa_mode_names()[static_cast<size_t>(pick(flag, v, aa_mode_names()))]);
     if (flag == "--camera") r.camera.mode = static_cast<CameraMode>(pick(flag, v, camera_mode_names()));
   }
   if (!std::isnan(r.start_s) && !std::isnan(r.end_s) && !(r.end_s > r.start_s)) {
