@@ -66,9 +66,4 @@ struct Scene {
 // max rotor speed below hover speed, waypoint times not increasing, ...
 Scene load_scene(const std::string& path);
 
-// An inertia tensor under `key` of s ([Ixx, Iyy, Izz] or a 3x3 list of lists), or `fallback` if absent.
-// Throws InputError (file:line) unless symmetric positive definite with each principal moment at most the
-// sum of the other two (a rigid body's triangle inequality). Airframe and arm links use it.
-Eigen::Matrix3d read_inertia_tensor(const YamlSection& s, const std::string& key, const Eigen::Matrix3d& fallback);
-
 }  // namespace rotorlab
