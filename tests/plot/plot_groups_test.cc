@@ -14,7 +14,7 @@ TEST(PlotGroups, FullTrajectoryGivesEveryMultirotorGroup) {
   const TrajectoryTable table = testing::analytic_trajectory();
   for (const std::string& name : scope_group_names()) {
     const GroupResult g = build_scope_group(name, table, {});
-    if (name == "planar") {
+    if (name == "planar" || name == "contact" || name == "ground_effect") {  // only some scenes log them
       EXPECT_FALSE(g.data);
       EXPECT_TRUE(scope_group_is_optional(name));
       continue;
@@ -23,6 +23,21 @@ TEST(PlotGroups, FullTrajectoryGivesEveryMultirotorGroup) {
     EXPECT_EQ(g.data->t_s.size(), table.rows());
     EXPECT_FALSE(g.data->y_label.empty());
   }
+}
+
+TEST(PlotGroups, ContactDrawsTheShapesThatTouchedAndTheCommandDashed) {
+  TrajectoryTable table({"t", "c_foot1_fn", "c_roller_fn", "press_force_cmd", "ge1", "ge2"});
+  table.append({0.0, 0.0, 1.9, 2.0, 1.1, 1.0});
+  table.append({0.1, 0.0, 2.1, 2.0, 1.2, 1.0});
+  const GroupResult c = build_scope_group("contact", table, {});
+  ASSERT_TRUE(c.data);
+  ASSERT_EQ(c.data->series.size(), 2u);  // foot1 never touched: left out
+  EXPECT_EQ(c.data->series[0].y, (std::vector<double>{1.9, 2.1}));
+  EXPECT_EQ(c.data->series[1].y, (std::vector<double>{2.0, 2.0}));
+  EXPECT_EQ(c.data->dashed_label, "commanded");
+  const GroupResult g = build_scope_group("ground_effect", table, {});
+  ASSERT_TRUE(g.data);
+  EXPECT_EQ(g.data->series.size(), 2u);
 }
 
 TEST(PlotGroups, PositionHasStatesAndDashedReferencesInTheSameColours) {

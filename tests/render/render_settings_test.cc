@@ -168,7 +168,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"render:\n  camera: {mode: fixed, position_m: [1, 1, 1], target_m: [1, 1, 1]}\n",
                 {"field 'render.camera.target_m'", "differ"}},
         BadCase{"render:\n  camera:\n    distance_m: [1, 2]\n", {"field 'render.camera.distance_m'", "number"}},
-        BadCase{"render:\n  world:\n    - {shape: sphere}\n", {"field 'render.world[0].shape'", "box, mesh"}},
+        BadCase{"render:\n  world:\n    - {shape: sphere}\n", {"field 'render.world[0].shape'", "box, plane, mesh"}},
         BadCase{"render:\n  world:\n    - {size_m: [1, 0, 1]}\n", {"field 'render.world[0].size_m'", "> 0"}},
         BadCase{"render:\n  world:\n    - {shape: box, mesh: cube.obj}\n", {"field 'render.world[0].mesh'", "unknown"}},
         BadCase{"render:\n  world:\n    - {color: [1.2, 0, 0]}\n", {"field 'render.world[0].color'", "[0, 1]"}},

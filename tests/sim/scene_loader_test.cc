@@ -410,7 +410,7 @@ TEST(SceneLoader, AnObstacleOverTheStartIsRefusedNamingBoth) {
   EXPECT_NO_THROW(load_text(wall + "initial:\n  position: [-0.1, 0, 1]\n"));
   const std::string shape = error_of("world:\n  objects:\n    - {shape: sphere}\n");
   EXPECT_HAS(shape, "field 'world.objects[0].shape'");
-  EXPECT_HAS(shape, "box, mesh");
+  EXPECT_HAS(shape, "box, plane, mesh");
   EXPECT_HAS(error_of("world:\n  object: []\n"), "did you mean 'objects'");
 }
 
