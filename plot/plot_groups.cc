@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <regex>
 #include <stdexcept>
 
 namespace rotorlab {
@@ -104,11 +103,10 @@ void add_reached_limits(const RotorLimits& limits, ScopeData* d) {
 GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
   // Real speeds w1..wN solid, commands w1_cmd..wN_cmd dashed in the same colour.
   std::vector<ColumnSpec> specs;
-  const std::regex real("w([0-9]+)");
   for (const std::string& c : table.columns()) {
-    std::smatch m;
-    if (!std::regex_match(c, m, real)) continue;
-    const int i = std::stoi(m[1]) - 1;
+    const std::optional<int> number = numbered_column(c, "w", "");
+    if (!number) continue;
+    const int i = *number - 1;
     specs.push_back({c, c, i, LineKind::kSolid});
     specs.push_back({c + "_cmd", "", i, LineKind::kDashed});
   }

@@ -1,6 +1,6 @@
 #include "sim/trajectory_schema.h"
 
-#include <regex>
+#include <limits>
 #include <stdexcept>
 
 namespace rotorlab {
@@ -38,6 +38,55 @@ std::vector<std::string> TrajectorySchema::column_names() const {
   return names;
 }
 
+namespace {
+
+bool all_digits(const std::string& s, size_t begin, size_t end) {
+  if (begin >= end) return false;
+  for (size_t i = begin; i < end; ++i) {
+    if (s[i] < '0' || s[i] > '9') return false;
+  }
+  return true;
+}
+
+bool has_number_between(const std::string& name, const std::string& prefix, const std::string& suffix) {
+  if (name.size() < prefix.size() + suffix.size() + 1) return false;
+  if (name.compare(0, prefix.size(), prefix) != 0) return false;
+  if (name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) return false;
+  return all_digits(name, prefix.size(), name.size() - suffix.size());
+}
+
+// A name pattern: alternatives separated by '|', each either a literal or PREFIX#SUFFIX where '#' stands for
+// one or more decimal digits (plain string matching: std::regex trips GCC 12's -Wmaybe-uninitialized under
+// sanitizers, and these patterns need nothing more).
+bool matches(const std::string& name, const char* pattern) {
+  const std::string p(pattern);
+  size_t begin = 0;
+  while (begin <= p.size()) {
+    size_t end = p.find('|', begin);
+    if (end == std::string::npos) end = p.size();
+    const std::string alt = p.substr(begin, end - begin);
+    const size_t hash = alt.find('#');
+    if (hash == std::string::npos ? name == alt
+                                  : has_number_between(name, alt.substr(0, hash), alt.substr(hash + 1))) {
+      return true;
+    }
+    begin = end + 1;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<int> numbered_column(const std::string& name, const std::string& prefix, const std::string& suffix) {
+  if (!has_number_between(name, prefix, suffix)) return std::nullopt;
+  long long n = 0;
+  for (size_t i = prefix.size(); i < name.size() - suffix.size(); ++i) {
+    n = n * 10 + (name[i] - '0');
+    if (n > std::numeric_limits<int>::max()) return std::nullopt;
+  }
+  return static_cast<int>(n);
+}
+
 Channel known_channel(const std::string& name) {
   struct Known {
     const char* pattern;
@@ -45,35 +94,30 @@ Channel known_channel(const std::string& name) {
     ChannelKind kind;
     const char* group;
   };
-  // One table for every column name rotorlab writes; first match wins.
-  static const std::vector<std::pair<std::regex, Known>> table = [] {
-    const Known known[] = {
-        {"t", "s", ChannelKind::kTime, "time"},
-        {"x|y|z", "m", ChannelKind::kPosition, "state"},
-        {"vx|vy|vz", "m/s", ChannelKind::kVelocity, "state"},
-        {"qw|qx|qy|qz", "", ChannelKind::kQuaternion, "state"},
-        {"roll|pitch|yaw", "rad", ChannelKind::kAngle, "state"},
-        {"p|q|r", "rad/s", ChannelKind::kRate, "state"},
-        {"theta", "rad", ChannelKind::kAngle, "planar"},
-        {"w[0-9]+", "rad/s", ChannelKind::kRotorSpeed, "rotors"},
-        {"w[0-9]+_cmd", "rad/s", ChannelKind::kRotorSpeed, "rotors"},
-        {"(x|y|z)_ref", "m", ChannelKind::kPosition, "reference"},
-        {"yaw_ref", "rad", ChannelKind::kAngle, "reference"},
-        {"theta_ref", "rad", ChannelKind::kAngle, "planar"},
-        {"thrust", "N", ChannelKind::kForce, "control"},
-        {"tau_x|tau_y|tau_z", "N m", ChannelKind::kTorque, "control"},
-        {"x_p|z_p", "m", ChannelKind::kPosition, "planar"},
-        {"T", "N", ChannelKind::kForce, "planar"},
-        {"tau", "N m", ChannelKind::kTorque, "planar"},
-        {"joint[0-9]+_q", "rad", ChannelKind::kAngle, "joints"},
-        {"joint[0-9]+_qd", "rad/s", ChannelKind::kRate, "joints"},
-    };
-    std::vector<std::pair<std::regex, Known>> t;
-    for (const Known& k : known) t.emplace_back(std::regex(k.pattern), k);
-    return t;
-  }();
-  for (const auto& [pattern, k] : table) {
-    if (std::regex_match(name, pattern)) return {name, k.unit, k.kind, k.group};
+  // One table for every column name rotorlab writes; first match wins ('#': one or more digits).
+  static const Known known[] = {
+      {"t", "s", ChannelKind::kTime, "time"},
+      {"x|y|z", "m", ChannelKind::kPosition, "state"},
+      {"vx|vy|vz", "m/s", ChannelKind::kVelocity, "state"},
+      {"qw|qx|qy|qz", "", ChannelKind::kQuaternion, "state"},
+      {"roll|pitch|yaw", "rad", ChannelKind::kAngle, "state"},
+      {"p|q|r", "rad/s", ChannelKind::kRate, "state"},
+      {"theta", "rad", ChannelKind::kAngle, "planar"},
+      {"w#", "rad/s", ChannelKind::kRotorSpeed, "rotors"},
+      {"w#_cmd", "rad/s", ChannelKind::kRotorSpeed, "rotors"},
+      {"x_ref|y_ref|z_ref", "m", ChannelKind::kPosition, "reference"},
+      {"yaw_ref", "rad", ChannelKind::kAngle, "reference"},
+      {"theta_ref", "rad", ChannelKind::kAngle, "planar"},
+      {"thrust", "N", ChannelKind::kForce, "control"},
+      {"tau_x|tau_y|tau_z", "N m", ChannelKind::kTorque, "control"},
+      {"x_p|z_p", "m", ChannelKind::kPosition, "planar"},
+      {"T", "N", ChannelKind::kForce, "planar"},
+      {"tau", "N m", ChannelKind::kTorque, "planar"},
+      {"joint#_q", "rad", ChannelKind::kAngle, "joints"},
+      {"joint#_qd", "rad/s", ChannelKind::kRate, "joints"},
+  };
+  for (const Known& k : known) {
+    if (matches(name, k.pattern)) return {name, k.unit, k.kind, k.group};
   }
   return {name, "", ChannelKind::kScalar, "other"};
 }

@@ -55,6 +55,9 @@ class TrajectorySchema {
 
 // Kind and unit of a column named as rotorlab writes it (t, x, roll, w3, w3_cmd, tau_x, theta, ...).
 Channel known_channel(const std::string& name);
+// The N of a column named PREFIX N SUFFIX with N one or more decimal digits ("w12_cmd" with "w", "_cmd"
+// gives 12), or nullopt; an N too large for an int (a hostile CSV header) is nullopt too.
+std::optional<int> numbered_column(const std::string& name, const std::string& prefix, const std::string& suffix);
 TrajectorySchema schema_for_columns(const std::vector<std::string>& columns);
 
 // One row being filled: values set through handles, in any order.

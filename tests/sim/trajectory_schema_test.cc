@@ -64,3 +64,18 @@ TEST(RowWriter, WritesThroughHandlesInAnyOrder) {
 
 }  // namespace
 }  // namespace rotorlab
+
+TEST(TrajectorySchema, NumberedNamesNeedDigitsAndNothingElse) {
+  EXPECT_EQ(known_channel("w12").kind, ChannelKind::kRotorSpeed);
+  EXPECT_EQ(known_channel("w3_cmd").kind, ChannelKind::kRotorSpeed);
+  EXPECT_EQ(known_channel("w").kind, ChannelKind::kScalar);
+  EXPECT_EQ(known_channel("w3x").kind, ChannelKind::kScalar);
+  EXPECT_EQ(known_channel("wx_cmd").kind, ChannelKind::kScalar);
+  EXPECT_EQ(known_channel("y_ref").group, "reference");
+  EXPECT_EQ(known_channel("joint10_qd").kind, ChannelKind::kRate);
+  EXPECT_EQ(numbered_column("w12_cmd", "w", "_cmd"), 12);
+  EXPECT_EQ(numbered_column("w12_cmd", "w", ""), std::nullopt);
+  // A header with a number no int holds is a name like any other, not a crash (std::stoi threw here).
+  EXPECT_EQ(numbered_column("w99999999999999999999", "w", ""), std::nullopt);
+  EXPECT_EQ(known_channel("w99999999999999999999").kind, ChannelKind::kRotorSpeed);
+}
