@@ -60,9 +60,12 @@ class EglContext final : public GlContext {
   }
   // The display is not terminated: every context of this platform shares the one EGLDisplay, and
   // eglTerminate would pull it from under another renderer still alive in the process.
+  // Unbound first where it is current (this thread), so eglDestroyContext frees it now rather than at the
+  // next make-current; a context current on no thread is only destroyed, leaving other threads' bindings.
   ~EglContext() override {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+    if (context_ == EGL_NO_CONTEXT) return;
+    if (eglGetCurrentContext() == context_) release();
+    eglDestroyContext(display_, context_);
   }
 
   void make_current() override {

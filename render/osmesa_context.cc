@@ -27,7 +27,12 @@ class OsmesaContext final : public GlContext {
     }
     make_current();
   }
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  // Unbound first where it is current (this thread): destroying a current context leaves Mesa's
+  // thread-local current-context pointer dangling until the next make-current.
+  ~OsmesaContext() override {
+    if (OSMesaGetCurrentContext() == context_) release();
+    OSMesaDestroyContext(context_);
+  }
 
   void make_current() override {
     if (!OSMesaMakeCurrent(context_, placeholder_, GL_UNSIGNED_BYTE, 1, 1)) {
@@ -36,8 +41,11 @@ class OsmesaContext final : public GlContext {
     load_gl_functions(reinterpret_cast<GlProcLoader>(&OSMesaGetProcAddress), "osmesa");
   }
 
-  // OSMesaMakeCurrent with no context unbinds the current one (Mesa's documented special case).
-  void release() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+  // No context and no buffer unbinds the current one: osmesa.h does not say so, but Mesa's gallium OSMesa
+  // (src/gallium/frontends/osmesa/osmesa.c, the only OSMesa since Mesa 20) special-cases exactly that pair
+  // (st_api_make_current(NULL, ...), GL_TRUE) before it checks the size, so the zero size is never read.
+  // Called from destructors, so it cannot throw; that pair always succeeds.
+  void release() override { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
 
   std::string name() const override {
     return std::string("osmesa (") + reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";

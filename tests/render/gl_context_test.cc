@@ -1,4 +1,9 @@
 // Both GL backends give an OpenGL 3.3+ core context with multisampling on this machine's Mesa.
+#include <glad/gl.h>
+// clang-format off
+#include <GL/osmesa.h>
+// clang-format on
+#include <EGL/egl.h>
 #include <gtest/gtest.h>
 
 #include "render/gl_context.h"
@@ -35,6 +40,21 @@ TEST(GlContext, TwoEglContextsAliveTogetherBothKeepWorking) {
   }  // b gone: a's display must still be usable
   a->make_current();
   EXPECT_GE(query_gl_info().major * 10 + query_gl_info().minor, 33);
+}
+
+// A context is unbound before it is destroyed (the sanitizer build once saw it destroyed while current),
+// so nothing on this thread still points at it afterwards.
+TEST(GlContext, ADestroyedContextIsNoLongerCurrent) {
+  {
+    auto a = create_gl_context(GlBackendKind::kOsmesa);
+    ASSERT_NE(OSMesaGetCurrentContext(), nullptr);
+  }
+  EXPECT_EQ(OSMesaGetCurrentContext(), nullptr);
+  {
+    auto b = create_gl_context(GlBackendKind::kEgl);
+    ASSERT_NE(eglGetCurrentContext(), EGL_NO_CONTEXT);
+  }
+  EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
 }
 
 }  // namespace
