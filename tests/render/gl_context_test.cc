@@ -1,9 +1,6 @@
 // Both GL backends give an OpenGL 3.3+ core context with multisampling on this machine's Mesa.
-#include <glad/gl.h>
-// clang-format off
-#include <GL/osmesa.h>
-// clang-format on
 #include <EGL/egl.h>
+#include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
 #include "render/gl_context.h"

@@ -62,9 +62,6 @@ TEST(RowWriter, WritesThroughHandlesInAnyOrder) {
   EXPECT_EQ(row.row(), (std::vector<double>{9, 1, 2, 3}));
 }
 
-}  // namespace
-}  // namespace rotorlab
-
 TEST(TrajectorySchema, NumberedNamesNeedDigitsAndNothingElse) {
   EXPECT_EQ(known_channel("w12").kind, ChannelKind::kRotorSpeed);
   EXPECT_EQ(known_channel("w3_cmd").kind, ChannelKind::kRotorSpeed);
@@ -79,3 +76,6 @@ TEST(TrajectorySchema, NumberedNamesNeedDigitsAndNothingElse) {
   EXPECT_EQ(numbered_column("w99999999999999999999", "w", ""), std::nullopt);
   EXPECT_EQ(known_channel("w99999999999999999999").kind, ChannelKind::kRotorSpeed);
 }
+
+}  // namespace
+}  // namespace rotorlab
