@@ -2,6 +2,7 @@
 // error) of every reference channel in a trajectory CSV, as a text table (default), CSV or JSON; with -o DIR
 // also DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,8 @@ int run_analyze(const std::vector<std::string>& args) {
   // after the CSV (a bad file leaves no empty folder) and before the analysis.
   const std::string dir = flag_value(args, "-o", "");
   const TrajectoryTable table = TrajectoryTable::read_csv(csv);
-  if (!dir.empty()) prepare_output_folder(dir);
+  std::optional<OutputFolderLock> lock;
+  if (!dir.empty()) lock.emplace(prepare_output_folder(dir));
   const std::vector<StepMetrics> steps = analyze_steps(table);
   if (!dir.empty()) write_step_report(table, steps, dir);
   std::string out;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/interrupt_signals.h"
 #include "app/output_folder.h"
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
@@ -50,7 +51,8 @@ int run_plot(const std::vector<std::string>& args) {
   if (table.rows() == 0) {
     throw InputError(csv + ": the trajectory has a header but no data rows; plot needs at least one row of numbers");
   }
-  prepare_output_folder(out);  // DIR/plots/ itself only once there is something to plot
+  const OutputFolderLock lock = prepare_output_folder(out);  // DIR/plots/ itself only once there is something to plot
+  options.stop = &InterruptSignals::stop();
   const std::string dir = (std::filesystem::path(out) / "plots").string();
   const PlotReport report = write_state_plots(table, options, dir);
   for (const SkippedGroup& s : report.skipped) {

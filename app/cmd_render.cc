@@ -106,21 +106,15 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   const std::unique_ptr<FrameOverlay> hud =
       make_hud_overlay(job.settings, *job.trajectory, title, panels.get());
   job.overlays.push_back(hud.get());
-  const InterruptSignals signals;
-  job.stop = &InterruptSignals::stop();
-  try {
-    print_summary(job, render_trajectory(job));
-  } catch (const RenderInterrupted& e) {
-    std::fprintf(stderr, "rotorlab: %s\n", e.what());
-    return kExitInterrupted;
-  }
+  job.stop = &InterruptSignals::stop();  // installed for every command (app/command.cc): exits 130
+  print_summary(job, render_trajectory(job));
   return 0;
 }
 
 // DIR/plots/ (state figures) and the step-response report, as `rotorlab plot` and `analyze` write them.
 void write_plots(const Scene& scene, const std::string& title, const TrajectoryTable& table,
                  const std::string& out_dir) {
-  const PlotReport report = write_run_plots(scene, title, table, out_dir);
+  const PlotReport report = write_run_plots(scene, title, table, out_dir, &InterruptSignals::stop());
   std::printf("wrote %zu plot files in %s\n", report.files.size(), (fs::path(out_dir) / "plots").c_str());
   for (const auto& s : report.skipped) std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());
 }
@@ -192,7 +186,7 @@ int run_render(const std::vector<std::string>& args) {
   const TrajectorySampler trajectory(import_for_drawing(csv, has_flag(args, "--ned")), csv);
   job.trajectory = &trajectory;
   job.airframe = scene ? scene->airframe : default_airframe(trajectory, has_flag(args, "--quiet"));
-  prepare_output_folder(job.out_dir);
+  const OutputFolderLock lock = prepare_output_folder(job.out_dir);
   return render_with(job, args, hud_title(job.settings, scene_file, csv), scene ? &*scene : nullptr);
 }
 
@@ -211,8 +205,10 @@ int run_run(const std::vector<std::string>& args) {
   apply_render_overrides(job.settings, args);  // bad render options fail before simulating
   check_panels_fit(&scene, job.settings, args);
   job.airframe = scene.airframe;
-  prepare_output_folder(job.out_dir);
-  const SimulationResult sim = simulate(scene);
+  const OutputFolderLock lock = prepare_output_folder(job.out_dir);
+  SimulateOptions simulate_options;
+  simulate_options.stop = &InterruptSignals::stop();
+  const SimulationResult sim = simulate(scene, simulate_options);
   const std::string csv = (fs::path(job.out_dir) / "trajectory.csv").string();
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());

@@ -1,5 +1,5 @@
 // rotorlab simulate SCENE.yaml -o DIR [--log-rate HZ] [--duration S] [--strict]
-// Simulates a scene and writes DIR/trajectory.csv (via tmp+rename). Exit codes: 0 done, 1 the output folder
+// Simulates a scene and writes DIR/trajectory.csv (via a unique temporary + rename). Exit codes: 0 done, 1 the output folder
 // cannot be written (checked before simulating), 2 bad input (any section of the scene), 3 the state
 // diverged (the rows up to then are still written, so the student can see what happened) or, with
 // --strict, the flight went below the floor or far outside the scene (app/flight_report.h).
@@ -11,6 +11,7 @@
 
 #include "app/command.h"
 #include "app/flight_report.h"
+#include "app/interrupt_signals.h"
 #include "app/output_folder.h"
 #include "app/scene_loading.h"
 #include "app/simulation_overrides.h"
@@ -44,8 +45,10 @@ int run_simulate(const std::vector<std::string>& args) {
 
   Scene scene = load_checked_scene(scenes[0], "simulate");
   apply_simulation_overrides(args, scene);
-  prepare_output_folder(out_dir);
-  const SimulationResult result = simulate(scene);
+  const OutputFolderLock lock = prepare_output_folder(out_dir);
+  SimulateOptions options;
+  options.stop = &InterruptSignals::stop();
+  const SimulationResult result = simulate(scene, options);
 
   const std::string csv = (std::filesystem::path(out_dir) / "trajectory.csv").string();
   result.trajectory.write_csv(csv);

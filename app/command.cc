@@ -6,7 +6,9 @@
 #include <exception>
 #include <limits>
 
+#include "app/interrupt_signals.h"
 #include "sim/input_error.h"
+#include "sim/work_limits.h"
 
 namespace rotorlab {
 namespace {
@@ -51,14 +53,35 @@ std::string program_usage() {
 
 bool asks_for_help(const std::vector<std::string>& args) { return has_flag(args, "--help") || has_flag(args, "-h"); }
 
-int run_checked(const Command& command, const std::vector<std::string>& args) {
-  if (asks_for_help(args)) {
+// --no-limits, accepted by every command, lifts the work limits (sim/work_limits.h) for this call only.
+std::vector<std::string> apply_limits_flag(const std::vector<std::string>& args) {
+  restore_default_work_limits();
+  std::vector<std::string> rest;
+  for (const std::string& a : args) {
+    if (a == "--no-limits") {
+      lift_work_limits();
+    } else {
+      rest.push_back(a);
+    }
+  }
+  return rest;
+}
+
+int run_checked(const Command& command, const std::vector<std::string>& all_args) {
+  if (asks_for_help(all_args)) {
     std::fputs(command_help(command).c_str(), stdout);
     return kExitOk;
   }
+  const std::vector<std::string> args = apply_limits_flag(all_args);
+  // Ctrl-C and SIGTERM only set a request that the long loops poll (simulate, plot, render): they stop,
+  // their temporaries go with the stack, and the command exits 130.
+  const InterruptSignals signals;
   try {
     check_flags(args, command.valued, command.switches);
     return command.run(args);
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "rotorlab %s: %s\n", command.name.c_str(), e.what());
+    return kExitInterrupted;
   } catch (const InputError& e) {
     std::fprintf(stderr, "rotorlab %s: error: %s\n", command.name.c_str(), e.what());
     return kExitBadInput;

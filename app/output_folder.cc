@@ -1,5 +1,8 @@
 #include "app/output_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,7 +16,59 @@ namespace rotorlab {
 
 namespace fs = std::filesystem;
 
-void prepare_output_folder(const std::string& dir) {
+namespace {
+
+std::string owner_of(int fd) {
+  char buf[32] = {};
+  const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+  if (n <= 0) return "";
+  std::string pid(buf, static_cast<size_t>(n));
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid;
+}
+
+// The lock: flock on DIR/.rotorlab.lock. The holder unlinks the file when done, so after taking the lock
+// check that the file we hold is still the one at that path (else a finished run removed it in between
+// and a third run may hold a new one): retry then.
+OutputFolderLock lock_folder(const std::string& dir, const std::string& name) {
+  const std::string path = (fs::path(dir) / kOutputLockName).string();
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error(name + " is not writable: " + std::strerror(errno));
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      const std::string pid = owner_of(fd);
+      close(fd);
+      if (error != EWOULDBLOCK) throw std::runtime_error(name + ": cannot lock it: " + std::strerror(error));
+      throw std::runtime_error(name + " is in use by another rotorlab" + (pid.empty() ? "" : " (pid " + pid + ")") +
+                               "; wait for it to finish or choose another -o");
+    }
+    struct stat held = {}, named = {};
+    if (fstat(fd, &held) == 0 && stat(path.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+        held.st_dev == named.st_dev) {
+      const std::string pid = std::to_string(getpid()) + "\n";
+      if (ftruncate(fd, 0) != 0 || pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+        const int error = errno;
+        close(fd);
+        unlink(path.c_str());
+        throw std::runtime_error(name + " is not writable: " + std::strerror(error));
+      }
+      return OutputFolderLock(path, fd);
+    }
+    close(fd);  // removed or replaced while we waited for it: take the new one
+  }
+  throw std::runtime_error(name + ": cannot lock it (the lock file keeps changing)");
+}
+
+}  // namespace
+
+OutputFolderLock::~OutputFolderLock() {
+  if (fd_ < 0) return;
+  unlink(path_.c_str());  // while still held, so no other run can hold the removed file
+  close(fd_);
+}
+
+OutputFolderLock prepare_output_folder(const std::string& dir) {
   const std::string name = "output folder '" + dir + "'";
   std::error_code error;
   fs::create_directories(dir, error);
@@ -25,6 +80,7 @@ void prepare_output_folder(const std::string& dir) {
   if (f == nullptr) throw std::runtime_error(name + " is not writable: " + std::strerror(errno));
   std::fclose(f);
   fs::remove(probe, error);
+  return lock_folder(dir, name);
 }
 
 }  // namespace rotorlab

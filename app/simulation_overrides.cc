@@ -4,6 +4,7 @@
 
 #include "app/command.h"
 #include "sim/input_error.h"
+#include "sim/simulator.h"
 
 namespace rotorlab {
 
@@ -19,6 +20,9 @@ void apply_simulation_overrides(const std::vector<std::string>& args, Scene& sce
                        std::to_string(scene.simulation.dynamics_step_s) + " s)");
     }
     scene.simulation.duration_s = *duration;
+  }
+  if (has_flag(args, "--log-rate") || has_flag(args, "--duration")) {
+    step_grid(scene.simulation, "options --duration/--log-rate");  // the work they ask for, checked first
   }
 }
 

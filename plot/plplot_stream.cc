@@ -2,6 +2,7 @@
 
 #include <plplot.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -50,6 +51,28 @@ void set_colors(const PlotStyle& style) {
   }
 }
 
+// Whether the file a driver wrote ends as its format must: PNG's IEND chunk, SVG's closing tag, PDF's %%EOF.
+bool ends_complete(const std::string& path, const std::string& driver) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return false;
+  char tail[64] = {};
+  size_t n = 0;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    const long from = size > 64 ? size - 64 : 0;
+    if (std::fseek(f, from, SEEK_SET) == 0) n = std::fread(tail, 1, sizeof tail, f);
+  }
+  std::fclose(f);
+  std::string end(tail, n);
+  if (driver == "pngcairo") {
+    static const char kIend[] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', '\x42', '\x60', '\x82'};
+    return end.size() >= sizeof kIend && end.compare(end.size() - sizeof kIend, sizeof kIend, kIend, sizeof kIend) == 0;
+  }
+  while (!end.empty() && std::isspace(static_cast<unsigned char>(end.back()))) end.pop_back();
+  const std::string closing = driver == "svg" ? "</svg>" : driver == "pdfcairo" ? "%%EOF" : "";
+  return end.size() >= closing.size() && end.compare(end.size() - closing.size(), closing.size(), closing) == 0;
+}
+
 }  // namespace
 
 int series_color(const PlotStyle& style, int i) {
@@ -64,17 +87,14 @@ int series_dark_color(const PlotStyle& style, int i) {
 
 PlplotStream::PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,
                            const PlotStyle& style)
-    : lock_(plplot_mutex()), path_(path), tmp_path_(path + ".tmp"), width_px_(width_px), height_px_(height_px) {
-  // PLplot exits the process if it cannot open its output, so check first and fail with a message.
-  if (std::FILE* f = std::fopen(tmp_path_.c_str(), "wb")) {
-    std::fclose(f);
-  } else {
-    throw std::runtime_error("cannot write figure " + tmp_path_);
-  }
+    : lock_(plplot_mutex()), driver_(driver), width_px_(width_px), height_px_(height_px) {
+  // PLplot exits the process if it cannot open its output: the temporary is created here first, so a
+  // folder that cannot be written fails with a message.
+  file_ = std::make_unique<AtomicFile>(path);
   PLINT stream = 0;
   plmkstrm(&stream);
   plsdev(driver.c_str());
-  plsfnam(tmp_path_.c_str());
+  plsfnam(file_->temporary_path().c_str());
   plspage(0.0, 0.0, width_px, height_px, 0, 0);
   begin(style);
 }
@@ -111,18 +131,24 @@ void PlplotStream::finish() {
   const std::string errors = plplot_errors();
   plsabort(nullptr);
   if (!errors.empty()) {
-    if (!tmp_path_.empty()) std::filesystem::remove(tmp_path_);
+    file_.reset();
     throw std::runtime_error("PLplot: " + errors);
   }
-  if (!tmp_path_.empty()) std::filesystem::rename(tmp_path_, path_);
+  if (!file_) return;
+  // PLplot's drivers ignore failed writes (a full disk): the file must end as its format ends.
+  if (!ends_complete(file_->temporary_path(), driver_)) {
+    const std::string path = file_->path();
+    file_.reset();
+    throw std::runtime_error(path + ": cannot write it: the figure came out truncated (disk full?); nothing "
+                             "was written");
+  }
+  file_->commit_written_by_name();
 }
 
 PlplotStream::~PlplotStream() {
   if (!open_) return;
   plend1();
   plsabort(nullptr);
-  std::error_code ignored;
-  if (!tmp_path_.empty()) std::filesystem::remove(tmp_path_, ignored);
 }
 
 }  // namespace rotorlab

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <string>
 
+#include "sim/atomic_file.h"
 #include "plot/plot_style.h"
 #include "render/image.h"
 
@@ -23,8 +24,9 @@ int series_dark_color(const PlotStyle& style, int i);
 
 class PlplotStream {
  public:
-  // File output. `driver`: "pngcairo", "svg" (PLplot's own: text stays text) or "pdfcairo". Draws into
-  // PATH.tmp; finish() renames it to PATH, so a failure never leaves a half figure under the final name.
+  // File output. `driver`: "pngcairo", "svg" (PLplot's own: text stays text) or "pdfcairo". Draws into a
+  // unique temporary next to PATH (sim/atomic_file.h); finish() checks that the file came out whole and
+  // renames it to PATH, so a failure or a full disk never leaves a half figure under the final name.
   // Throws std::runtime_error if the file cannot be created.
   PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,
                const PlotStyle& style);
@@ -46,7 +48,8 @@ class PlplotStream {
  private:
   void begin(const PlotStyle& style);
   std::unique_lock<std::mutex> lock_;
-  std::string path_, tmp_path_;
+  std::string driver_;
+  std::unique_ptr<AtomicFile> file_;  // file output only
   int width_px_ = 0, height_px_ = 0;
   PlotStyle style_;
   bool open_ = false;

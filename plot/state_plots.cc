@@ -95,10 +95,12 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
   for (const Output& out : outs) {
     for (const ScopeData& d : drawn) {
       const std::string path = (std::filesystem::path(out_dir) / (d.name + out.extension)).string();
+      throw_if_stopped(options.stop);
       write_figure(d, options, out, path);
       report.files.push_back(path);
     }
     const std::string sheet = (std::filesystem::path(out_dir) / ("overview" + out.extension)).string();
+    throw_if_stopped(options.stop);
     write_sheet(drawn, options, out, sheet);
     report.files.push_back(sheet);
   }
@@ -106,9 +108,11 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
 }
 
 PlotReport write_run_plots(const Scene& scene, const std::string& render_title, const TrajectoryTable& table,
-                           const std::string& run_dir) {
+                           const std::string& run_dir, const StopRequest* stop) {
   const std::string dir = (std::filesystem::path(run_dir) / "plots").string();
-  PlotReport report = write_state_plots(table, plot_options_for(scene, render_title), dir);
+  PlotOptions options = plot_options_for(scene, render_title);
+  options.stop = stop;
+  PlotReport report = write_state_plots(table, options, dir);
   if (step_channels(table).empty()) return report;
   for (std::string& file : write_step_report(table, analyze_steps(table), dir)) report.files.push_back(std::move(file));
   return report;

@@ -10,6 +10,7 @@
 
 #include "plot/plot_groups.h"
 #include "sim/scene.h"
+#include "sim/stop_request.h"
 #include "sim/trajectory_table.h"
 
 namespace rotorlab {
@@ -20,6 +21,9 @@ struct PlotOptions {
   int figure_width_px = 1600;         // one group's figure; the sheet's cells are scaled from it
   int figure_height_px = 900;
   std::string vector_format = "svg";  // "svg", "pdf", or "" for PNG only
+  // Polled before each figure (app/ sets it on Ctrl-C): writing stops with Interrupted; every figure
+  // already written is whole, the one being drawn is dropped.
+  const StopRequest* stop = nullptr;
 };
 
 // Title and rotor limits (the extreme min/max over the rotors) taken from a scene. The title is
@@ -47,6 +51,6 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
 // rotor limits from the scene) and the step report (step_response.txt/.csv/.json, step_<channel>.png).
 // The report's files list includes the step files.
 PlotReport write_run_plots(const Scene& scene, const std::string& render_title, const TrajectoryTable& table,
-                           const std::string& run_dir);
+                           const std::string& run_dir, const StopRequest* stop = nullptr);
 
 }  // namespace rotorlab

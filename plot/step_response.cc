@@ -9,6 +9,7 @@
 
 #include "plot/step_figures.h"
 #include "sim/angles.h"
+#include "sim/atomic_file.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -105,16 +106,6 @@ std::string with_degrees(double value, const char* format, const char* deg_forma
   const std::string rad = number(value, format);
   if (!angle) return rad;
   return rad + " (" + number(value * kDegPerRad, deg_format) + " deg)";
-}
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.good()) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace
@@ -214,9 +205,9 @@ std::vector<std::string> write_step_report(const TrajectoryTable& table, const s
   std::filesystem::create_directories(dir);
   const std::string base = (std::filesystem::path(dir) / "step_response").string();
   std::vector<std::string> written = {base + ".txt", base + ".csv", base + ".json"};
-  write_atomically(written[0], step_report_text(steps, step_channels(table)));
-  write_atomically(written[1], step_report_csv(steps));
-  write_atomically(written[2], step_report_json(steps));
+  write_file_atomically(written[0], step_report_text(steps, step_channels(table)));
+  write_file_atomically(written[1], step_report_csv(steps));
+  write_file_atomically(written[2], step_report_json(steps));
   for (std::string& figure : write_step_figures(table, steps, dir)) written.push_back(std::move(figure));
   return written;
 }

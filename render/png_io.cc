@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/atomic_file.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -96,22 +97,13 @@ void write_png(const std::string& path, const Image& image, int compression_leve
       image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
     throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
   }
-  const std::string tmp = path + ".tmp";
-  File file(std::fopen(tmp.c_str(), "wb"), &std::fclose);
-  if (!file) throw std::runtime_error(path + ": cannot create file: " + std::strerror(errno));
-  std::string error = write_stream(file.get(), image, compression_level);
-  const bool stream_ok = std::ferror(file.get()) == 0;
-  if (std::fclose(file.release()) != 0 || !stream_ok) {
-    if (error.empty()) error = "write failed (disk full?)";
-  }
-  if (!error.empty()) {
-    std::remove(tmp.c_str());
+  AtomicFile file(path);
+  const std::string error = write_stream(file.stream(), image, compression_level);
+  // A write error (disk full) is commit()'s to report, with its reason; libpng's own errors are reported here.
+  if (!error.empty() && std::ferror(file.stream()) == 0) {
     throw std::runtime_error(path + ": " + error + "; nothing was written");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
-  }
+  file.commit();
 }
 
 Image read_png(const std::string& path) {

@@ -7,7 +7,7 @@
 
 namespace rotorlab {
 
-// Writes PATH.tmp then renames it to PATH, so a failed or interrupted write never leaves a half PNG at PATH.
+// Writes a unique temporary next to PATH (sim/atomic_file.h) then renames it to PATH, so a failed or interrupted write never leaves a half PNG at PATH.
 // `compression_level` is zlib's 0..9 (1: fast, for video frames; 6: default). Throws std::runtime_error.
 void write_png(const std::string& path, const Image& image, int compression_level = 6);
 

@@ -17,7 +17,8 @@
 #include "render/gl_device.h"
 #include "render/png_io.h"
 #include "render/progress_bar.h"
-#include "render/temporary_files.h"
+#include "sim/atomic_file.h"
+#include "sim/work_limits.h"
 #include "render/video_encoder.h"
 #include "sim/input_error.h"
 
@@ -279,11 +280,6 @@ bool all_done(const Run& run) {
   return true;
 }
 
-void replace_dir(const fs::path& from, const fs::path& to) {
-  fs::remove_all(to);  // frames of an earlier render of the same folder
-  fs::rename(from, to);
-}
-
 RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_view) {
   Run run(job);
   make_dir(job.out_dir);
@@ -294,20 +290,12 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
         VideoOptions{job.settings.width_px, job.settings.height_px, job.settings.fps, job.settings.crf,
                      job.settings.x264_preset});
   }
+  std::unique_ptr<AtomicFolder> frames;  // unique per run, removed on every exit path unless committed
   if (job.frames) {
-    run.frames_tmp = dir / "frames.tmp";
     run.frames_final = dir / "frames";
-    fs::remove_all(run.frames_tmp);
-    fs::create_directories(run.frames_tmp);
+    frames = std::make_unique<AtomicFolder>(run.frames_final.string());
+    run.frames_tmp = frames->temporary_path();
   }
-  const TemporaryPath frames_exit_cleanup(run.frames_tmp.string());  // if a library exit()s mid-render
-  struct FramesCleanup {  // an exception below leaves no half-written frames folder
-    const fs::path& tmp;
-    ~FramesCleanup() {
-      std::error_code ignored;
-      if (!tmp.empty()) fs::remove_all(tmp, ignored);
-    }
-  } cleanup{run.frames_tmp};
   const auto start = std::chrono::steady_clock::now();
   std::thread render_thread(render_loop, std::ref(run), std::cref(make_view));
   std::vector<std::thread> consumer_threads;
@@ -326,7 +314,7 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
     result.outputs.push_back((dir / "video.mp4").string());
   }
   if (job.frames) {
-    replace_dir(run.frames_tmp, run.frames_final);
+    frames->commit();
     result.outputs.push_back(run.frames_final.string());
   }
   result.frames = run.times.count;
@@ -359,7 +347,9 @@ FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& 
   times.fps = settings.fps;
   times.timeline = PlaybackTimeline(start, std::max(start, end), settings.playback_speed, settings.speed_segments);
   // 1e-9 absorbs rounding in duration * fps, so 10 s at 30 fps is 300 frames, not 301.
-  times.count = static_cast<int64_t>(std::ceil(times.timeline.video_duration_s() * settings.fps - 1e-9));
+  times.count = checked_count("the video (render.fps, render.speed, start..end)",
+                              std::ceil(times.timeline.video_duration_s() * settings.fps - 1e-9),
+                              work_limits().max_video_frames, "video frames");
   if (times.count < 1) {
     throw InputError("start " + std::to_string(start) + " s and end " + std::to_string(end) +
                      " s span no video frame; the start must come before the end (" + span + ")");

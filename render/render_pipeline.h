@@ -12,9 +12,10 @@
 // (settings.speed_segments) replace playback_speed over their span, in the same one video: frame k shows
 // the trajectory time the piecewise speed reaches at video time k / fps (render/playback_timeline.h).
 //
-// Nothing half-made appears under a final name: the video is written as video.tmp.mp4 and the frames
-// into frames.tmp/, renamed when complete; on an error or a stop request (RenderJob::stop, which app/
-// sets on SIGINT/SIGTERM) both are removed and render_trajectory throws (RenderInterrupted for the stop).
+// Nothing half-made appears under a final name: the video and the frames are written under unique
+// temporaries (video.tmp.PID.RANDOM.mp4, frames.tmp.PID.RANDOM/: sim/atomic_file.h), renamed when
+// complete; on an error or a stop request (RenderJob::stop, which app/ sets on SIGINT/SIGTERM) both are
+// removed and render_trajectory throws (RenderInterrupted for the stop).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -73,9 +74,9 @@ struct RenderResult {
   std::string backend;                // e.g. "osmesa (llvmpipe ...)"
 };
 
-class RenderInterrupted : public std::runtime_error {
+class RenderInterrupted : public Interrupted {
  public:
-  RenderInterrupted() : std::runtime_error("interrupted; no partial output was kept") {}
+  RenderInterrupted() : Interrupted() {}
 };
 
 struct FrameTimes {

@@ -15,7 +15,7 @@ extern "C" {
 #include <thread>
 
 #include "render/render_overrides.h"
-#include "render/temporary_files.h"
+#include "sim/atomic_file.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -41,13 +41,6 @@ void check(int code, const std::string& what) {
 }
 
 }  // namespace
-
-std::string temporary_video_path(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + ".tmp.mp4";
-  return path.substr(0, dot) + ".tmp" + path.substr(dot);
-}
 
 void check_video_options(const VideoOptions& o) {
   if (o.width_px <= 0 || o.height_px <= 0) {
@@ -76,7 +69,7 @@ void check_video_options(const VideoOptions& o) {
 
 struct VideoEncoder::State {
   std::string path, tmp_path;
-  std::unique_ptr<TemporaryPath> exit_cleanup;  // removes tmp_path if the process exits mid-video
+  std::unique_ptr<AtomicFile> file;  // the unique temporary libav writes by name; removed unless finished
   VideoOptions options;
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
@@ -95,7 +88,6 @@ struct VideoEncoder::State {
     avcodec_free_context(&codec);
     if (format && file_open) avio_closep(&format->pb);
     avformat_free_context(format);
-    if (!done && file_open) std::remove(tmp_path.c_str());
   }
 
   void open();
@@ -172,7 +164,7 @@ void VideoEncoder::State::open() {
   av_dict_set(&opts, "movflags", "+faststart", 0);
   const int hr = avformat_write_header(format, &opts);
   av_dict_free(&opts);
-  check(hr, tmp_path + ": cannot write the MP4 header");
+  check(hr, path + ": cannot write the MP4 header");
 }
 
 void VideoEncoder::State::encode(AVFrame* f) {
@@ -185,14 +177,14 @@ void VideoEncoder::State::encode(AVFrame* f) {
     av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
     packet->stream_index = stream->index;
     const int wr = av_interleaved_write_frame(format, packet);  // takes ownership of the packet's data
-    check(wr, tmp_path + ": write failed (disk full?)");
+    check(wr, path + ": cannot write it (disk full?)");
   }
 }
 
 VideoEncoder::VideoEncoder(const std::string& path, const VideoOptions& options) : state_(new State) {
   state_->path = path;
-  state_->tmp_path = temporary_video_path(path);
-  state_->exit_cleanup = std::make_unique<TemporaryPath>(state_->tmp_path);
+  state_->file = std::make_unique<AtomicFile>(path);
+  state_->tmp_path = state_->file->temporary_path();
   state_->options = options;
   state_->open();
 }
@@ -220,13 +212,10 @@ void VideoEncoder::finish() {
   if (s.done) return;
   if (s.frames == 0) throw std::runtime_error(s.path + ": no frames to encode (empty time range?)");
   s.encode(nullptr);  // flush delayed (B-)frames
-  check(av_write_trailer(s.format), s.tmp_path + ": cannot finish the MP4 (disk full?)");
-  check(avio_closep(&s.format->pb), s.tmp_path + ": cannot close the file (disk full?)");
+  check(av_write_trailer(s.format), s.path + ": cannot finish the MP4 (disk full?)");
+  check(avio_closep(&s.format->pb), s.path + ": cannot close the file (disk full?)");
   s.file_open = false;
-  if (std::rename(s.tmp_path.c_str(), s.path.c_str()) != 0) {
-    std::remove(s.tmp_path.c_str());
-    throw std::runtime_error("cannot rename " + s.tmp_path + " to " + s.path);
-  }
+  s.file->commit_written_by_name();
   s.done = true;
 }
 

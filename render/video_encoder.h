@@ -52,7 +52,4 @@ class VideoEncoder {
   std::unique_ptr<State> state_;
 };
 
-// "dir/video.mp4" -> "dir/video.tmp.mp4" (same folder, so the final rename is atomic).
-std::string temporary_video_path(const std::string& path);
-
 }  // namespace rotorlab

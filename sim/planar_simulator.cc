@@ -167,6 +167,7 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
   double theta_ref = 0.0;
   const auto f = [&](double, const PlanarState& s, PlanarState& d) { d = model.derivative(s, u); };
   for (long long k = 0;; ++k) {
+    if (k % kStopPollSteps == kStopPollSteps - 1) throw_if_stopped(options.stop);
     const double t = static_cast<double>(k) * h;
     const std::string why = divergence_reason(Eigen::Vector3d(x[0], 0.0, x[1]), Eigen::Vector3d(x[3], 0.0, x[4]),
                                               Eigen::Vector3d(0.0, x[5], 0.0), x.allFinite());

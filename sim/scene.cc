@@ -13,6 +13,7 @@
 #include "sim/input_error.h"
 #include "sim/mixer.h"
 #include "sim/scene_world.h"
+#include "sim/simulator.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
 // "FILE:LINE: field 'a.b'" and what is allowed. Values are validated here, once, so the blocks
@@ -313,6 +314,7 @@ SimulationConfig read_simulation(const YamlSection& s) {
   c.log_period_s = non_negative(s, "log_period_s", c.log_period_s);
   c.integrator = s.choice("integrator", {"rk4", "euler"}, "rk4") == "rk4" ? IntegratorKind::kRk4
                                                                           : IntegratorKind::kEuler;
+  step_grid(c, s.where("dynamics_step_s"));  // bounded work, refused before anything runs
   return c;
 }
 

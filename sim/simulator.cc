@@ -6,11 +6,14 @@
 #include <sstream>
 
 #include "sim/controller_registry.h"
+#include "sim/input_error.h"
 #include "sim/integrator.h"
 #include "sim/multirotor_channels.h"
 #include "sim/multirotor_run.h"
 #include "sim/planar_simulator.h"
 #include "sim/reference.h"
+#include "sim/work_limits.h"
+#include "sim/yaml_fields.h"
 
 namespace rotorlab {
 namespace {
@@ -19,7 +22,8 @@ SimulationResult simulate_multirotor(const Scene& scene, const SimulateOptions& 
   MultirotorRun run(scene, options);
   SimulationResult result;
   result.trajectory = run.empty_trajectory();
-  while (run.advance(result)) {
+  for (long long k = 1; run.advance(result); ++k) {
+    if (k % kStopPollSteps == 0) throw_if_stopped(options.stop);
   }
   return result;
 }
@@ -52,13 +56,24 @@ void mark_diverged(SimulationResult& result, double t_s, const std::string& reas
   result.message = out.str();
 }
 
-StepGrid step_grid(const SimulationConfig& config) {
+StepGrid step_grid(const SimulationConfig& config, const std::string& where) {
   const double h = config.dynamics_step_s;
-  const auto whole_steps = [h](double interval_s) { return std::max(1LL, std::llround(interval_s / h)); };
+  const WorkLimits& limits = work_limits();
+  const auto whole_steps = [&](double interval_s, const char* key) {
+    return std::max(1LL, checked_count(where, interval_s / h, kMaxCount, std::string("dynamics steps per ") + key));
+  };
   StepGrid grid;
-  grid.total_steps = std::llround(config.duration_s / h);
-  grid.control_every = whole_steps(config.controller_period_s);
-  grid.log_every = config.log_period_s > 0.0 ? whole_steps(config.log_period_s) : 1;
+  grid.total_steps = checked_count(where, config.duration_s / h, limits.max_dynamics_steps,
+                                   "dynamics steps (duration_s / dynamics_step_s)");
+  grid.control_every = whole_steps(config.controller_period_s, "controller_period_s");
+  grid.log_every = config.log_period_s > 0.0 ? whole_steps(config.log_period_s, "log period") : 1;
+  const double rows = static_cast<double>(grid.total_steps / grid.log_every) + 1.0;
+  check_work(where, rows, limits.max_logged_rows, "logged rows (duration_s / log period + 1)");
+  if (rows < 2.0) {
+    throw InputError(where + ": the log period (" + format_number(config.log_period_s) + " s) is longer than the " +
+                     format_number(config.duration_s) + " s run, which would log only the row at t = 0; allowed: " +
+                     "a log period at most duration_s");
+  }
   return grid;
 }
 

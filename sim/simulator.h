@@ -17,6 +17,7 @@
 #include "sim/force_element.h"
 #include "sim/rigid_body.h"
 #include "sim/scene.h"
+#include "sim/stop_request.h"
 #include "sim/trajectory_table.h"
 
 namespace rotorlab {
@@ -32,7 +33,10 @@ struct SimulateOptions {
   bool log = true;
   // Force elements acting after the rotors' (contact, ground effect, pushes in tests); multirotor only.
   ForceElementList force_elements;
+  // Polled every kStopPollSteps dynamics steps (app/ sets it on Ctrl-C): the run throws Interrupted.
+  const StopRequest* stop = nullptr;
 };
+constexpr long long kStopPollSteps = 4096;
 
 SimulationResult simulate(const Scene& scene, const SimulateOptions& options = {});
 
@@ -47,12 +51,13 @@ std::string divergence_reason(const Eigen::Vector3d& position_m, const Eigen::Ve
 void mark_diverged(SimulationResult& result, double t_s, const std::string& reason);
 
 // The time grid of a run in dynamics steps, used by both models: the controller and log periods are
-// rounded to whole steps (at least one; log_period_s = 0 logs every step).
+// rounded to whole steps (at least one; log_period_s = 0 logs every step). Throws InputError starting with
+// `where` when the steps or rows exceed work_limits() (sim/work_limits.h) or the run would log one row.
 struct StepGrid {
   long long total_steps = 0;    // duration_s / dynamics_step_s
   long long control_every = 1;  // controller tick every this many steps
   long long log_every = 1;      // log row every this many steps
 };
-StepGrid step_grid(const SimulationConfig& config);
+StepGrid step_grid(const SimulationConfig& config, const std::string& where = "simulation");
 
 }  // namespace rotorlab

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "sim/atomic_file.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -177,28 +178,15 @@ TrajectoryTable TrajectoryTable::read_csv(const std::string& path) {
 }
 
 void TrajectoryTable::write_csv(const std::string& path) const {
-  const std::string tmp = path + ".tmp";
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(tmp.c_str(), "w"), &std::fclose);
-  if (!file) throw InputError(path + ": cannot create file (does the folder exist and is it writable?)");
-  for (size_t c = 0; c < columns_.size(); ++c) {
-    std::fprintf(file.get(), c ? ",%s" : "%s", columns_[c].c_str());
+  AtomicFile file(path);
+  std::FILE* f = file.stream();
+  for (size_t c = 0; c < columns_.size(); ++c) std::fprintf(f, c ? ",%s" : "%s", columns_[c].c_str());
+  std::fputc('\n', f);
+  for (size_t r = 0; r < rows() && std::ferror(f) == 0; ++r) {
+    for (size_t c = 0; c < columns_.size(); ++c) std::fprintf(f, c ? ",%.10g" : "%.10g", data_[c][r]);
+    std::fputc('\n', f);
   }
-  std::fputc('\n', file.get());
-  for (size_t r = 0; r < rows(); ++r) {
-    for (size_t c = 0; c < columns_.size(); ++c) {
-      std::fprintf(file.get(), c ? ",%.10g" : "%.10g", data_[c][r]);
-    }
-    std::fputc('\n', file.get());
-  }
-  const bool ok = std::ferror(file.get()) == 0;
-  if (std::fclose(file.release()) != 0 || !ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": write failed (disk full?); nothing was written");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
-  }
+  file.commit();
 }
 
 }  // namespace rotorlab

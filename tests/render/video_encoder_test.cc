@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/output_state.h"
+
 #include <cmath>
 #include <filesystem>
 
@@ -51,7 +53,7 @@ TEST(VideoEncoder, WritesH264Yuv420pWithExactFramesAndDuration) {
   o.fps = 30;
   encode(path, o, 45);
   ASSERT_TRUE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(temporary_video_path(path.string())));
+  EXPECT_TRUE(testing::temporaries_in(path.parent_path().string()).empty());
   const VideoInfo info = probe_video(path.string());
   EXPECT_EQ(info.codec, "h264");
   EXPECT_EQ(info.pixel_format, "yuv420p");
@@ -138,7 +140,7 @@ TEST(VideoEncoder, UnfinishedEncodeLeavesNoFile) {
     EXPECT_TRUE(fs::exists(encoder.temporary_path()));
   }  // destroyed without finish(): a failed render
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(temporary_video_path(path.string())));
+  EXPECT_TRUE(testing::temporaries_in(path.parent_path().string()).empty());
 }
 
 TEST(VideoEncoder, AbortRemovesTheTemporary) {
@@ -150,7 +152,7 @@ TEST(VideoEncoder, AbortRemovesTheTemporary) {
   encoder.add_frame(synthetic_frame(64, 48, 0));
   encoder.abort();
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(temporary_video_path(path.string())));
+  EXPECT_TRUE(testing::temporaries_in(path.parent_path().string()).empty());
 }
 
 TEST(VideoEncoder, WrongFrameSizeThrows) {
@@ -168,9 +170,18 @@ TEST(VideoEncoder, UnwritableFolderFailsCleanly) {
   EXPECT_THROW(VideoEncoder("/nonexistent/dir/v.mp4", o), std::runtime_error);
 }
 
-TEST(VideoEncoder, TemporaryPathSitsNextToTheFinalOne) {
-  EXPECT_EQ(temporary_video_path("out/run.1/video.mp4"), "out/run.1/video.tmp.mp4");
-  EXPECT_EQ(temporary_video_path("out/run.1/video"), "out/run.1/video.tmp.mp4");
+// Unique per run (two renders into one folder once shared video.tmp.mp4), next to the final name so the
+// rename is atomic, and still ending in .mp4.
+TEST(VideoEncoder, TemporaryPathIsUniqueAndSitsNextToTheFinalOne) {
+  VideoOptions o;
+  o.width_px = 64;
+  o.height_px = 48;
+  const fs::path path = scratch("unique.mp4");
+  VideoEncoder a(path.string(), o), b(path.string(), o);
+  EXPECT_NE(a.temporary_path(), b.temporary_path());
+  EXPECT_EQ(fs::path(a.temporary_path()).parent_path(), path.parent_path());
+  EXPECT_EQ(fs::path(a.temporary_path()).extension(), ".mp4");
+  EXPECT_EQ(fs::path(a.temporary_path()).filename().string().rfind("unique.tmp.", 0), 0u);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "render/temporary_files.h"
+#include "sim/temporary_files.h"
 
 #include <gtest/gtest.h>
 

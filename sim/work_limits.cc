@@ -1,0 +1,37 @@
+#include "sim/work_limits.h"
+
+#include <cmath>
+
+#include "sim/input_error.h"
+#include "sim/yaml_fields.h"
+
+namespace rotorlab {
+namespace {
+
+WorkLimits& limits() {
+  static WorkLimits l;
+  return l;
+}
+
+}  // namespace
+
+const WorkLimits& work_limits() { return limits(); }
+
+void lift_work_limits() { limits() = WorkLimits{kMaxCount, kMaxCount, kMaxCount}; }
+
+void restore_default_work_limits() { limits() = WorkLimits{}; }
+
+void check_work(const std::string& where, double count, double limit, const std::string& noun) {
+  const double bound = std::fmin(limit, kMaxCount);
+  if (count >= 0.0 && count <= bound) return;
+  const std::string n = std::isfinite(count) ? format_number(count) : (std::isnan(count) ? "NaN" : "infinitely many");
+  throw InputError(where + ": " + n + " " + noun + " exceed the limit of " + format_number(bound) +
+                   (bound < kMaxCount ? " (README \"Input limits\"); pass --no-limits to allow it" : ""));
+}
+
+long long checked_count(const std::string& where, double value, double limit, const std::string& noun) {
+  check_work(where, value, limit, noun);
+  return std::llround(value);
+}
+
+}  // namespace rotorlab

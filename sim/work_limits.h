@@ -1,0 +1,34 @@
+#pragma once
+// Work limits: how much one command may be asked to do before it starts (README "Input limits"). A scene
+// or option that needs more dynamics steps, logged rows or video frames than these is refused with exit 2,
+// naming the key or option, the computed count and the limit, before any work, instead of running for
+// hours or filling the disk; `--no-limits` (any command) lifts them up to what a 64-bit count holds.
+// Counts are computed in double and range-checked before any conversion to an integer (NaN, inf and
+// huge values get a message, not undefined behaviour).
+#include <string>
+
+namespace rotorlab {
+
+struct WorkLimits {
+  double max_dynamics_steps = 1e8;  // ~10 min of RK4 on one core for a quadrotor
+  double max_logged_rows = 1e7;     // ~2 GB of trajectory CSV
+  double max_video_frames = 1e6;    // ~9 h of video at 30 fps
+};
+
+// The limits in force (process-wide: set once from the command line before any work).
+const WorkLimits& work_limits();
+// --no-limits: every limit becomes kMaxCount.
+void lift_work_limits();
+void restore_default_work_limits();  // for tests
+
+// The largest count anything is converted to: 2^62, far inside int64 and exactly representable.
+constexpr double kMaxCount = 4611686018427387904.0;
+
+// Throws InputError "WHERE: COUNT NOUN exceed the limit of LIMIT (README "Input limits"); pass --no-limits
+// to allow it" unless 0 <= count <= limit (NaN fails too). `where` names the key or option ("file:line:
+// simulation.dynamics_step_s" or "--fps").
+void check_work(const std::string& where, double count, double limit, const std::string& noun);
+// `value` rounded to the nearest integer, after check_work against `limit` (<= kMaxCount).
+long long checked_count(const std::string& where, double value, double limit, const std::string& noun);
+
+}  // namespace rotorlab
