@@ -39,6 +39,10 @@ int run_analyze(const std::vector<std::string>& args) {
   // after the CSV (a bad file leaves no empty folder) and before the analysis.
   const std::string dir = flag_value(args, "-o", "");
   const TrajectoryTable table = TrajectoryTable::read_csv(csv);
+  if (table.rows() == 0) {
+    throw InputError(csv + ": the trajectory has a header but no data rows; analyze needs at least one row of numbers");
+  }
+  if (!table.has("t")) throw InputError(csv + ": no column 't' (time), needed for step responses");
   std::optional<OutputFolderLock> lock;
   if (!dir.empty()) lock.emplace(prepare_output_folder(dir));
   const std::vector<StepMetrics> steps = analyze_steps(table);

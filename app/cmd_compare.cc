@@ -2,7 +2,8 @@
 // Images: the golden-image check of the test suite, for students' own renders (metric:
 // render/image_compare.h), optionally over the 3D view only. Trajectories: RMS and max differences of
 // position, attitude and rotor speeds (app/trajectory_compare.h).
-// Exit codes: 0 within tolerance, 1 outside, 2 bad input (missing or unreadable file, size mismatch, bad option).
+// Exit codes: 0 within tolerance, 1 outside, 2 bad input (missing or unreadable file, size mismatch, bad option),
+// 4 a runtime failure (the --diff image cannot be written: 1 is taken by "outside").
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "render/image_compare.h"
 #include "render/png_io.h"
 #include "sim/input_error.h"
+#include "sim/stop_request.h"
 
 namespace rotorlab {
 namespace {
@@ -38,7 +40,8 @@ constexpr const char* kHelp =
     "Two PNG images: a pixel differs when a channel differs by more than T; they match when at most F of the\n"
     "compared pixels differ. Two trajectory CSVs: over the common time span, B is interpolated onto A's rows\n"
     "and the RMS and max differences of position, attitude (rotation angle between the attitudes) and rotor\n"
-    "speeds are checked against tolerances on the RMS. Exit codes: 0 within, 1 outside, 2 bad input.\n"
+    "speeds are checked against tolerances on the RMS. Exit codes: 0 within, 1 outside, 2 bad input, 4 a failure\n"
+    "(the --diff image cannot be written).\n"
     "images:\n"
     "  --tolerance T          largest per-channel difference (0..255) a pixel may have and still match\n"
     "                         (default 16)\n"
@@ -125,8 +128,17 @@ int run_compare(const std::vector<std::string>& args) {
   if (is_csv(files[0]) != is_csv(files[1])) {
     throw InputError("compare two PNG images or two trajectory CSVs, not one of each: " + files[0] + ", " + files[1]);
   }
-  return is_csv(files[0]) ? compare_trajectory_files(files[0], files[1], args)
-                          : compare_image_files(files[0], files[1], args);
+  try {
+    return is_csv(files[0]) ? compare_trajectory_files(files[0], files[1], args)
+                            : compare_image_files(files[0], files[1], args);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorlab compare: error: %s\n", e.what());
+    return kExitCompareFailure;
+  }
 }
 
 const bool kRegistered = register_command({"compare", kUsage, kValued, kSwitches, kHelp, &run_compare});

@@ -14,6 +14,7 @@
 #include "sim/mixer.h"
 #include "sim/scene_world.h"
 #include "sim/simulator.h"
+#include "sim/work_limits.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
 // "FILE:LINE: field 'a.b'" and what is allowed. Values are validated here, once, so the blocks
@@ -314,7 +315,11 @@ SimulationConfig read_simulation(const YamlSection& s) {
   c.log_period_s = non_negative(s, "log_period_s", c.log_period_s);
   c.integrator = s.choice("integrator", {"rk4", "euler"}, "rk4") == "rk4" ? IntegratorKind::kRk4
                                                                           : IntegratorKind::kEuler;
-  step_grid(c, s.where("dynamics_step_s"));  // bounded work, refused before anything runs
+  // Bounded work, refused before anything runs: the steps named at dynamics_step_s, the rows at the log key.
+  check_work(s.where("dynamics_step_s"), c.duration_s / c.dynamics_step_s, work_limits().max_dynamics_steps,
+             "dynamics steps (duration_s / dynamics_step_s)");
+  const char* log_key = s.has("log_rate_hz") ? "log_rate_hz" : s.has("log_period_s") ? "log_period_s" : "duration_s";
+  step_grid(c, s.where(log_key));
   return c;
 }
 

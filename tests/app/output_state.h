@@ -31,7 +31,8 @@ inline std::vector<std::string> final_files_in(const std::string& dir) {
   std::error_code error;
   if (!std::filesystem::is_directory(dir, error)) return found;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir, error)) {
-    if (e.is_regular_file() && !is_temporary_name(e.path().filename().string())) found.push_back(e.path().string());
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && !is_temporary_name(name) && name != ".rotorlab.lock") found.push_back(e.path().string());
   }
   return found;
 }
