@@ -3,6 +3,8 @@
 // (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
 #include <gtest/gtest.h>
 
+#include "tests/app/output_state.h"
+
 #include "tests/app/cli_run.h"
 
 #include <filesystem>
@@ -43,7 +45,7 @@ TEST(RenderCli, RendersACsvWithoutASceneAndSaysSo) {
   EXPECT_NE(r.output.find("no --scene given"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("10 frames"), std::string::npos) << r.output;  // 2 s at 5 fps
   EXPECT_GT(fs::file_size(fs::path(dir) / "video.mp4"), 0u);
-  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
+  EXPECT_TRUE(testing::temporaries_in(fs::path(dir).string()).empty());
 }
 
 TEST(RenderCli, StillWritesOnlyTheNamedPng) {
@@ -147,7 +149,7 @@ TEST(RenderCli, CtrlCLeavesNoVideo) {
                        "timeout --preserve-status -s INT 2 ");
   EXPECT_EQ(r.exit_code, 130) << r.output;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "video.mp4"));
-  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
+  EXPECT_TRUE(testing::temporaries_in(fs::path(dir).string()).empty());
 }
 
 TEST(RenderCli, RunWritesPlotsAndTheStepReport) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/app/cli_run.h"
+#include "tests/app/output_state.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -122,7 +123,7 @@ void check_hover(const std::string& scene, int n) {
   const testing::CliRun run = run_simulate(scene + " -o " + dir + "/nested");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string csv = dir + "/nested/trajectory.csv";
-  EXPECT_FALSE(fs::exists(csv + ".tmp"));
+  EXPECT_TRUE(testing::temporaries_in(fs::path(csv).parent_path().string()).empty());
   const TrajectoryTable t = TrajectoryTable::read_csv(csv);
   EXPECT_EQ(t.columns(), documented_columns(n));
   ASSERT_GE(t.rows(), 100u);  // 3 s at 50 Hz

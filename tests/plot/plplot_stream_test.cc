@@ -3,6 +3,8 @@
 #include "plot/plplot_stream.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/app/output_state.h"
 #include <plplot.h>
 
 #include <filesystem>
@@ -35,7 +37,7 @@ TEST(PlplotStream, FileAppearsOnlyWhenFinished) {
   const Image image = read_png(png.string());
   EXPECT_EQ(image.width, 320);
   EXPECT_EQ(image.height, 200);
-  EXPECT_FALSE(fs::exists(png.string() + ".tmp"));
+  EXPECT_TRUE(testing::temporaries_in(png.parent_path().string()).empty());
 }
 
 TEST(PlplotStream, AbandonedStreamLeavesNoFile) {
@@ -43,7 +45,7 @@ TEST(PlplotStream, AbandonedStreamLeavesNoFile) {
   fs::remove(svg);
   { PlplotStream stream("svgcairo", svg.string(), 320, 200, figure_style(200)); }
   EXPECT_FALSE(fs::exists(svg));
-  EXPECT_FALSE(fs::exists(svg.string() + ".tmp"));
+  EXPECT_TRUE(testing::temporaries_in(svg.parent_path().string()).empty());
 }
 
 TEST(PlplotStream, UnwritablePathThrows) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/output_state.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -57,7 +59,7 @@ TEST(StatePlots, WritesPngAndSvgPerGroupAndTheOverviewSheet) {
   }
   EXPECT_TRUE(fs::exists(dir / "overview.png"));
   EXPECT_TRUE(fs::exists(dir / "overview.svg"));
-  for (const auto& entry : fs::directory_iterator(dir)) EXPECT_NE(entry.path().extension(), ".tmp");
+  EXPECT_TRUE(testing::temporaries_in(fs::path(dir).string()).empty());
   // The x curve (first palette colour, Okabe-Ito blue 0,114,178) is drawn with thick lines (where x_ref
   // runs over it, its darker dashes cover the middle of the line).
   EXPECT_GT(count_near(read_png((dir / "position.png").string()), 0, 114, 178), 700);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/output_state.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -181,7 +183,7 @@ TEST(StepResponse, ReportsInTextCsvJsonWithMissingValuesMarked) {
   write_step_report(table, steps, dir.string());
   for (const char* ext : {".txt", ".csv", ".json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("step_response") + ext))) << ext;
-    EXPECT_FALSE(std::filesystem::exists(dir / (std::string("step_response") + ext + ".tmp"))) << ext;
+    EXPECT_TRUE(testing::temporaries_in(dir.string()).empty()) << ext;
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "step_x.png"));
 }

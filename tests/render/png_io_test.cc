@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/output_state.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -25,7 +27,7 @@ TEST(PngIo, RoundTripKeepsEveryByte) {
   EXPECT_EQ(back.width, 7);
   EXPECT_EQ(back.height, 5);
   EXPECT_EQ(back.rgba, image.rgba);
-  EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+  EXPECT_TRUE(testing::temporaries_in(path.parent_path().string()).empty());
 }
 
 TEST(PngIo, TopRowIsFirst) {

@@ -2,6 +2,8 @@
 // then the MP4 decoded with libavformat/libavcodec (render/video_probe.h) and checked against the
 // documented container facts and against PNG stills of the same trajectory times.
 #include <gtest/gtest.h>
+
+#include "tests/app/output_state.h"
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -47,13 +49,13 @@ TEST(RenderOutput, VideoFramesAndStillAgree) {
   EXPECT_EQ(info.frames, 10);
   EXPECT_NEAR(info.duration_s, 1.0, 1e-6);
   EXPECT_TRUE(info.index_at_front);
-  EXPECT_FALSE(fs::exists(dir / "video.tmp.mp4"));
+  EXPECT_TRUE(testing::temporaries_in(dir.string()).empty());
 
   // --frames: one PNG per video frame, nothing left in frames.tmp.
   EXPECT_TRUE(fs::exists(dir / "frames" / "00000.png"));
   EXPECT_TRUE(fs::exists(dir / "frames" / "00009.png"));
   EXPECT_FALSE(fs::exists(dir / "frames" / "00010.png"));
-  EXPECT_FALSE(fs::exists(dir / "frames.tmp"));
+  EXPECT_TRUE(testing::temporaries_in(dir.string()).empty());
 
   // Frame 6 shows t = 3.5 + 6 / 10 = 4.1 s: the decoded frame matches a --still 4.1 render.
   ASSERT_EQ(run("render --scene scenes/default.yaml --trajectory " + kCsv + " -o " + dir.string() + " --still 4.1" +

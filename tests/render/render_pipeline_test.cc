@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/output_state.h"
+
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -93,9 +95,8 @@ class TrapOverlay : public FrameOverlay {
 
 void expect_no_outputs(const fs::path& dir) {
   EXPECT_FALSE(fs::exists(dir / "video.mp4"));
-  EXPECT_FALSE(fs::exists(dir / "video.tmp.mp4"));
   EXPECT_FALSE(fs::exists(dir / "frames"));
-  EXPECT_FALSE(fs::exists(dir / "frames.tmp"));
+  EXPECT_TRUE(testing::temporaries_in(dir.string()).empty()) << testing::temporaries_in(dir.string()).front();
 }
 
 TEST(FrameTimes, CountAndStepFollowFpsSpeedAndSpan) {
@@ -205,7 +206,7 @@ TEST(RenderPipeline, VideoAndFramesSampleTheTrajectoryAtFpsAndSpeed) {
   EXPECT_EQ(info.frames, 30);
   EXPECT_NEAR(info.duration_s, 3.0, 1e-6);
   EXPECT_EQ(info.width_px, 64);
-  EXPECT_FALSE(fs::exists(dir / "frames.tmp"));
+  EXPECT_TRUE(testing::temporaries_in(dir.string()).empty());
   EXPECT_FALSE(fs::exists(dir / "frames" / "00030.png"));
   for (int k : {0, 17, 29}) {
     char name[16];
@@ -307,15 +308,19 @@ TEST(RenderPipeline, PngWriterFailureAlsoStopsTheVideo) {
   job.frames = true;
   class VanishingDisk : public ViewSource {
    public:
-    explicit VanishingDisk(fs::path frames) : frames_(std::move(frames)) {}
+    explicit VanishingDisk(fs::path dir) : dir_(std::move(dir)) {}
     void render(double t_s, const CameraPose&, int w, int h, Image& out) override {
-      if (t_s >= 0.5) fs::remove_all(frames_);
+      if (t_s >= 0.5) {  // the frames' temporary folder, frames.tmp.PID.RANDOM
+        for (const std::string& tmp : testing::temporaries_in(dir_.string())) {
+          if (fs::is_directory(tmp)) fs::remove_all(tmp);
+        }
+      }
       out = synthetic_view(t_s, w, h);
     }
    private:
-    fs::path frames_;
+    fs::path dir_;
   };
-  EXPECT_THROW(render_trajectory(job, [&](const RenderJob&, const RunView&) { return std::make_unique<VanishingDisk>(dir / "frames.tmp"); }),
+  EXPECT_THROW(render_trajectory(job, [&](const RenderJob&, const RunView&) { return std::make_unique<VanishingDisk>(dir); }),
                std::runtime_error);
   expect_no_outputs(dir);
 }
