@@ -37,7 +37,10 @@ const Command* find_command(const std::string& name) {
 }
 
 std::string command_help(const Command& command) {
-  return "usage: rotorlab " + command.usage + "\n" + command.help + "  -h, --help             print this help and exit\n";
+  return "usage: rotorlab " + command.usage + "\n" + command.help +
+         "  --no-limits            lift the limits on dynamics steps, logged rows and video frames (default: 1e8,\n"
+         "                         1e7, 1e6; README \"Input limits\")\n"
+         "  -h, --help             print this help and exit\n";
 }
 
 std::string version_text() { return std::string("rotorlab ") + ROTORLAB_VERSION; }

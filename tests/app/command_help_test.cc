@@ -58,7 +58,7 @@ TEST(CommandHelp, HelpListsEveryAcceptedFlagAndNoOther) {
   for (const Command& c : commands()) {
     std::set<std::string> accepted(c.valued.begin(), c.valued.end());
     accepted.insert(c.switches.begin(), c.switches.end());
-    accepted.insert({"--help", "-h"});
+    accepted.insert({"--help", "-h", "--no-limits"});
     EXPECT_EQ(listed_flags(command_help(c)), accepted) << c.name << ":\n" << command_help(c);
   }
 }
