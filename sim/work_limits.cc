@@ -1,6 +1,7 @@
 #include "sim/work_limits.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sim/input_error.h"
 #include "sim/yaml_fields.h"
@@ -24,7 +25,13 @@ void restore_default_work_limits() { limits() = WorkLimits{}; }
 void check_work(const std::string& where, double count, double limit, const std::string& noun) {
   const double bound = std::fmin(limit, kMaxCount);
   if (count >= 0.0 && count <= bound) return;
-  const std::string n = std::isfinite(count) ? format_number(count) : (std::isnan(count) ? "NaN" : "infinitely many");
+  // Counts a person can still read in full are printed exactly (50000001, not 5e+07).
+  char exact[32];
+  std::snprintf(exact, sizeof exact, "%.0f", count);
+  const std::string n = std::isnan(count)          ? "NaN"
+                        : !std::isfinite(count)    ? "infinitely many"
+                        : std::fabs(count) < 1e12 ? std::string(exact)
+                                                   : format_number(count);
   throw InputError(where + ": " + n + " " + noun + " exceed the limit of " + format_number(bound) +
                    (bound < kMaxCount ? " (README \"Input limits\"); pass --no-limits to allow it" : ""));
 }

@@ -34,7 +34,7 @@ std::string error_of(const SimulationConfig& c) {
 TEST(WorkLimits, StepsRowsAndOneRowRunsAreRefusedNamingTheCountAndTheLimit) {
   restore_default_work_limits();
   // 200 s / 1 us = 2e8 steps > 1e8.
-  EXPECT_EQ(error_of(config(200, 1e-6, 0.01)).rfind("S:3: 2e+08 dynamics steps", 0), 0u) << error_of(config(200, 1e-6, 0.01));
+  EXPECT_EQ(error_of(config(200, 1e-6, 0.01)).rfind("S:3: 200000000 dynamics steps", 0), 0u) << error_of(config(200, 1e-6, 0.01));
   EXPECT_NE(error_of(config(200, 1e-6, 0.01)).find("limit of 1e+08"), std::string::npos);
   // 50 s / 1 us = 5e7 steps, every one logged: 5e7 + 1 rows > 1e7.
   EXPECT_NE(error_of(config(50, 1e-6, 0)).find("50000001 logged rows"), std::string::npos) << error_of(config(50, 1e-6, 0));
