@@ -2,6 +2,7 @@
 // input, what a successful render writes, and that Ctrl-C leaves no video under the final name.
 // (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "tests/app/output_state.h"
 
@@ -22,8 +23,10 @@ using testing::run_rotorlab;
 
 CliRun run(const std::string& arguments, const std::string& prefix = "") { return run_rotorlab(arguments, prefix); }
 
+// Per process: other build folders run these tests at the same time, and a shared name let one run's
+// fresh_dir() remove another's folder mid-render.
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + name);
+  const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir.string();
 }
