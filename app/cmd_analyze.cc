@@ -3,6 +3,7 @@
 // also DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png.
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,7 +84,12 @@ int run_analyze(const std::vector<std::string>& args) {
   // after the CSV (a bad file leaves no empty folder) and before the analysis.
   const std::string dir = flag_value(args, "-o", "");
   const TrajectoryTable table = TrajectoryTable::read_csv(csv);
-  if (!dir.empty()) prepare_output_folder(dir);
+  if (table.rows() == 0) {
+    throw InputError(csv + ": the trajectory has a header but no data rows; analyze needs at least one row of numbers");
+  }
+  if (!table.has("t")) throw InputError(csv + ": no column 't' (time), needed for step responses");
+  std::optional<OutputFolderLock> lock;
+  if (!dir.empty()) lock.emplace(prepare_output_folder(dir));
   const std::vector<StepMetrics> steps = analyze_steps(table);
   if (!dir.empty()) write_step_report(table, steps, dir);
   print_report(args, steps, step_channels(table));

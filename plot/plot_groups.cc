@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <regex>
 #include <stdexcept>
 
 namespace rotorlab {
@@ -104,11 +103,10 @@ void add_reached_limits(const RotorLimits& limits, ScopeData* d) {
 GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
   // Real speeds w1..wN solid, commands w1_cmd..wN_cmd dashed in the same colour.
   std::vector<ColumnSpec> specs;
-  const std::regex real("w([0-9]+)");
   for (const std::string& c : table.columns()) {
-    std::smatch m;
-    if (!std::regex_match(c, m, real)) continue;
-    const int i = std::stoi(m[1]) - 1;
+    const std::optional<int> number = numbered_column(c, "w", "");
+    if (!number) continue;
+    const int i = *number - 1;
     specs.push_back({c, c, i, LineKind::kSolid});
     specs.push_back({c + "_cmd", "", i, LineKind::kDashed});
   }
@@ -146,13 +144,16 @@ GroupResult position_error(const TrajectoryTable& table) {
   return r;
 }
 
-// Every column matching `pattern` (one capture: the series' number or name), solid, in table order.
-std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string& pattern) {
+// Every column PREFIX<something>SUFFIX (something non-empty; digits only when `numbered`), solid, in table
+// order (plain string matching: no std::regex, see trajectory_schema.cc).
+std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string& prefix, const std::string& suffix,
+                                 bool numbered) {
   std::vector<ColumnSpec> specs;
-  const std::regex re(pattern);
   for (const std::string& c : table.columns()) {
-    std::smatch m;
-    if (std::regex_match(c, m, re)) specs.push_back({c, c, static_cast<int>(specs.size()), LineKind::kSolid});
+    const bool framed = c.size() > prefix.size() + suffix.size() && c.compare(0, prefix.size(), prefix) == 0 &&
+                        c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (!framed || (numbered && !numbered_column(c, prefix, suffix))) continue;
+    specs.push_back({c, c, static_cast<int>(specs.size()), LineKind::kSolid});
   }
   return specs;
 }
@@ -209,7 +210,7 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
     // The normal force on each contact shape, and (dashed) a force controller's command where logged.
     // Shapes that never touched are left out (the airframe's nine would crowd out the tool's line).
     std::vector<ColumnSpec> specs;
-    for (const ColumnSpec& c : matching(table, "c_(.+)_fn")) {
+    for (const ColumnSpec& c : matching(table, "c_", "_fn", false)) {
       const std::vector<double>& v = table.column(c.column);
       if (std::any_of(v.begin(), v.end(), [](double f) { return f != 0.0; })) specs.push_back(c);
     }
@@ -220,7 +221,7 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
     return r;
   }
   if (name == "ground_effect") {
-    const std::vector<ColumnSpec> specs = matching(table, "ge([0-9]+)");
+    const std::vector<ColumnSpec> specs = matching(table, "ge", "", true);
     GroupResult r = from_specs(table, {name, "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, specs);
     if (specs.empty()) r.skipped_reason = "no ground-effect columns ge1..geN";
     return r;

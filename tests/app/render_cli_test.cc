@@ -2,6 +2,9 @@
 // input, what a successful render writes, and that Ctrl-C leaves no video under the final name.
 // (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "tests/app/output_state.h"
 
 #include "tests/app/cli_run.h"
 
@@ -20,8 +23,10 @@ using testing::run_rotorlab;
 
 CliRun run(const std::string& arguments, const std::string& prefix = "") { return run_rotorlab(arguments, prefix); }
 
+// Per process: other build folders run these tests at the same time, and a shared name let one run's
+// fresh_dir() remove another's folder mid-render.
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + name);
+  const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir.string();
 }
@@ -43,7 +48,7 @@ TEST(RenderCli, RendersACsvWithoutASceneAndSaysSo) {
   EXPECT_NE(r.output.find("no --scene given"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("10 frames"), std::string::npos) << r.output;  // 2 s at 5 fps
   EXPECT_GT(fs::file_size(fs::path(dir) / "video.mp4"), 0u);
-  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
+  EXPECT_TRUE(testing::temporaries_in(fs::path(dir).string()).empty());
 }
 
 TEST(RenderCli, StillWritesOnlyTheNamedPng) {
@@ -147,7 +152,7 @@ TEST(RenderCli, CtrlCLeavesNoVideo) {
                        "timeout --preserve-status -s INT 2 ");
   EXPECT_EQ(r.exit_code, 130) << r.output;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "video.mp4"));
-  EXPECT_FALSE(fs::exists(fs::path(dir) / "video.tmp.mp4"));
+  EXPECT_TRUE(testing::temporaries_in(fs::path(dir).string()).empty());
 }
 
 TEST(RenderCli, RunWritesPlotsAndTheStepReport) {
