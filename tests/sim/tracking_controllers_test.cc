@@ -26,10 +26,10 @@ Eigen::Vector3d position_at(const TrajectoryTable& t, size_t row) {
   return {t.column("x")[row], t.column("y")[row], t.column("z")[row]};
 }
 
-class EveryPreset : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+class TrackingEveryPreset : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 // Default gains, every preset: each waypoint reached (5 cm, 0.05 rad) before the next one.
-TEST_P(EveryPreset, ReachesEveryWaypoint) {
+TEST_P(TrackingEveryPreset, ReachesEveryWaypoint) {
   const auto& [type, preset] = GetParam();
   const std::vector<Waypoint> wps = {waypoint(0, 0, 0, 1), waypoint(1, 2, 0, 1, 1.0), waypoint(7, 2, 3, 2, 3.0),
                                      waypoint(14, -1, -1, 1, -2.5), waypoint(21, 0, 0, 1, 0.0)};
@@ -44,7 +44,7 @@ TEST_P(EveryPreset, ReachesEveryWaypoint) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, EveryPreset,
+INSTANTIATE_TEST_SUITE_P(Presets, TrackingEveryPreset,
                          ::testing::Combine(::testing::Values("geometric", "backstepping"),
                                             ::testing::Values("quad_plus", "quad_x", "hexa_plus", "hexa_x",
                                                               "octo_plus", "octo_x")));
