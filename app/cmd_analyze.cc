@@ -63,7 +63,7 @@ int analyze_several(const std::vector<std::string>& args, const std::vector<std:
   const std::vector<StepMetrics> steps = compare_runs(labels, per_run);
   const std::string dir = flag_value(args, "-o", "");
   if (!dir.empty()) {
-    prepare_output_folder(dir);
+    const OutputFolderLock lock = prepare_output_folder(dir);
     for (const std::string& f : write_step_tables(steps, channels, dir)) std::fprintf(stderr, "wrote %s\n", f.c_str());
   }
   print_report(args, steps, channels);

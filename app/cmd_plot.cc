@@ -56,7 +56,7 @@ int plot_several(const std::vector<std::string>& args, const std::vector<std::st
   if (options.title.empty()) {
     for (const std::string& l : labels) options.title += (options.title.empty() ? "" : " vs ") + l;
   }
-  prepare_output_folder(out);
+  const OutputFolderLock lock = prepare_output_folder(out);
   const std::string dir = (std::filesystem::path(out) / "plots").string();
   const PlotReport report = write_comparison_plots(runs, options, dir);
   for (const SkippedGroup& s : report.skipped) std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());

@@ -190,7 +190,7 @@ int render_several(const std::vector<std::string>& args) {
   job.still_s = number_flag(args, "--still", -std::numeric_limits<double>::max(),
                             std::numeric_limits<double>::max(), "a trajectory time in seconds");
   job.quiet = has_flag(args, "--quiet");
-  prepare_output_folder(job.out_dir);
+  const OutputFolderLock lock = prepare_output_folder(job.out_dir);
   try {
     print_summary(job, render_trajectory(job));
   } catch (const RenderInterrupted& e) {

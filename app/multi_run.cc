@@ -15,6 +15,7 @@
 #include "plot/run_comparison.h"
 #include "plot/scope_panels.h"
 #include "sim/input_error.h"
+#include "sim/scene_document.h"
 #include "sim/yaml_fields.h"
 
 namespace rotorlab {
@@ -100,8 +101,8 @@ std::unique_ptr<FrameOverlay> compared_panels(const std::vector<RunInput>& runs,
   std::string where = "option --panels '" + spec + "'";
   if (!spec.empty()) {
     layout = parse_panels_option(spec, "--panels");
-  } else if (runs[0].scene && runs[0].scene->root["panels"]) {
-    const YamlSection section(runs[0].scene->root["panels"], runs[0].scene->file, "panels");
+  } else if (runs[0].scene && scene_root(*runs[0].scene).has("panels")) {
+    const YamlSection section = scene_root(*runs[0].scene).child("panels");
     layout = read_panel_layout(section);
     where = section.where();
   } else {
