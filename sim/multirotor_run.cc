@@ -11,18 +11,6 @@
 namespace rotorlab {
 namespace {
 
-State state_of(const StateLayout& layout, const PlantVector& x, double t_s) {
-  State s;
-  s.t_s = t_s;
-  s.position_m = StateLayout::position(x);
-  s.velocity_m_s = StateLayout::velocity(x);
-  s.attitude = StateLayout::quaternion(x);
-  s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
-  s.body_rates_rad_s = StateLayout::body_rates(x);
-  s.rotor_speeds_rad_s = layout.rotor_speeds(x);
-  return s;
-}
-
 // Registers the controller's extra channels; refuses more than it can log without allocating.
 TrajectorySchema::Handle add_extra_channels(TrajectorySchema& schema, const Controller& controller) {
   const std::vector<Channel> extra = controller.extra_channels();
@@ -52,6 +40,18 @@ Scene controller_scene(const Scene& scene) {
 
 }  // namespace
 
+State measured_state(const StateLayout& layout, const PlantVector& x, double t_s) {
+  State s;
+  s.t_s = t_s;
+  s.position_m = StateLayout::position(x);
+  s.velocity_m_s = StateLayout::velocity(x);
+  s.attitude = StateLayout::quaternion(x);
+  s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
+  s.body_rates_rad_s = StateLayout::body_rates(x);
+  s.rotor_speeds_rad_s = layout.rotor_speeds(x);
+  return s;
+}
+
 MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
     : plant_(scene.airframe, scene.world, run_elements(scene, options), scene.arm),
       reference_(scene.reference),
@@ -76,7 +76,7 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
   data_.joint_torque_N_m = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_integral = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_reference = arm_reference_.at(0.0);
-  controller_->reset(state_of(plant_.layout(), data_.x, 0.0));
+  controller_->reset(measured_state(plant_.layout(), data_.x, 0.0));
 }
 
 bool MultirotorRun::advance(SimulationResult& result) {
@@ -85,7 +85,7 @@ bool MultirotorRun::advance(SimulationResult& result) {
   const bool control_tick = (k % grid_.control_every) == 0;
   const bool log_tick = log_ && (k % grid_.log_every) == 0;
   if (control_tick || log_tick || k >= grid_.total_steps) {
-    State s = state_of(plant_.layout(), data_.x, t_s);
+    State s = measured_state(plant_.layout(), data_.x, t_s);
     const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s, data_.x.allFinite());
     if (!why.empty()) {
       mark_diverged(result, t_s, why);

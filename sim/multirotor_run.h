@@ -19,6 +19,9 @@
 
 namespace rotorlab {
 
+// What the controller measures at a plant state (perfect state feedback), at time t_s.
+State measured_state(const StateLayout& layout, const PlantVector& x, double t_s);
+
 // The dynamic data of a run.
 struct RunData {
   long long step = 0;         // dynamics steps taken; t = step * dynamics_step_s

@@ -7,23 +7,12 @@
 #include "sim/controller.h"
 #include "sim/integrator.h"
 #include "sim/multirotor_plant.h"
+#include "sim/multirotor_run.h"
 #include "sim/rigid_body.h"
 
 namespace rotorlab::test {
 
 using ReferenceFunction = std::function<ReferenceSample(double t_s)>;
-
-inline State measured_state(const MultirotorPlant& plant, const PlantVector& x, double t_s) {
-  State s;
-  s.t_s = t_s;
-  s.position_m = StateLayout::position(x);
-  s.velocity_m_s = StateLayout::velocity(x);
-  s.attitude = StateLayout::quaternion(x);
-  s.roll_pitch_yaw_rad = roll_pitch_yaw(s.attitude);
-  s.body_rates_rad_s = StateLayout::body_rates(x);
-  s.rotor_speeds_rad_s = plant.layout().rotor_speeds(x);
-  return s;
-}
 
 // Runs from `initial` for duration_s with step h_s, calling `each(state, reference)` after every step.
 inline void fly(const Airframe& airframe, Controller& controller, const ReferenceFunction& reference,
@@ -31,17 +20,17 @@ inline void fly(const Airframe& airframe, Controller& controller, const Referenc
                 const std::function<void(const State&, const ReferenceSample&)>& each) {
   const MultirotorPlant plant(airframe, World{}, {});
   PlantVector x = plant.initial_state(initial, hover_speed_rad_s(airframe));
-  controller.reset(measured_state(plant, x, 0.0));
+  controller.reset(measured_state(plant.layout(), x, 0.0));
   const long long steps = static_cast<long long>(duration_s / h_s + 0.5);
   for (long long k = 0; k < steps; ++k) {
     const double t_s = static_cast<double>(k) * h_s;
     const ReferenceSample ref = reference(t_s);
-    const RotorVector cmd = plant.motors().saturate(controller.update(measured_state(plant, x, t_s), ref, h_s).rotor_speed_cmd_rad_s);
+    const RotorVector cmd = plant.motors().saturate(controller.update(measured_state(plant.layout(), x, t_s), ref, h_s).rotor_speed_cmd_rad_s);
     plant.settle_ideal_motors(x, cmd);
     const auto f = [&](double t, const PlantVector& xi, PlantVector& xdot) { plant.derivative(t, xi, cmd, xdot); };
     rk4_step(f, t_s, h_s, x);
     MultirotorPlant::normalize(x);
-    each(measured_state(plant, x, t_s + h_s), reference(t_s + h_s));
+    each(measured_state(plant.layout(), x, t_s + h_s), reference(t_s + h_s));
   }
 }
 

@@ -11,45 +11,15 @@
 #include "sim/input_error.h"
 #include "sim/scene.h"
 #include "sim/scene_document.h"
+#include "tests/sim/scene_text.h"
 
 namespace rotorlab {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Writes `yaml` to a fresh file and returns its path.
-std::string write_scene(const std::string& yaml) {
-  static int counter = 0;
-  const std::string path = ::testing::TempDir() + "scene_loader_" + std::to_string(getpid()) + "_" +
-                           std::to_string(++counter) + ".yaml";
-  std::ofstream(path) << yaml;
-  return path;
-}
-
-// Loads `yaml` from a temporary file (removed again).
-Scene load_text(const std::string& yaml) {
-  const std::string path = write_scene(yaml);
-  Scene scene = load_scene(path);
-  std::remove(path.c_str());
-  return scene;
-}
-
-// Loads `yaml`, expecting an InputError; returns its message with the temp path replaced by "S".
-std::string error_of(const std::string& yaml) {
-  const std::string path = write_scene(yaml);
-  try {
-    load_scene(path);
-  } catch (const InputError& e) {
-    std::remove(path.c_str());
-    std::string message = e.what();
-    for (size_t at = message.find(path); at != std::string::npos; at = message.find(path)) {
-      message.replace(at, path.size(), "S");
-    }
-    return message;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << yaml;
-  return "";
-}
+using test::error_of;
+using test::load_text;
 
 #define EXPECT_HAS(message, text) EXPECT_NE((message).find(text), std::string::npos) << (message)
 
