@@ -90,7 +90,9 @@ struct Case {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const bool once = argc > 1 && std::string(argv[1]) == "--once";
+  const std::string only = once && argc > 2 ? argv[2] : "";
   const std::vector<Case> cases = {{"quad_x", bench_scene("quad_x")},
                                    {"hexa_x", bench_scene("hexa_x")},
                                    {"quad_x + aerodynamics + wind", aero_scene()},
@@ -98,11 +100,17 @@ int main() {
                                    {"quad_x + floor + 4 feet, standing", contact_scene(4, true)},
                                    {"quad_x + floor + 9 shapes, standing", contact_scene(9, true)}};
   for (const Case& c : cases) {
+    if (!only.empty() && c.name != only) continue;
     const rotorlab::Scene& scene = c.scene;
     const std::string& preset = c.name;
     const long long steps_per_run = std::llround(scene.simulation.duration_s / scene.simulation.dynamics_step_s);
     rotorlab::SimulateOptions options;
     options.log = false;
+    if (once) {
+      const bool diverged = rotorlab::simulate(scene, options).diverged;
+      std::printf("%-36s simulated once, %lld steps%s\n", preset.c_str(), steps_per_run, diverged ? ", DIVERGED" : "");
+      continue;
+    }
     rotorlab::simulate(scene, options);  // warm up
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();

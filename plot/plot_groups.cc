@@ -158,15 +158,46 @@ std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string
   return specs;
 }
 
+// The arm's joints, named by their reference columns q_<joint>_ref (sim/arm_channels.h), in table order.
+std::vector<std::string> arm_joint_names(const TrajectoryTable& table) {
+  std::vector<std::string> joints;
+  for (const ColumnSpec& c : matching(table, "q_", "_ref", false)) {
+    const std::string joint = c.column.substr(2, c.column.size() - 2 - 4);
+    if (table.has("q_" + joint)) joints.push_back(joint);
+  }
+  return joints;
+}
+
+// q_<joint> solid against q_<joint>_ref dashed in the same colour (degrees), or the joint torques tau_<joint>.
+GroupResult arm_group(const std::string& name, const TrajectoryTable& table) {
+  const bool angles = name == "arm_joints";
+  std::vector<ColumnSpec> specs;
+  const std::vector<std::string> joints = arm_joint_names(table);
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const int color = static_cast<int>(i);
+    if (angles) {
+      specs.push_back({"q_" + joints[i], joints[i], color, LineKind::kSolid});
+      specs.push_back({"q_" + joints[i] + "_ref", "", color, LineKind::kDashed});
+    } else {
+      specs.push_back({"tau_" + joints[i], joints[i], color, LineKind::kSolid});
+    }
+  }
+  GroupResult r = angles ? from_specs(table, {name, "Arm joint angles", "angle [deg]", {}, {}, {}, "reference"}, specs)
+                         : from_specs(table, {name, "Arm joint torques", "torque [N\u00b7m]", {}, {}, {}, ""}, specs);
+  if (joints.empty()) r.skipped_reason = "no arm joint columns q_NAME, q_NAME_ref";
+  return r;
+}
+
 }  // namespace
 
 std::vector<std::string> scope_group_names() {
   return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar",
-          "wind", "position_error", "contact", "ground_effect"};
+          "wind", "position_error", "contact", "ground_effect", "arm_joints", "arm_torques"};
 }
 
 bool scope_group_is_optional(const std::string& name) {
-  return name == "planar" || name == "wind" || name == "position_error" || name == "contact" || name == "ground_effect";
+  return name == "planar" || name == "wind" || name == "position_error" || name == "contact" || name == "ground_effect" ||
+         name == "arm_joints" || name == "arm_torques";
 }
 
 namespace {
@@ -226,6 +257,7 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
     if (specs.empty()) r.skipped_reason = "no ground-effect columns ge1..geN";
     return r;
   }
+  if (name == "arm_joints" || name == "arm_torques") return arm_group(name, table);
   throw std::invalid_argument("unknown scope group '" + name + "'");
 }
 

@@ -18,9 +18,11 @@ struct RotorLimits {
   std::optional<double> max_rad_s;
 };
 
-// position, attitude, velocity, rates, rotors, thrust, torques, planar (x, z, pitch lab model).
+// position, attitude, velocity, rates, rotors, thrust, torques, planar (x, z, pitch lab model), wind,
+// position_error, contact, ground_effect, arm_joints (each joint's q against its reference, in degrees)
+// and arm_torques (each joint's motor torque), the last two for scenes with an arm.
 std::vector<std::string> scope_group_names();
-// Groups that only some models log (planar): left out without a "skipped" note when absent.
+// Groups that only some models log (planar, arm, ...): left out without a "skipped" note when absent.
 bool scope_group_is_optional(const std::string& name);
 
 struct GroupResult {

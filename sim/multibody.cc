@@ -1,6 +1,5 @@
 #include "sim/multibody.h"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -10,9 +9,17 @@ namespace {
 
 // Featherstone's compact forms (Table 2.5): B_X_A = (E, r) with E turning A coordinates into B ones and r
 // the origin of B in A coordinates; a rigid-body inertia as (m, h = m c, Ibar = inertia about the origin).
-struct Transform {
-  Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+// Here E is kept as its transpose R = E^T (link axes in parent coordinates), which is what the joint
+// rotation gives. Spatial vectors are held as two 3-vectors (Spatial, [angular; linear] as SpatialVector):
+// the compiler keeps those in registers, where the halves of a 6-vector go through memory. The helpers run
+// several times per link in every evaluation (four per RK4 step), so they are forced inline.
+struct Transform {  // uninitialised, like Multibody::Inertia
+  Eigen::Matrix3d R;  // E^T: parent_from_link
+  Eigen::Vector3d r;
+};
+
+struct Spatial {  // a motion or force vector [ang; lin]; uninitialised like Eigen's types
+  Eigen::Vector3d ang, lin;
 };
 
 using BodyInertia = Multibody::Inertia;
@@ -23,63 +30,76 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   return s;
 }
 
+Spatial spatial(const SpatialVector& v) { return Spatial{v.head<3>(), v.tail<3>()}; }
+SpatialVector vector6(const Spatial& s) {
+  SpatialVector v;
+  v << s.ang, s.lin;
+  return v;
+}
+
+[[gnu::always_inline]] inline Spatial operator+(const Spatial& a, const Spatial& b) { return Spatial{a.ang + b.ang, a.lin + b.lin}; }
+[[gnu::always_inline]] inline Spatial operator-(const Spatial& a, const Spatial& b) { return Spatial{a.ang - b.ang, a.lin - b.lin}; }
+[[gnu::always_inline]] inline void operator+=(Spatial& a, const Spatial& b) {
+  a.ang += b.ang;
+  a.lin += b.lin;
+}
+[[gnu::always_inline]] inline double dot(const Spatial& a, const Spatial& b) { return a.ang.dot(b.ang) + a.lin.dot(b.lin); }
+
 // X m (a motion vector from A to B coordinates).
-SpatialVector apply_motion(const Transform& X, const SpatialVector& m) {
-  SpatialVector out;
-  out.head<3>() = X.E * m.head<3>();
-  out.tail<3>() = X.E * (m.tail<3>() - X.r.cross(m.head<3>()));
-  return out;
+[[gnu::always_inline]] inline Spatial apply_motion(const Transform& X, const Spatial& m) {
+  return Spatial{X.R.transpose() * m.ang, X.R.transpose() * (m.lin - X.r.cross(m.ang))};
 }
 
 // X^T f (a force vector from B back to A coordinates).
-SpatialVector apply_force_transpose(const Transform& X, const SpatialVector& f) {
-  SpatialVector out;
-  out.tail<3>() = X.E.transpose() * f.tail<3>();
-  out.head<3>() = X.E.transpose() * f.head<3>() + X.r.cross(out.tail<3>());
-  return out;
+[[gnu::always_inline]] inline Spatial apply_force_transpose(const Transform& X, const Spatial& f) {
+  const Eigen::Vector3d lin = X.R * f.lin;
+  return Spatial{X.R * f.ang + X.r.cross(lin), lin};
 }
 
 // I v (momentum of a body moving at v).
-SpatialVector apply_inertia(const BodyInertia& I, const SpatialVector& v) {
-  SpatialVector out;
-  out.head<3>() = I.Ibar * v.head<3>() + I.h.cross(v.tail<3>());
-  out.tail<3>() = I.m * v.tail<3>() - I.h.cross(v.head<3>());
-  return out;
+[[gnu::always_inline]] inline Spatial apply_inertia(const BodyInertia& I, const Spatial& v) {
+  return Spatial{I.Ibar * v.ang + I.h.cross(v.lin), I.m * v.lin - I.h.cross(v.ang)};
 }
 
-// X^T I X: an inertia given in B coordinates expressed in A coordinates.
-BodyInertia transform_inertia(const Transform& X, const BodyInertia& I) {
+// I [e_z; 0] (a revolute-z joint's motion subspace).
+[[gnu::always_inline]] inline Spatial apply_inertia_to_z(const BodyInertia& I) {
+  return Spatial{I.Ibar.col(2), Eigen::Vector3d(-I.h.y(), I.h.x(), 0.0)};
+}
+
+// X^T I X: an inertia given in B coordinates expressed in A coordinates. Ibar' = R Ibar R^T - (Eh r^T +
+// r h'^T) + (r.Eh + h'.r) 1, since skew(a) skew(b) = b a^T - (a.b) 1; R Ibar R^T is symmetric, so only its
+// upper triangle is computed.
+[[gnu::always_inline]] inline BodyInertia transform_inertia(const Transform& X, const BodyInertia& I) {
   BodyInertia out;
   out.m = I.m;
-  const Eigen::Vector3d Eh = X.E.transpose() * I.h;
+  const Eigen::Vector3d Eh = X.R * I.h;
   out.h = Eh + I.m * X.r;
-  // skew(a) skew(b) = b a^T - (a.b) 1, so the two skew products need no 3x3 multiplications.
   const double rr = X.r.dot(Eh) + out.h.dot(X.r);
-  out.Ibar.noalias() = X.E.transpose() * (I.Ibar * X.E);
-  out.Ibar -= Eh * X.r.transpose() + X.r * out.h.transpose();
+  Eigen::Matrix3d RI;
+  RI.noalias() = X.R * I.Ibar;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      const double e = RI.row(i).dot(X.R.row(j)) - Eh[i] * X.r[j] - X.r[i] * out.h[j];
+      out.Ibar(i, j) = e;
+      out.Ibar(j, i) = e;
+    }
+  }
   out.Ibar.diagonal().array() += rr;
   return out;
 }
 
-void add_inertia(BodyInertia& to, const BodyInertia& I) {
+[[gnu::always_inline]] inline void add_inertia(BodyInertia& to, const BodyInertia& I) {
   to.m += I.m;
   to.h += I.h;
   to.Ibar += I.Ibar;
 }
 
-// v x m (motion cross product) and v x* f (force cross product).
-SpatialVector cross_motion(const SpatialVector& v, const SpatialVector& m) {
-  SpatialVector out;
-  out.head<3>() = v.head<3>().cross(m.head<3>());
-  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
-  return out;
-}
-
-SpatialVector cross_force(const SpatialVector& v, const SpatialVector& f) {
-  SpatialVector out;
-  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
-  out.tail<3>() = v.head<3>().cross(f.tail<3>());
-  return out;
+// The force a body of inertia I needs for acceleration a at velocity v: I a + v x* I v (Table 5.1), with
+// v x* f = [w x n + v x f; w x f].
+[[gnu::always_inline]] inline Spatial body_force(const BodyInertia& I, const Spatial& a, const Spatial& v) {
+  const Spatial Iv = apply_inertia(I, v);
+  const Spatial Ia = apply_inertia(I, a);
+  return Spatial{Ia.ang + v.ang.cross(Iv.ang) + v.lin.cross(Iv.lin), Ia.lin + v.ang.cross(Iv.lin)};
 }
 
 BodyInertia body_inertia(double mass_kg, const Eigen::Vector3d& com_m, const Eigen::Matrix3d& inertia_com) {
@@ -90,20 +110,45 @@ BodyInertia body_inertia(double mass_kg, const Eigen::Vector3d& com_m, const Eig
   return I;
 }
 
-SpatialVector joint_motion(const Eigen::Vector3d& axis) {
-  SpatialVector s;
-  s << axis, Eigen::Vector3d::Zero();
-  return s;
+// R^T [0, 0, g] for the unit quaternion q (R's last row, times g): the world's upward acceleration in base
+// coordinates.
+Eigen::Vector3d lift_in_base(const Eigen::Quaterniond& q, double g) {
+  return g * Eigen::Vector3d(2.0 * (q.x() * q.z() - q.w() * q.y()), 2.0 * (q.y() * q.z() + q.w() * q.x()),
+                             1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+}
+
+// A in place by its Cholesky factor L (lower triangle), then A x = b solved in b (n <= kMaxJoints). H is
+// symmetric positive definite, so is its Schur complement; a singular one gives NaN, which the run's
+// divergence check reports.
+using JointMatrix = Eigen::Matrix<double, kMaxJoints, kMaxJoints>;
+void cholesky_solve(JointMatrix& A, Eigen::Index n, JointVector& b) {
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double d = A(j, j);
+    for (Eigen::Index k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    A(j, j) = std::sqrt(d);
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double e = A(i, j);
+      for (Eigen::Index k = 0; k < j; ++k) e -= A(i, k) * A(j, k);
+      A(i, j) = e / A(j, j);
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
+    for (Eigen::Index k = 0; k < i; ++k) b[i] -= A(i, k) * b[k];
+    b[i] /= A(i, i);
+  }
+  for (Eigen::Index i = n; i-- > 0;) {  // L^T x = y
+    for (Eigen::Index k = i + 1; k < n; ++k) b[i] -= A(k, i) * b[k];
+    b[i] /= A(i, i);
+  }
 }
 
 }  // namespace
 
 struct Multibody::Kinematics {
-  std::array<Transform, kMaxJoints> X;        // parent -> link i
-  std::array<SpatialVector, kMaxJoints> v;    // link velocity, link coordinates
-  std::array<SpatialVector, kMaxJoints> c;    // v_i x s_i qd_i (velocity-product acceleration)
-  SpatialVector v0;                           // base twist
-  SpatialVector lift;                         // -g (upwards), base coordinates: the world's fictitious acceleration
+  std::array<Transform, kMaxJoints> X;  // parent -> link i
+  std::array<Spatial, kMaxJoints> v;    // link velocity, link coordinates
+  std::array<Spatial, kMaxJoints> c;    // v_i x s_i qd_i (velocity-product acceleration)
+  Spatial v0;                           // base twist
 };
 
 std::vector<MultibodyLink> arm_links(const ArmConfig& arm) {
@@ -138,8 +183,16 @@ Multibody::Multibody(double base_mass_kg, const Eigen::Matrix3d& base_inertia_kg
     throw std::logic_error("Multibody: at most " + std::to_string(kMaxJoints) + " joints");
   }
   for (size_t i = 0; i < links_.size(); ++i) {
-    if (links_[i].parent >= static_cast<int>(i)) throw std::logic_error("Multibody: a link's parent must come first");
-    I_[i] = body_inertia(links_[i].mass_kg, links_[i].com_m, links_[i].inertia_kg_m2);
+    const MultibodyLink& l = links_[i];
+    if (l.parent >= static_cast<int>(i)) throw std::logic_error("Multibody: a link's parent must come first");
+    InternalLink& in = internal_[i];
+    in.C = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), l.axis).toRotationMatrix();
+    const Eigen::Matrix3d parent_C = l.parent < 0 ? Eigen::Matrix3d::Identity() : internal_[static_cast<size_t>(l.parent)].C;
+    in.joint_frame = parent_C.transpose() * l.parent_from_joint * in.C;
+    in.origin = parent_C.transpose() * l.origin_m;
+    in.com = in.C.transpose() * l.com_m;
+    in.inertia_com = in.C.transpose() * l.inertia_kg_m2 * in.C;
+    I_[i] = body_inertia(l.mass_kg, in.com, in.inertia_com);
   }
   I0_ = body_inertia(base_mass_kg_, Eigen::Vector3d::Zero(), base_inertia_);
 }
@@ -150,19 +203,31 @@ double Multibody::total_mass_kg() const {
   return m;
 }
 
-void Multibody::kinematics(const MultibodyState& s, Kinematics& k) const {
-  k.v0 << s.base_rates_rad_s, s.base_velocity_m_s;
-  k.lift << Eigen::Vector3d::Zero(), s.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, gravity_m_s2_);
+// joint_frame Rz(q): Rz's columns (c, s, 0), (-s, c, 0), (0, 0, 1) mix the first two columns.
+Eigen::Matrix3d Multibody::parent_from_link(size_t i, double q_rad) const {
+  const Eigen::Matrix3d& J = internal_[i].joint_frame;
+  const double c = std::cos(q_rad), s = std::sin(q_rad);
+  Eigen::Matrix3d R;
+  R.col(0) = c * J.col(0) + s * J.col(1);
+  R.col(1) = c * J.col(1) - s * J.col(0);
+  R.col(2) = J.col(2);
+  return R;
+}
+
+// Velocities out from the base; a joint's own rate is [qd e_z; 0], so c_i = v_i x [qd e_z; 0] takes no
+// multiplication by an axis.
+void Multibody::kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad,
+                           const double* qd_rad_s, Kinematics& k) const {
+  k.v0 = Spatial{w, v_b};
   for (size_t i = 0; i < links_.size(); ++i) {
-    const MultibodyLink& l = links_[i];
-    const auto e = static_cast<Eigen::Index>(i);
-    const Eigen::Matrix3d parent_from_link = l.parent_from_joint * Eigen::AngleAxisd(s.q_rad[e], l.axis).toRotationMatrix();
-    k.X[i].E = parent_from_link.transpose();
-    k.X[i].r = l.origin_m;
-    const SpatialVector& vp = l.parent < 0 ? k.v0 : k.v[static_cast<size_t>(l.parent)];
-    const SpatialVector vj = joint_motion(l.axis) * s.qd_rad_s[e];
-    k.v[i] = apply_motion(k.X[i], vp) + vj;
-    k.c[i] = cross_motion(k.v[i], vj);
+    const int p = links_[i].parent;
+    k.X[i].R = parent_from_link(i, q_rad[i]);
+    k.X[i].r = internal_[i].origin;
+    Spatial& v = k.v[i];
+    v = apply_motion(k.X[i], p < 0 ? k.v0 : k.v[static_cast<size_t>(p)]);
+    const double qd = qd_rad_s[i];
+    v.ang.z() += qd;
+    k.c[i] = Spatial{Eigen::Vector3d(v.ang.y() * qd, -v.ang.x() * qd, 0.0), Eigen::Vector3d(v.lin.y() * qd, -v.lin.x() * qd, 0.0)};
   }
 }
 
@@ -177,29 +242,44 @@ MultibodyState multibody_state(const StateLayout& layout, const Eigen::Ref<const
   return s;
 }
 
+// The attitude's rotation matrix is formed once and serves the three base-frame conversions (velocity in,
+// gravity in, acceleration out).
 void Multibody::derivative(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
                            const SpatialVector& base_wrench, const JointVector& tau_N_m,
                            Eigen::Ref<Eigen::VectorXd> xdot) const {
   using L = StateLayout;
-  const MultibodyState s = multibody_state(layout, x);
+  const Eigen::Quaterniond q = L::quaternion(x);
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  const Eigen::Vector3d w = L::body_rates(x);
+  const Eigen::Vector3d v_b = R.transpose() * L::velocity(x);
+  const double* q_rad = x.data() + layout.joint_q_index(0);
+  const double* qd_rad_s = x.data() + layout.joint_qd_index(0);
+  Kinematics k;
+  kinematics(w, v_b, q_rad, qd_rad_s, k);
   MultibodyAcceleration acc;
-  forward_dynamics(s, base_wrench, tau_N_m, acc);
-  const Eigen::Vector3d& w = s.base_rates_rad_s;
+  solve(k, gravity_m_s2_ * R.row(2).transpose(), base_wrench, tau_N_m.data(), acc);
   L::position(xdot) = L::velocity(x);
-  L::velocity(xdot) = s.attitude * (acc.base.tail<3>() + w.cross(s.base_velocity_m_s));
-  const Eigen::Quaterniond qw = s.attitude * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
+  L::velocity(xdot) = R * (acc.base.tail<3>() + w.cross(v_b));
+  const Eigen::Quaterniond qw = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
   L::quaternion_coeffs(xdot) << 0.5 * qw.w(), 0.5 * qw.x(), 0.5 * qw.y(), 0.5 * qw.z();
   L::body_rates(xdot) = acc.base.head<3>();
-  layout.joint_q(xdot) = s.qd_rad_s;
-  layout.joint_qd(xdot) = acc.qdd_rad_s2;
+  for (Eigen::Index i = 0; i < layout.joint_count(); ++i) {
+    xdot[layout.joint_q_index(i)] = qd_rad_s[i];
+    xdot[layout.joint_qd_index(i)] = acc.qdd_rad_s2[i];
+  }
+}
+
+void Multibody::forward_dynamics(const MultibodyState& s, const SpatialVector& base_wrench, const JointVector& tau_N_m,
+                                 MultibodyAcceleration& out) const {
+  Kinematics k;
+  kinematics(s.base_rates_rad_s, s.base_velocity_m_s, s.q_rad.data(), s.qd_rad_s.data(), k);
+  solve(k, lift_in_base(s.attitude, gravity_m_s2_), base_wrench, tau_N_m.data(), out);
 }
 
 MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
-  MultibodyState s;
-  s.q_rad = q_rad;
-  s.qd_rad_s = JointVector::Zero(q_rad.size());
+  const JointVector zero = JointVector::Zero(q_rad.size());
   Kinematics k;
-  kinematics(s, k);
+  kinematics(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), q_rad.data(), zero.data(), k);
   // Composite inertias, leaves first (CRBA, Featherstone Table 6.2 with the base as a 6-DoF joint).
   std::array<BodyInertia, kMaxJoints> Ic = I_;
   BodyInertia Ic0 = I0_;
@@ -219,18 +299,18 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
   H.block<3, 3>(3, 3) = Ic0.m * Eigen::Matrix3d::Identity();
   for (size_t i = 0; i < n; ++i) {
     const auto row = static_cast<Eigen::Index>(6 + i);
-    SpatialVector F = apply_inertia(Ic[i], joint_motion(links_[i].axis));
-    H(row, row) = links_[i].axis.dot(F.head<3>());
+    Spatial F = apply_inertia_to_z(Ic[i]);
+    H(row, row) = F.ang.z();
     size_t j = i;
     while (links_[j].parent >= 0) {
       F = apply_force_transpose(k.X[j], F);
       j = static_cast<size_t>(links_[j].parent);
       const auto col = static_cast<Eigen::Index>(6 + j);
-      H(row, col) = H(col, row) = links_[j].axis.dot(F.head<3>());
+      H(row, col) = H(col, row) = F.ang.z();
     }
-    F = apply_force_transpose(k.X[j], F);
-    H.block<6, 1>(0, row) = F;
-    H.block<1, 6>(row, 0) = F.transpose();
+    const SpatialVector column = vector6(apply_force_transpose(k.X[j], F));
+    H.block<6, 1>(0, row) = column;
+    H.block<1, 6>(row, 0) = column.transpose();
   }
   return H;
 }
@@ -240,26 +320,31 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
 // the whole tree's composite rigid-body inertia Ic0, whose inverse is closed form (solve_composite), so
 // only the n x n Schur complement S = H_jj - F^T Ic0^-1 F needs a factorisation:
 //   qdd = S^-1 (rhs_j - F^T Ic0^-1 rhs_b),   a_b = Ic0^-1 (rhs_b - F qdd).
-void Multibody::forward_dynamics(const MultibodyState& s, const SpatialVector& base_wrench, const JointVector& tau_N_m,
-                                 MultibodyAcceleration& out) const {
-  Kinematics k;
-  kinematics(s, k);
+void Multibody::solve(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench,
+                      const double* tau_N_m, MultibodyAcceleration& out) const {
   const auto n = links_.size();
   const auto nj = joint_count();
-  const SpatialVector a0 = k.lift;
-  SpatialVector f0 = apply_inertia(I0_, a0) + cross_force(k.v0, apply_inertia(I0_, k.v0));
-  std::array<SpatialVector, kMaxJoints> a, f;
+  // The base (CoG at its origin, h = 0): f0 = I0 a0 + v0 x* I0 v0 with a0 = [0; lift].
+  const Spatial a0{Eigen::Vector3d::Zero(), lift};
+  const Eigen::Vector3d& w0 = k.v0.ang;
+  const Eigen::Vector3d p0 = base_mass_kg_ * k.v0.lin;
+  Spatial f0{w0.cross(base_inertia_ * w0), base_mass_kg_ * lift + w0.cross(p0)};  // v0 x p0 = 0 left out
+  std::array<Spatial, kMaxJoints> a, f;
   for (size_t i = 0; i < n; ++i) {
     const int p = links_[i].parent;
     a[i] = apply_motion(k.X[i], p < 0 ? a0 : a[static_cast<size_t>(p)]) + k.c[i];
-    f[i] = apply_inertia(I_[i], a[i]) + cross_force(k.v[i], apply_inertia(I_[i], k.v[i]));
+    f[i] = body_force(I_[i], a[i], k.v[i]);
   }
-  std::array<BodyInertia, kMaxJoints> Ic = I_;
+  std::array<BodyInertia, kMaxJoints> Ic;
   BodyInertia Ic0 = I0_;
-  JointVector rhs_j = tau_N_m;
+  JointVector rhs_j(nj);
+  for (size_t i = 0; i < n; ++i) {
+    Ic[i] = I_[i];
+    rhs_j[static_cast<Eigen::Index>(i)] = tau_N_m[i];
+  }
   for (size_t i = n; i-- > 0;) {
-    rhs_j[static_cast<Eigen::Index>(i)] -= links_[i].axis.dot(f[i].head<3>());
-    const SpatialVector up = apply_force_transpose(k.X[i], f[i]);
+    rhs_j[static_cast<Eigen::Index>(i)] -= f[i].ang.z();
+    const Spatial up = apply_force_transpose(k.X[i], f[i]);
     const BodyInertia Iup = transform_inertia(k.X[i], Ic[i]);
     const int p = links_[i].parent;
     if (p < 0) {
@@ -271,79 +356,83 @@ void Multibody::forward_dynamics(const MultibodyState& s, const SpatialVector& b
     }
   }
   // F (6 x n, base coordinates) and H_jj.
-  std::array<SpatialVector, kMaxJoints> F;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints> Hjj(nj, nj);
+  std::array<Spatial, kMaxJoints> F;
+  JointMatrix S;
+  for (Eigen::Index i = 0; i < nj; ++i) S.row(i).head(i).setZero();  // joints off each other's path
   for (size_t i = 0; i < n; ++i) {
-    SpatialVector Fi = apply_inertia(Ic[i], joint_motion(links_[i].axis));
+    Spatial Fi = apply_inertia_to_z(Ic[i]);
     const auto row = static_cast<Eigen::Index>(i);
-    Hjj(row, row) = links_[i].axis.dot(Fi.head<3>());
+    S(row, row) = Fi.ang.z();
     size_t j = i;
     while (links_[j].parent >= 0) {
       Fi = apply_force_transpose(k.X[j], Fi);
       j = static_cast<size_t>(links_[j].parent);
-      const auto col = static_cast<Eigen::Index>(j);
-      Hjj(row, col) = Hjj(col, row) = links_[j].axis.dot(Fi.head<3>());
+      S(row, static_cast<Eigen::Index>(j)) = Fi.ang.z();
     }
     F[i] = apply_force_transpose(k.X[j], Fi);
   }
   // Ic0^-1 y for Ic0 = (m, h = m c, Ibar): w = Ic^-1 (n - c x f) with Ic the inertia about the composite
   // CoM, v = (f + h x w) / m (the two block rows of Ic0 [w; v] = [n; f]).
   const double m = Ic0.m;
-  const Eigen::Vector3d c = Ic0.h / m;
+  const double inverse_m = 1.0 / m;
+  const Eigen::Vector3d c = Ic0.h * inverse_m;
   Eigen::Matrix3d Ic_com = Ic0.Ibar + m * c * c.transpose();  // Ibar + m skew(c) skew(c)
   Ic_com.diagonal().array() -= m * c.squaredNorm();
   const Eigen::Matrix3d Ic_com_inverse = Ic_com.inverse();
-  const auto solve_composite = [&](const SpatialVector& y) {
-    SpatialVector x;
-    x.head<3>() = Ic_com_inverse * (y.head<3>() - c.cross(y.tail<3>()));
-    x.tail<3>() = (y.tail<3>() + Ic0.h.cross(x.head<3>())) / m;
-    return x;
+  const auto solve_composite = [&](const Spatial& y) {
+    const Eigen::Vector3d ang = Ic_com_inverse * (y.ang - c.cross(y.lin));
+    return Spatial{ang, (y.lin + Ic0.h.cross(ang)) * inverse_m};
   };
-  const SpatialVector z = solve_composite(base_wrench - f0);
-  std::array<SpatialVector, kMaxJoints> Y;
+  const Spatial z = solve_composite(spatial(base_wrench) - f0);
+  std::array<Spatial, kMaxJoints> Y;
   for (size_t i = 0; i < n; ++i) Y[i] = solve_composite(F[i]);
+  // The lower triangle of S = H_jj - F^T Ic0^-1 F.
   for (size_t i = 0; i < n; ++i) {
     const auto r = static_cast<Eigen::Index>(i);
-    rhs_j[r] -= F[i].dot(z);
-    for (size_t j = 0; j <= i; ++j) {
-      const auto col = static_cast<Eigen::Index>(j);
-      Hjj(r, col) -= F[i].dot(Y[j]);
-      if (j != i) Hjj(col, r) = Hjj(r, col);
-    }
+    rhs_j[r] -= dot(F[i], z);
+    for (size_t j = 0; j <= i; ++j) S(r, static_cast<Eigen::Index>(j)) -= dot(F[i], Y[j]);
   }
-  out.qdd_rad_s2 = Hjj.llt().solve(rhs_j);
-  out.base = z;
-  for (size_t i = 0; i < n; ++i) out.base -= Y[i] * out.qdd_rad_s2[static_cast<Eigen::Index>(i)];
+  cholesky_solve(S, nj, rhs_j);
+  out.qdd_rad_s2 = rhs_j;
+  Spatial base = z;
+  for (size_t i = 0; i < n; ++i) {
+    const double qdd = rhs_j[static_cast<Eigen::Index>(i)];
+    base.ang -= Y[i].ang * qdd;
+    base.lin -= Y[i].lin * qdd;
+  }
+  out.base = vector6(base);
 }
 
 void Multibody::inverse_dynamics(const MultibodyState& s, const MultibodyAcceleration& acc, SpatialVector& base_wrench,
                                  JointVector& tau_N_m, SpatialVector* arm_on_base) const {
   Kinematics k;
-  kinematics(s, k);
+  kinematics(s.base_rates_rad_s, s.base_velocity_m_s, s.q_rad.data(), s.qd_rad_s.data(), k);
   // RNEA (Featherstone Table 5.1): gravity as an upward acceleration of the world under the base.
-  const SpatialVector a0 = acc.base + k.lift;
-  SpatialVector f0 = apply_inertia(I0_, a0) + cross_force(k.v0, apply_inertia(I0_, k.v0));
-  std::array<SpatialVector, kMaxJoints> a, f;
+  Spatial a0 = spatial(acc.base);
+  a0.lin += lift_in_base(s.attitude, gravity_m_s2_);
+  const Spatial f0 = body_force(I0_, a0, k.v0);
+  std::array<Spatial, kMaxJoints> a, f;
   const auto n = links_.size();
   for (size_t i = 0; i < n; ++i) {
     const MultibodyLink& l = links_[i];
-    const SpatialVector& ap = l.parent < 0 ? a0 : a[static_cast<size_t>(l.parent)];
-    a[i] = apply_motion(k.X[i], ap) + joint_motion(l.axis) * acc.qdd_rad_s2[static_cast<Eigen::Index>(i)] + k.c[i];
-    f[i] = apply_inertia(I_[i], a[i]) + cross_force(k.v[i], apply_inertia(I_[i], k.v[i]));
+    const Spatial& ap = l.parent < 0 ? a0 : a[static_cast<size_t>(l.parent)];
+    a[i] = apply_motion(k.X[i], ap) + k.c[i];
+    a[i].ang.z() += acc.qdd_rad_s2[static_cast<Eigen::Index>(i)];
+    f[i] = body_force(I_[i], a[i], k.v[i]);
   }
   tau_N_m.resize(joint_count());
-  SpatialVector on_base = SpatialVector::Zero();
+  Spatial on_base{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (size_t i = n; i-- > 0;) {
-    tau_N_m[static_cast<Eigen::Index>(i)] = links_[i].axis.dot(f[i].head<3>());
-    const SpatialVector up = apply_force_transpose(k.X[i], f[i]);
+    tau_N_m[static_cast<Eigen::Index>(i)] = f[i].ang.z();
+    const Spatial up = apply_force_transpose(k.X[i], f[i]);
     if (links_[i].parent < 0) {
       on_base += up;
     } else {
       f[static_cast<size_t>(links_[i].parent)] += up;
     }
   }
-  base_wrench = f0 + on_base;
-  if (arm_on_base != nullptr) *arm_on_base = -on_base;
+  base_wrench = vector6(f0 + on_base);
+  if (arm_on_base != nullptr) *arm_on_base = -vector6(on_base);
 }
 
 Multibody::Poses Multibody::link_poses(const MultibodyState& s) const {
@@ -363,13 +452,13 @@ Multibody::Poses Multibody::link_poses(const MultibodyState& s) const {
 
 MultibodyMomentum Multibody::momentum(const MultibodyState& s) const {
   Kinematics k;
-  kinematics(s, k);
+  kinematics(s.base_rates_rad_s, s.base_velocity_m_s, s.q_rad.data(), s.qd_rad_s.data(), k);
   const Poses poses = link_poses(s);
   MultibodyMomentum out;
-  const auto add_body = [&](const Eigen::Isometry3d& pose, const SpatialVector& v, double m, const Eigen::Vector3d& c,
+  const auto add_body = [&](const Eigen::Isometry3d& pose, const Spatial& v, double m, const Eigen::Vector3d& c,
                             const Eigen::Matrix3d& Ic) {
-    const Eigen::Vector3d w = v.head<3>();
-    const Eigen::Vector3d vc = v.tail<3>() + w.cross(c);  // CoM velocity, body coordinates
+    const Eigen::Vector3d& w = v.ang;
+    const Eigen::Vector3d vc = v.lin + w.cross(c);  // CoM velocity, body coordinates
     const Eigen::Matrix3d R = pose.linear();
     const Eigen::Vector3d c_world = pose * c;
     out.linear_N_s += m * (R * vc);
@@ -379,7 +468,9 @@ MultibodyMomentum Multibody::momentum(const MultibodyState& s) const {
   };
   add_body(poses[0], k.v0, base_mass_kg_, Eigen::Vector3d::Zero(), base_inertia_);
   for (size_t i = 0; i < links_.size(); ++i) {
-    add_body(poses[i + 1], k.v[i], links_[i].mass_kg, links_[i].com_m, links_[i].inertia_kg_m2);
+    const Eigen::Matrix3d& C = internal_[i].C;  // internal -> link coordinates
+    add_body(poses[i + 1], Spatial{C * k.v[i].ang, C * k.v[i].lin}, links_[i].mass_kg, links_[i].com_m,
+             links_[i].inertia_kg_m2);
   }
   return out;
 }

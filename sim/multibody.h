@@ -102,18 +102,40 @@ class Multibody {
   Poses link_poses(const MultibodyState& s) const;
   MultibodyMomentum momentum(const MultibodyState& s) const;
 
-  struct Inertia {  // Featherstone's compact rigid-body inertia (m, h = m c, inertia about the origin)
-    double m = 0.0;
-    Eigen::Vector3d h = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d Ibar = Eigen::Matrix3d::Zero();
+  // Featherstone's compact rigid-body inertia (m, h = m c, inertia about the origin). Left uninitialised,
+  // like Eigen's own types: the evaluations keep arrays of kMaxJoints of them as scratch, and zeroing those
+  // on every call would cost more than using the few that are filled.
+  struct Inertia {
+    double m;
+    Eigen::Vector3d h;
+    Eigen::Matrix3d Ibar;
   };
 
  private:
   struct Kinematics;  // per-link transforms and velocities at one state
-  void kinematics(const MultibodyState& s, Kinematics& k) const;
+  // Internally each link's frame is turned so that its joint axis is z (the link frame times C_i, with
+  // C_i e_z = axis_i): a joint's rotation is then Rz(q), its motion subspace [e_z; 0], and projecting on it
+  // takes a component instead of a dot product (Featherstone's revolute-z joints, sec. 4.4). Everything
+  // the class returns is in the scene's frames.
+  struct InternalLink {
+    Eigen::Matrix3d C;            // internal axes in link coordinates
+    Eigen::Matrix3d joint_frame;  // C_parent^T P C: parent_from_link = joint_frame Rz(q)
+    Eigen::Vector3d origin;       // the joint origin in the parent's internal coordinates
+    Eigen::Vector3d com;          // the CoM in internal coordinates
+    Eigen::Matrix3d inertia_com;  // about the CoM, internal axes
+  };
+  // parent_from_link in internal coordinates.
+  Eigen::Matrix3d parent_from_link(size_t i, double q_rad) const;
+  // Kinematics from the base twist (base coordinates) and the joint angles and rates (joint_count() each).
+  void kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad, const double* qd_rad_s,
+                  Kinematics& k) const;
+  // Forward dynamics at kinematics k, `lift` = R^T [0, 0, g] (gravity as an upward acceleration).
+  void solve(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench, const double* tau_N_m,
+             MultibodyAcceleration& out) const;
 
   std::vector<MultibodyLink> links_;
-  std::array<Inertia, kMaxJoints> I_;  // each link's, in its own coordinates
+  std::array<Inertia, kMaxJoints> I_;  // each link's, in its own (internal) coordinates
+  std::array<InternalLink, kMaxJoints> internal_;
   Inertia I0_;                          // the base's
   double base_mass_kg_;
   Eigen::Matrix3d base_inertia_;

@@ -12,7 +12,8 @@ MultirotorPlant::MultirotorPlant(const Airframe& airframe, World world, ForceEle
       body_(model_.base().mass_kg, model_.base().inertia_kg_m2, model_.gravity_m_s2()),
       tree_(model_.base().mass_kg, model_.base().inertia_kg_m2, arm_links(model_.arm()), model_.gravity_m_s2()),
       motors_(model_.rotors(), model_.motor_time_constant_s()),
-      elements_{std::make_shared<RotorForces>()} {
+      elements_{std::make_shared<RotorForces>()},
+      free_air_(RotorVector::Ones(model_.rotor_count())) {
   elements_.insert(elements_.end(), extra.begin(), extra.end());
 }
 
@@ -44,10 +45,20 @@ void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVe
     derivative(t_s, x, command_rad_s, JointVector::Zero(layout().joint_count()), states, xdot);
     return;
   }
-  ForceAccumulator acc;
-  accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
-  body_.derivative(StateLayout::base(x), acc.force_body_N, acc.torque_body_N_m,
-                   ExternalLoad{acc.force_world_N, Eigen::Vector3d::Zero()}, StateLayout::base(xdot));
+  if (elements_.size() == 1) {
+    // The rotors alone (the plain vehicle): their wrench without the element loop's virtual calls and
+    // accumulator, summed into zero as the accumulator does, so that every bit is the same.
+    const Wrench w = rotor_wrench(model_, x, free_air_);
+    Eigen::Vector3d force_body_N = Eigen::Vector3d::Zero(), torque_body_N_m = Eigen::Vector3d::Zero();
+    force_body_N += w.head<3>();
+    torque_body_N_m += w.tail<3>();
+    body_.derivative(StateLayout::base(x), force_body_N, torque_body_N_m, ExternalLoad{}, StateLayout::base(xdot));
+  } else {
+    ForceAccumulator acc;
+    accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
+    body_.derivative(StateLayout::base(x), acc.force_body_N, acc.torque_body_N_m,
+                     ExternalLoad{acc.force_world_N, Eigen::Vector3d::Zero()}, StateLayout::base(xdot));
+  }
   auto speeds_dot = layout().rotor_speeds(xdot);
   if (motors_.ideal()) {
     speeds_dot.setZero();

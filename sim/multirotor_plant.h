@@ -56,6 +56,7 @@ class MultirotorPlant {
   Multibody tree_;
   MotorBank motors_;
   ForceElementList elements_;
+  RotorVector free_air_;  // thrust scale 1 for every rotor
 };
 
 }  // namespace rotorlab

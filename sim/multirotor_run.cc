@@ -73,6 +73,7 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
   data_.x = plant_.initial_state(scene.initial, std::min(hover_speed_rad_s(a), a.rotors[0].max_speed_rad_s));
   data_.command_rad_s.resize(plant_.rotor_count());
   data_.element_states = initial_element_states(plant_.force_elements(), ForceInput{plant_.model(), 0.0, data_.x});
+  for (const Eigen::VectorXd& state : data_.element_states) has_discrete_states_ |= state.size() > 0;
   data_.joint_torque_N_m = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_integral = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_reference = arm_reference_.at(0.0);
@@ -95,10 +96,15 @@ bool MultirotorRun::advance(SimulationResult& result) {
       data_.reference = reference_.at(t_s);
       data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
       if (plant_.has_arm()) control_arm(s, static_cast<double>(grid_.control_every) * step_s_);
-      RotorVector asked = data_.control.rotor_speed_cmd_rad_s;
-      const ForceInput in{plant_.model(), t_s, data_.x};
-      for (const auto& element : plant_.force_elements()) element->adjust_commands(in, asked);
-      data_.command_rad_s = plant_.motors().saturate(asked);
+      const ForceElementList& elements = plant_.force_elements();
+      if (elements.size() > 1) {  // element 0, the rotors, adjusts nothing: only the scene's elements can
+        RotorVector asked = data_.control.rotor_speed_cmd_rad_s;
+        const ForceInput in{plant_.model(), t_s, data_.x};
+        for (size_t i = 1; i < elements.size(); ++i) elements[i]->adjust_commands(in, asked);
+        data_.command_rad_s = plant_.motors().saturate(asked);
+      } else {
+        data_.command_rad_s = plant_.motors().saturate(data_.control.rotor_speed_cmd_rad_s);
+      }
       plant_.settle_ideal_motors(data_.x, data_.command_rad_s);
       s.rotor_speeds_rad_s = plant_.layout().rotor_speeds(data_.x);  // ideal motors jump to the command
     }
@@ -131,8 +137,10 @@ bool MultirotorRun::advance(SimulationResult& result) {
   }
   MultirotorPlant::normalize(data_.x);
   ++data_.step;
-  update_element_states(plant_.force_elements(), ForceInput{plant_.model(), time_s(), data_.x}, step_s_,
-                        data_.element_states);
+  if (has_discrete_states_) {
+    update_element_states(plant_.force_elements(), ForceInput{plant_.model(), time_s(), data_.x}, step_s_,
+                          data_.element_states);
+  }
   return true;
 }
 

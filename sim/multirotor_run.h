@@ -89,6 +89,7 @@ class MultirotorRun {
   Eigen::Index extra_count_;
   RowWriter row_;
   RunData data_;
+  bool has_discrete_states_ = false;  // some element keeps one (else the per-step update is skipped)
 };
 
 }  // namespace rotorlab

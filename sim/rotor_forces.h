@@ -9,6 +9,14 @@
 
 namespace rotorlab {
 
+// The rotors' body wrench [F; tau] = H (thrust_scale o w^2) at the state's rotor speeds: what add_forces
+// sums, and what the plant computes directly when the rotors are its only element (multirotor_plant.cc).
+inline Wrench rotor_wrench(const Model& model, const PlantVector& x, const RotorVector& thrust_scale) {
+  const RotorVector squared = model.layout().rotor_speeds(x).cwiseAbs2().cwiseProduct(thrust_scale);
+  return model.mixer_matrix() * squared;
+}
+
+// Adjusts no commands (MultirotorRun skips it there).
 class RotorForces final : public ForceElement {
  public:
   const char* name() const override { return "rotors"; }

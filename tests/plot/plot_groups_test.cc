@@ -15,7 +15,7 @@ TEST(PlotGroups, FullTrajectoryGivesEveryMultirotorGroup) {
   for (const std::string& name : scope_group_names()) {
     const GroupResult g = build_scope_group(name, table, {});
     if (name == "planar" || name == "wind" || name == "position_error" || name == "contact" ||
-        name == "ground_effect") {  // only some scenes log them
+        name == "ground_effect" || name == "arm_joints" || name == "arm_torques") {  // only some scenes log them
       EXPECT_FALSE(g.data) << name;
       EXPECT_TRUE(scope_group_is_optional(name));
       continue;
@@ -39,6 +39,38 @@ TEST(PlotGroups, ContactDrawsTheShapesThatTouchedAndTheCommandDashed) {
   const GroupResult g = build_scope_group("ground_effect", table, {});
   ASSERT_TRUE(g.data);
   EXPECT_EQ(g.data->series.size(), 2u);
+}
+
+// The arm's columns (sim/arm_channels.h): each joint's angle solid against its reference dashed in the
+// same colour, in degrees; the torque figure has the joints' torques and not the vehicle's tau_x.
+TEST(PlotGroups, ArmJointAnglesAgainstTheirReferencesAndJointTorques) {
+  TrajectoryTable table({"t", "tau_x", "q_shoulder", "dq_shoulder", "tau_shoulder", "q_shoulder_ref", "q_elbow",
+                         "dq_elbow", "tau_elbow", "q_elbow_ref"});
+  table.append({0.0, 0.01, M_PI / 2, 0.0, 0.3, M_PI / 2, 0.0, 0.0, -0.1, M_PI / 6});
+  table.append({0.1, 0.02, M_PI / 4, 1.0, 0.2, M_PI / 3, -M_PI / 2, 1.0, -0.2, M_PI / 6});
+  const GroupResult angles = build_scope_group("arm_joints", table, {});
+  ASSERT_TRUE(angles.data) << angles.skipped_reason;
+  ASSERT_EQ(angles.data->series.size(), 4u);
+  EXPECT_EQ(angles.data->series[0].label, "shoulder");
+  EXPECT_NEAR(angles.data->series[0].y[0], 90.0, 1e-12);
+  EXPECT_NEAR(angles.data->series[0].y[1], 45.0, 1e-12);
+  EXPECT_EQ(angles.data->series[1].kind, LineKind::kDashed);
+  EXPECT_EQ(angles.data->series[1].color, angles.data->series[0].color);
+  EXPECT_NEAR(angles.data->series[1].y[1], 60.0, 1e-12);
+  EXPECT_EQ(angles.data->series[2].label, "elbow");
+  EXPECT_NEAR(angles.data->series[2].y[1], -90.0, 1e-12);
+  EXPECT_NE(angles.data->series[2].color, angles.data->series[0].color);
+  EXPECT_EQ(angles.data->y_label, "angle [deg]");
+  EXPECT_EQ(angles.data->dashed_label, "reference");
+  const GroupResult torques = build_scope_group("arm_torques", table, {});
+  ASSERT_TRUE(torques.data) << torques.skipped_reason;
+  ASSERT_EQ(torques.data->series.size(), 2u);
+  EXPECT_EQ(torques.data->series[0].y, (std::vector<double>{0.3, 0.2}));
+  EXPECT_EQ(torques.data->series[1].y, (std::vector<double>{-0.1, -0.2}));
+  // A vehicle without an arm: both groups skipped, as optional ones.
+  const GroupResult none = build_scope_group("arm_joints", testing::analytic_trajectory(), {});
+  EXPECT_FALSE(none.data);
+  EXPECT_TRUE(scope_group_is_optional("arm_torques"));
 }
 
 TEST(PlotGroups, PositionHasStatesAndDashedReferencesInTheSameColours) {
