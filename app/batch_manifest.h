@@ -1,0 +1,46 @@
+#pragma once
+// The manifest of `rotorlab batch` (README "Batch: many submissions at once"): a YAML file listing entries,
+// each a scene (simulated, plotted and rendered as `rotorlab run` does) or a trajectory CSV with an optional
+// scene (rendered and plotted as `render`, `plot` and `analyze` do), with an id, and options shared by all.
+//   options: {width: 640, height: 360, duration: 10, camera: chase, panels: right}
+//   entries:
+//     - {id: alice, scene: submissions/alice/scene.yaml}
+//     - {id: bob, trajectory: bob/flight.csv, scene: scenes/quad_x.yaml, options: {camera: top}}
+//     - {glob: submissions/*/scene.yaml}       # id: the folder that * matched (else the file's stem)
+// Paths are relative to the manifest's folder. Everything is checked before any work starts: a missing file,
+// a duplicate id, an unknown key or a bad option is an InputError naming the manifest's file:line. A glob
+// whose wildcard names folders (`subs/*/scene.yaml`) lists every folder; one without the file becomes a
+// failed entry (its row says the file is missing) instead of stopping the batch.
+#include <string>
+#include <vector>
+
+namespace rotorlab {
+
+struct BatchEntry {
+  std::string id;
+  std::string scene;       // the scene file ("" for a trajectory entry without scene)
+  std::string trajectory;  // the trajectory CSV ("" for a scene entry)
+  std::vector<std::string> options;  // command-line flags, shared then the entry's own: {"--width", "640"}
+  std::string missing;     // a glob's folder without the file: the failed row's message ("" otherwise)
+  std::string where;       // "manifest.yaml:12", for messages
+
+  bool is_scene() const { return trajectory.empty(); }
+  // The files the entry reads: outputs older than one of them are redone.
+  std::vector<std::string> inputs() const;
+};
+
+struct BatchManifest {
+  std::string file;
+  std::vector<BatchEntry> entries;
+};
+
+// Throws InputError "FILE:LINE: ..." as described above.
+BatchManifest load_batch_manifest(const std::string& file);
+
+// The option keys a manifest accepts (the run/render flags without "--"), for messages and README.
+const std::vector<std::string>& batch_option_keys();
+
+// Ids name folders: letters, digits, '.', '_' and '-', not starting with '.'.
+bool is_valid_batch_id(const std::string& id);
+
+}  // namespace rotorlab
