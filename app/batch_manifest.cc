@@ -169,7 +169,6 @@ struct EntryReader {
         entry.trajectory = f;
         entry.scene = shared_scene;
       }
-      if (!is_file(f)) entry.missing = "file '" + f + "' not found (" + entry.where + ": glob)";
       if (!is_valid_batch_id(entry.id)) {
         e.fail("glob", "'" + f + "' gives the id '" + entry.id + "', which is not a folder name (allowed: letters, "
                "digits, '.', '_' and '-'); list that entry with its own id:");

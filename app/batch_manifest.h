@@ -10,7 +10,7 @@
 // Paths are relative to the manifest's folder. Everything is checked before any work starts: a missing file,
 // a duplicate id, an unknown key or a bad option is an InputError naming the manifest's file:line. A glob
 // whose wildcard names folders (`subs/*/scene.yaml`) lists every folder; one without the file becomes a
-// failed entry (its row says the file is missing) instead of stopping the batch.
+// failed entry (its row holds the message `rotorlab run` gives for that file) instead of stopping the batch.
 #include <string>
 #include <vector>
 
@@ -21,7 +21,6 @@ struct BatchEntry {
   std::string scene;       // the scene file ("" for a trajectory entry without scene)
   std::string trajectory;  // the trajectory CSV ("" for a scene entry)
   std::vector<std::string> options;  // command-line flags, shared then the entry's own: {"--width", "640"}
-  std::string missing;     // a glob's folder without the file: the failed row's message ("" otherwise)
   std::string where;       // "manifest.yaml:12", for messages
 
   bool is_scene() const { return trajectory.empty(); }

@@ -38,7 +38,7 @@ std::string fixed(double v, const char* format) {
 constexpr const char* kStyle = R"(<style>
 body{font-family:sans-serif;margin:1em;background:#f4f4f4;color:#222}
 header{display:flex;gap:1em;align-items:baseline;flex-wrap:wrap}
-#cards{display:flex;flex-wrap:wrap;gap:12px}
+#cards{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}
 .card{background:#fff;border-radius:6px;box-shadow:0 1px 3px #0003;padding:8px;width:340px}
 .card h2{font-size:1.05em;margin:0 0 4px 0;word-break:break-all}
 .card video,.card img{width:100%;display:block;margin:4px 0;background:#000}
@@ -70,7 +70,7 @@ function sortCards(){
   cards.forEach(function(c){box.appendChild(c);});
 }
 document.querySelectorAll('video').forEach(function(v){
-  function show(){var s=v.parentNode.querySelector('.length'); if(s&&isFinite(v.duration)) s.textContent='video '+v.duration.toFixed(2)+' s';}
+  function show(){var s=v.parentNode.querySelector('.video-length'); if(s&&isFinite(v.duration)) s.textContent='video '+v.duration.toFixed(2)+' s';}
   if(v.readyState>=1) show(); else v.addEventListener('loadedmetadata',show);
 });
 document.getElementById('sort').addEventListener('change',sortCards);
@@ -91,7 +91,7 @@ std::string card(const EntryResult& r, const std::vector<std::string>& metrics) 
   if (!r.message.empty()) h += "<div class=\"message\">" + html_escape(r.message) + "</div>\n";
   if (r.status == "ok" || r.status == "diverged") {
     h += "<video controls preload=\"metadata\" poster=\"" + id + "/poster.png\" src=\"" + id + "/video.mp4\"></video>\n";
-    h += "<span class=\"length\"></span>\n";
+    h += "<span class=\"length video-length\"></span>\n";
     h += "<a href=\"" + id + "/plots/overview.png\"><img loading=\"lazy\" alt=\"overview plot of " + id + "\" src=\"" + id +
          "/plots/overview.png\"></a>\n";
   }

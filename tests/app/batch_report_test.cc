@@ -1,0 +1,67 @@
+// The batch's summary.csv and gallery page (app/batch_report.h) and their CSV quoting (app/csv_rows.h).
+#include "app/batch_report.h"
+
+#include <gtest/gtest.h>
+
+#include "app/csv_rows.h"
+
+namespace rotorlab {
+namespace {
+
+EntryResult result(const std::string& id, const std::string& status, int exit_code, const std::string& message) {
+  EntryResult r;
+  r.id = id;
+  r.status = status;
+  r.exit_code = exit_code;
+  r.message = message;
+  r.duration_s = 1.25;
+  return r;
+}
+
+TEST(CsvRows, QuotedFieldsRoundTrip) {
+  const CsvRow row = {"plain", "a, b", "say \"hi\"", "two\nlines", ""};
+  const std::vector<CsvRow> back = parse_csv(csv_line(row) + csv_line({"x"}));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0], row);
+  EXPECT_EQ(csv_line(row), "plain,\"a, b\",\"say \"\"hi\"\"\",\"two\nlines\",\n");
+  EXPECT_THROW(parse_csv("\"open"), std::runtime_error);
+}
+
+TEST(BatchSummary, OneRowPerEntryWithTheUnionOfMetrics) {
+  EntryResult a = result("a", "ok", 0, "");
+  a.metrics = {{"z_rise_time_s", "0.5"}, {"z_overshoot_percent", "3"}};
+  EntryResult b = result("b", "bad input", 2, "rotorlab run: error: S:3: field 'x', allowed: 1, 2");
+  EntryResult c = result("c", "ok", 0, "");
+  c.metrics = {{"x_rise_time_s", "0.7"}};
+  const std::vector<CsvRow> rows = parse_csv(batch_summary_csv({a, b, c}));
+  ASSERT_EQ(rows.size(), 4u);
+  const CsvRow header = {"id", "status", "exit_code", "message", "duration_s", "z_rise_time_s", "z_overshoot_percent",
+                         "x_rise_time_s"};
+  EXPECT_EQ(rows[0], header);
+  EXPECT_EQ(rows[1], (CsvRow{"a", "ok", "0", "", "1.25", "0.5", "3", ""}));
+  EXPECT_EQ(rows[2], (CsvRow{"b", "bad input", "2", b.message, "1.25", "", "", ""}));
+  EXPECT_EQ(rows[3], (CsvRow{"c", "ok", "0", "", "1.25", "", "", "0.7"}));
+}
+
+TEST(BatchGallery, EscapesEveryUserString) {
+  const std::string html = batch_gallery_html("t <b>", {result("a", "failed", 1, "<script>alert('x')</script> & \"q\"")});
+  EXPECT_EQ(html.find("<script>alert"), std::string::npos);
+  EXPECT_NE(html.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; &amp; &quot;q&quot;"), std::string::npos);
+  EXPECT_NE(html.find("<title>t &lt;b&gt;</title>"), std::string::npos);
+}
+
+TEST(BatchGallery, CardsWithVideoPosterAndPlotForRunsOnly) {
+  EntryResult ok = result("ok1", "ok", 0, "");
+  ok.metrics = {{"z_rise_time_s", "0.5"}};
+  const std::string html = batch_gallery_html("t", {ok, result("bad1", "bad input", 2, "nope")});
+  EXPECT_NE(html.find("<video controls preload=\"metadata\" poster=\"ok1/poster.png\" src=\"ok1/video.mp4\">"),
+            std::string::npos);
+  EXPECT_NE(html.find("src=\"ok1/plots/overview.png\""), std::string::npos);
+  EXPECT_EQ(html.find("bad1/video.mp4"), std::string::npos);  // a failed entry has no video to show
+  EXPECT_NE(html.find("<option value=\"m0\">z_rise_time_s</option>"), std::string::npos);
+  EXPECT_NE(html.find("data-m0=\"0.5\""), std::string::npos);
+  EXPECT_NE(html.find("2 entries, 1 not ok"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotorlab
