@@ -223,6 +223,7 @@ EntryResult read_entry_result(const std::string& out_dir, const std::string& id)
   r.message = rows[1][3];
   r.duration_s = std::atof(rows[1][4].c_str());
   for (size_t i = kResultColumns.size(); i < rows[0].size(); ++i) r.metrics.emplace_back(rows[0][i], rows[1][i]);
+  r.has_video = fs::exists(fs::path(out_dir) / id / "video.mp4");
   return r;
 }
 

@@ -18,7 +18,8 @@ struct EntryResult {
   int exit_code = -1;   // the single command's (app/command.h), 128 + N for a signal
   std::string message;  // what the command printed on stderr (the error line), "" when ok and silent
   double duration_s = 0.0;
-  bool skipped = false;  // up to date from an earlier run (not stored)
+  bool skipped = false;    // up to date from an earlier run (not stored)
+  bool has_video = false;  // DIR/<id>/video.mp4 exists (not stored)
   std::vector<std::pair<std::string, std::string>> metrics;  // step-response numbers: "z_rise_time_s" -> "0.41"
 };
 

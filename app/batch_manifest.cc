@@ -86,6 +86,36 @@ std::vector<std::string> without_scene_only(const std::vector<std::string>& flag
   return out;
 }
 
+// The flags as (flag, values) groups: a switch has none, --slow may have several.
+std::vector<std::pair<std::string, std::vector<std::string>>> grouped(const std::vector<std::string>& flags) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  for (size_t i = 0; i < flags.size(); ++i) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == flags[i]; });
+    if (it == groups.end()) it = groups.insert(groups.end(), {flags[i], {}});
+    if (!is_switch(flags[i].substr(2)) && i + 1 < flags.size()) it->second.push_back(flags[++i]);
+  }
+  return groups;
+}
+
+// The shared options with the entry's own in place of those it names (the commands take a flag's first value).
+std::vector<std::string> merged(const std::vector<std::string>& shared, const std::vector<std::string>& own) {
+  auto groups = grouped(shared);
+  for (const auto& g : grouped(own)) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& s) { return s.first == g.first; });
+    if (it == groups.end()) groups.push_back(g);
+    else it->second = g.second;
+  }
+  std::vector<std::string> flags;
+  for (const auto& [flag, values] : groups) {
+    if (values.empty()) flags.push_back(flag);
+    for (const auto& v : values) {
+      flags.push_back(flag);
+      flags.push_back(v);
+    }
+  }
+  return flags;
+}
+
 std::string resolve(const std::string& base, const std::string& path) {
   return fs::path(path).is_absolute() ? path : (fs::path(base) / path).lexically_normal().string();
 }
@@ -112,10 +142,7 @@ struct EntryReader {
   BatchEntry common(const YamlSection& e, const std::string& where) const {
     BatchEntry entry;
     entry.where = where;
-    entry.options = shared;
-    if (e.has("options")) {
-      for (const auto& f : read_options(e.child("options"))) entry.options.push_back(f);
-    }
+    entry.options = e.has("options") ? merged(shared, read_options(e.child("options"))) : shared;
     return entry;
   }
 

@@ -89,7 +89,7 @@ std::string card(const EntryResult& r, const std::vector<std::string>& metrics) 
   h += ">\n<h2>" + id + "<span class=\"status\">" + html_escape(r.status) + "</span></h2>\n";
   h += "<div class=\"length\">run " + fixed(r.duration_s, "%.1f") + " s, exit " + std::to_string(r.exit_code) + "</div>\n";
   if (!r.message.empty()) h += "<div class=\"message\">" + html_escape(r.message) + "</div>\n";
-  if (r.status == "ok" || r.status == "diverged") {
+  if (r.has_video) {
     h += "<video controls preload=\"metadata\" poster=\"" + id + "/poster.png\" src=\"" + id + "/video.mp4\"></video>\n";
     h += "<span class=\"length video-length\"></span>\n";
     h += "<a href=\"" + id + "/plots/overview.png\"><img loading=\"lazy\" alt=\"overview plot of " + id + "\" src=\"" + id +

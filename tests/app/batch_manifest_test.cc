@@ -51,13 +51,14 @@ TEST_F(BatchManifest_, EntriesGlobsAndOptions) {
   const BatchManifest m = load_batch_manifest(write(
       "options: {width: 320, height: 180, duration: 2, no-hud: true}\n"
       "entries:\n"
-      "  - {id: solo, scene: quad.yaml, options: {camera: top}}\n"
+      "  - {id: solo, scene: quad.yaml, options: {camera: top, width: 640}}\n"
       "  - {id: csv, trajectory: flight.csv, scene: quad.yaml}\n"
       "  - glob: subs/*/scene.yaml\n"));
   ASSERT_EQ(m.entries.size(), 5u);
   EXPECT_EQ(m.entries[0].id, "solo");
   EXPECT_EQ(m.entries[0].scene, (fs::path(dir_) / "quad.yaml").string());
-  const std::vector<std::string> solo = {"--width", "320", "--height", "180", "--duration", "2", "--no-hud",
+  // The entry's own options replace the shared ones they name.
+  const std::vector<std::string> solo = {"--width", "640", "--height", "180", "--duration", "2", "--no-hud",
                                          "--camera", "top"};
   EXPECT_EQ(m.entries[0].options, solo);
   // A trajectory has nothing to simulate: the scene-only options are left out for it.

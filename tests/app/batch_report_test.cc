@@ -52,6 +52,7 @@ TEST(BatchGallery, EscapesEveryUserString) {
 
 TEST(BatchGallery, CardsWithVideoPosterAndPlotForRunsOnly) {
   EntryResult ok = result("ok1", "ok", 0, "");
+  ok.has_video = true;
   ok.metrics = {{"z_rise_time_s", "0.5"}};
   const std::string html = batch_gallery_html("t", {ok, result("bad1", "bad input", 2, "nope")});
   EXPECT_NE(html.find("<video controls preload=\"metadata\" poster=\"ok1/poster.png\" src=\"ok1/video.mp4\">"),
