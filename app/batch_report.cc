@@ -52,7 +52,8 @@ table{font-size:.8em;border-collapse:collapse}td{padding:0 6px 0 0}
 </style>
 )";
 
-// Sorting: failures always first, then by the chosen key (a data-* attribute; numbers compared as numbers).
+// Sorting: failures always first, then by the chosen key (a data-* attribute; numbers compared as numbers);
+// index.html#sort=KEY opens the page sorted so (and the address follows the choice, to share it).
 // The video length is written into the card once the browser read the MP4's header.
 constexpr const char* kScript = R"(<script>
 function sortCards(){
@@ -73,7 +74,9 @@ document.querySelectorAll('video').forEach(function(v){
   function show(){var s=v.parentNode.querySelector('.video-length'); if(s&&isFinite(v.duration)) s.textContent='video '+v.duration.toFixed(2)+' s';}
   if(v.readyState>=1) show(); else v.addEventListener('loadedmetadata',show);
 });
-document.getElementById('sort').addEventListener('change',sortCards);
+var sel=document.getElementById('sort'), m=/^#sort=(\w+)$/.exec(location.hash);
+if(m&&sel.querySelector('option[value="'+m[1]+'"]')) sel.value=m[1];
+sel.addEventListener('change',function(){history.replaceState(null,'','#sort='+sel.value);sortCards();});
 sortCards();
 </script>
 )";
