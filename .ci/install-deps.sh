@@ -16,6 +16,8 @@ PACKAGES=(
   libfreetype-dev libfontconfig-dev fonts-dejavu-core  # HUD text (fontconfig finds the font file)
   libplplot-dev plplot-driver-cairo  # plots
   libmujoco-dev            # test-only: MuJoCo, the oracle of the arm dynamics (tests/sim/multibody_mujoco_test.cc)
+  slurm-wlm munge          # test-only: a one-node Slurm cluster for batch --slurm (tests/app/batch_slurm_cli_test.cc)
+  chromium                 # test-only: opens the batch gallery headless (tests/app/batch_gallery_cli_test.cc)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
