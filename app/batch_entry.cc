@@ -198,9 +198,15 @@ EntryResult run_batch_entry(const BatchEntry& entry, const std::string& out_dir,
     r.status = "interrupted";
     return r;  // the temporary folder goes with `tmp`
   }
-  if (r.exit_code == 0 || r.exit_code == 3) write_poster(work);
-  r.metrics = read_metrics(work);
-  if (!entry.is_scene() && r.exit_code == 0) fs::copy_file(entry.trajectory, fs::path(work) / "trajectory.csv");
+  try {  // the command's outputs are whole; what the batch adds to them must not lose the entry's row
+    if (r.exit_code == 0 || r.exit_code == 3) write_poster(work);
+    r.metrics = read_metrics(work);
+    if (!entry.is_scene() && r.exit_code == 0) fs::copy_file(entry.trajectory, fs::path(work) / "trajectory.csv");
+  } catch (const std::exception& e) {
+    r.status = "failed";
+    r.exit_code = 1;
+    r.message = std::string("rotorlab batch: error: ") + e.what();
+  }
   write_file_atomically((fs::path(work) / kCommandsFile).string(), commands);
   write_result(work, r);
   tmp.commit();

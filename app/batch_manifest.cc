@@ -155,7 +155,8 @@ struct EntryReader {
     BatchEntry entry = common(e, line_of(e, "id"));
     entry.id = e.text("id");
     if (!is_valid_batch_id(entry.id)) {
-      e.fail("id", "'" + entry.id + "' is not a folder name: allowed: letters, digits, '.', '_' and '-', not first '.'");
+      e.fail("id", "'" + entry.id + "' is not a folder name: allowed: letters, digits, '.', '_' and '-', not first '.', "
+             "not .tmp, not slurm, index.html or summary.csv");
     }
     if (!e.has("scene") && !e.has("trajectory")) e.fail("", "give scene: SCENE.yaml or trajectory: CSV (or both)");
     if (e.has("scene")) entry.scene = resolve(base, e.text("scene"));
@@ -220,7 +221,10 @@ const std::vector<std::string>& batch_option_keys() {
 }
 
 bool is_valid_batch_id(const std::string& id) {
-  if (id.empty() || id[0] == '.' || id.size() > 200) return false;
+  if (id.empty() || id[0] == '.' || id.size() > 200 || id.find(".tmp") != std::string::npos) return false;
+  for (const char* taken : {"slurm", "index.html", "summary.csv"}) {  // what the batch writes beside the entries
+    if (id == taken) return false;
+  }
   return std::all_of(id.begin(), id.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
   });

@@ -39,7 +39,8 @@ BatchManifest load_batch_manifest(const std::string& file);
 // The option keys a manifest accepts (the run/render flags without "--"), for messages and README.
 const std::vector<std::string>& batch_option_keys();
 
-// Ids name folders: letters, digits, '.', '_' and '-', not starting with '.'.
+// Ids name folders: letters, digits, '.', '_' and '-', not starting with '.', without ".tmp" (temporaries'
+// names), and none of slurm, index.html, summary.csv (the batch's own files beside the entries).
 bool is_valid_batch_id(const std::string& id);
 
 }  // namespace rotorlab

@@ -44,9 +44,12 @@ constexpr const char* kHelp =
     "  --quiet                no progress lines\n"
     "  --slurm                submit a Slurm job array instead (one task per entry) and a job after it that\n"
     "                         writes the summary and gallery; DIR must be on a filesystem the nodes share\n"
-    "  --partition P --time T --cpus-per-task C   sbatch's options for those jobs (default: the cluster's)\n"
+    "  --partition P          with --slurm: sbatch --partition (default: the cluster's default partition)\n"
+    "  --time T               with --slurm: sbatch --time per task, e.g. 0:30:00 (default: the partition's)\n"
+    "  --cpus-per-task C      with --slurm: sbatch --cpus-per-task (default: the cluster's, usually 1)\n"
     "  --wait                 with --slurm: return once the summary is written (sbatch --wait)\n"
-    "  --entry K              run entry K only (0-based, manifest order; what each array task runs)\n"
+    "  --entry K              run entry K only, 0-based in manifest order (what each array task runs;\n"
+    "                         default: all)\n"
     "  --collect              write summary.csv and index.html from the entry folders (the job after the array)\n";
 
 std::string required_dir(const std::vector<std::string>& args) {
@@ -93,7 +96,15 @@ int run_locally(const BatchManifest& m, const std::string& dir, const std::vecto
   std::mutex print;
   auto worker = [&] {
     for (size_t k; !stop->requested() && (k = next++) < m.entries.size();) {
-      EntryResult r = run_batch_entry(m.entries[k], dir, force, stop);
+      EntryResult r;
+      try {
+        r = run_batch_entry(m.entries[k], dir, force, stop);
+      } catch (const std::exception& e) {  // e.g. DIR/<id> cannot be created: this entry's row, not the batch
+        r.id = m.entries[k].id;
+        r.status = "failed";
+        r.exit_code = kExitFailure;
+        r.message = std::string("rotorlab batch: error: ") + e.what();
+      }
       const std::lock_guard<std::mutex> guard(print);
       results[k] = r;
       ++done;
@@ -108,7 +119,11 @@ int run_locally(const BatchManifest& m, const std::string& dir, const std::vecto
                  "again to do the rest\n");
     return kExitInterrupted;
   }
-  return write_report(m, dir, collected(m, dir), quiet);
+  std::vector<EntryResult> rows = collected(m, dir);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].status == "not run" && !results[k].status.empty()) rows[k] = results[k];  // no folder to read it from
+  }
+  return write_report(m, dir, rows, quiet);
 }
 
 int run_one_entry(const BatchManifest& m, const std::string& dir, const std::vector<std::string>& args) {

@@ -112,7 +112,8 @@ TEST_F(BatchManifest_, BadManifestsNameFileAndLine) {
 
 TEST(BatchIds, FolderNamesOnly) {
   EXPECT_TRUE(is_valid_batch_id("s1234567_Ann-Lee.v2"));
-  for (const char* bad : {"", ".", "..", ".hidden", "a/b", "a b", "<script>"}) EXPECT_FALSE(is_valid_batch_id(bad)) << bad;
+  for (const char* bad : {"", ".", "..", ".hidden", "a/b", "a b", "<script>", "slurm", "index.html", "summary.csv",
+                          "x.tmp.1.abc"}) EXPECT_FALSE(is_valid_batch_id(bad)) << bad;
 }
 
 }  // namespace
