@@ -1,6 +1,7 @@
 // rotorlab plot: the state figures of a trajectory CSV (scopes after a run), into DIR/plots/.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "app/output_folder.h"
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
+#include "plot/ground_effect_figure.h"
 #include "plot/run_comparison.h"
 #include "plot/state_plots.h"
 #include "sim/input_error.h"
@@ -29,7 +31,9 @@ constexpr const char* kHelp =
     "  --label TEXT           several runs: one name per --trajectory (default: the CSV's folder name or stem)\n"
     "  -o DIR                 output folder; figures go to DIR/plots/ (required; created, exit 1 if it cannot be)\n"
     "  --scene SCENE.yaml     title (render.title, else the scene's file name) and rotor speed limits from the\n"
-    "                         scene (default: title = the CSV's name)\n"
+    "                         scene (default: title = the CSV's name); a scene with ground_effect also gets\n"
+    "                         ground_effect_model.png: T/T_inf against z/R, both formulas, the scene's model\n"
+    "                         and points measured from the run (plot/ground_effect_figure.h)\n"
     "  --format svg|pdf|none  vector copy of each figure beside the PNG (default svg)\n";
 
 // Several runs on the same axes (plot/run_comparison.h).
@@ -82,9 +86,10 @@ int run_plot(const std::vector<std::string>& args) {
 
   const std::string scene_path = flag_value(args, "--scene", "");
   PlotOptions options;
+  std::optional<Scene> scene;
   if (!scene_path.empty()) {
-    const Scene scene = load_checked_scene(scene_path, "plot");
-    options = plot_options_for(scene, settings_from_scene(scene).title);
+    scene = load_checked_scene(scene_path, "plot");
+    options = plot_options_for(*scene, settings_from_scene(*scene).title);
   }
   options.vector_format = format == "none" ? "" : format;
   if (csvs.size() > 1) return plot_several(args, csvs, options, out);
@@ -97,7 +102,10 @@ int run_plot(const std::vector<std::string>& args) {
   const OutputFolderLock lock = prepare_output_folder(out);  // DIR/plots/ itself only once there is something to plot
   options.stop = &InterruptSignals::stop();
   const std::string dir = (std::filesystem::path(out) / "plots").string();
-  const PlotReport report = write_state_plots(table, options, dir);
+  PlotReport report = write_state_plots(table, options, dir);
+  if (scene) {
+    for (std::string& f : write_ground_effect_figure(*scene, table, options, dir)) report.files.push_back(std::move(f));
+  }
   for (const SkippedGroup& s : report.skipped) {
     std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());
   }

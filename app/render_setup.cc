@@ -17,6 +17,7 @@ RenderSettings settings_from_scene(const Scene& scene) {
       root.has("render") ? root.child("render") : YamlSection(YAML::Node(YAML::NodeType::Map), scene.file, "render"),
       dir.empty() ? "." : dir);
   r.world = scene.world.obstacles;  // drawn from the model's world, the one the vehicle flies in
+  r.ground_height_m = scene.world.ground.height_m;  // where the simulation's ground is
   if (scene.contact.enabled) {
     for (const ContactShape& c : scene.contact.shapes) {
       r.forces.contact_shapes.push_back({c.name, 0.5 * (c.from_m + c.to_m)});

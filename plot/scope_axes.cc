@@ -287,7 +287,7 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   plwidth(style.axis_width);
   plbox("bcnst", x_tick, 2, "bcnstv", y_tick, 2);
   if (!style.compact) {
-    plmtex("b", 3.0, 0.5, 0.5, "time [s]");
+    plmtex("b", 3.0, 0.5, 0.5, data.x_label.c_str());
     plschr(0.0, 1.2);
     const double title_disp = 0.8 + 1.55 * text_scale * rows;
     plmtex("t", title_disp, 0.0, 0.0, data.title.c_str());

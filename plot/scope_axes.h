@@ -37,6 +37,9 @@ struct ScopeData {
   // Smallest y span shown, in display units: a flat signal is drawn in the middle of it. Scaled with the
   // values by apply_axis_unit, so the axis looks the same whatever the unit prefix.
   double flat_span = 1e-3;
+  // The x axis's label on figures (panels always say "t [s]"): a figure over something else than time
+  // (plot/ground_effect_figure: z/R) puts its x values in t_s and names them here.
+  std::string x_label = "time [s]";
 };
 
 // At most 2 * buckets points of (t, y) that draw the same picture at that resolution: per bucket of

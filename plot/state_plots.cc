@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "plot/ground_effect_figure.h"
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
 #include "plot/step_response.h"
@@ -12,26 +13,7 @@
 namespace rotorlab {
 namespace {
 
-struct Output {
-  std::string driver;
-  std::string extension;
-};
-
-std::vector<Output> outputs(const std::string& vector_format) {
-  std::vector<Output> out = {{"pngcairo", ".png"}};
-  if (vector_format == "svg") {
-    // PLplot's own svg driver writes text as <text> elements (editable, small); cairo's svgcairo turns
-    // every glyph into an outline (about 1 MB per figure).
-    out.push_back({"svg", ".svg"});
-  } else if (vector_format == "pdf") {
-    out.push_back({"pdfcairo", ".pdf"});
-  } else if (!vector_format.empty()) {
-    throw std::invalid_argument("plot vector format '" + vector_format + "': allowed are svg, pdf or none");
-  }
-  return out;
-}
-
-void write_figure(const ScopeData& data, const PlotOptions& options, const Output& out, const std::string& path) {
+void write_figure(const ScopeData& data, const PlotOptions& options, const FigureOutput& out, const std::string& path) {
   const int w = options.figure_width_px, h = options.figure_height_px;
   PlplotStream stream(out.driver, path, w, h, figure_style(h));
   draw_scope(stream, data, {0, 0, w, h}, data.t_s.front(), data.t_s.back(), true);
@@ -39,7 +21,7 @@ void write_figure(const ScopeData& data, const PlotOptions& options, const Outpu
 }
 
 // Two columns of cells under a title band; each cell is one group's scope.
-void write_sheet(const std::vector<ScopeData>& groups, const PlotOptions& options, const Output& out,
+void write_sheet(const std::vector<ScopeData>& groups, const PlotOptions& options, const FigureOutput& out,
                  const std::string& path) {
   const int cell_w = options.figure_width_px * 7 / 10, cell_h = options.figure_height_px * 6 / 10;
   const int columns = groups.size() > 1 ? 2 : 1;
@@ -60,6 +42,20 @@ void write_sheet(const std::vector<ScopeData>& groups, const PlotOptions& option
 
 }  // namespace
 
+std::vector<FigureOutput> figure_outputs(const std::string& vector_format) {
+  std::vector<FigureOutput> out = {{"pngcairo", ".png"}};
+  if (vector_format == "svg") {
+    // PLplot's own svg driver writes text as <text> elements (editable, small); cairo's svgcairo turns
+    // every glyph into an outline (about 1 MB per figure).
+    out.push_back({"svg", ".svg"});
+  } else if (vector_format == "pdf") {
+    out.push_back({"pdfcairo", ".pdf"});
+  } else if (!vector_format.empty()) {
+    throw std::invalid_argument("plot vector format '" + vector_format + "': allowed are svg, pdf or none");
+  }
+  return out;
+}
+
 PlotOptions plot_options_for(const Scene& scene, const std::string& render_title) {
   PlotOptions o;
   o.title = render_title;
@@ -77,7 +73,7 @@ PlotOptions plot_options_for(const Scene& scene, const std::string& render_title
 PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& options, const std::string& out_dir) {
   // Checked before any file is opened: the figures' time axes need a first and a last row.
   if (table.rows() == 0) throw InputError("the trajectory has a header but no rows: nothing to plot");
-  const std::vector<Output> outs = outputs(options.vector_format);
+  const std::vector<FigureOutput> outs = figure_outputs(options.vector_format);
   PlotReport report;
   std::vector<ScopeData> drawn;
   for (const std::string& name : scope_group_names()) {
@@ -92,7 +88,7 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
   }
   if (drawn.empty()) return report;
   std::filesystem::create_directories(out_dir);
-  for (const Output& out : outs) {
+  for (const FigureOutput& out : outs) {
     for (const ScopeData& d : drawn) {
       const std::string path = (std::filesystem::path(out_dir) / (d.name + out.extension)).string();
       throw_if_stopped(options.stop);
@@ -110,7 +106,7 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
 std::vector<std::string> write_scope_sheet(const std::vector<ScopeData>& cells, const PlotOptions& options,
                                            const std::string& path_stem) {
   std::vector<std::string> files;
-  for (const Output& out : outputs(options.vector_format)) {
+  for (const FigureOutput& out : figure_outputs(options.vector_format)) {
     files.push_back(path_stem + out.extension);
     write_sheet(cells, options, out, files.back());
   }
@@ -123,6 +119,7 @@ PlotReport write_run_plots(const Scene& scene, const std::string& render_title, 
   PlotOptions options = plot_options_for(scene, render_title);
   options.stop = stop;
   PlotReport report = write_state_plots(table, options, dir);
+  for (std::string& file : write_ground_effect_figure(scene, table, options, dir)) report.files.push_back(std::move(file));
   if (step_channels(table).empty()) return report;
   for (std::string& file : write_step_report(table, analyze_steps(table), dir)) report.files.push_back(std::move(file));
   return report;

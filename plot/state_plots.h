@@ -26,6 +26,14 @@ struct PlotOptions {
   const StopRequest* stop = nullptr;
 };
 
+// The files a figure is written as: PNG through cairo, and the vector copy ("svg": PLplot's own driver,
+// text stays text; "pdf": cairo; "": none). Throws std::invalid_argument for another format.
+struct FigureOutput {
+  std::string driver;
+  std::string extension;  // ".png"
+};
+std::vector<FigureOutput> figure_outputs(const std::string& vector_format);
+
 // Title and rotor limits (the extreme min/max over the rotors) taken from a scene. The title is
 // `render_title` (the scene's render.title, read by the caller through its render settings: plot/ links
 // no renderer) when set, else "<scene file> (<airframe>)".
@@ -52,7 +60,8 @@ std::vector<std::string> write_scope_sheet(const std::vector<ScopeData>& cells, 
                                            const std::string& path_stem);
 
 // What `rotorlab run` writes after simulating `scene`: run_dir/plots/ with the state figures (title and
-// rotor limits from the scene) and the step report (step_response.txt/.csv/.json, step_<channel>.png).
+// rotor limits from the scene), the ground-effect model figure for a scene with ground effect
+// (plot/ground_effect_figure.h) and the step report (step_response.txt/.csv/.json, step_<channel>.png).
 // The report's files list includes the step files.
 PlotReport write_run_plots(const Scene& scene, const std::string& render_title, const TrajectoryTable& table,
                            const std::string& run_dir, const StopRequest* stop = nullptr);

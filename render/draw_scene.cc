@@ -122,7 +122,7 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   const double extent_m = bounds_.diagonal().norm();
   bounds_.extend(bounds_.min() - Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
   bounds_.extend(bounds_.max() + Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
-  trail_radius_m_ = std::clamp(0.004 * extent_m, 0.012, 0.10);
+  trail_radius_m_ = settings.trail_radius_m.value_or(std::clamp(0.004 * extent_m, 0.012, 0.10));
   times_s_ = trajectory.table().column("t");
   std::vector<Eigen::Vector3f> points;
   // Points every few radii: smooth at any viewing distance, and few triangles (each costs on a CPU rasteriser).
@@ -323,7 +323,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
   add_force_arrows(t_s, world_from_body, out);
   // Ground: a large square under the camera, wider than the fog distance, so its edge is never seen.
   Eigen::Affine3d g = Eigen::Affine3d::Identity();
-  g.translate(Eigen::Vector3d(eye_m.x(), eye_m.y(), 0.0));
+  g.translate(Eigen::Vector3d(eye_m.x(), eye_m.y(), settings_.ground_height_m));
   g.scale(Eigen::Vector3d(4000.0, 4000.0, 1.0));
   out.ground = {ground_, -1, {instance(g, kGroundColor.head<3>())}};
 }

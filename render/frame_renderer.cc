@@ -143,14 +143,15 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
-// The ground patch (z = 0) under a light clip-space box: its corners traced along the light to the ground.
-// An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
-Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color) {
+// The ground patch (z = ground_z) under a light clip-space box: its corners traced along the light to the
+// ground. An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
+Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color,
+                      float ground_z) {
   const Eigen::Matrix4f inverse = light.inverse();
   auto on_ground = [&](float x, float y) {
     const Eigen::Vector4f a = inverse * Eigen::Vector4f(x, y, -1, 1), b = inverse * Eigen::Vector4f(x, y, 1, 1);
     const Eigen::Vector3f p = a.head<3>() / a.w(), q = b.head<3>() / b.w();
-    return Eigen::Vector3f(p + (q - p) * (p.z() / (p.z() - q.z())));
+    return Eigen::Vector3f(p + (q - p) * ((p.z() - ground_z) / (p.z() - q.z())));
   };
   const Eigen::Vector3f c00 = on_ground(box.x(), box.y()), c10 = on_ground(box.z(), box.y());
   const Eigen::Vector3f c01 = on_ground(box.x(), box.w());
@@ -185,6 +186,8 @@ struct FrameRenderer::Impl {
   FrameBatches frame;
   std::vector<Batch> all_batches;
 
+  float ground_z() const { return static_cast<float>(settings.ground_height_m); }
+
   // The sun's orthographic view: fitted tightly around the scene's bounds (and their shadows on the ground)
   // seen from the sun, so the shadow
   // map's texels are as small as they can be (thin trails keep solid shadows).
@@ -205,7 +208,7 @@ struct FrameRenderer::Impl {
     for (int k = 0; k < 8; ++k) {
       // Each corner and where its shadow falls on the ground (the receivers must be inside the depth range).
       const Eigen::Vector3f corner = b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)).cast<float>();
-      const Eigen::Vector3f on_ground = corner - kTowardsSun * (corner.z() / kTowardsSun.z());
+      const Eigen::Vector3f on_ground = corner - kTowardsSun * ((corner.z() - ground_z()) / kTowardsSun.z());
       for (const Eigen::Vector3f& p : {corner, on_ground}) {
         const Eigen::Vector3f v = (view * p.homogeneous()).head<3>();
         lo = lo.cwiseMin(v);
@@ -246,6 +249,7 @@ struct FrameRenderer::Impl {
       p->set("u_horizon", kHorizon);
       p->set("u_fog_m", fog);
       p->set("u_shadow_bias", bias);
+      p->set("u_ground_z", ground_z());
     }
     // The ground's lighting in linear light (as shade() in the mesh shader, with the normal +z).
     const Eigen::Vector3f ambient(0.36f, 0.40f, 0.48f);
@@ -272,7 +276,7 @@ struct FrameRenderer::Impl {
     if (shadow_map) {
       device->ground_program().use();
       const Instance whole = all_batches[ground].instances[0];
-      meshes->set_instance(ground, 0, shadow_patch(casters, light, whole.color_rgba));
+      meshes->set_instance(ground, 0, shadow_patch(casters, light, whole.color_rgba, ground_z()));
       meshes->draw(ground, ground + 1);
       meshes->set_instance(ground, 0, whole);
     }
@@ -332,6 +336,7 @@ struct FrameRenderer::Impl {
     sky.set("u_horizon", kHorizon);
     sky.set("u_zenith", kZenith);
     sky.set("u_below_ground", kBelowGround);
+    sky.set("u_ground_z", ground_z());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);

@@ -165,7 +165,7 @@ double playback_speed_at(double base_speed, const std::vector<SpeedSegment>& seg
 RenderSettings parse_render_settings(const YamlSection& s, const std::string& scene_dir) {
   s.check_keys({"width", "height", "fps", "speed", "start_s", "end_s", "crf", "preset", "gl", "msaa", "aa", "shadows",
                 "hud", "title", "trail", "reference_path", "body_axes", "world_axes", "hide_default_airframe", "camera",
-                "world", "parts", "slow", "forces"});
+                "world", "parts", "slow", "forces", "trail_radius_m"});
   RenderSettings r;
   r.scene_dir = scene_dir;
   r.width_px = frame_side(s, "width", r.width_px);
@@ -190,6 +190,10 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.hud = s.boolean("hud", r.hud);
   r.title = s.text("title", r.title);
   r.trail = s.boolean("trail", r.trail);
+  if (s.has("trail_radius_m")) {
+    r.trail_radius_m = s.positive("trail_radius_m", 0.0);
+    if (*r.trail_radius_m > 1.0) s.fail("trail_radius_m", "must be at most 1 m (a tube's radius; default: from the flight's size)");
+  }
   r.reference_path = s.boolean("reference_path", r.reference_path);
   r.body_axes = s.boolean("body_axes", r.body_axes);
   if (s.has("world_axes")) {

@@ -84,12 +84,15 @@ struct RenderSettings {
   bool hud = true;
   std::string title;                            // HUD title ("" = scene file name)
   bool trail = true;
+  // The trail tube's radius (the reference's is half of it); unset: 0.4 % of the flight's size, 12..100 mm.
+  std::optional<double> trail_radius_m;
   bool reference_path = true;
   bool body_axes = false;
   bool world_axes = true;                       // x, y, z arrows at the origin: a metric reference
   double world_axes_length_m = 1.0;
   CameraSettings camera;
   std::vector<Obstacle> world;                 // the scene's world (Scene::world), drawn
+  double ground_height_m = 0.0;                // the ground plane drawn at z = world.ground.height_m
   ForceArrows forces;                           // `forces:` contact and thrust arrows
   std::vector<PartSettings> parts;
   bool hide_default_airframe = false;           // a scene's own mesh replaces the generated airframe

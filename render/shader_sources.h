@@ -13,6 +13,7 @@ layout(location = 6) in vec4 i_color;
 uniform mat4 u_view_proj;
 uniform mat4 u_light_view_proj;
 uniform int u_clip_at_ground;  // 1 for meshes, 0 (the default) for the ground itself
+uniform float u_ground_z;      // the ground plane's height (world.ground.height_m)
 out vec3 v_world;
 out vec3 v_normal;
 out vec4 v_color;
@@ -29,7 +30,7 @@ void main() {
   // Meshes are clipped at the ground plane: exactly and the same way whether the ground is drawn after them
   // (and depth-tested) or before them (multisampled layer over it). 1 mm up, so a face lying on the ground
   // does not fight it. (llvmpipe clips by a written gl_ClipDistance even with GL_CLIP_DISTANCE0 off.)
-  gl_ClipDistance[0] = u_clip_at_ground == 1 ? world.z - 1e-3 : 1.0;
+  gl_ClipDistance[0] = u_clip_at_ground == 1 ? world.z - u_ground_z - 1e-3 : 1.0;
   gl_Position = u_view_proj * world;
 }
 )";
@@ -102,7 +103,7 @@ void main() {
 }
 )";
 
-// Ground plane z = 0: metric grid (1 m lines, stronger every 5 m), anti-aliased from screen derivatives.
+// Ground plane z = u_ground_z: metric grid (1 m lines, stronger every 5 m), anti-aliased from screen derivatives.
 inline constexpr const char* kGroundFragment = R"(
 uniform vec3 u_ground_ambient;  // linear light: sky ambient
 uniform vec3 u_ground_sun;      // linear light: sun on the flat ground
@@ -149,6 +150,7 @@ uniform vec2 u_viewport_px;
 uniform vec3 u_horizon;
 uniform vec3 u_zenith;
 uniform vec3 u_below_ground;
+uniform float u_ground_z;
 out vec4 frag_color;
 void main() {
   vec2 ndc = gl_FragCoord.xy / u_viewport_px * 2.0 - 1.0;
@@ -158,7 +160,7 @@ void main() {
   float up = clamp(dir.z, 0.0, 1.0);
   frag_color = vec4(mix(u_horizon, u_zenith, sqrt(up)), 1.0);
   // An orthographic side view sees the ground plane edge-on: show what lies below it as ground.
-  if (a.z / a.w < 0.0 && abs(dir.z) < 1e-3) frag_color = vec4(u_below_ground, 1.0);
+  if (a.z / a.w < u_ground_z && abs(dir.z) < 1e-3) frag_color = vec4(u_below_ground, 1.0);
 }
 )";
 

@@ -66,7 +66,13 @@ world:  # the model's surroundings: sim/ and the renderer read the same list
 
 render:
   title: "window cleaner"
-  camera: {mode: follow, distance_m: 1.2, height_m: 0.35}
+  # Looking along the glass from beside the window, so the roller is seen pressing on it over the whole raster
+  # (a camera behind the vehicle saw the trail and the vehicle in front of the contact); thin trail, and no
+  # reference path: along the wall's normal the force, not the reference, decides where the vehicle is.
+  camera: {mode: fixed, position_m: [0.2, -2.7, 1.3], target_m: [0.92, 0.0, 1.12], fov_deg: 36}
+  trail_radius_m: 0.006
+  reference_path: false
+  world_axes: {show: false}
   forces: {contact: true, scale_m_per_N: 0.08}
   parts:
     # meshes/examples: arm_link.obj is a 0.40 m boom along +x with its joint at the origin (scaled to 0.30 m,

@@ -52,7 +52,7 @@ CascadePidConfig default_cascade_pid_config() {
 CascadePidConfig parse_cascade_pid_config(const YamlSection& controller) {
   controller.check_keys({"type", "position", "velocity", "attitude", "rate", "max_tilt_deg",
                          "max_speed_xy_m_s", "max_speed_z_m_s", "max_tilt_rate_rad_s",
-                         "max_yaw_rate_rad_s", "fully_actuated"});
+                         "max_yaw_rate_rad_s", "fully_actuated", "landing"});
   CascadePidConfig c = default_cascade_pid_config();
   c.position = read_pid_gains(controller, "position", c.position);
   c.velocity = read_pid_gains(controller, "velocity", c.velocity);
@@ -66,6 +66,13 @@ CascadePidConfig parse_cascade_pid_config(const YamlSection& controller) {
   c.max_tilt_rate_rad_s = controller.positive("max_tilt_rate_rad_s", c.max_tilt_rate_rad_s);
   c.max_yaw_rate_rad_s = controller.positive("max_yaw_rate_rad_s", c.max_yaw_rate_rad_s);
   c.fully_actuated = controller.boolean("fully_actuated", c.fully_actuated);
+  if (controller.has("landing")) {
+    const YamlSection landing = controller.child("landing");
+    landing.check_keys({"enabled", "detect_s", "spin_down_s"});
+    c.landing_enabled = landing.boolean("enabled", c.landing_enabled);
+    c.landing_detect_s = landing.positive("detect_s", c.landing_detect_s);
+    c.landing_spin_down_s = landing.positive("spin_down_s", c.landing_spin_down_s);
+  }
   return c;
 }
 
@@ -80,11 +87,16 @@ CascadePidController::CascadePidController(const Airframe& airframe, const Casca
       attitude_pid_(config.attitude),
       rate_pid_(config.rate) {}
 
-void CascadePidController::reset(const State& /*initial*/) {
+void CascadePidController::reset(const State& initial) {
   position_pid_.reset();
   velocity_pid_.reset();
   attitude_pid_.reset();
   rate_pid_.reset();
+  // Standing on the ground at the start: landed, the spin-down already over (motors at rest).
+  on_ground_s_ = 0.0;
+  landed_ = config_.landing_enabled && initial.on_ground;
+  landed_s_ = config_.landing_spin_down_s;
+  last_flying_ = ControlOutput{};
 }
 
 Eigen::Matrix3d CascadePidController::desired_rotation(const Eigen::Vector3d& force_N, double yaw_rad) {
@@ -110,7 +122,42 @@ Eigen::Vector3d CascadePidController::limited_force(const Eigen::Vector3d& force
   return tilt_limited_force(force_N, mass_kg_ * gravity_m_s2_, config_.max_tilt_rad);
 }
 
+// The reference is "above" the vehicle when it asks it to climb by more than this: the landed rule's
+// take-off (and, below it, a rest target the ground may stop it short of).
+constexpr double kReferenceAbove_m = 0.01;
+
+bool CascadePidController::landed(const State& s, const ReferenceSample& ref, double dt_s, ControlOutput& out) {
+  if (!config_.landing_enabled) return false;
+  const bool reference_above = ref.position_m.z() > s.position_m.z() + kReferenceAbove_m;
+  // A landing reference: not climbing above the vehicle, not moving sideways (at rest, or still descending
+  // into a floor that stopped the vehicle first).
+  const bool reference_lands = ref.velocity_m_s.head<2>().isZero(0.0) && ref.velocity_m_s.z() <= 0.0 && !reference_above;
+  if (landed_ && reference_above) {  // take-off: fly again from fresh integrators
+    reset(State{});
+    return false;
+  }
+  if (!landed_) {
+    on_ground_s_ = reference_lands ? on_ground_s_ + (s.on_ground ? dt_s : 0.0) : 0.0;
+    if (on_ground_s_ < config_.landing_detect_s) return false;
+    landed_ = true;
+    landed_s_ = 0.0;
+  }
+  landed_s_ += dt_s;
+  const double share = std::max(0.0, 1.0 - landed_s_ / config_.landing_spin_down_s);  // linear ramp to 0
+  out.thrust_N = share * last_flying_.thrust_N;
+  out.torque_N_m = share * last_flying_.torque_N_m;
+  out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(out.thrust_N, out.torque_N_m);
+  return true;
+}
+
 ControlOutput CascadePidController::update(const State& s, const ReferenceSample& ref, double dt_s) {
+  ControlOutput out;
+  if (landed(s, ref, dt_s, out)) return out;
+  last_flying_ = flying(s, ref, dt_s);
+  return last_flying_;
+}
+
+ControlOutput CascadePidController::flying(const State& s, const ReferenceSample& ref, double dt_s) {
   // Position and velocity loops (eq. 1).
   const Eigen::Vector3d v_d = limited_velocity(
       position_pid_.update_with_rate(ref.position_m - s.position_m, s.velocity_m_s, dt_s) +

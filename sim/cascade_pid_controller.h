@@ -14,6 +14,13 @@
 // Gains are per axis (x, y, z for position/velocity; roll, pitch, yaw for attitude/rate) in SI units:
 // they act on accelerations, so the same gains fly quad, hexa and octo frames of any mass.
 // Derivative terms act on the measurement; integrals are clamped (pid.h).
+//
+// Landed rule (`landing:`), what a pilot does after touchdown: once the vehicle has been on the ground
+// (State::on_ground, the landing gear's switch) for detect_s in all while the reference is at or below it
+// and neither climbs nor moves sideways, the target is one the ground will not let it reach. The controller then stops
+// flying: thrust and torques ramp from their last values to zero over spin_down_s, and the motors stay cut.
+// It flies again (integrators cleared) as soon as the reference climbs above the vehicle. A vehicle that
+// starts on the ground starts landed, its motors at rest until the reference takes it up.
 #include <memory>
 
 #include "sim/airframe.h"
@@ -39,6 +46,10 @@ struct CascadePidConfig {
   // ask the inverse mixer for the whole force F_d (in the body frame) plus tau_d, decoupling position
   // from attitude as in the paper's fully-actuated hexarotor coursework.
   bool fully_actuated = false;
+  // The landed rule (see above).
+  bool landing_enabled = true;
+  double landing_detect_s = 0.02;    // about one compression of the feet at touchdown
+  double landing_spin_down_s = 0.3;
 };
 
 // Defaults (fly every preset with Hummingbird-like values; see the README's controller table).
@@ -59,12 +70,19 @@ class CascadePidController : public Controller {
  private:
   Eigen::Vector3d limited_velocity(const Eigen::Vector3d& v_m_s) const;
   Eigen::Vector3d limited_force(const Eigen::Vector3d& force_N) const;
+  ControlOutput flying(const State& s, const ReferenceSample& ref, double dt_s);
+  // Updates the landed rule; true while landed (out then holds the spin-down's commands).
+  bool landed(const State& s, const ReferenceSample& ref, double dt_s, ControlOutput& out);
   CascadePidConfig config_;
   double mass_kg_;
   double gravity_m_s2_;
   Eigen::Matrix3d inertia_;
   InverseMixer inverse_mixer_;
   Pid3 position_pid_, velocity_pid_, attitude_pid_, rate_pid_;
+  double on_ground_s_ = 0.0;  // time on the ground while the reference rests at or below the vehicle
+  bool landed_ = false;
+  double landed_s_ = 0.0;                                  // time since landing
+  ControlOutput last_flying_;                              // the commands the spin-down starts from
 };
 
 }  // namespace rotorlab

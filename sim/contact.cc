@@ -217,6 +217,15 @@ void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd&
   }
 }
 
+bool Contact::supports_vehicle(const ForceInput& in) const {
+  constexpr double kMinUpwardNormal = 0.7071;  // cos 45 deg
+  bool supported = false;
+  for_each_touch(in, [&](const Touch& t, const double* /*slot*/) {
+    supported = supported || (t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal);
+  });
+  return supported;
+}
+
 double Contact::friction_speed(const Touch& t) const {
   if (t.roll_axis.squaredNorm() > 0.0) return std::abs(t.tangential_velocity_m_s.dot(t.roll_axis));
   return t.tangential_velocity_m_s.norm();

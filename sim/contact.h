@@ -69,6 +69,9 @@ class Contact final : public ForceElement {
   // speed at the end of the last step), then the touchdown speed, then each shape's roll angle.
   Eigen::Index discrete_state_size() const override;
   void update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const override;
+  // Some point presses on a surface whose normal is within 45 degrees of up (ground, box top, a gentle slope;
+  // not a wall).
+  bool supports_vehicle(const ForceInput& in) const override;
 
   // c_<name>_fx, _fy, _fz (N, world frame, on the vehicle), _fn (N, the normal force's size), _on (0/1)
   // and, for a roller, _roll (rad) per shape, then touchdown_speed (m/s, the approach speed along the

@@ -22,6 +22,9 @@ struct State {
   Eigen::Vector3d roll_pitch_yaw_rad = Eigen::Vector3d::Zero();  // ZYX Euler angles of attitude
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();    // p, q, r
   RotorVector rotor_speeds_rad_s;                                // real (lagged) speeds
+  // The landing gear's switch: a contact shape presses on a surface facing up (sim/contact.h). Always
+  // false in scenes without `contact:`.
+  bool on_ground = false;
 };
 
 // Signals a controller logs besides the contract's columns, one per channel of extra_channels().

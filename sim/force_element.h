@@ -58,6 +58,9 @@ class ForceElement {
   // An effect the controller's inverse mixer is told about (ground effect with `compensate`) corrects the
   // controller's rotor speed commands at each tick, before the motors saturate them.
   virtual void adjust_commands(const ForceInput& /*in*/, RotorVector& /*command_rad_s*/) const {}
+  // Whether the vehicle stands on something through this element (a contact pressed against a surface
+  // that faces up): the landing gear's switch, which the controller reads as State::on_ground.
+  virtual bool supports_vehicle(const ForceInput& /*in*/) const { return false; }
 
   // Discrete state: its size, its value at the start of a run, and its update after each dynamics step
   // of h_s (in: the plant state at the end of the step; `state` is updated in place, in.state points at it).

@@ -52,6 +52,19 @@ State measured_state(const StateLayout& layout, const PlantVector& x, double t_s
   return s;
 }
 
+namespace {
+
+// The landing gear's switch (State::on_ground) from the plant's elements (sim/contact.h).
+bool on_ground(const MultirotorPlant& plant, const PlantVector& x, double t_s) {
+  const ForceInput in{plant.model(), t_s, x};
+  for (const auto& element : plant.force_elements()) {
+    if (element->supports_vehicle(in)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
     : plant_(scene.airframe, scene.world, run_elements(scene, options), scene.arm),
       reference_(scene.reference),
@@ -76,7 +89,9 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
   data_.joint_torque_N_m = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_integral = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_reference = arm_reference_.at(0.0);
-  controller_->reset(measured_state(plant_.layout(), data_.x, 0.0));
+  State initial = measured_state(plant_.layout(), data_.x, 0.0);
+  initial.on_ground = on_ground(plant_, data_.x, 0.0);
+  controller_->reset(initial);
 }
 
 bool MultirotorRun::advance(SimulationResult& result) {
@@ -92,6 +107,7 @@ bool MultirotorRun::advance(SimulationResult& result) {
       return false;
     }
     if (control_tick) {
+      s.on_ground = on_ground(plant_, data_.x, t_s);
       data_.reference = reference_.at(t_s);
       data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
       if (plant_.has_arm()) control_arm(s, static_cast<double>(grid_.control_every) * step_s_);

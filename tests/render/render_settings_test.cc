@@ -109,6 +109,11 @@ TEST(RenderSettings, WorldAxesCanBeHiddenOrResized) {
   EXPECT_EQ(r.world_axes_length_m, 0.25);
 }
 
+TEST(RenderSettings, TrailRadiusIsOptional) {
+  EXPECT_FALSE(parse_text("render:\n  trail: true\n").trail_radius_m);
+  EXPECT_EQ(parse_text("render:\n  trail_radius_m: 0.006\n").trail_radius_m, 0.006);
+}
+
 TEST(RenderSettings, AaNamesAModeAndMsaaIsItsOlderSpelling) {
   const RenderSettings fxaa = parse_text("render:\n  aa: fxaa\n");
   EXPECT_TRUE(fxaa.fxaa);
@@ -175,6 +180,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"render:\n  slow:\n    - {from_s: 2, to_s: 6, speed: 0}\n", {"scene.yaml:3", "0.01 .. 100", "got 0"}},
         BadCase{"render:\n  slow:\n    - {from_s: 2, to: 6, speed: 0.5}\n", {"scene.yaml:3", "did you mean 'to_s'"}},
         BadCase{"render:\n  world_axes: {length_m: 0}\n", {"field 'render.world_axes.length_m'", "> 0"}},
+        BadCase{"render:\n  trail_radius_m: 0\n", {"scene.yaml:2: field 'render.trail_radius_m'", "> 0"}},
+        BadCase{"render:\n  trail_radius_m: 2\n", {"field 'render.trail_radius_m'", "at most 1 m"}},
         BadCase{"render:\n  world_axes: {show: no_thanks}\n", {"field 'render.world_axes.show'", "true or false"}},
         BadCase{"render:\n  camera:\n    mode: folow\n", {"scene.yaml:3: field 'render.camera.mode'",
                                                         "did you mean 'follow'", "orbit"}},

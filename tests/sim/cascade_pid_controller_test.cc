@@ -134,5 +134,75 @@ TEST(CascadePid, BadKeysNameFileLineAndClosestKey) {
   EXPECT_THROW(parse_cascade_pid_config(test::yaml_section("{rate: {kp: [1, -2, 3]}}", "controller")), InputError);
 }
 
+// The landed rule, driven tick by tick with a made-up gear switch: detect_s on the ground with the reference
+// at rest under the vehicle, then thrust and torques fall linearly to 0 over spin_down_s. Times in binary
+// fractions (ticks of 1/1024 s), so the counts are exact.
+TEST(CascadePid, LandedRuleSpinsDownAfterDetectTimeAndFliesAgainWhenTheReferenceClimbs) {
+  const Airframe a = test::hummingbird("quad_x");
+  CascadePidConfig config = default_cascade_pid_config();
+  config.landing_detect_s = 0.25;  // 256 ticks
+  config.landing_spin_down_s = 0.5;
+  CascadePidController c(a, config);
+  State s;
+  s.position_m = Eigen::Vector3d(0, 0, 0.063);  // standing on its feet
+  ReferenceSample ref;
+  ref.position_m = Eigen::Vector3d(0, 0, 0.0);  // the landing waypoint, 6 cm under the CoG: unreachable
+  c.reset(s);                                    // in the air when the run starts (on_ground false)
+  const double dt = 1.0 / 1024.0;
+  ControlOutput out = c.update(s, ref, dt);
+  EXPECT_GT(out.thrust_N, 0.9 * 0.5 * 9.81);  // flying: it aims lower, but still carries most of the weight
+  s.on_ground = true;
+  for (int k = 0; k < 255; ++k) EXPECT_GT(c.update(s, ref, dt).thrust_N, 0.0) << k;  // 255 ticks: flying
+  // A flicker of the switch does not restart the count: one tick off, then the 256th on the ground lands it.
+  s.on_ground = false;
+  const double before_N = c.update(s, ref, dt).thrust_N;
+  s.on_ground = true;
+  out = c.update(s, ref, dt);
+  EXPECT_NEAR(out.thrust_N, before_N * (1.0 - dt / 0.5), 1e-12);  // the ramp's first tick
+  for (int i = 1; i < 256; ++i) out = c.update(s, ref, dt);
+  EXPECT_NEAR(out.thrust_N, before_N * 0.5, 1e-12);  // half way down
+  s.on_ground = false;                               // (landed, the switch is not read any more)
+  for (int i = 0; i < 256; ++i) out = c.update(s, ref, dt);
+  EXPECT_EQ(out.thrust_N, 0.0);
+  EXPECT_EQ(out.torque_N_m, Eigen::Vector3d::Zero());
+  for (Eigen::Index i = 0; i < 4; ++i) EXPECT_EQ(out.rotor_speed_cmd_rad_s[i], 0.0);
+  // A reference 1 cm above the vehicle is not yet a take-off; 1.1 cm is, from fresh integrators.
+  ref.position_m.z() = s.position_m.z() + 0.0099;
+  EXPECT_EQ(c.update(s, ref, dt).thrust_N, 0.0);
+  ref.position_m.z() = s.position_m.z() + 0.011;
+  out = c.update(s, ref, dt);
+  // First tick: v_d = kp e, a_d = kv v_d + g, plus the velocity integral of one tick (ki v_d dt, 2e-6 N).
+  const double kp_z = 1.2, kv_z = 4.0, m = 0.5, g = 9.81;
+  EXPECT_NEAR(out.thrust_N, m * (g + kv_z * kp_z * 0.011), 1e-5);
+}
+
+TEST(CascadePid, ALandedVehicleStaysLandedWhileTheReferenceMovesOrWithoutTheRule) {
+  const Airframe a = test::hummingbird("quad_x");
+  State s;
+  s.position_m = Eigen::Vector3d(0, 0, 0.063);
+  s.on_ground = true;
+  ReferenceSample moving;
+  moving.position_m = Eigen::Vector3d(0.5, 0, 0.0);
+  moving.velocity_m_s = Eigen::Vector3d(0.1, 0, 0);  // a reference still on its way: no landing yet
+  CascadePidController c(a, default_cascade_pid_config());
+  s.on_ground = false;
+  c.reset(s);
+  s.on_ground = true;
+  for (int i = 0; i < 2000; ++i) EXPECT_GT(c.update(s, moving, 0.001).thrust_N, 0.0) << i;
+  // Starting on the ground: landed from the first tick, motors at rest.
+  CascadePidController standing(a, default_cascade_pid_config());
+  standing.reset(s);
+  ReferenceSample here;
+  here.position_m = s.position_m;
+  EXPECT_EQ(standing.update(s, here, 0.001).thrust_N, 0.0);
+  // `landing: {enabled: false}`: the plain cascade, which keeps flying.
+  CascadePidConfig off = parse_cascade_pid_config(test::yaml_section("{landing: {enabled: false}}", "controller"));
+  CascadePidController plain(a, off);
+  plain.reset(s);
+  EXPECT_NEAR(plain.update(s, here, 0.001).thrust_N, 0.5 * 9.81, 1e-9);
+  EXPECT_THROW(parse_cascade_pid_config(test::yaml_section("{landing: {spin_down_s: -1}}", "controller")), InputError);
+  EXPECT_THROW(parse_cascade_pid_config(test::yaml_section("{landing: {detect: 1}}", "controller")), InputError);
+}
+
 }  // namespace
 }  // namespace rotorlab

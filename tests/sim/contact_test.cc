@@ -183,9 +183,7 @@ TEST(Contact, TakesOffFromTheFloorWithMotorsAtRestAndLandsWithoutBouncing) {
   size_t touchdown = 400;
   while (touchdown < t.rows() && on1[touchdown] == 0.0) ++touchdown;
   ASSERT_LT(touchdown, t.rows()) << "never landed";
-  // No bounce: after the touchdown the CoG never rises 1 mm above where the feet rest. (The PID aims 6 cm
-  // under the floor and lowers its thrust only through its integrators, so for a while it still carries
-  // most of the weight and the lightly loaded feet may lift by a fraction of a millimetre.)
+  // No bounce: after the touchdown the CoG never rises 1 mm above where the feet rest.
   double highest = 0.0;
   for (size_t i = touchdown; i < t.rows(); ++i) {
     highest = std::max(highest, z[i]);
@@ -198,6 +196,54 @@ TEST(Contact, TakesOffFromTheFloorWithMotorsAtRestAndLandsWithoutBouncing) {
   EXPECT_GT(touchdown_speed, 0.0);
   EXPECT_LT(touchdown_speed, 0.5);
   std::printf("touchdown at t = %.2f s, %.3f m/s\n", column(t, "t")[touchdown], touchdown_speed);
+}
+
+TEST(Contact, TheLandedRuleKeepsTheMotorsAtRestOnTheFloorAndCutsThemAfterTheLanding) {
+  // The cascade PID's landed rule (defaults: 0.02 s on the ground while the reference neither climbs nor
+  // moves sideways, then a 0.3 s linear spin-down) in the shipped scene: the motors are cut 0.32 s after the
+  // first touchdown plus the motors' lag (5 ms; 0.05 s allowed), and the vehicle then stays on its feet.
+  const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/takeoff_landing.yaml");
+  const SimulationResult r = simulate(s);
+  ASSERT_FALSE(r.diverged) << r.message;
+  const TrajectoryTable& t = r.trajectory;
+  Column time = column(t, "t");
+  Column z = column(t, "z");
+  Column on1 = column(t, "c_foot1_on");
+  size_t touchdown = 0;
+  while (touchdown < t.rows() && (time[touchdown] < 5.0 || on1[touchdown] == 0.0)) ++touchdown;
+  ASSERT_LT(touchdown, t.rows()) << "never landed";
+  const double cut_s = time[touchdown] + 0.02 + 0.3 + 0.05;
+  const double rest_z = touching_height_m(s) - kMass * kGravity / (4.0 * s.contact.shapes[0].stiffness_N_m);
+  for (size_t i = 0; i < t.rows(); ++i) {
+    for (const char* w : {"w1", "w2", "w3", "w4"}) {
+      // On the floor before take-off: the reference rests (t < 1 s) and then climbs its first centimetre.
+      if (time[i] < 1.0) {
+        EXPECT_EQ(column(t, w)[i], 0.0) << w << " at t = " << time[i];
+      }
+      if (time[i] >= cut_s) {
+        EXPECT_LT(column(t, w)[i], 1.0) << w << " at t = " << time[i];
+      }
+    }
+    if (time[i] >= cut_s) {
+      EXPECT_NEAR(z[i], rest_z, 1e-5) << "stays down, t = " << time[i];
+    }
+  }
+  // At the end the whole weight is on the feet (m g / 4 each). Each foot's flag: after the touchdown at most
+  // the one rebound the feet's restitution gives a 0.2 m/s impact (off once), then on for good (before the
+  // rule, with 96 % of the weight on the propellers, 6 rebounds over 0.3 s).
+  const size_t last = t.rows() - 1;
+  for (const char* foot : {"c_foot1", "c_foot2", "c_foot3", "c_foot4"}) {
+    EXPECT_NEAR(column(t, std::string(foot) + "_fz")[last], kMass * kGravity / 4.0, 1e-3 * kMass * kGravity) << foot;
+    Column on = column(t, std::string(foot) + "_on");
+    int lifts = 0;
+    for (size_t i = touchdown + 1; i < t.rows(); ++i) lifts += on[i - 1] == 1.0 && on[i] == 0.0;
+    EXPECT_LE(lifts, 1) << foot;
+    for (size_t i = touchdown; i < t.rows(); ++i) {
+      if (time[i] >= time[touchdown] + 0.1) {
+        ASSERT_EQ(on[i], 1.0) << foot << " lifted at t = " << time[i];
+      }
+    }
+  }
 }
 
 TEST(Contact, FarFromEverySurfaceItAddsNothingAndTheRunIsUnchanged) {
