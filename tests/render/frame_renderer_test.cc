@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include "render/draw_demo_flight.h"
@@ -167,26 +166,30 @@ TEST(FrameRenderer, ImagesHaveTheRequestedSizeAndHideDefaultAirframeHidesIt) {
   EXPECT_GT(luminance(im, 32, 24), 150.0);  // ground, no body
 }
 
-// Columns (in the middle row) of the ground grid's lines x = 0 and x = 1 m, seen from straight above x = 0.5:
-// the centre of each run of pixels darker than the row's brightest by 12 levels, left and right half.
-std::pair<double, double> grid_line_columns(const Image& im) {
+// Centres of the runs of pixels, in the middle row, darker than the row's brightest by 12 levels: the ground
+// grid's lines x = const where the view looks straight down.
+std::vector<double> dark_run_centres(const Image& im) {
   const int y = kH / 2;
   double brightest = 0.0;
   for (int x = 0; x < kW; ++x) brightest = std::max(brightest, luminance(im, x, y));
-  double sum[2] = {0, 0}, n[2] = {0, 0};
-  for (int x = 0; x < kW; ++x) {
-    if (luminance(im, x, y) > brightest - 12.0) continue;
-    const int half = x < kW / 2 ? 0 : 1;
-    sum[half] += x + 0.5;
-    ++n[half];
+  std::vector<double> centres;
+  int start = -1;
+  for (int x = 0; x <= kW; ++x) {
+    const bool dark = x < kW && luminance(im, x, y) <= brightest - 12.0;
+    if (dark && start < 0) start = x;
+    if (!dark && start >= 0) {
+      centres.push_back(0.5 * (start + x));  // pixel centres start + 0.5 .. x - 0.5
+      start = -1;
+    }
   }
-  return {n[0] > 0 ? sum[0] / n[0] : -1.0, n[1] > 0 ? sum[1] / n[1] : -1.0};
+  return centres;
 }
 
 TEST(FrameRenderer, AGroundMovedToItsHeightIsDrawnThere) {
-  // The grid lines x = 0 and x = 1 m, seen straight down from z = 3 m, lie f 0.5 / (3 - h) pixels either side
-  // of the centre (pinhole: f = (kH / 2) / tan(fov / 2)): 27.5 px for a ground at h = 0, 41.2 px at h = 1,
-  // 20.6 px at h = -1. Before the ground was drawn at its height, every h gave the h = 0 picture.
+  // Seen straight down from z = 3 m above x = 0.5, the grid line x = n (metres) lies f (n - 0.5) / (3 - h)
+  // pixels right of the centre (pinhole: f = (kH / 2) / tan(fov / 2)): lines 1 m apart are 55 px apart for
+  // a ground at h = 0, 82 px at h = 1 and 41 px at h = -1 (where x = -1 and 2 come into view too). Before the
+  // ground was drawn at its height, every h gave the h = 0 picture.
   const TrajectorySampler traj(hover_table({20, 20, 5}, {0, 0, 0}, 4, 600.0), "hover");  // out of view
   const double f_px = 0.5 * kH / std::tan(20.0 * M_PI / 180.0);
   for (double h : {0.0, 1.0, -1.0}) {
@@ -197,16 +200,20 @@ TEST(FrameRenderer, AGroundMovedToItsHeightIsDrawnThere) {
     s.ground_height_m = h;
     FrameRenderer r(s, demo_airframe("quad_x"), traj);
     CameraPose c;
-    c.eye_m = {0.5, 0.3, 3.0};  // y off the grid line y = 0 and y = 1 in the middle row
+    c.eye_m = {0.5, 0.3, 3.0};  // the middle row looks at y = 0.3, between the lines y = 0 and y = 1
     c.target_m = {0.5, 0.3, 0.0};
     c.up = Eigen::Vector3d::UnitY();
     c.fov_deg = 40.0;
     Image im;
     r.render(0.5, c, kW, kH, im);
-    const auto [left, right] = grid_line_columns(im);
-    const double offset_px = f_px * 0.5 / (3.0 - h);
-    EXPECT_NEAR(left, 0.5 * kW - offset_px, 1.0) << "h = " << h;
-    EXPECT_NEAR(right, 0.5 * kW + offset_px, 1.0) << "h = " << h;
+    std::vector<double> expected;
+    for (int n = -3; n <= 4; ++n) {
+      const double column = 0.5 * kW + f_px * (n - 0.5) / (3.0 - h);
+      if (column > 2.0 && column < kW - 2.0) expected.push_back(column);
+    }
+    const std::vector<double> found = dark_run_centres(im);
+    ASSERT_EQ(found.size(), expected.size()) << "h = " << h;
+    for (size_t i = 0; i < found.size(); ++i) EXPECT_NEAR(found[i], expected[i], 1.0) << "h = " << h << ", line " << i;
   }
 }
 
