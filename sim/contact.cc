@@ -219,11 +219,17 @@ void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd&
 
 bool Contact::supports_vehicle(const ForceInput& in) const {
   constexpr double kMinUpwardNormal = 0.7071;  // cos 45 deg
-  bool supported = false;
-  for_each_touch(in, [&](const Touch& t, const double* /*slot*/) {
-    supported = supported || (t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal);
-  });
-  return supported;
+  // Checked every controller tick: stops at the first supporting touch (a standing vehicle pays for one).
+  const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
+  for (size_t i = 0; i < points_.size(); ++i) {
+    for (size_t j = 0; j < surfaces_.size(); ++j) {
+      Touch t;
+      t.point = i;
+      t.surface = j;
+      if (touch(in, world_from_body, i, j, t) && t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal) return true;
+    }
+  }
+  return false;
 }
 
 double Contact::friction_speed(const Touch& t) const {
