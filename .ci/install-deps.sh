@@ -16,6 +16,7 @@ PACKAGES=(
   libfreetype-dev libfontconfig-dev fonts-dejavu-core  # HUD text (fontconfig finds the font file)
   libplplot-dev plplot-driver-cairo  # plots
   libmujoco-dev            # test-only: MuJoCo, the oracle of the arm dynamics (tests/sim/multibody_mujoco_test.cc)
+  clang libclang-rt-14-dev llvm  # CI's sanitizer build and libFuzzer harnesses (.ci/run; llvm: llvm-symbolizer)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

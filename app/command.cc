@@ -8,6 +8,7 @@
 
 #include "app/interrupt_signals.h"
 #include "sim/input_error.h"
+#include "sim/input_limits.h"
 #include "sim/work_limits.h"
 
 namespace rotorlab {
@@ -130,6 +131,12 @@ std::vector<std::string> flag_values(const std::vector<std::string>& args, const
     if (args[i] != flag) continue;
     if (i + 1 >= args.size()) throw InputError("option " + flag + " needs a value");
     values.push_back(args[++i]);
+    // A label is drawn (legends, titles) by fitting it to a width glyph by glyph: bounded here.
+    if (flag == "--label" && values.back().size() > InputLimits::kMaxLabelBytes) {
+      throw InputError("option --label: '" + values.back().substr(0, 20) + "...' is " +
+                       std::to_string(values.back().size()) + " bytes, more than the limit of " +
+                       std::to_string(InputLimits::kMaxLabelBytes) + " (README \"Input limits\")");
+    }
   }
   return values;
 }

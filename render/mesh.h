@@ -21,6 +21,10 @@ struct MeshData {
 // All meshes of the file, with node transforms applied, triangulated, with smooth normals where the file
 // has none. Throws InputError naming the file (missing, unreadable, no triangles).
 MeshData load_mesh(const std::string& path);
+// load_mesh with the vertex and face limits given (load_mesh uses InputLimits'; tests give small ones).
+// Throws InputError naming the file and the limit when the file (every mesh of it as often as its nodes
+// use it) has more; the file's size is checked before assimp reads it.
+MeshData load_mesh_within(const std::string& path, long max_vertices, long max_faces);
 
 // The part mesh meshes/NAME in the data folder (sim/data_dir.h).
 std::string part_mesh_path(const std::string& name);

@@ -11,6 +11,7 @@
 
 #include "sim/atomic_file.h"
 #include "sim/input_error.h"
+#include "sim/input_limits.h"
 
 namespace rotorlab {
 namespace {
@@ -60,7 +61,9 @@ std::string write_stream(FILE* file, const Image& image, int compression_level) 
   return "";
 }
 
-// Decodes into `image`; returns "" or the libpng error message.
+constexpr char kTooLarge[] = "the PNG header gives ";
+
+// Decodes into `image`; returns "" or the libpng error message (or kTooLarge...).
 std::string read_stream(FILE* file, Image& image) {
   PngError err;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, on_error, on_warning);
@@ -73,6 +76,16 @@ std::string read_stream(FILE* file, Image& image) {
   png_init_io(png, file);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
+  // The header's size, bounded before anything is allocated by it (a 60-byte file may claim 2^31 x 2^31).
+  const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+  if (width > static_cast<png_uint_32>(InputLimits::kMaxImageSide) ||
+      height > static_cast<png_uint_32>(InputLimits::kMaxImageSide) ||
+      static_cast<long long>(width) * static_cast<long long>(height) > InputLimits::kMaxImagePixels) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return std::string(kTooLarge) + std::to_string(width) + " x " + std::to_string(height) +
+           " pixels, more than the limit of " + std::to_string(InputLimits::kMaxImagePixels) +
+           " (8192 x 8192, README \"Input limits\")";
+  }
   // Normalise every PNG flavour to 8-bit RGBA.
   png_set_expand(png);
   png_set_strip_16(png);
@@ -107,6 +120,7 @@ void write_png(const std::string& path, const Image& image, int compression_leve
 }
 
 Image read_png(const std::string& path) {
+  check_file_size(path, InputLimits::kMaxPngFileBytes, "PNG file");
   File file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw InputError(path + ": cannot open PNG file: " + std::strerror(errno));
   unsigned char signature[8] = {};
@@ -115,6 +129,7 @@ Image read_png(const std::string& path) {
   }
   Image image;
   const std::string error = read_stream(file.get(), image);
+  if (error.rfind(kTooLarge, 0) == 0) throw InputError(path + ": " + error);
   if (!error.empty()) throw InputError(path + ": unreadable PNG: " + error);
   return image;
 }

@@ -6,6 +6,7 @@
 
 #include "render/render_overrides.h"
 #include "sim/input_error.h"
+#include "sim/input_limits.h"
 #include "sim/scene_world.h"
 #include "sim/yaml_fields.h"
 
@@ -189,6 +190,10 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.shadows = s.boolean("shadows", r.shadows);
   r.hud = s.boolean("hud", r.hud);
   r.title = s.text("title", r.title);
+  if (r.title.size() > InputLimits::kMaxTitleBytes) {
+    s.fail("title", std::to_string(r.title.size()) + " bytes, more than the limit of " +
+                        std::to_string(InputLimits::kMaxTitleBytes) + " (README \"Input limits\")");
+  }
   r.trail = s.boolean("trail", r.trail);
   r.reference_path = s.boolean("reference_path", r.reference_path);
   r.body_axes = s.boolean("body_axes", r.body_axes);

@@ -1,5 +1,6 @@
 #include "sim/reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -19,9 +20,11 @@ Reference::Reference(ReferenceConfig config) : config_(std::move(config)) {
 ReferenceSample Reference::at(double t_s) const {
   const auto& w = config_.waypoints;
   ReferenceSample out;
-  // Segment i: [t_i, t_{i+1}). Linear search is fine: a handful of waypoints.
-  size_t i = 0;
-  while (i + 1 < w.size() && t_s >= w[i + 1].t_s) ++i;
+  // Segment i: [t_i, t_{i+1}), the last waypoint with t_i <= t_s (0 before the first). Binary search: a
+  // scene may list 10^5 waypoints, and this runs every controller tick.
+  const auto after = std::upper_bound(w.begin() + 1, w.end(), t_s,
+                                      [](double t, const Waypoint& p) { return t < p.t_s; });
+  const auto i = static_cast<size_t>(after - w.begin()) - 1;
   const bool holding = (i + 1 == w.size()) || t_s < w[0].t_s ||
                        config_.interpolation == Interpolation::kStep;
   if (holding) {

@@ -1,11 +1,15 @@
 #include "sim/yaml_fields.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "sim/input_error.h"
+#include "sim/input_limits.h"
+#include "sim/yaml_bounds.h"
 
 namespace rotorlab {
 
@@ -204,9 +208,17 @@ Eigen::Vector3d YamlSection::vec3(const std::string& key, const Eigen::Vector3d&
 
 YamlSection load_yaml_file(const std::string& file) {
   try {
-    return YamlSection(YAML::LoadFile(file), file, "");
+    check_file_size(file, InputLimits::kMaxSceneFileBytes, "scene file");
+    YAML::Node root = YAML::LoadFile(file);
+    check_yaml_bounds(root, file, InputLimits::kMaxYamlNodes, InputLimits::kMaxYamlDepth);
+    return YamlSection(root, file, "");
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot open scene file");
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard, before our depth limit can look
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": the document nests " + std::to_string(e.depth()) +
+                     " or more levels deep, more than yaml-cpp's limit (rotorlab's is " +
+                     std::to_string(InputLimits::kMaxYamlDepth) + ", README \"Input limits\")");
   } catch (const YAML::ParserException& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);

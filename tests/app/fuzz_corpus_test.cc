@@ -1,0 +1,85 @@
+// The fuzzers' inputs in the ordinary build: every committed seed (tests/fuzz/corpus/<harness>/) and every
+// input a fuzzer once crashed on (tests/fuzz/regressions/<harness>/, each fixed since) goes through the
+// same reader as its harness (tests/fuzz/*.cc) and must give a result or an InputError naming the file.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/scene_loading.h"
+#include "render/png_io.h"
+#include "sim/input_error.h"
+#include "sim/trajectory_table.h"
+
+namespace rotorlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> inputs_of(const std::string& harness) {
+  std::vector<std::string> paths;
+  for (const char* root : {"tests/fuzz/corpus/", "tests/fuzz/regressions/"}) {
+    const fs::path dir = fs::path(root) / harness;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) paths.push_back(e.path().string());
+  }
+  return paths;
+}
+
+// Returns how many inputs were read without error; fails the test for any other outcome.
+int read_all(const std::string& harness, const std::function<void(const std::string&)>& read) {
+  int accepted = 0;
+  for (const std::string& path : inputs_of(harness)) {
+    try {
+      read(path);
+      ++accepted;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  return accepted;
+}
+
+TEST(FuzzCorpus, SceneInputsLoadOrNameTheirFile) {
+  ::testing::internal::CaptureStderr();  // floor warnings
+  const int accepted = read_all("scene", [](const std::string& p) { load_checked_scene(p, "test"); });
+  ::testing::internal::GetCapturedStderr();
+  EXPECT_GE(accepted, 10);  // the shipped scenes among the seeds
+}
+
+TEST(FuzzCorpus, TrajectoryCsvInputsReadOrNameTheirFile) {
+  EXPECT_GE(read_all("trajectory_csv", [](const std::string& p) { TrajectoryTable::read_csv(p); }), 4);
+}
+
+TEST(FuzzCorpus, PngInputsReadOrNameTheirFile) {
+  // Every seed is a valid PNG (grey, palette + tRNS, 16-bit, RGBA, interlaced, a rendered one).
+  EXPECT_GE(read_all("png", [](const std::string& p) { read_png(p); }), 6);
+}
+
+// The PNG seeds were written (by a Python script, zlib) with these pixels: each colour type must decode
+// to them as 8-bit RGBA.
+TEST(FuzzCorpus, PngSeedsDecodeToThePixelsTheyWereWrittenWith) {
+  auto rgba = [](const Image& image, int x, int y) {
+    const uint8_t* p = image.pixel(x, y);
+    return std::vector<int>{p[0], p[1], p[2], p[3]};
+  };
+  const std::string dir = "tests/fuzz/corpus/png/";
+  const Image interlaced = read_png(dir + "interlaced_3x3.png");  // Adam7, pixel (x, y) = (80x, 80y, 100)
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 3; ++x) EXPECT_EQ(rgba(interlaced, x, y), (std::vector<int>{80 * x, 80 * y, 100, 255}));
+  }
+  const Image palette = read_png(dir + "palette_trns_2x2.png");  // index 0 red, alpha 128 (tRNS); 1 blue
+  EXPECT_EQ(rgba(palette, 0, 0), (std::vector<int>{255, 0, 0, 128}));
+  EXPECT_EQ(rgba(palette, 1, 0), (std::vector<int>{0, 0, 255, 255}));
+  const Image deep = read_png(dir + "rgb16_2x2.png");  // 16-bit big-endian samples 0x0001, 0x0203, ...: high bytes
+  EXPECT_EQ(rgba(deep, 0, 0), (std::vector<int>{0, 2, 4, 255}));
+  EXPECT_EQ(rgba(deep, 1, 1), (std::vector<int>{18, 20, 22, 255}));
+  const Image grey = read_png(dir + "gray_3x2.png");  // 0, 128, 255 in each row
+  EXPECT_EQ(rgba(grey, 1, 1), (std::vector<int>{128, 128, 128, 255}));
+}
+
+}  // namespace
+}  // namespace rotorlab

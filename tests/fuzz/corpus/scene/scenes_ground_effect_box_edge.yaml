@@ -1,0 +1,36 @@
+# Partial ground effect (issue 10): the Hummingbird hovers 0.42 m above the floor and flies slowly sideways (+y)
+# across a 0.3 m high block. Each rotor measures its own distance down its axis, so when the left rotors are over
+# the block (hub 0.12 m above its top, z/R = 1.2) and the right ones are not, the left ones get more lift
+# (ge2, ge3 against ge1, ge4): a roll disturbance the controller has to take out, at each edge.
+airframe:
+  preset: quad_x
+
+ground_effect:
+  model: sanchez_cuevas
+  compensate: false
+
+world:
+  objects:
+    - {shape: box, position_m: [0, 1.5, 0.15], size_m: [2.0, 1.0, 0.3], color: [0.55, 0.62, 0.70]}
+
+initial:
+  position: [0, 0, 0.42]
+
+reference:
+  interpolation: linear
+  waypoints:
+    - {t: 0,  position: [0, 0, 0.42]}
+    - {t: 1,  position: [0, 0, 0.42]}
+    - {t: 11, position: [0, 3, 0.42]}
+
+simulation:
+  duration_s: 12
+
+render:
+  title: "ground effect over a box edge"
+  camera: {mode: fixed, position_m: [3.2, 1.5, 1.2], target_m: [0, 1.5, 0.35]}
+  forces: {rotors: true}
+
+panels:
+  layout: right
+  groups: [position, attitude, ground_effect]
