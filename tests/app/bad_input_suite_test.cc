@@ -15,6 +15,7 @@
 
 #include "tests/app/in_process.h"
 #include "tests/app/output_state.h"
+#include "tests/app/scratch_files.h"
 
 namespace rotorlab {
 namespace {
@@ -39,19 +40,12 @@ bool names(const std::string& text, const std::string& m) {
 }
 
 std::string scratch() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "bad_input_suite_" + std::to_string(getpid());
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
+  static const std::string dir = test::make_scratch_dir("bad_input_suite");
   return dir;
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = scratch() + "/" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+  return test::write_scratch_file(scratch(), name, text);
 }
 
 std::string read_file(const std::string& path) {

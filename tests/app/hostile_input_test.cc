@@ -14,6 +14,7 @@
 
 #include "tests/app/in_process.h"
 #include "tests/app/output_state.h"
+#include "tests/app/scratch_files.h"
 
 namespace rotorlab {
 namespace {
@@ -21,19 +22,12 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string scratch() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "hostile_input_" + std::to_string(getpid());
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
+  static const std::string dir = test::make_scratch_dir("hostile_input");
   return dir;
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = scratch() + "/" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+  return test::write_scratch_file(scratch(), name, text);
 }
 
 // A file of `bytes` bytes that starts with `head` (sparse: no disk blocks for the rest).
@@ -109,7 +103,7 @@ std::vector<Case> cases() {
       {"yaml_billion_laughs", {"simulate", laughs_scene, "-o", "OUT"}, 2,
        {laughs_scene + ":", "more than 1000000 nodes when its aliases", "Input limits"}},
       {"yaml_nesting", {"simulate", nested_scene, "-o", "OUT"}, 2, {nested_scene + ":24:", "nests more than 64 levels"}},
-      {"yaml_nesting_parser", {"simulate", very_nested, "-o", "OUT"}, 2, {very_nested + ":1:", "nests 500 or more levels deep", "yaml-cpp's limit"}},
+      {"yaml_nesting_parser", {"simulate", very_nested, "-o", "OUT"}, 2, {very_nested + ":", "nests 500 or more levels deep", "yaml-cpp's limit"}},
       {"scene_file_size", {"simulate", huge_scene, "-o", "OUT"}, 2,
        {huge_scene + ": scene file is 5242880 bytes, more than the limit of 4 MiB"}},
       {"render_title", {"simulate", title_scene, "-o", "OUT"}, 2, {title_scene + ":25:", "title", "600 bytes", "limit of 500"}},

@@ -1,0 +1,28 @@
+#pragma once
+// Per-process scratch folders and files for the in-process bad-input tests (several test binaries run in
+// parallel, so every name carries the process id).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace rotorlab::test {
+
+// A fresh, empty folder TEMP/NAME_PID.
+inline std::string make_scratch_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + name + "_" + std::to_string(getpid());
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// Writes `text` (bytes as given) to DIR/NAME and returns the path.
+inline std::string write_scratch_file(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+}  // namespace rotorlab::test
