@@ -18,6 +18,7 @@ PACKAGES=(
   libmujoco-dev            # test-only: MuJoCo, the oracle of the arm dynamics (tests/sim/multibody_mujoco_test.cc)
   slurm-wlm munge          # test-only: a one-node Slurm cluster for batch --slurm (tests/app/batch_slurm_cli_test.cc)
   chromium                 # test-only: opens the batch gallery headless (tests/app/batch_gallery_cli_test.cc)
+  clang libclang-rt-14-dev llvm  # CI's sanitizer build and libFuzzer harnesses (.ci/run; llvm: llvm-symbolizer)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
