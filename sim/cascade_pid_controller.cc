@@ -111,16 +111,19 @@ Eigen::Vector3d CascadePidController::limited_force(const Eigen::Vector3d& force
 }
 
 ControlOutput CascadePidController::update(const State& s, const ReferenceSample& ref, double dt_s) {
-  // Position and velocity loops (eq. 1).
+  // Position loop (eq. 1).
   const Eigen::Vector3d v_d = limited_velocity(
       position_pid_.update_with_rate(ref.position_m - s.position_m, s.velocity_m_s, dt_s) +
       ref.velocity_m_s);
+  return from_velocity(s, v_d, ref, dt_s);
+}
+
+ControlOutput CascadePidController::from_velocity(const State& s, const Eigen::Vector3d& v_d,
+                                                  const ReferenceSample& ref, double dt_s) {
+  // Velocity loop (eq. 1) and the desired force.
   const Eigen::Vector3d a_d = velocity_pid_.update(v_d - s.velocity_m_s, s.velocity_m_s, dt_s) +
                               ref.acceleration_m_s2 + Eigen::Vector3d(0.0, 0.0, gravity_m_s2_);
   const Eigen::Vector3d f_d = limited_force(mass_kg_ * a_d);
-  // Thrust along the current body z (eq. 3) and desired attitude (eq. 4).
-  const Eigen::Vector3d z_b = s.attitude * Eigen::Vector3d::UnitZ();
-  const double thrust_N = std::max(0.0, f_d.dot(z_b));
   // Roll/pitch are read from R_d built with the MEASURED yaw: Euler roll/pitch are relative to the
   // heading, so with the desired yaw a large yaw error would rotate the tilt command (the vehicle
   // would fly sideways while it turns). Yaw itself tracks the desired yaw (eq. 4's psi_d).
@@ -128,6 +131,11 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
   // Fully actuated (tilted rotors): the body stays level and the rotors push sideways instead.
   const double roll_d = config_.fully_actuated ? 0.0 : std::atan2(r_d(2, 1), r_d(2, 2));
   const double pitch_d = config_.fully_actuated ? 0.0 : std::asin(std::clamp(-r_d(2, 0), -1.0, 1.0));
+  return from_attitude(s, f_d, Eigen::Vector3d(roll_d, pitch_d, ref.yaw_rad), ref.yaw_rate_rad_s, dt_s);
+}
+
+ControlOutput CascadePidController::from_attitude(const State& s, const Eigen::Vector3d& f_d,
+                                                  const Eigen::Vector3d& rpy_d, double yaw_rate_d, double dt_s) {
   // Attitude loop on Euler angles, then Euler rates -> body rates: w = W(roll, pitch) eta'.
   const double roll = s.roll_pitch_yaw_rad.x(), pitch = s.roll_pitch_yaw_rad.y();
   const double sr = std::sin(roll), cr = std::cos(roll), sp = std::sin(pitch), cp = std::cos(pitch);
@@ -137,13 +145,18 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
   const double q_sr_r_cr = w_body.y() * sr + w_body.z() * cr;
   const Eigen::Vector3d eta_rate(w_body.x() + q_sr_r_cr * sp / cp, w_body.y() * cr - w_body.z() * sr,
                                  q_sr_r_cr / cp);
-  const Eigen::Vector3d attitude_error(roll_d - roll, pitch_d - pitch,
-                                       wrap_angle_rad(ref.yaw_rad - s.roll_pitch_yaw_rad.z()));
+  const Eigen::Vector3d attitude_error(rpy_d.x() - roll, rpy_d.y() - pitch,
+                                       wrap_angle_rad(rpy_d.z() - s.roll_pitch_yaw_rad.z()));
   const Eigen::Vector3d eta_rate_d = attitude_pid_.update_with_rate(attitude_error, eta_rate, dt_s) +
-                                     Eigen::Vector3d(0.0, 0.0, ref.yaw_rate_rad_s);
+                                     Eigen::Vector3d(0.0, 0.0, yaw_rate_d);
   Eigen::Vector3d w_d = w_of_eta * eta_rate_d;
   w_d.head<2>() = w_d.head<2>().cwiseMax(-config_.max_tilt_rate_rad_s).cwiseMin(config_.max_tilt_rate_rad_s);
   w_d.z() = std::clamp(w_d.z(), -config_.max_yaw_rate_rad_s, config_.max_yaw_rate_rad_s);
+  return from_rates(s, f_d, w_d, dt_s);
+}
+
+ControlOutput CascadePidController::from_rates(const State& s, const Eigen::Vector3d& f_d,
+                                               const Eigen::Vector3d& w_d, double dt_s) {
   // Rate loop and torque (eq. 5 plus the gyroscopic term).
   const Eigen::Vector3d& w = s.body_rates_rad_s;
   const Eigen::Vector3d alpha_d = rate_pid_.update(w_d - w, w, dt_s);
@@ -156,8 +169,10 @@ ControlOutput CascadePidController::update(const State& s, const ReferenceSample
     out.thrust_N = wrench[2];
     out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(wrench);
   } else {
-    out.thrust_N = thrust_N;
-    out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(thrust_N, torque_N_m);
+    // Thrust along the current body z (eq. 3).
+    const Eigen::Vector3d z_b = s.attitude * Eigen::Vector3d::UnitZ();
+    out.thrust_N = std::max(0.0, f_d.dot(z_b));
+    out.rotor_speed_cmd_rad_s = inverse_mixer_.speeds(out.thrust_N, torque_N_m);
   }
   return out;
 }

@@ -53,6 +53,18 @@ class CascadePidController : public Controller {
   ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<CascadePidController>(*this); }
 
+  // The cascade from one stage down, as update() runs it after its position loop; the gain tuner's step
+  // experiments command one inner loop through these (sim/loop_step_controller.h).
+  //   from_velocity: v_d (already limited) -> velocity loop -> F_d -> attitude -> rates -> rotors
+  //   from_attitude: F_d and the desired roll, pitch, yaw (+ yaw-rate feed-forward) -> rates -> rotors
+  //   from_rates:    F_d and the desired body rates w_d (already limited) -> rate loop -> rotors
+  ControlOutput from_velocity(const State& s, const Eigen::Vector3d& v_d_m_s, const ReferenceSample& ref, double dt_s);
+  ControlOutput from_attitude(const State& s, const Eigen::Vector3d& f_d_N, const Eigen::Vector3d& rpy_d_rad,
+                              double yaw_rate_d_rad_s, double dt_s);
+  ControlOutput from_rates(const State& s, const Eigen::Vector3d& f_d_N, const Eigen::Vector3d& w_d_rad_s,
+                           double dt_s);
+  const CascadePidConfig& config() const { return config_; }
+
   // Desired attitude R_d (eq. 4) for a desired force and yaw; exposed for tests.
   static Eigen::Matrix3d desired_rotation(const Eigen::Vector3d& force_N, double yaw_rad);
 
