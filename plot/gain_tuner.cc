@@ -172,11 +172,11 @@ LoopTune Tuner::tune(TunableGains& gains, const TuneTarget& t, const TunableGain
       const PairGuess g = place_pair(t.tau_s, ratio, e.tau_s);
       r.guess_kp = {g.inner_kp, g.outer_kp};
       r.model = "poles -" + num(g.slow_pole_rad_s) + " and -" + num(g.fast_pole_rad_s) + " rad/s (ratio " + num(ratio) +
-                "), t63 = " + num(two_pole_t63_per_pole(ratio), "%.4f") + " / p + lag " + num(e.tau_s * 1e3) + " ms";
+                ") with a first-order lag of " + num(e.tau_s * 1e3) + " ms (" + r.enclosed + ")";
       r.pair_ratio = ratio;
     } else {
       r.guess_kp = {place_single(t.tau_s, e.tau_s)};
-      r.model = "k = 1 / (tau - lag), lag " + num(e.tau_s * 1e3) + " ms";
+      r.model = "k " + num(r.guess_kp[0]) + " 1/s around a first-order lag of " + num(e.tau_s * 1e3) + " ms (" + r.enclosed + ")";
     }
     auto with_scale = [&](double scale) {
       TunableGains g = gains;
@@ -185,6 +185,8 @@ LoopTune Tuner::tune(TunableGains& gains, const TuneTarget& t, const TunableGain
     };
     SearchOptions so;
     so.relative_tolerance = o_.tolerance;
+    so.x_min = 1.0 / 30.0;  // the model is off by less than that; beyond it a limit saturates the step
+    so.x_max = 30.0;
     const SearchResult found = search_scale(
         [&](double scale) {
           const LoopMeasurement m = measure_loop(scene_, with_scale(scale), loop, t.tau_s, o_.stop);
@@ -213,11 +215,16 @@ LoopTune Tuner::tune(TunableGains& gains, const TuneTarget& t, const TunableGain
       return r;
     }
     if (!pair || attempt == 2) {
+      std::string integral;  // an integral term winds up on a step: the P-only model cannot see it
+      for (const std::string& l : r.tuned) {
+        if (loop_ki(best, l) > 0.0) integral += ", " + l + " ki " + num(loop_ki(best, l));
+      }
       throw InputError(t.option + ": " + loop.name + " reaches tau " + num(*r.after.time_constant_s) + " s only with " +
                        num(r.after.overshoot_percent) + " % overshoot, above the limit " +
                        num(o_.max_overshoot_percent) + " % (--max-overshoot)" +
                        (pair ? " even with the pair's poles " + num(ratio) + " x apart" : std::string()) +
-                       "; a slower target or a faster " + r.enclosed + " loop would help");
+                       (integral.empty() ? "" : "; the integral term (" + integral.substr(2) + ") adds overshoot on a step") +
+                       "; a slower target" + (e.name.empty() ? "" : " or a faster " + e.name + " loop") + " would help");
     }
     ratio *= 1.5;
   }

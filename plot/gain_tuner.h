@@ -5,7 +5,7 @@
 //      experiment; the target must be min_ratio times slower than it, else it is refused with the numbers;
 //   2. the first guess from the loop model (sim/tune_loop_model.h): a pair (this loop and its inner one,
 //      when that is no target itself) placed at poles -p, -pair_ratio p, or one loop, with the enclosed
-//      lag subtracted;
+//      loop (or the actuators) as a first-order lag in the model;
 //   3. the simulator in the loop: a 1-D search (sim/tune_search.h) on a scale of the guessed gains, each
 //      candidate flown in the loop's step experiment (sim/tune_experiment.h) and measured by
 //      plot/step_response.h, the numbers `rotorlab analyze` prints. A pair that overshoots is placed again

@@ -65,7 +65,7 @@ std::vector<std::string> write_step_figures(const TrajectoryTable& table, const 
     ScopeData d;
     d.name = "step_" + channel;
     d.title = "Step response: " + channel;
-    d.y_label = channel + (angle ? " [deg]" : " [m]");
+    d.y_label = channel + (angle ? std::string(" [deg]") : " [" + mine.front()->unit + "]");
     d.dashed_label = "reference;  dotted: ±2 % band;  ● 63.2 %;  ▲ settled";
     d.t_s = table.column("t");
     for (const auto& [column, kind] : {std::pair{channel, LineKind::kSolid}, {channel + "_ref", LineKind::kDashed}}) {

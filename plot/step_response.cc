@@ -22,6 +22,12 @@ bool is_angle(const std::string& channel) {
   return false;
 }
 
+// Non-angle channels: body rates and velocities (the tuner's step experiments log p_ref, vx_ref, ...), else m.
+std::string channel_unit(const std::string& channel) {
+  if (channel == "p" || channel == "q" || channel == "r") return "rad/s";
+  if (channel == "vx" || channel == "vy" || channel == "vz") return "m/s";
+  return "m";
+}
 
 // Indices where a step starts: the first sample holding a new reference value.
 std::vector<size_t> step_starts(const std::vector<double>& ref, const std::vector<double>& y, bool angle,
@@ -56,7 +62,7 @@ StepMetrics measure(const std::string& channel, const std::vector<double>& t, co
                     const std::vector<double>& y_raw, size_t begin, size_t end, bool angle, const StepOptions& o) {
   StepMetrics m;
   m.channel = channel;
-  m.unit = angle ? "rad" : "m";
+  m.unit = angle ? "rad" : channel_unit(channel);
   const double r = ref[begin];
   // Angles: the state as seen from the new reference (short way round).
   std::vector<double> y(y_raw);

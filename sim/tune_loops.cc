@@ -96,6 +96,11 @@ double loop_kp(const TunableGains& gains, const std::string& loop) {
   return s.pid->kp[s.axis];
 }
 
+double loop_ki(const TunableGains& gains, const std::string& loop) {
+  const Slot s = slot(const_cast<TunableGains&>(gains), loop);
+  return s.pid->ki[s.axis];
+}
+
 void set_loop_kp(TunableGains& gains, const std::string& loop, double kp) {
   const Slot s = slot(gains, loop);
   s.pid->kp[s.axis] = kp;

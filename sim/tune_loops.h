@@ -50,6 +50,8 @@ int loop_depth(bool planar, const std::string& loop);
 // The loop's proportional gain (x/y loops read axis 0) and setting it (x/y loops set both axes).
 double loop_kp(const TunableGains& gains, const std::string& loop);
 void set_loop_kp(TunableGains& gains, const std::string& loop, double kp);
+// Its integral gain (not tuned: named when it adds overshoot).
+double loop_ki(const TunableGains& gains, const std::string& loop);
 // The three numbers written at the loop's gain_key (a 6-DoF [x, y, z] vector, or one planar number).
 std::vector<double> gain_key_values(const TunableGains& gains, const std::string& loop);
 

@@ -40,7 +40,7 @@ std::set<std::string> listed_flags(const std::string& help) {
 TEST(CommandHelp, EveryCommandIsThere) {
   std::set<std::string> names;
   for (const Command& c : commands()) names.insert(c.name);
-  EXPECT_EQ(names, (std::set<std::string>{"analyze", "compare", "plot", "render", "run", "simulate"}));
+  EXPECT_EQ(names, (std::set<std::string>{"analyze", "compare", "plot", "render", "run", "simulate", "tune"}));
 }
 
 TEST(CommandHelp, HelpAndShortHelpExitZeroOnStdout) {
