@@ -38,7 +38,8 @@ struct Step {
   double t_step = 0, tau = NAN, overshoot = NAN, settle = NAN;
 };
 
-// analyze --csv: channel,unit,t_step_s,from,to,rise_s,tau63_s,overshoot_percent,settle2_s,ss_error
+// analyze --csv: channel,unit,t_step_s,t_end_s,from,to,rise_time_s,time_constant_s,overshoot_percent,
+// settling_time_s,steady_state_error
 std::vector<Step> analyze(const std::string& csv) {
   const CliRun r = run_rotorlab("analyze --csv --trajectory " + csv);
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -50,9 +51,9 @@ std::vector<Step> analyze(const std::string& csv) {
     std::vector<std::string> cells;
     std::stringstream row(line);
     for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-    if (cells.size() < 9) continue;
+    if (cells.size() < 10) continue;
     auto number = [](const std::string& c) { return c.empty() ? NAN : std::stod(c); };
-    steps.push_back({cells[0], number(cells[2]), number(cells[6]), number(cells[7]), number(cells[8])});
+    steps.push_back({cells[0], number(cells[2]), number(cells[7]), number(cells[8]), number(cells[9])});
   }
   return steps;
 }
@@ -101,7 +102,9 @@ TEST(TuneCli, PlanarDHeightAndTheWholeSystem) {
   expect_steps(steps, "z", 1.0, 2);
   expect_steps(steps, "x", 1.5, 2);
   for (const Step& s : steps) {
-    if (s.channel == "z") EXPECT_LT(s.settle, 5.0);
+    if (s.channel == "z") {
+      EXPECT_LT(s.settle, 5.0);
+    }
   }
 }
 
@@ -128,7 +131,8 @@ TEST_P(TunePreset, AttitudeAndPosition) {
   const auto attitude = analyze(dir + "/after/attitude.csv");
   expect_steps(attitude, "pitch", 0.2, 1);
   const std::string tuned = read(dir + "/tuned.yaml");
-  EXPECT_NE(tuned.find("# tuned (rate, inner loop of attitude): attitude tau 0.2"), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("# tuned (rate, inner loop of attitude): attitude tau 0."), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("s (target 0.2 s), overshoot 0.00 %"), std::string::npos) << tuned;
   EXPECT_NE(tuned.find("; rad/s -> rad/s^2"), std::string::npos) << tuned;  // the old comment kept
 }
 
@@ -150,6 +154,11 @@ TEST_P(TuneRefusal, ExitsTwoWithTheNumbersAndWritesNothing) {
   for (const std::string& m : c.message) EXPECT_NE(r.output.find(m), std::string::npos) << "want: " << m << "\n" << r.output;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "tuned.yaml"));
   EXPECT_FALSE(fs::exists(fs::path(dir) / "tune_report.txt"));
+  // The ratio's bound is worked from the measured inner loop: 3 x its tau.
+  const size_t inner = r.output.find("measures tau "), bound = r.output.find("needs tau >= ");
+  if (inner != std::string::npos && bound != std::string::npos) {
+    EXPECT_NEAR(std::stod(r.output.substr(bound + 13)), 3.0 * std::stod(r.output.substr(inner + 13)), 0.002) << r.output;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -158,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(
         // position 0.4 s around an attitude loop of 0.2 s: 3 x (the ratio) 0.2 = 0.6 s at least.
         Refusal{"position_too_fast", "scenes/quad_x.yaml --target attitude=0.2 --target position=0.4",
                 {"position tau 0.4 s is faster than the attitude loop inside it allows", "at least 3 x faster",
-                 "position needs tau >= 0.6"}},
+                 "position needs tau >= 0.5"}},
         // 5 ms motors + 0.5 ms hold: the rate loop needs 3 x 5.5 ms = 16.5 ms.
         Refusal{"rate_faster_than_motors", "scenes/quad_x.yaml --target rate=0.01",
                 {"motor time constant 5 ms + half the controller period 0.5 ms = 5.5 ms", "rate needs tau >= 0.0165 s"}},
@@ -178,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"inner_loop_open", "scenes/exercises/planar_c_position.yaml --target x=1.5",
                 {"the pitch loop inside x does not reach 63 %", "--target pitch="}},
         Refusal{"no_target", "scenes/quad_x.yaml", {"--target LOOP=TAU is required"}}),
-    [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<Refusal>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace rotorlab
