@@ -23,8 +23,8 @@ void bench(const std::string& file, const std::vector<rotorlab::TuneTarget>& tar
   const rotorlab::TuneResult r = rotorlab::tune_gains(scene, rotorlab::read_tunable_gains(scene), targets);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   int simulations = 0;
-  for (const rotorlab::LoopTune& l : r.loops) simulations += l.simulations + 2;  // + before and final runs
-  std::printf("%-38s %zu loops  %3d step experiments  %6.2f s wall  %6.2f s CPU\n", file.c_str(), r.loops.size(),
+  for (const rotorlab::LoopTune& l : r.loops) simulations += l.simulations;  // besides: before, final, inner loop
+  std::printf("%-40s %zu loops  %3d search simulations  %6.2f s wall  %6.2f s CPU\n", file.c_str(), r.loops.size(),
               simulations, wall, cpu_s() - c0);
 }
 
