@@ -184,6 +184,8 @@ struct FrameRenderer::Impl {
   std::optional<FrameTargets> targets;
   FrameBatches frame;
   std::vector<Batch> all_batches;
+  std::optional<CameraPose> background_camera;  // the camera the saved background was drawn for
+  Eigen::Vector2i background_size = Eigen::Vector2i::Zero();
 
   // The sun's orthographic view: fitted tightly around the scene's bounds (and their shadows on the ground)
   // seen from the sun, so the shadow
@@ -265,10 +267,9 @@ struct FrameRenderer::Impl {
   // and whole triangles of it then hid the patch (shadows flickered off for a frame).
   // It is drawn first, right after the sky, and the meshes (clipped at its plane) come over it: it needs
   // no depth at all.
-  void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
+  // The first part belongs to the background (background_pass); shadow_patch_pass() draws the second.
+  void shadow_patch_pass(const Eigen::Matrix4f& light, size_t ground) {
     glDisable(GL_DEPTH_TEST);
-    device->plain_ground_program().use();
-    meshes->draw(ground, ground + 1);
     if (shadow_map) {
       device->ground_program().use();
       const Instance whole = all_batches[ground].instances[0];
@@ -314,6 +315,37 @@ struct FrameRenderer::Impl {
     glDisable(GL_BLEND);
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_SCISSOR_TEST);
+  }
+
+  // Sky and unshadowed ground: everything of the frame that depends only on the camera (and the frame
+  // size). Drawn again only when the camera moved; a still camera (auto framing a flight, fixed, top,
+  // side) gets the last frame's back by a copy, the same pixels. The depth buffer is cleared either way.
+  void background_pass(const CameraPose& camera, const Eigen::Matrix4f& view_proj, int width_px, int height_px,
+                       size_t ground) {
+    const bool same = targets->has_background() && background_camera && width_px == background_size.x() &&
+                      height_px == background_size.y() && same_pose(camera, *background_camera);
+    if (same) {
+      targets->restore_background();
+      glClear(GL_DEPTH_BUFFER_BIT);
+      return;
+    }
+    glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    sky_pass(view_proj, width_px, height_px);
+    glDisable(GL_DEPTH_TEST);
+    device->plain_ground_program().use();
+    meshes->draw(ground, ground + 1);
+    glEnable(GL_DEPTH_TEST);
+    if (targets->keeps_background()) {
+      targets->save_background();
+      background_camera = camera;
+      background_size = {width_px, height_px};
+    }
+  }
+
+  static bool same_pose(const CameraPose& a, const CameraPose& b) {
+    return a.eye_m == b.eye_m && a.target_m == b.target_m && a.up == b.up && a.fov_deg == b.fov_deg &&
+           a.orthographic == b.orthographic && a.ortho_half_height_m == b.ortho_half_height_m;
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
@@ -424,8 +456,6 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
   m.targets->bind_for_drawing();
-  glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glFrontFace(GL_CW);
   const double distance_m = std::max(1e-3, (camera.eye_m - camera.target_m).norm());
   const double near_m = std::clamp(0.01 * distance_m, 0.02, 1.0);
@@ -433,11 +463,11 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   const Eigen::Matrix4f view_proj =
       flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
   m.set_lighting(view_proj, light, camera.eye_m.cast<float>(), distance_m);
-  m.sky_pass(view_proj, width_px, height_px);
+  m.background_pass(camera, view_proj, width_px, height_px, ground);
   // Sky and ground first (with layered MSAA once per pixel), then the meshes (multisampled) over them,
   // clipped at the ground plane. The ground drawn after the meshes and depth-tested against them (before
   // issue 16) hid a strip of their base where its interpolated depth erred (a wall's foot, the axes).
-  m.ground_pass(light, ground);
+  m.shadow_patch_pass(light, ground);
   glDepthMask(GL_TRUE);
   const PixelRect frame{0, 0, width_px, height_px};
   PixelRect layer = frame;

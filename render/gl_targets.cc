@@ -9,6 +9,8 @@ void FrameTargets::release() {
   glDeleteFramebuffers(1, &draw_fbo_);
   glDeleteFramebuffers(1, &resolve_fbo_);
   glDeleteFramebuffers(1, &post_fbo_);
+  glDeleteFramebuffers(1, &background_fbo_);
+  glDeleteRenderbuffers(1, &background_rb_);
   glDeleteRenderbuffers(1, &color_rb_);
   glDeleteRenderbuffers(1, &depth_rb_);
   glDeleteRenderbuffers(1, &resolve_rb_);
@@ -16,7 +18,8 @@ void FrameTargets::release() {
   glDeleteTextures(1, &scene_texture_);
   glDeleteVertexArrays(1, &empty_vao_);
   draw_fbo_ = resolve_fbo_ = post_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = post_rb_ = scene_texture_ = 0;
-  empty_vao_ = 0;
+  empty_vao_ = background_fbo_ = background_rb_ = 0;
+  background_saved_ = false;
 }
 
 namespace {
@@ -116,6 +119,32 @@ void FrameTargets::run_fxaa() const {
   glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE0);
   glEnable(GL_DEPTH_TEST);
+}
+
+void FrameTargets::save_background() {
+  if (!keeps_background()) return;
+  if (!background_fbo_) {
+    glGenFramebuffers(1, &background_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
+    background_rb_ = renderbuffer(GL_RGBA8, 1, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_rb_);
+    check_complete("background");
+  }
+  // Same size, format and sample count, no scissor: llvmpipe copies the memory (util_try_blit_via_copy_region).
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, layered_ ? resolve_fbo_ : draw_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, background_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  background_saved_ = true;
+  bind_for_drawing();
+}
+
+void FrameTargets::restore_background() const {
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layered_ ? resolve_fbo_ : draw_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  bind_for_drawing();
 }
 
 void FrameTargets::bind_for_drawing() const {

@@ -31,6 +31,13 @@ class FrameTargets {
   void end_layer() const;
   // Resolves MSAA, runs the post filter and reads the pixels into `out` (already width x height) in GL row order.
   void read(Image& out) const;
+  // The background (sky and unshadowed ground), kept between frames: a view whose camera has not moved
+  // gets it back by a copy (llvmpipe: a memcpy) instead of shading every pixel of the ground again. Only
+  // where the base is single-sample (layered MSAA, no MSAA, FXAA); save_background() is a no-op otherwise.
+  bool keeps_background() const { return layered_ || samples_ == 1; }
+  void save_background();
+  bool has_background() const { return background_saved_; }
+  void restore_background() const;  // into the base; binds it for drawing again
   int samples() const { return samples_; }
   bool layered() const { return layered_; }
 
@@ -46,6 +53,8 @@ class FrameTargets {
   GLuint resolve_fbo_ = 0, resolve_rb_ = 0;           // layered: the single-sample base
   GLuint scene_texture_ = 0;  // with FXAA: the single-sample scene (drawn into or resolved to), its input
   GLuint post_fbo_ = 0, post_rb_ = 0, empty_vao_ = 0;  // with FXAA: its output, read back
+  GLuint background_fbo_ = 0, background_rb_ = 0;      // the saved background (same size, single-sample)
+  bool background_saved_ = false;
 };
 
 class ShadowMap {
