@@ -143,6 +143,20 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
+// `outer` less `inner` (which lies inside it, or is empty): up to four bands, below, above, left and right.
+std::vector<PixelRect> outside(const PixelRect& outer, const PixelRect& inner) {
+  if (inner.width <= 0 || inner.height <= 0) return {outer};
+  const int ox1 = outer.x + outer.width, oy1 = outer.y + outer.height;
+  const int ix1 = inner.x + inner.width, iy1 = inner.y + inner.height;
+  std::vector<PixelRect> bands = {{outer.x, outer.y, outer.width, inner.y - outer.y},
+                                  {outer.x, iy1, outer.width, oy1 - iy1},
+                                  {outer.x, inner.y, inner.x - outer.x, inner.height},
+                                  {ix1, inner.y, ox1 - ix1, inner.height}};
+  bands.erase(std::remove_if(bands.begin(), bands.end(), [](const PixelRect& r) { return r.width <= 0 || r.height <= 0; }),
+              bands.end());
+  return bands;
+}
+
 // The ground patch (z = 0) under a light clip-space box: its corners traced along the light to the ground.
 // An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
 Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color) {
@@ -283,9 +297,10 @@ struct FrameRenderer::Impl {
   // Opaque meshes [0, opaque_end) and [casters_end, ground) (other runs' trails, which cast no shadow),
   // then the translucent discs [opaque_end, casters_end) over everything opaque, without writing depth;
   // all inside `layer`. The shadow lookup runs only inside `shadowed` (where the
-  // shadow volume is on screen): the opaque meshes are drawn there with it first, then everywhere without
-  // it, where the depth test (equal depth fails GL_LESS) leaves what was drawn already. The discs, next to
-  // the casters, always look it up.
+  // shadow volume is on screen): the opaque meshes are drawn there with it, and in the rest of the layer
+  // (up to four bands around it) without it, so each pixel is rasterised once: with MSAA every
+  // rasterised block costs four samples' depth tests and writes. The discs, next to the casters, always
+  // look it up.
   void mesh_pass(size_t opaque_end, size_t casters_end, size_t ground, const PixelRect& layer,
                  const PixelRect& shadowed) {
     glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
@@ -298,12 +313,15 @@ struct FrameRenderer::Impl {
       meshes->draw(0, opaque_end);
       meshes->draw(casters_end, ground);
     }
-    glScissor(layer.x, layer.y, layer.width, layer.height);
     plain_mesh_program->use();
     plain_mesh_program->set("u_clip_at_ground", 1);
     plain_mesh_program->set("u_disc", 0);
-    meshes->draw(0, opaque_end);
-    meshes->draw(casters_end, ground);
+    for (const PixelRect& r : outside(layer, shadowed)) {
+      glScissor(r.x, r.y, r.width, r.height);
+      meshes->draw(0, opaque_end);
+      meshes->draw(casters_end, ground);
+    }
+    glScissor(layer.x, layer.y, layer.width, layer.height);
     mesh_program->use();
     mesh_program->set("u_clip_at_ground", 1);
     glDepthMask(GL_FALSE);
