@@ -1,8 +1,8 @@
 // End-to-end recorder benchmark (issues 3 and 16): the default scene simulated for 10 s, rendered at
 // 1280x720, 30 fps, the default look (AA msaa4, shadows, HUD), and encoded H.264 CRF 23 preset veryfast —
 // through the same render pipeline as `rotorlab run`. Prints seconds, frames/s and peak memory (RSS),
-// then each stage alone for its share: the 3D view and HUD (no encoding), and the RGBA->YUV conversion
-// plus x264 (synthetic frames). Any render flag is taken: --aa MODE, --no-shadows, --quality Q, --preset P.
+// then each stage alone for its share (CPU seconds of simulate, the 3D view, the HUD, and the RGBA->YUV
+// conversion plus x264 on the same frames), and x264 alone on synthetic frames. Any render flag is taken: --aa MODE, --no-shadows, --quality Q, --preset P.
 // Run from the project root:
 //   build/bench/bench_render_bench [--gl osmesa|egl] [--seconds S] [--width W --height H] [--scene F] [--out DIR]
 //                                  [--aa MODE] [--no-shadows] [--quality Q] [--stages 0]
@@ -59,7 +59,9 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
   const std::string scene_file = arg(args, "--scene", "scenes/default.yaml");
   Scene scene = load_scene(scene_file);
   scene.simulation.duration_s = seconds;
+  const double sim_c0 = cpu_s();
   const SimulationResult sim = simulate(scene);
+  const double sim_s = cpu_s() - sim_c0;
   const double t_sim = now_s();
   const TrajectorySampler trajectory(sim.trajectory, "default.yaml (simulated)");
 
@@ -91,19 +93,36 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
   std::printf("  CPU            %.3f s (all threads, render+encode)\n", cpu_s() - cpu0);
   if (arg(args, "--stages", "1") == "0") return;
 
-  // The 3D view and the HUD alone, frame by frame on this thread (llvmpipe's threads counted in CPU).
+  // Each stage alone, one after the other on this thread, on the same frames (the process's CPU time
+  // around each call: llvmpipe's rasteriser threads count in the 3D view's, x264's in the encoder's).
   const FrameTimes times = frame_times(job.settings, trajectory);
   const CameraRig rig(job.settings.camera, trajectory, build_airframe_model(job.airframe).radius_m);
   FrameRenderer renderer(job.settings, job.airframe, trajectory);
+  VideoEncoder encoder((std::filesystem::path(out_dir) / "stages.mp4").string(),
+                       VideoOptions{job.settings.width_px, job.settings.height_px, job.settings.fps, job.settings.crf,
+                                    job.settings.x264_preset});
   Image image;
-  const double w0 = now_s(), c0 = cpu_s();
+  double view_s = 0.0, hud_s = 0.0, encode_s = 0.0;
+  const double w0 = now_s();
   for (int64_t k = 0; k < times.count; ++k) {
     const double t = times.at(k);
+    const double c0 = cpu_s();
     renderer.render(t, rig.at(t), job.settings.width_px, job.settings.height_px, image);
+    const double c1 = cpu_s();
     hud->draw(t, image);
+    const double c2 = cpu_s();
+    encoder.add_frame(image);
+    const double c3 = cpu_s();
+    view_s += c1 - c0, hud_s += c2 - c1, encode_s += c3 - c2;
   }
-  std::printf("  stage: 3D view + HUD alone  %.3f s wall, %.3f s CPU (%lld frames)\n", now_s() - w0, cpu_s() - c0,
-              static_cast<long long>(times.count));
+  const double c4 = cpu_s();
+  encoder.finish();
+  encode_s += cpu_s() - c4;
+  const double sum = sim_s + view_s + hud_s + encode_s;
+  std::printf("  stages alone, CPU s (share): simulate %.3f (%.1f %%), 3D view %.3f (%.1f %%), HUD %.3f (%.1f %%), "
+              "RGBA->YUV + x264 %.3f (%.1f %%); %.3f s wall in one thread (%lld frames)\n",
+              sim_s, 100 * sim_s / sum, view_s, 100 * view_s / sum, hud_s, 100 * hud_s / sum, encode_s,
+              100 * encode_s / sum, now_s() - w0, static_cast<long long>(times.count));
 }
 
 // A moving gradient: cheap to make, not trivially compressible.

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "render/draw_demo_flight.h"
+#include "render/gl_device.h"
 #include "render/image_compare.h"
+#include "render/render_overrides.h"
 #include "sim/input_error.h"
 
 namespace rotorlab {
@@ -241,6 +243,40 @@ TEST(FrameRenderer, MissingPartMeshIsAnInputErrorNamingTheFile) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/tmp/no_such_rig.stl"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// The kept background (sky and unshadowed ground, copied back while the camera stands still) must give the
+// very pixels a renderer drawing everything afresh gives: a frame after frames from the same camera, after a
+// moved camera, and back again, in every AA mode that keeps it (the airframe and its shadow move between
+// the frames, so a background that kept the last frame's meshes or shadow would show).
+TEST(FrameRendererBackground, StillCameraFramesEqualFreshlyDrawnOnes) {
+  const TrajectorySampler traj(demo_flight_table({}), "flight");
+  CameraPose still;
+  still.eye_m = {-5, -6, 4};
+  still.target_m = {0, 0, 1};
+  CameraPose moved = still;
+  moved.eye_m.x() += 0.7;
+  for (const char* aa : {"msaa4", "none", "fxaa"}) {
+    RenderSettings s = small_settings();
+    set_aa_mode(s, aa);
+    GlDevice device(s.backend);  // its shaders serve both renderers; each has its own targets
+    FrameRenderer kept(device, s, demo_airframe("quad_x"), traj);
+    Image a, b;
+    const std::vector<std::pair<double, const CameraPose*>> frames = {
+        {0.5, &still}, {1.5, &still}, {3.0, &moved}, {3.5, &still}, {4.0, &still}};
+    for (const auto& [t, camera] : frames) {
+      kept.render(t, *camera, kW, kH, a);
+      FrameRenderer fresh(device, s, demo_airframe("quad_x"), traj);
+      fresh.render(t, *camera, kW, kH, b);
+      EXPECT_EQ(a.rgba, b.rgba) << aa << " at t = " << t;
+    }
   }
 }
 
