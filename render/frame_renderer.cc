@@ -143,6 +143,20 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
+// `outer` less `inner` (which lies inside it, or is empty): up to four bands, below, above, left and right.
+std::vector<PixelRect> outside(const PixelRect& outer, const PixelRect& inner) {
+  if (inner.width <= 0 || inner.height <= 0) return {outer};
+  const int ox1 = outer.x + outer.width, oy1 = outer.y + outer.height;
+  const int ix1 = inner.x + inner.width, iy1 = inner.y + inner.height;
+  std::vector<PixelRect> bands = {{outer.x, outer.y, outer.width, inner.y - outer.y},
+                                  {outer.x, iy1, outer.width, oy1 - iy1},
+                                  {outer.x, inner.y, inner.x - outer.x, inner.height},
+                                  {ix1, inner.y, ox1 - ix1, inner.height}};
+  bands.erase(std::remove_if(bands.begin(), bands.end(), [](const PixelRect& r) { return r.width <= 0 || r.height <= 0; }),
+              bands.end());
+  return bands;
+}
+
 // The ground patch (z = ground_z) under a light clip-space box: its corners traced along the light to the
 // ground. An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
 Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color,
@@ -185,6 +199,8 @@ struct FrameRenderer::Impl {
   std::optional<FrameTargets> targets;
   FrameBatches frame;
   std::vector<Batch> all_batches;
+  std::optional<CameraPose> background_camera;  // the camera the saved background was drawn for
+  Eigen::Vector2i background_size = Eigen::Vector2i::Zero();
 
   float ground_z() const { return static_cast<float>(settings.ground_height_m); }
 
@@ -269,10 +285,9 @@ struct FrameRenderer::Impl {
   // and whole triangles of it then hid the patch (shadows flickered off for a frame).
   // It is drawn first, right after the sky, and the meshes (clipped at its plane) come over it: it needs
   // no depth at all.
-  void ground_pass(const Eigen::Matrix4f& light, size_t ground) {
+  // The first part belongs to the background (background_pass); shadow_patch_pass() draws the second.
+  void shadow_patch_pass(const Eigen::Matrix4f& light, size_t ground) {
     glDisable(GL_DEPTH_TEST);
-    device->plain_ground_program().use();
-    meshes->draw(ground, ground + 1);
     if (shadow_map) {
       device->ground_program().use();
       const Instance whole = all_batches[ground].instances[0];
@@ -286,9 +301,10 @@ struct FrameRenderer::Impl {
   // Opaque meshes [0, opaque_end) and [casters_end, ground) (other runs' trails, which cast no shadow),
   // then the translucent discs [opaque_end, casters_end) over everything opaque, without writing depth;
   // all inside `layer`. The shadow lookup runs only inside `shadowed` (where the
-  // shadow volume is on screen): the opaque meshes are drawn there with it first, then everywhere without
-  // it, where the depth test (equal depth fails GL_LESS) leaves what was drawn already. The discs, next to
-  // the casters, always look it up.
+  // shadow volume is on screen): the opaque meshes are drawn there with it, and in the rest of the layer
+  // (up to four bands around it) without it, so each pixel is rasterised once: with MSAA every
+  // rasterised block costs four samples' depth tests and writes. The discs, next to the casters, always
+  // look it up.
   void mesh_pass(size_t opaque_end, size_t casters_end, size_t ground, const PixelRect& layer,
                  const PixelRect& shadowed) {
     glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
@@ -301,12 +317,15 @@ struct FrameRenderer::Impl {
       meshes->draw(0, opaque_end);
       meshes->draw(casters_end, ground);
     }
-    glScissor(layer.x, layer.y, layer.width, layer.height);
     plain_mesh_program->use();
     plain_mesh_program->set("u_clip_at_ground", 1);
     plain_mesh_program->set("u_disc", 0);
-    meshes->draw(0, opaque_end);
-    meshes->draw(casters_end, ground);
+    for (const PixelRect& r : outside(layer, shadowed)) {
+      glScissor(r.x, r.y, r.width, r.height);
+      meshes->draw(0, opaque_end);
+      meshes->draw(casters_end, ground);
+    }
+    glScissor(layer.x, layer.y, layer.width, layer.height);
     mesh_program->use();
     mesh_program->set("u_clip_at_ground", 1);
     glDepthMask(GL_FALSE);
@@ -318,6 +337,37 @@ struct FrameRenderer::Impl {
     glDisable(GL_BLEND);
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_SCISSOR_TEST);
+  }
+
+  // Sky and unshadowed ground: everything of the frame that depends only on the camera (and the frame
+  // size). Drawn again only when the camera moved; a still camera (auto framing a flight, fixed, top,
+  // side) gets the last frame's back by a copy, the same pixels. The depth buffer is cleared either way.
+  void background_pass(const CameraPose& camera, const Eigen::Matrix4f& view_proj, int width_px, int height_px,
+                       size_t ground) {
+    const bool same = targets->has_background() && background_camera && width_px == background_size.x() &&
+                      height_px == background_size.y() && same_pose(camera, *background_camera);
+    if (same) {
+      targets->restore_background();
+      glClear(GL_DEPTH_BUFFER_BIT);
+      return;
+    }
+    glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    sky_pass(view_proj, width_px, height_px);
+    glDisable(GL_DEPTH_TEST);
+    device->plain_ground_program().use();
+    meshes->draw(ground, ground + 1);
+    glEnable(GL_DEPTH_TEST);
+    if (targets->keeps_background()) {
+      targets->save_background();
+      background_camera = camera;
+      background_size = {width_px, height_px};
+    }
+  }
+
+  static bool same_pose(const CameraPose& a, const CameraPose& b) {
+    return a.eye_m == b.eye_m && a.target_m == b.target_m && a.up == b.up && a.fov_deg == b.fov_deg &&
+           a.orthographic == b.orthographic && a.ortho_half_height_m == b.ortho_half_height_m;
   }
 
   // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
@@ -429,8 +479,6 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
   m.targets->bind_for_drawing();
-  glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glFrontFace(GL_CW);
   const double distance_m = std::max(1e-3, (camera.eye_m - camera.target_m).norm());
   const double near_m = std::clamp(0.01 * distance_m, 0.02, 1.0);
@@ -438,11 +486,11 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   const Eigen::Matrix4f view_proj =
       flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
   m.set_lighting(view_proj, light, camera.eye_m.cast<float>(), distance_m);
-  m.sky_pass(view_proj, width_px, height_px);
+  m.background_pass(camera, view_proj, width_px, height_px, ground);
   // Sky and ground first (with layered MSAA once per pixel), then the meshes (multisampled) over them,
   // clipped at the ground plane. The ground drawn after the meshes and depth-tested against them (before
   // issue 16) hid a strip of their base where its interpolated depth erred (a wall's foot, the axes).
-  m.ground_pass(light, ground);
+  m.shadow_patch_pass(light, ground);
   glDepthMask(GL_TRUE);
   const PixelRect frame{0, 0, width_px, height_px};
   PixelRect layer = frame;
