@@ -16,8 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test: ctest runs these tests in parallel processes, and each checks that its folder
+// holds no temporaries (another test's stream in the same folder would fail it).
 fs::path dir() {
-  const fs::path d = fs::path(ROTORLAB_BINARY_DIR) / "test_out" / "plplot_stream";
+  const fs::path d = fs::path(ROTORLAB_BINARY_DIR) / "test_out" / "plplot_stream" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }
