@@ -119,9 +119,9 @@ ScopeData ground_effect_model_curves(const Scene& scene) {
   const double kb = scene.ground_effect.body_lift_coefficient;
   ScopeData d;
   d.name = "ground_effect_model";
-  d.title = "Ground effect (R = " + fixed(radius_m, 3) + " m)";
+  d.title = "Ground effect";  // short: the legend's note shares the title's line
   d.y_label = "T#dIGE#u / T#dOGE#u";
-  d.x_label = "z / R (rotor hub height over the surface, in propeller radii)";
+  d.x_label = "z / R (rotor hub height over the surface, in propeller radii; R = " + fixed(radius_m, 3) + " m)";
   d.dashed_label = "as simulated (held below z/R = " + fixed(scene.ground_effect.min_height_over_radius, 2) +
                    ");  ● measured from the run";
   d.series = {{"Cheeseman-Bennett", {}, 0, LineKind::kSolid},
