@@ -19,9 +19,17 @@ constexpr double kStandingGroupM = 0.01;  // shapes this close to the lowest one
 
 }  // namespace
 
+// What every point shares at one state, computed once per evaluation rather than once per touch.
+struct Contact::Motion {
+  Eigen::Matrix3d world_from_body;
+  Eigen::Vector3d position_m, velocity_m_s;
+  Eigen::Vector3d omega_world_rad_s;  // body rates in the world frame
+};
+
 struct Contact::Touch {
   size_t point = 0, surface = 0;
   Eigen::Vector3d point_m;   // on the surface, world frame
+  Eigen::Vector3d lever_m;   // from the CoG to point_m, world frame
   Eigen::Vector3d normal;    // outward, world frame
   Eigen::Vector3d roll_axis = Eigen::Vector3d::Zero();  // a roller's axis in the tangent plane (unit), else 0
   Eigen::Vector3d tangential_velocity_m_s;
@@ -63,8 +71,8 @@ std::vector<ContactPoint> contact_points(const std::vector<ContactShape>& shapes
     const ContactShape& s = shapes[i];
     const bool rolls = s.rolls && s.kind == ContactShape::Kind::kCapsule;
     const Eigen::Vector3d axis = rolls ? Eigen::Vector3d((s.to_m - s.from_m).normalized()) : Eigen::Vector3d::Zero();
-    points.push_back({s.from_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis});
-    if (s.kind == ContactShape::Kind::kCapsule) points.push_back({s.to_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis});
+    points.push_back({s.from_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis, axis.squaredNorm() > 0.0});
+    if (s.kind == ContactShape::Kind::kCapsule) points.push_back({s.to_m, s.radius_m, s.stiffness_N_m, s.damping_s_m, 0.0, i, axis, axis.squaredNorm() > 0.0});
   }
   // Critical tangential damping for one point's share of the mass (what keeps a stuck point from ringing).
   const double share_kg = mass_kg / static_cast<double>(std::max<size_t>(points.size(), 1));
@@ -104,24 +112,31 @@ Eigen::Index Contact::discrete_state_size() const {
          static_cast<Eigen::Index>(config_.shapes.size());
 }
 
-bool Contact::touch(const ForceInput& in, const Eigen::Matrix3d& world_from_body, size_t point, size_t surface,
-                    Touch& out, bool always_velocity) const {
+Contact::Motion Contact::motion(const ForceInput& in) {
+  Motion m;
+  m.world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
+  m.position_m = StateLayout::position(in.x);
+  m.velocity_m_s = StateLayout::velocity(in.x);
+  m.omega_world_rad_s = m.world_from_body * StateLayout::body_rates(in.x);
+  return m;
+}
+
+bool Contact::touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity) const {
   const ContactPoint& p = points_[point];
-  const Eigen::Vector3d position = StateLayout::position(in.x);
-  const Eigen::Vector3d centre = position + world_from_body * p.position_m;
-  const double distance = surfaces_[surface].closest(centre, out.normal);
+  const Eigen::Vector3d lever_m = m.world_from_body * p.position_m;  // CoG to the sphere's centre
+  const double distance = surfaces_[surface].closest(m.position_m + lever_m, out.normal);
   const double penetration = p.radius_m - distance;
   const bool touching = penetration > 0.0;
-  if (!touching && !always_velocity) return false;
-  out.point_m = centre - distance * out.normal;
-  const Eigen::Vector3d omega_world = world_from_body * StateLayout::body_rates(in.x);
-  const Eigen::Vector3d v = StateLayout::velocity(in.x) + omega_world.cross(out.point_m - position);
+  if (!touching && !always_velocity) return false;  // most pairs stop here: the velocity is not needed
+  out.lever_m = lever_m - distance * out.normal;
+  out.point_m = m.position_m + out.lever_m;
+  const Eigen::Vector3d v = m.velocity_m_s + m.omega_world_rad_s.cross(out.lever_m);
   out.penetration_rate_m_s = -v.dot(out.normal);
   out.tangential_velocity_m_s = v + out.penetration_rate_m_s * out.normal;
-  if (p.roll_axis_body.squaredNorm() > 0.0) {
-    const Eigen::Vector3d a = world_from_body * p.roll_axis_body;
+  if (p.rolls) {
+    const Eigen::Vector3d a = m.world_from_body * p.roll_axis_body;
     const Eigen::Vector3d along = a - a.dot(out.normal) * out.normal;
-    if (along.norm() > 1e-9) out.roll_axis = along.normalized();
+    if (along.squaredNorm() > 1e-18) out.roll_axis = along.normalized();
   }
   if (!touching) return false;
   out.normal_force_N = std::max(0.0, p.stiffness_N_m * penetration * (1.0 + p.damping_s_m * out.penetration_rate_m_s));
@@ -135,16 +150,15 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   const Surface& s = surfaces_[t.surface];
   const double mode = slot ? slot[3] : kApart;
   // A roller resists only along its axis (it turns freely across it).
-  const bool roller = p.roll_axis_body.squaredNorm() > 0.0;
-  const auto sliding = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return roller ? Eigen::Vector3d(v.dot(t.roll_axis) * t.roll_axis) : v; };
+  const auto sliding = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return p.rolls ? Eigen::Vector3d(v.dot(t.roll_axis) * t.roll_axis) : v; };
   const Eigen::Vector3d v_t = sliding(t.tangential_velocity_m_s);
   if (mode == kStick) {
     Eigen::Vector3d stretch = t.point_m - Eigen::Vector3d(slot[0], slot[1], slot[2]);
     stretch = sliding(stretch - stretch.dot(t.normal) * t.normal);
     Eigen::Vector3d f = -p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * v_t;
     const double limit = s.friction_static * t.normal_force_N;
-    const double size = f.norm();
-    if (clamp && size > limit) f *= limit / size;
+    // Compared squared (no square root unless it clamps): a standing vehicle's stuck feet rarely do.
+    if (clamp && f.squaredNorm() > limit * limit) f *= limit / f.norm();
     return f;
   }
   // Sliding, or touching since within this step (no mode yet): kinetic Coulomb, smoothed below the stick
@@ -154,55 +168,67 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
 }
 
 template <class Visit>
-void Contact::for_each_touch(const ForceInput& in, Visit visit) const {
-  const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
-  const double* state = in.state ? in.state->data() : nullptr;
+void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Visit visit) const {
+  const double* state = states ? states->data() : nullptr;
   const size_t n = surfaces_.size();
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < n; ++j) {
       Touch t;
       t.point = i;
       t.surface = j;
-      if (!touch(in, world_from_body, i, j, t)) continue;
+      if (!touch(m, i, j, t)) continue;
       visit(t, state ? state + static_cast<Eigen::Index>(i * n + j) * kSlot : nullptr);
     }
   }
 }
 
 void Contact::add_forces(const ForceInput& in, ForceAccumulator& acc) const {
-  for_each_touch(in, [&](const Touch& t, const double* slot) {
-    acc.add_world_force_at(in, t.normal_force_N * t.normal + friction(t, slot, true), t.point_m);
+  // Summed in the world frame (the force, and its moment about the CoG), turned into the body frame once
+  // rather than once per point.
+  const Motion m = motion(in);
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero(), torque_world_N_m = Eigen::Vector3d::Zero();
+  bool any = false;
+  for_each_touch(m, in.state, [&](const Touch& t, const double* slot) {
+    const Eigen::Vector3d f = t.normal_force_N * t.normal + friction(t, slot, true);
+    force_N += f;
+    torque_world_N_m += t.lever_m.cross(f);
+    any = true;
   });
+  if (!any) return;
+  acc.force_world_N += force_N;
+  acc.torque_body_N_m += m.world_from_body.transpose() * torque_world_N_m;
 }
 
 void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const {
-  const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
+  const Motion m = motion(in);
   const size_t n = surfaces_.size();
   const Eigen::Index touchdown_slot = static_cast<Eigen::Index>(points_.size() * n) * kSlot;
   double touchdown_m_s = -1.0;
-  Eigen::VectorXd roll_rate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(config_.shapes.size()));
-  Eigen::VectorXd rolling_points = roll_rate;
+  // A roller turns at the mean rate of its touching end points. A shape's points are consecutive
+  // (contact_points), so the mean is summed while going through them: no per-step scratch vector.
+  double roll_rate_sum = 0.0, rolling_points = 0.0;
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < n; ++j) {
       double* slot = state.data() + static_cast<Eigen::Index>(i * n + j) * kSlot;
       Touch t;
       t.point = i;
       t.surface = j;
-      if (!touch(in, world_from_body, i, j, t, true)) {
+      if (!touch(m, i, j, t, true)) {
         slot[0] = t.penetration_rate_m_s;  // apart: the approach speed, which a touchdown next step logs
         slot[3] = kApart;
         continue;
       }
-      const auto shape = static_cast<Eigen::Index>(points_[i].shape);
       if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
-        roll_rate[shape] += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
-        rolling_points[shape] += 1.0;
+        roll_rate_sum += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
+        rolling_points += 1.0;
       }
-      const bool slow = friction_speed(t) < config_.stick_speed_m_s;
+      const double stick_speed = config_.stick_speed_m_s;
+      const bool slow = friction_speed_squared(t) < stick_speed * stick_speed;
       if (slot[3] == kApart) touchdown_m_s = std::max(touchdown_m_s, slot[0]);
       bool stick = slow;
       if (slot[3] == kStick) {
-        stick = friction(t, slot, false).norm() <= surfaces_[j].friction_static * t.normal_force_N;
+        const double limit_N = surfaces_[j].friction_static * t.normal_force_N;
+        stick = friction(t, slot, false).squaredNorm() <= limit_N * limit_N;
       }
       if (stick && slot[3] == kStick) continue;  // keeps its anchor
       slot[0] = t.point_m.x();
@@ -210,31 +236,36 @@ void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd&
       slot[2] = t.point_m.z();
       slot[3] = stick ? kStick : kSlip;
     }
+    const bool last_of_shape = i + 1 == points_.size() || points_[i + 1].shape != points_[i].shape;
+    if (last_of_shape && rolling_points > 0.0) {
+      state[touchdown_slot + 1 + static_cast<Eigen::Index>(points_[i].shape)] += h_s * roll_rate_sum / rolling_points;
+    }
+    if (last_of_shape) roll_rate_sum = rolling_points = 0.0;
   }
   if (touchdown_m_s >= 0.0) state[touchdown_slot] = touchdown_m_s;
-  for (Eigen::Index k = 0; k < roll_rate.size(); ++k) {
-    if (rolling_points[k] > 0.0) state[touchdown_slot + 1 + k] += h_s * roll_rate[k] / rolling_points[k];
-  }
 }
 
 bool Contact::supports_vehicle(const ForceInput& in) const {
   constexpr double kMinUpwardNormal = 0.7071;  // cos 45 deg
   // Checked every controller tick: stops at the first supporting touch (a standing vehicle pays for one).
-  const Eigen::Matrix3d world_from_body = StateLayout::quaternion(in.x).toRotationMatrix();
+  const Motion m = motion(in);
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < surfaces_.size(); ++j) {
       Touch t;
       t.point = i;
       t.surface = j;
-      if (touch(in, world_from_body, i, j, t) && t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal) return true;
+      if (touch(m, i, j, t) && t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal) return true;
     }
   }
   return false;
 }
 
-double Contact::friction_speed(const Touch& t) const {
-  if (t.roll_axis.squaredNorm() > 0.0) return std::abs(t.tangential_velocity_m_s.dot(t.roll_axis));
-  return t.tangential_velocity_m_s.norm();
+double Contact::friction_speed_squared(const Touch& t) const {
+  if (t.roll_axis.squaredNorm() > 0.0) {
+    const double along_m_s = t.tangential_velocity_m_s.dot(t.roll_axis);
+    return along_m_s * along_m_s;
+  }
+  return t.tangential_velocity_m_s.squaredNorm();
 }
 
 std::vector<Channel> Contact::channels() const {
@@ -251,7 +282,7 @@ std::vector<Channel> Contact::channels() const {
 }
 
 void Contact::log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const {
-  for_each_touch(in, [&](const Touch& t, const double* slot) {
+  for_each_touch(motion(in), in.state, [&](const Touch& t, const double* slot) {
     const Eigen::Index base = channel_base_[points_[t.point].shape];
     values.segment<3>(base) += t.normal_force_N * t.normal + friction(t, slot, true);
     values[base + 3] += t.normal_force_N;

@@ -49,6 +49,7 @@ struct ContactPoint {
   double tangential_damping_N_s_m;
   size_t shape;
   Eigen::Vector3d roll_axis_body = Eigen::Vector3d::Zero();  // a roller's unit axis (body frame), else 0
+  bool rolls = false;                                         // roll_axis_body is set
 };
 std::vector<ContactPoint> contact_points(const std::vector<ContactShape>& shapes, double mass_kg);
 
@@ -83,13 +84,14 @@ class Contact final : public ForceElement {
   const std::vector<Surface>& surfaces() const { return surfaces_; }
 
  private:
-  struct Touch;  // one point on one surface at a state
-  bool touch(const ForceInput& in, const Eigen::Matrix3d& world_from_body, size_t point, size_t surface,
-             Touch& out, bool always_velocity = false) const;
+  struct Motion;  // the body's pose and velocity at a state, what all points share
+  struct Touch;   // one point on one surface at a state
+  static Motion motion(const ForceInput& in);
+  bool touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity = false) const;
   Eigen::Vector3d friction(const Touch& t, const double* slot, bool clamp) const;
-  double friction_speed(const Touch& t) const;  // the tangential speed friction acts against
+  double friction_speed_squared(const Touch& t) const;  // the tangential speed friction acts against, squared
   template <class Visit>
-  void for_each_touch(const ForceInput& in, Visit visit) const;
+  void for_each_touch(const Motion& m, const Eigen::VectorXd* state, Visit visit) const;
 
   ContactConfig config_;
   std::vector<ContactPoint> points_;

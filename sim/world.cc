@@ -42,11 +42,11 @@ double Obstacle::signed_distance_m(const Eigen::Vector3d& point_world_m) const {
 }
 
 double Surface::closest(const Eigen::Vector3d& point_world_m, Eigen::Vector3d& normal_world) const {
-  const Eigen::Vector3d local = world_from_local.transpose() * (point_world_m - position_m);
-  if (kind == Kind::kPlane) {
+  if (kind == Kind::kPlane) {  // the height over the plane: only the local z is needed
     normal_world = world_from_local.col(2);
-    return local.z();
+    return normal_world.dot(point_world_m - position_m);
   }
+  const Eigen::Vector3d local = world_from_local.transpose() * (point_world_m - position_m);
   Eigen::Vector3d normal_local;
   const double distance = box_distance(local, half_size_m, normal_local);
   normal_world = world_from_local * normal_local;
