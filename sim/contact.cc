@@ -124,7 +124,15 @@ Contact::Motion Contact::motion(const ForceInput& in) {
 bool Contact::touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity) const {
   const ContactPoint& p = points_[point];
   const Eigen::Vector3d lever_m = m.world_from_body * p.position_m;  // CoG to the sphere's centre
-  const double distance = surfaces_[surface].closest(m.position_m + lever_m, out.normal);
+  const Surface& s = surfaces_[surface];
+  const Eigen::Vector3d centre_m = m.position_m + lever_m;
+  double distance;
+  if (s.kind == Surface::Kind::kPlane) {  // the common case (the ground): its height, without a call
+    out.normal = s.world_from_local.col(2);
+    distance = out.normal.dot(centre_m - s.position_m);
+  } else {
+    distance = s.closest(centre_m, out.normal);
+  }
   const double penetration = p.radius_m - distance;
   const bool touching = penetration > 0.0;
   if (!touching && !always_velocity) return false;  // most pairs stop here: the velocity is not needed
@@ -182,7 +190,9 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   }
 }
 
-void Contact::add_forces(const ForceInput& in, ForceAccumulator& acc) const {
+// flatten (GCC, Clang): the touch and friction calls are compiled into this loop, the hottest of a
+// vehicle standing on its feet (four evaluations per RK4 step).
+[[gnu::flatten]] void Contact::add_forces(const ForceInput& in, ForceAccumulator& acc) const {
   // Summed in the world frame (the force, and its moment about the CoG), turned into the body frame once
   // rather than once per point.
   const Motion m = motion(in);
