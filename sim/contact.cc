@@ -209,7 +209,8 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   acc.torque_body_N_m += m.world_from_body.transpose() * torque_world_N_m;
 }
 
-void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const {
+// flatten: as add_forces, once per step.
+[[gnu::flatten]] void Contact::update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const {
   const Motion m = motion(in);
   const size_t n = surfaces_.size();
   const Eigen::Index touchdown_slot = static_cast<Eigen::Index>(points_.size() * n) * kSlot;
