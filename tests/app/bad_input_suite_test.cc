@@ -48,12 +48,7 @@ std::string write_file(const std::string& name, const std::string& text) {
   return test::write_scratch_file(scratch(), name, text);
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_file(const std::string& path) { return test::read_scratch_file(path); }
 
 const std::string kBaseScene = read_file("tests/data/scenes/hover_quad_x.yaml");
 

@@ -15,6 +15,7 @@
 #include "render/png_io.h"
 #include "render/video_probe.h"
 #include "tests/app/cli_run.h"
+#include "tests/app/scratch_files.h"
 #include "tests/app/output_state.h"
 
 namespace rotorlab {
@@ -24,12 +25,7 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::run_rotorlab;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& path) { return test::read_scratch_file(path); }
 
 // The hover_quad_x test airframe with a 0.5 m climb commanded at t = 0.5 s: a z step for analyze.
 std::string step_scene() {

@@ -13,6 +13,7 @@
 
 #include "render/png_io.h"
 #include "tests/app/cli_run.h"
+#include "tests/app/scratch_files.h"
 
 namespace rotorlab {
 namespace {
@@ -20,12 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_rotorlab;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& path) { return test::read_scratch_file(path); }
 
 class BatchGallery_ : public ::testing::Test {
  protected:

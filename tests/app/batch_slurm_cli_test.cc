@@ -20,6 +20,7 @@
 #include "app/csv_rows.h"
 #include "render/video_probe.h"
 #include "tests/app/cli_run.h"
+#include "tests/app/scratch_files.h"
 #include "tests/app/output_state.h"
 
 namespace rotorlab {
@@ -28,12 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_rotorlab;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& path) { return test::read_scratch_file(path); }
 
 // A TCP port nobody listens on now (the kernel's pick for port 0), so parallel runs do not collide.
 int free_port() {

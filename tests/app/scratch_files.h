@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace rotorlab::test {
@@ -23,6 +24,12 @@ inline std::string write_scratch_file(const std::string& dir, const std::string&
   const std::string path = dir + "/" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
+}
+
+// The whole file's bytes ("" when it cannot be read).
+inline std::string read_scratch_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace rotorlab::test
