@@ -12,8 +12,10 @@
 namespace rotorlab {
 namespace {
 
+// One folder per test (parallel ctest processes; one test checks its folder holds no temporaries).
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_scratch" / "png_io";
+  const auto dir = std::filesystem::path(ROTORLAB_BINARY_DIR) / "test_scratch" / "png_io" /
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   return dir / name;
 }

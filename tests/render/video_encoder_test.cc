@@ -16,8 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test: ctest runs the tests in parallel processes, and some check that their folder holds
+// no temporaries (another test's encoder in the same folder would fail them).
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(ROTORLAB_BINARY_DIR) / "test_scratch" / "video_encoder";
+  const fs::path dir = fs::path(ROTORLAB_BINARY_DIR) / "test_scratch" / "video_encoder" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   fs::remove(dir / name);
   return dir / name;
