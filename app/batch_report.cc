@@ -6,6 +6,7 @@
 
 #include "app/csv_rows.h"
 #include "sim/atomic_file.h"
+#include "sim/format_double.h"
 
 namespace rotorlab {
 namespace {
@@ -27,12 +28,6 @@ std::string metric_of(const EntryResult& r, const std::string& name) {
     if (m.first == name) return m.second;
   }
   return "";
-}
-
-std::string fixed(double v, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, v);
-  return text;
 }
 
 constexpr const char* kStyle = R"(<style>
@@ -85,12 +80,12 @@ std::string card(const EntryResult& r, const std::vector<std::string>& metrics) 
   const std::string id = html_escape(r.id);
   const bool bad = r.status != "ok";
   std::string h = "<div class=\"card" + std::string(bad ? " bad" : "") + "\" data-id=\"" + id + "\" data-duration=\"" +
-                  fixed(r.duration_s, "%.2f") + "\"";
+                  format_double(r.duration_s, "%.2f") + "\"";
   for (size_t i = 0; i < metrics.size(); ++i) {
     h += " data-m" + std::to_string(i) + "=\"" + html_escape(metric_of(r, metrics[i])) + "\"";
   }
   h += ">\n<h2>" + id + "<span class=\"status\">" + html_escape(r.status) + "</span></h2>\n";
-  h += "<div class=\"length\">run " + fixed(r.duration_s, "%.1f") + " s, exit " + std::to_string(r.exit_code) + "</div>\n";
+  h += "<div class=\"length\">run " + format_double(r.duration_s, "%.1f") + " s, exit " + std::to_string(r.exit_code) + "</div>\n";
   if (!r.message.empty()) h += "<div class=\"message\">" + html_escape(r.message) + "</div>\n";
   if (r.has_video) {
     h += "<video controls preload=\"metadata\" poster=\"" + id + "/poster.png\" src=\"" + id + "/video.mp4\"></video>\n";
@@ -129,7 +124,7 @@ std::string batch_summary_csv(const std::vector<EntryResult>& results) {
   header.insert(header.end(), metrics.begin(), metrics.end());
   std::string text = csv_line(header);
   for (const EntryResult& r : results) {
-    CsvRow row = {r.id, r.status, std::to_string(r.exit_code), r.message, fixed(r.duration_s, "%.2f")};
+    CsvRow row = {r.id, r.status, std::to_string(r.exit_code), r.message, format_double(r.duration_s, "%.2f")};
     for (const std::string& m : metrics) row.push_back(metric_of(r, m));
     text += csv_line(row);
   }

@@ -6,6 +6,7 @@
 
 #include "sim/input_error.h"
 #include "sim/scene_tuned_gains.h"
+#include "sim/format_double.h"
 #include "sim/simulator.h"
 #include "sim/tune_experiment.h"
 #include "sim/tune_loop_model.h"
@@ -14,11 +15,7 @@
 namespace rotorlab {
 namespace {
 
-std::string num(double v, const char* fmt = "%.3g") {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string num(double v, const char* fmt = "%.3g") { return format_double(v, fmt); }
 
 bool targeted(const std::vector<TuneTarget>& targets, const std::string& loop) {
   return std::any_of(targets.begin(), targets.end(), [&](const TuneTarget& t) { return t.loop == loop; });

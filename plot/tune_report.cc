@@ -6,15 +6,12 @@
 
 #include "plot/step_figures.h"
 #include "sim/atomic_file.h"
+#include "sim/format_double.h"
 
 namespace rotorlab {
 namespace {
 
-std::string num(double v, const char* fmt = "%.4g") {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string num(double v, const char* fmt = "%.4g") { return format_double(v, fmt); }
 
 std::string opt(const std::optional<double>& v, const char* unit) {
   return v ? num(*v) + " " + unit : std::string("-");

@@ -8,16 +8,13 @@
 #include <sstream>
 
 #include "sim/input_error.h"
+#include "sim/format_double.h"
 #include "sim/input_limits.h"
 #include "sim/yaml_bounds.h"
 
 namespace rotorlab {
 
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string format_number(double value) { return format_double(value, "%g"); }
 namespace {
 
 size_t edit_distance(const std::string& a, const std::string& b) {
