@@ -185,12 +185,12 @@ TEST_F(BatchCli, InterruptKeepsFinishedEntriesAndNoHalfOne) {
   manifest("  - {id: ann, scene: subs/ann/scene.yaml}\n  - {id: ben, scene: subs/ben/scene.yaml}\n"
            "  - {id: cat, scene: subs/ben/scene.yaml}\n",
            "{width: 96, height: 54, fps: 30, duration: 60, quality: draft}");
-  const CliRun r = run_rotorlab("batch " + path("m.yaml") + " -o " + path("out") + " --jobs 2",
-                                "timeout --preserve-status -s INT 2 ");
+  const CliRun r = testing::run_rotorlab_interrupted("batch " + path("m.yaml") + " -o " + path("out") + " --jobs 2",
+                                                     path("out/.rotorlab.lock"), 0.5);
   EXPECT_EQ(r.exit_code, 130) << r.output;
   EXPECT_TRUE(testing::temporaries_in(path("out")).empty());
   for (const auto& e : fs::directory_iterator(path("out"))) {
-    ADD_FAILURE() << "left " << e.path() << " (no entry could finish in 2 s)";
+    ADD_FAILURE() << "left " << e.path() << " (no entry could finish in 0.5 s)";
   }
   // Its children went with it: nothing still writes into the folder.
   // ("[r]" so that the shell running pgrep, whose command line holds the pattern, does not match it.)

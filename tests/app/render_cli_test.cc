@@ -145,11 +145,11 @@ TEST(RenderCli, FramesTooSmallForThePanelsAreRefusedBeforeAnyWork) {
 }
 
 TEST(RenderCli, CtrlCLeavesNoVideo) {
-  // A render far longer than the 2 s after which `timeout` sends SIGINT; 130 = interrupted.
+  // A render far longer than the 0.5 s after the folder's lock at which SIGINT comes; 130 = interrupted.
   const std::string dir = fresh_dir("sigint");
-  const CliRun r = run("render --trajectory " + kData + "rpy_short.csv -o " + dir +
-                           " --width 640 --height 360 --fps 240 --speed 0.05 --quiet",
-                       "timeout --preserve-status -s INT 2 ");
+  const CliRun r = testing::run_rotorlab_interrupted(
+      "render --trajectory " + kData + "rpy_short.csv -o " + dir + " --width 640 --height 360 --fps 240 --speed 0.05 --quiet",
+      (fs::path(dir) / ".rotorlab.lock").string(), 0.5);
   EXPECT_EQ(r.exit_code, 130) << r.output;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "video.mp4"));
   EXPECT_TRUE(testing::temporaries_in(fs::path(dir).string()).empty());
