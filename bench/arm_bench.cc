@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "sim/integrator.h"
 #include "sim/model.h"
@@ -66,10 +67,26 @@ void closed_loop() {
 }
 
 // The open-loop inputs at step k: a constant body-frame force (upwards, 1.4 g of thrust on the 1.2 kg
-// base + 0.2 kg arm: it climbs) and two sinusoidal joint torques.
+// base + 0.2 kg arm: it climbs) and two sinusoidal joint torques. The torques are tabulated before any
+// step is timed or counted (kInputSteps of them, then repeated), so that neither library's figure includes
+// the two sin/cos calls that make its inputs.
 double thrust_N() { return 1.4 * 9.81; }
-double shoulder_torque_N_m(long long k) { return 0.03 * std::sin(2.5 * static_cast<double>(k) * kStepS); }
-double elbow_torque_N_m(long long k) { return -0.015 * std::cos(3.1 * static_cast<double>(k) * kStepS); }
+constexpr long long kInputSteps = 1 << 14;
+struct JointInputs {
+  double shoulder_N_m, elbow_N_m;
+};
+const std::vector<JointInputs>& joint_inputs() {
+  static const std::vector<JointInputs> table = [] {
+    std::vector<JointInputs> t(static_cast<size_t>(kInputSteps));
+    for (long long k = 0; k < kInputSteps; ++k) {
+      const double t_s = static_cast<double>(k) * kStepS;
+      t[static_cast<size_t>(k)] = JointInputs{0.03 * std::sin(2.5 * t_s), -0.015 * std::cos(3.1 * t_s)};
+    }
+    return t;
+  }();
+  return table;
+}
+const JointInputs& inputs_at(long long k) { return joint_inputs()[static_cast<size_t>(k % kInputSteps)]; }
 
 class RotorlabOpenLoop {
  public:
@@ -83,7 +100,8 @@ class RotorlabOpenLoop {
   }
   void step(long long k) {
     using rotorlab::PlantVector;
-    tau_ << shoulder_torque_N_m(k), elbow_torque_N_m(k);
+    const JointInputs& in = inputs_at(k);
+    tau_ << in.shoulder_N_m, in.elbow_N_m;
     const auto f = [&](double, const PlantVector& xs, PlantVector& xdot) { tree_.derivative(layout_, xs, wrench_, tau_, xdot); };
     rotorlab::rk4_step(f, static_cast<double>(k) * kStepS, kStepS, x_);
     rotorlab::StateLayout::quaternion_coeffs(x_).normalize();
@@ -139,8 +157,9 @@ class MujocoOpenLoop {
   MujocoOpenLoop& operator=(const MujocoOpenLoop&) = delete;
   bool loaded() const { return m_ != nullptr; }
   void step(long long k) {
-    d_->ctrl[6] = shoulder_torque_N_m(k);
-    d_->ctrl[7] = elbow_torque_N_m(k);
+    const JointInputs& in = inputs_at(k);
+    d_->ctrl[6] = in.shoulder_N_m;
+    d_->ctrl[7] = in.elbow_N_m;
     mj_step(m_, d_);
   }
 
@@ -158,6 +177,7 @@ class MujocoOpenLoop {
 
 int main(int argc, char** argv) {
   const bool once = argc > 1 && std::string(argv[1]) == "--once";
+  joint_inputs();  // tabulated before anything is counted
   RotorlabOpenLoop ours_run;
 #ifdef ROTORLAB_HAVE_MUJOCO
   MujocoOpenLoop theirs_run;

@@ -23,11 +23,54 @@ struct Spatial {  // a motion or force vector [ang; lin]; uninitialised like Eig
 };
 
 using BodyInertia = Multibody::Inertia;
+using Symmetric3 = Multibody::Symmetric3;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d s;
   s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
   return s;
+}
+
+Symmetric3 symmetric3(const Eigen::Matrix3d& A) { return Symmetric3{A(0, 0), A(1, 1), A(2, 2), A(0, 1), A(0, 2), A(1, 2)}; }
+Eigen::Matrix3d matrix3(const Symmetric3& S) {
+  Eigen::Matrix3d A;
+  A << S.xx, S.xy, S.xz, S.xy, S.yy, S.yz, S.xz, S.yz, S.zz;
+  return A;
+}
+
+// S v.
+[[gnu::always_inline]] inline Eigen::Vector3d operator*(const Symmetric3& S, const Eigen::Vector3d& v) {
+  return Eigen::Vector3d(S.xx * v.x() + S.xy * v.y() + S.xz * v.z(), S.xy * v.x() + S.yy * v.y() + S.yz * v.z(),
+                         S.xz * v.x() + S.yz * v.y() + S.zz * v.z());
+}
+
+[[gnu::always_inline]] inline void operator+=(Symmetric3& A, const Symmetric3& B) {
+  A.xx += B.xx;
+  A.yy += B.yy;
+  A.zz += B.zz;
+  A.xy += B.xy;
+  A.xz += B.xz;
+  A.yz += B.yz;
+}
+
+// R S R^T: T = R S (a full 3x3), then only the six distinct entries of T R^T.
+[[gnu::always_inline]] inline Symmetric3 rotate(const Eigen::Matrix3d& R, const Symmetric3& S) {
+  Eigen::Matrix3d T;
+  for (int i = 0; i < 3; ++i) {
+    T(i, 0) = R(i, 0) * S.xx + R(i, 1) * S.xy + R(i, 2) * S.xz;
+    T(i, 1) = R(i, 0) * S.xy + R(i, 1) * S.yy + R(i, 2) * S.yz;
+    T(i, 2) = R(i, 0) * S.xz + R(i, 1) * S.yz + R(i, 2) * S.zz;
+  }
+  const auto entry = [&](int i, int j) { return T(i, 0) * R(j, 0) + T(i, 1) * R(j, 1) + T(i, 2) * R(j, 2); };
+  return Symmetric3{entry(0, 0), entry(1, 1), entry(2, 2), entry(0, 1), entry(0, 2), entry(1, 2)};
+}
+
+// S^-1 by the adjugate (S symmetric positive definite here: a composite inertia about its CoM).
+Symmetric3 inverse(const Symmetric3& S) {
+  const double cxx = S.yy * S.zz - S.yz * S.yz, cxy = S.xz * S.yz - S.xy * S.zz, cxz = S.xy * S.yz - S.xz * S.yy;
+  const double inverse_det = 1.0 / (S.xx * cxx + S.xy * cxy + S.xz * cxz);
+  return Symmetric3{cxx * inverse_det, (S.xx * S.zz - S.xz * S.xz) * inverse_det, (S.xx * S.yy - S.xy * S.xy) * inverse_det,
+                    cxy * inverse_det, cxz * inverse_det, (S.xy * S.xz - S.xx * S.yz) * inverse_det};
 }
 
 Spatial spatial(const SpatialVector& v) { return Spatial{v.head<3>(), v.tail<3>()}; }
@@ -63,28 +106,29 @@ SpatialVector vector6(const Spatial& s) {
 
 // I [e_z; 0] (a revolute-z joint's motion subspace).
 [[gnu::always_inline]] inline Spatial apply_inertia_to_z(const BodyInertia& I) {
-  return Spatial{I.Ibar.col(2), Eigen::Vector3d(-I.h.y(), I.h.x(), 0.0)};
+  return Spatial{Eigen::Vector3d(I.Ibar.xz, I.Ibar.yz, I.Ibar.zz), Eigen::Vector3d(-I.h.y(), I.h.x(), 0.0)};
 }
 
-// X^T I X: an inertia given in B coordinates expressed in A coordinates. Ibar' = R Ibar R^T - (Eh r^T +
-// r h'^T) + (r.Eh + h'.r) 1, since skew(a) skew(b) = b a^T - (a.b) 1; R Ibar R^T is symmetric, so only its
-// upper triangle is computed.
+// X^T I X: an inertia given in B coordinates expressed in A coordinates (Featherstone eq. 2.66 in compact
+// form). With u = R h: h' = u + m r and Ibar' = R Ibar R^T - (u r^T + r h'^T) + (r.u + h'.r) 1, since
+// skew(a) skew(b) = b a^T - (a.b) 1. With w = u + m r / 2 the shift is symmetric on its face:
+// Ibar' = R Ibar R^T + 2 (r.w) 1 - (w r^T + r w^T).
 [[gnu::always_inline]] inline BodyInertia transform_inertia(const Transform& X, const BodyInertia& I) {
   BodyInertia out;
   out.m = I.m;
-  const Eigen::Vector3d Eh = X.R * I.h;
-  out.h = Eh + I.m * X.r;
-  const double rr = X.r.dot(Eh) + out.h.dot(X.r);
-  Eigen::Matrix3d RI;
-  RI.noalias() = X.R * I.Ibar;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = i; j < 3; ++j) {
-      const double e = RI.row(i).dot(X.R.row(j)) - Eh[i] * X.r[j] - X.r[i] * out.h[j];
-      out.Ibar(i, j) = e;
-      out.Ibar(j, i) = e;
-    }
-  }
-  out.Ibar.diagonal().array() += rr;
+  const Eigen::Vector3d u = X.R * I.h;
+  out.h = u + I.m * X.r;
+  const Eigen::Vector3d w = u + (0.5 * I.m) * X.r;
+  const Eigen::Vector3d& r = X.r;
+  const double d = 2.0 * r.dot(w);
+  Symmetric3 S = rotate(X.R, I.Ibar);
+  S.xx += d - 2.0 * w.x() * r.x();
+  S.yy += d - 2.0 * w.y() * r.y();
+  S.zz += d - 2.0 * w.z() * r.z();
+  S.xy -= w.x() * r.y() + r.x() * w.y();
+  S.xz -= w.x() * r.z() + r.x() * w.z();
+  S.yz -= w.y() * r.z() + r.y() * w.z();
+  out.Ibar = S;
   return out;
 }
 
@@ -106,7 +150,7 @@ BodyInertia body_inertia(double mass_kg, const Eigen::Vector3d& com_m, const Eig
   BodyInertia I;
   I.m = mass_kg;
   I.h = mass_kg * com_m;
-  I.Ibar = inertia_com - mass_kg * skew(com_m) * skew(com_m);  // parallel axis theorem
+  I.Ibar = symmetric3(inertia_com - mass_kg * skew(com_m) * skew(com_m));  // parallel axis theorem
   return I;
 }
 
@@ -117,28 +161,33 @@ Eigen::Vector3d lift_in_base(const Eigen::Quaterniond& q, double g) {
                              1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
 }
 
-// A in place by its Cholesky factor L (lower triangle), then A x = b solved in b (n <= kMaxJoints). H is
-// symmetric positive definite, so is its Schur complement; a singular one gives NaN, which the run's
-// divergence check reports.
-using JointMatrix = Eigen::Matrix<double, kMaxJoints, kMaxJoints>;
-void cholesky_solve(JointMatrix& A, Eigen::Index n, JointVector& b) {
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double d = A(j, j);
-    for (Eigen::Index k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    A(j, j) = std::sqrt(d);
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      double e = A(i, j);
-      for (Eigen::Index k = 0; k < j; ++k) e -= A(i, k) * A(j, k);
-      A(i, j) = e / A(j, j);
+// A in place by its Cholesky factor L (lower triangle), then A x = b solved in b (N <= kMaxJoints; N a
+// template parameter, so the loops unroll for the few joints an arm has). H is symmetric positive
+// definite, so is its Schur complement; a singular one gives NaN, which the run's divergence check reports.
+template <int N>
+using JointArray = std::array<double, static_cast<size_t>(N)>;
+template <int N>
+using JointMatrix = std::array<JointArray<N>, static_cast<size_t>(N)>;
+
+template <int N>
+void cholesky_solve(JointMatrix<N>& A, JointArray<N>& b) {
+  for (int j = 0; j < N; ++j) {
+    double d = A[j][j];
+    for (int k = 0; k < j; ++k) d -= A[j][k] * A[j][k];
+    A[j][j] = std::sqrt(d);
+    for (int i = j + 1; i < N; ++i) {
+      double e = A[i][j];
+      for (int k = 0; k < j; ++k) e -= A[i][k] * A[j][k];
+      A[i][j] = e / A[j][j];
     }
   }
-  for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
-    for (Eigen::Index k = 0; k < i; ++k) b[i] -= A(i, k) * b[k];
-    b[i] /= A(i, i);
+  for (int i = 0; i < N; ++i) {  // L y = b
+    for (int k = 0; k < i; ++k) b[i] -= A[i][k] * b[k];
+    b[i] /= A[i][i];
   }
-  for (Eigen::Index i = n; i-- > 0;) {  // L^T x = y
-    for (Eigen::Index k = i + 1; k < n; ++k) b[i] -= A(k, i) * b[k];
-    b[i] /= A(i, i);
+  for (int i = N; i-- > 0;) {  // L^T x = y
+    for (int k = i + 1; k < N; ++k) b[i] -= A[k][i] * b[k];
+    b[i] /= A[i][i];
   }
 }
 
@@ -185,6 +234,7 @@ Multibody::Multibody(double base_mass_kg, const Eigen::Matrix3d& base_inertia_kg
   for (size_t i = 0; i < links_.size(); ++i) {
     const MultibodyLink& l = links_[i];
     if (l.parent >= static_cast<int>(i)) throw std::logic_error("Multibody: a link's parent must come first");
+    parent_[i] = l.parent;
     InternalLink& in = internal_[i];
     in.C = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), l.axis).toRotationMatrix();
     const Eigen::Matrix3d parent_C = l.parent < 0 ? Eigen::Matrix3d::Identity() : internal_[static_cast<size_t>(l.parent)].C;
@@ -204,7 +254,7 @@ double Multibody::total_mass_kg() const {
 }
 
 // joint_frame Rz(q): Rz's columns (c, s, 0), (-s, c, 0), (0, 0, 1) mix the first two columns.
-Eigen::Matrix3d Multibody::parent_from_link(size_t i, double q_rad) const {
+[[gnu::always_inline]] inline Eigen::Matrix3d Multibody::parent_from_link(size_t i, double q_rad) const {
   const Eigen::Matrix3d& J = internal_[i].joint_frame;
   const double c = std::cos(q_rad), s = std::sin(q_rad);
   Eigen::Matrix3d R;
@@ -215,12 +265,13 @@ Eigen::Matrix3d Multibody::parent_from_link(size_t i, double q_rad) const {
 }
 
 // Velocities out from the base; a joint's own rate is [qd e_z; 0], so c_i = v_i x [qd e_z; 0] takes no
-// multiplication by an axis.
-void Multibody::kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad,
-                           const double* qd_rad_s, Kinematics& k) const {
+// multiplication by an axis. N = joint_count(), a template parameter so the loop unrolls (see dispatch()).
+template <int N>
+void Multibody::kinematics_n(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad,
+                             const double* qd_rad_s, Kinematics& k) const {
   k.v0 = Spatial{w, v_b};
-  for (size_t i = 0; i < links_.size(); ++i) {
-    const int p = links_[i].parent;
+  for (size_t i = 0; i < static_cast<size_t>(N); ++i) {
+    const int p = parent_[i];
     k.X[i].R = parent_from_link(i, q_rad[i]);
     k.X[i].r = internal_[i].origin;
     Spatial& v = k.v[i];
@@ -229,6 +280,28 @@ void Multibody::kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b,
     v.ang.z() += qd;
     k.c[i] = Spatial{Eigen::Vector3d(v.ang.y() * qd, -v.ang.x() * qd, 0.0), Eigen::Vector3d(v.lin.y() * qd, -v.lin.x() * qd, 0.0)};
   }
+}
+
+// f(std::integral_constant<int, n>{}) for n = 0 .. kMaxJoints: the evaluations' instance for n joints.
+template <class F>
+void with_joint_count(Eigen::Index n, const F& f) {
+  static_assert(kMaxJoints == 8, "one case per joint count");
+  switch (n) {
+    case 0: f(std::integral_constant<int, 0>{}); break;
+    case 1: f(std::integral_constant<int, 1>{}); break;
+    case 2: f(std::integral_constant<int, 2>{}); break;
+    case 3: f(std::integral_constant<int, 3>{}); break;
+    case 4: f(std::integral_constant<int, 4>{}); break;
+    case 5: f(std::integral_constant<int, 5>{}); break;
+    case 6: f(std::integral_constant<int, 6>{}); break;
+    case 7: f(std::integral_constant<int, 7>{}); break;
+    default: f(std::integral_constant<int, 8>{}); break;
+  }
+}
+
+void Multibody::kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad,
+                           const double* qd_rad_s, Kinematics& k) const {
+  with_joint_count(joint_count(), [&](auto N) { kinematics_n<N()>(w, v_b, q_rad, qd_rad_s, k); });
 }
 
 MultibodyState multibody_state(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x) {
@@ -244,9 +317,10 @@ MultibodyState multibody_state(const StateLayout& layout, const Eigen::Ref<const
 
 // The attitude's rotation matrix is formed once and serves the three base-frame conversions (velocity in,
 // gravity in, acceleration out).
-void Multibody::derivative(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
-                           const SpatialVector& base_wrench, const JointVector& tau_N_m,
-                           Eigen::Ref<Eigen::VectorXd> xdot) const {
+template <int N>
+void Multibody::derivative_n(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
+                             const SpatialVector& base_wrench, const JointVector& tau_N_m,
+                             Eigen::Ref<Eigen::VectorXd> xdot) const {
   using L = StateLayout;
   const Eigen::Quaterniond q = L::quaternion(x);
   const Eigen::Matrix3d R = q.toRotationMatrix();
@@ -255,25 +329,35 @@ void Multibody::derivative(const StateLayout& layout, const Eigen::Ref<const Eig
   const double* q_rad = x.data() + layout.joint_q_index(0);
   const double* qd_rad_s = x.data() + layout.joint_qd_index(0);
   Kinematics k;
-  kinematics(w, v_b, q_rad, qd_rad_s, k);
-  MultibodyAcceleration acc;
-  solve(k, gravity_m_s2_ * R.row(2).transpose(), base_wrench, tau_N_m.data(), acc);
+  kinematics_n<N>(w, v_b, q_rad, qd_rad_s, k);
+  SpatialVector base;
+  std::array<double, kMaxJoints> qdd;
+  solve_n<N>(k, gravity_m_s2_ * R.row(2).transpose(), base_wrench, tau_N_m.data(), base, qdd.data());
   L::position(xdot) = L::velocity(x);
-  L::velocity(xdot) = R * (acc.base.tail<3>() + w.cross(v_b));
+  L::velocity(xdot) = R * (base.tail<3>() + w.cross(v_b));
   const Eigen::Quaterniond qw = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
   L::quaternion_coeffs(xdot) << 0.5 * qw.w(), 0.5 * qw.x(), 0.5 * qw.y(), 0.5 * qw.z();
-  L::body_rates(xdot) = acc.base.head<3>();
-  for (Eigen::Index i = 0; i < layout.joint_count(); ++i) {
+  L::body_rates(xdot) = base.head<3>();
+  for (int i = 0; i < N; ++i) {
     xdot[layout.joint_q_index(i)] = qd_rad_s[i];
-    xdot[layout.joint_qd_index(i)] = acc.qdd_rad_s2[i];
+    xdot[layout.joint_qd_index(i)] = qdd[static_cast<size_t>(i)];
   }
+}
+
+void Multibody::derivative(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const SpatialVector& base_wrench, const JointVector& tau_N_m,
+                           Eigen::Ref<Eigen::VectorXd> xdot) const {
+  with_joint_count(joint_count(), [&](auto N) { derivative_n<N()>(layout, x, base_wrench, tau_N_m, xdot); });
 }
 
 void Multibody::forward_dynamics(const MultibodyState& s, const SpatialVector& base_wrench, const JointVector& tau_N_m,
                                  MultibodyAcceleration& out) const {
   Kinematics k;
-  kinematics(s.base_rates_rad_s, s.base_velocity_m_s, s.q_rad.data(), s.qd_rad_s.data(), k);
-  solve(k, lift_in_base(s.attitude, gravity_m_s2_), base_wrench, tau_N_m.data(), out);
+  out.qdd_rad_s2.resize(joint_count());
+  with_joint_count(joint_count(), [&](auto N) {
+    kinematics_n<N()>(s.base_rates_rad_s, s.base_velocity_m_s, s.q_rad.data(), s.qd_rad_s.data(), k);
+    solve_n<N()>(k, lift_in_base(s.attitude, gravity_m_s2_), base_wrench, tau_N_m.data(), out.base, out.qdd_rad_s2.data());
+  });
 }
 
 MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
@@ -293,7 +377,7 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
     }
   }
   MassMatrix H = MassMatrix::Zero(dof(), dof());
-  H.topLeftCorner<3, 3>() = Ic0.Ibar;
+  H.topLeftCorner<3, 3>() = matrix3(Ic0.Ibar);
   H.block<3, 3>(0, 3) = skew(Ic0.h);
   H.block<3, 3>(3, 0) = -skew(Ic0.h);
   H.block<3, 3>(3, 3) = Ic0.m * Eigen::Matrix3d::Identity();
@@ -320,33 +404,39 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
 // the whole tree's composite rigid-body inertia Ic0, whose inverse is closed form (solve_composite), so
 // only the n x n Schur complement S = H_jj - F^T Ic0^-1 F needs a factorisation:
 //   qdd = S^-1 (rhs_j - F^T Ic0^-1 rhs_b),   a_b = Ic0^-1 (rhs_b - F qdd).
-void Multibody::solve(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench,
-                      const double* tau_N_m, MultibodyAcceleration& out) const {
-  const auto n = links_.size();
-  const auto nj = joint_count();
-  // The base (CoG at its origin, h = 0): f0 = I0 a0 + v0 x* I0 v0 with a0 = [0; lift].
-  const Spatial a0{Eigen::Vector3d::Zero(), lift};
+// Gravity is left out of the RNEA and put back at the end: uniform gravity is the acceleration e =
+// [0; -lift] of every body at once, so its generalised force is H e and it adds exactly e to the
+// solution (a free-floating tree falls as a whole; the joints do not feel it). That saves carrying it
+// through every link's acceleration.
+// a[p], f[p] and Ic[p] are read only for p = parent_[i] < i (the constructor refuses any other order), so
+// they are always filled first; GCC cannot see that through the runtime parent index of the instances for
+// few joints.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+template <int N>
+void Multibody::solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench,
+                        const double* tau_N_m, SpatialVector& base_acceleration, double* qdd_rad_s2) const {
+  constexpr auto n = static_cast<size_t>(N);
+  // RNEA forward: accelerations with the base at rest (velocity products only) and each link's force.
+  // The base (CoG at its origin, h = 0): f0 = v0 x* I0 v0 (v0 x p0 = 0 left out).
   const Eigen::Vector3d& w0 = k.v0.ang;
-  const Eigen::Vector3d p0 = base_mass_kg_ * k.v0.lin;
-  Spatial f0{w0.cross(base_inertia_ * w0), base_mass_kg_ * lift + w0.cross(p0)};  // v0 x p0 = 0 left out
+  Spatial f0{w0.cross(base_inertia_ * w0), w0.cross(base_mass_kg_ * k.v0.lin)};
   std::array<Spatial, kMaxJoints> a, f;
   for (size_t i = 0; i < n; ++i) {
-    const int p = links_[i].parent;
-    a[i] = apply_motion(k.X[i], p < 0 ? a0 : a[static_cast<size_t>(p)]) + k.c[i];
+    const int p = parent_[i];
+    a[i] = p < 0 ? k.c[i] : apply_motion(k.X[i], a[static_cast<size_t>(p)]) + k.c[i];
     f[i] = body_force(I_[i], a[i], k.v[i]);
   }
+  // Backward: RNEA forces and CRBA composite inertias.
   std::array<BodyInertia, kMaxJoints> Ic;
   BodyInertia Ic0 = I0_;
-  JointVector rhs_j(nj);
-  for (size_t i = 0; i < n; ++i) {
-    Ic[i] = I_[i];
-    rhs_j[static_cast<Eigen::Index>(i)] = tau_N_m[i];
-  }
+  JointArray<N> rhs_j;
+  for (size_t i = 0; i < n; ++i) Ic[i] = I_[i];
   for (size_t i = n; i-- > 0;) {
-    rhs_j[static_cast<Eigen::Index>(i)] -= f[i].ang.z();
+    rhs_j[i] = tau_N_m[i] - f[i].ang.z();
     const Spatial up = apply_force_transpose(k.X[i], f[i]);
     const BodyInertia Iup = transform_inertia(k.X[i], Ic[i]);
-    const int p = links_[i].parent;
+    const int p = parent_[i];
     if (p < 0) {
       f0 += up;
       add_inertia(Ic0, Iup);
@@ -357,17 +447,18 @@ void Multibody::solve(const Kinematics& k, const Eigen::Vector3d& lift, const Sp
   }
   // F (6 x n, base coordinates) and H_jj.
   std::array<Spatial, kMaxJoints> F;
-  JointMatrix S;
-  for (Eigen::Index i = 0; i < nj; ++i) S.row(i).head(i).setZero();  // joints off each other's path
+  JointMatrix<N> S;
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < i; ++j) S[i][j] = 0.0;  // joints off each other's path
+  }
   for (size_t i = 0; i < n; ++i) {
     Spatial Fi = apply_inertia_to_z(Ic[i]);
-    const auto row = static_cast<Eigen::Index>(i);
-    S(row, row) = Fi.ang.z();
+    S[i][i] = Fi.ang.z();
     size_t j = i;
-    while (links_[j].parent >= 0) {
+    while (parent_[j] >= 0) {
       Fi = apply_force_transpose(k.X[j], Fi);
-      j = static_cast<size_t>(links_[j].parent);
-      S(row, static_cast<Eigen::Index>(j)) = Fi.ang.z();
+      j = static_cast<size_t>(parent_[j]);
+      S[i][j] = Fi.ang.z();
     }
     F[i] = apply_force_transpose(k.X[j], Fi);
   }
@@ -376,9 +467,16 @@ void Multibody::solve(const Kinematics& k, const Eigen::Vector3d& lift, const Sp
   const double m = Ic0.m;
   const double inverse_m = 1.0 / m;
   const Eigen::Vector3d c = Ic0.h * inverse_m;
-  Eigen::Matrix3d Ic_com = Ic0.Ibar + m * c * c.transpose();  // Ibar + m skew(c) skew(c)
-  Ic_com.diagonal().array() -= m * c.squaredNorm();
-  const Eigen::Matrix3d Ic_com_inverse = Ic_com.inverse();
+  // Ic = Ibar - m (|c|^2 1 - c c^T), inverted by its adjugate (symmetric, so six cofactors).
+  Symmetric3 Ic_com = Ic0.Ibar;
+  const double mcc = m * c.squaredNorm();
+  Ic_com.xx += m * c.x() * c.x() - mcc;
+  Ic_com.yy += m * c.y() * c.y() - mcc;
+  Ic_com.zz += m * c.z() * c.z() - mcc;
+  Ic_com.xy += m * c.x() * c.y();
+  Ic_com.xz += m * c.x() * c.z();
+  Ic_com.yz += m * c.y() * c.z();
+  const Symmetric3 Ic_com_inverse = inverse(Ic_com);
   const auto solve_composite = [&](const Spatial& y) {
     const Eigen::Vector3d ang = Ic_com_inverse * (y.ang - c.cross(y.lin));
     return Spatial{ang, (y.lin + Ic0.h.cross(ang)) * inverse_m};
@@ -388,20 +486,21 @@ void Multibody::solve(const Kinematics& k, const Eigen::Vector3d& lift, const Sp
   for (size_t i = 0; i < n; ++i) Y[i] = solve_composite(F[i]);
   // The lower triangle of S = H_jj - F^T Ic0^-1 F.
   for (size_t i = 0; i < n; ++i) {
-    const auto r = static_cast<Eigen::Index>(i);
-    rhs_j[r] -= dot(F[i], z);
-    for (size_t j = 0; j <= i; ++j) S(r, static_cast<Eigen::Index>(j)) -= dot(F[i], Y[j]);
+    rhs_j[i] -= dot(F[i], z);
+    for (size_t j = 0; j <= i; ++j) S[i][j] -= dot(F[i], Y[j]);
   }
-  cholesky_solve(S, nj, rhs_j);
-  out.qdd_rad_s2 = rhs_j;
+  cholesky_solve<N>(S, rhs_j);
   Spatial base = z;
   for (size_t i = 0; i < n; ++i) {
-    const double qdd = rhs_j[static_cast<Eigen::Index>(i)];
+    const double qdd = rhs_j[i];
+    qdd_rad_s2[i] = qdd;
     base.ang -= Y[i].ang * qdd;
     base.lin -= Y[i].lin * qdd;
   }
-  out.base = vector6(base);
+  base.lin -= lift;
+  base_acceleration = vector6(base);
 }
+#pragma GCC diagnostic pop
 
 void Multibody::inverse_dynamics(const MultibodyState& s, const MultibodyAcceleration& acc, SpatialVector& base_wrench,
                                  JointVector& tau_N_m, SpatialVector* arm_on_base) const {

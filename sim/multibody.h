@@ -102,13 +102,18 @@ class Multibody {
   Poses link_poses(const MultibodyState& s) const;
   MultibodyMomentum momentum(const MultibodyState& s) const;
 
-  // Featherstone's compact rigid-body inertia (m, h = m c, inertia about the origin). Left uninitialised,
-  // like Eigen's own types: the evaluations keep arrays of kMaxJoints of them as scratch, and zeroing those
-  // on every call would cost more than using the few that are filled.
+  // A symmetric 3x3 matrix as its six distinct entries (an inertia tensor): the evaluations rotate and
+  // add them several times per link, and half the entries is half the work.
+  struct Symmetric3 {
+    double xx, yy, zz, xy, xz, yz;
+  };
+  // Featherstone's compact rigid-body inertia (m, h = m c, Ibar = inertia about the origin). Left
+  // uninitialised, like Eigen's own types: the evaluations keep arrays of kMaxJoints of them as scratch,
+  // and zeroing those on every call would cost more than using the few that are filled.
   struct Inertia {
     double m;
     Eigen::Vector3d h;
-    Eigen::Matrix3d Ibar;
+    Symmetric3 Ibar;
   };
 
  private:
@@ -127,13 +132,25 @@ class Multibody {
   // parent_from_link in internal coordinates.
   Eigen::Matrix3d parent_from_link(size_t i, double q_rad) const;
   // Kinematics from the base twist (base coordinates) and the joint angles and rates (joint_count() each).
+  // kinematics() calls the N = joint_count() instance of kinematics_n(), derivative() and
+  // forward_dynamics() those of kinematics_n() and solve_n(): with the number of joints known to the
+  // compiler, the loops over links unroll and the scratch stays small.
+  template <int N>
+  void kinematics_n(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad, const double* qd_rad_s,
+                    Kinematics& k) const;
   void kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad, const double* qd_rad_s,
                   Kinematics& k) const;
-  // Forward dynamics at kinematics k, `lift` = R^T [0, 0, g] (gravity as an upward acceleration).
-  void solve(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench, const double* tau_N_m,
-             MultibodyAcceleration& out) const;
+  // Forward dynamics at kinematics k, `lift` = R^T [0, 0, g] (gravity as an upward acceleration): the
+  // base's spatial acceleration and the N joint accelerations.
+  template <int N>
+  void solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench, const double* tau_N_m,
+               SpatialVector& base_acceleration, double* qdd_rad_s2) const;
+  template <int N>
+  void derivative_n(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x, const SpatialVector& base_wrench,
+                    const JointVector& tau_N_m, Eigen::Ref<Eigen::VectorXd> xdot) const;
 
   std::vector<MultibodyLink> links_;
+  std::array<int, kMaxJoints> parent_{};  // links_[i].parent, kept next to the other per-link arrays
   std::array<Inertia, kMaxJoints> I_;  // each link's, in its own (internal) coordinates
   std::array<InternalLink, kMaxJoints> internal_;
   Inertia I0_;                          // the base's
