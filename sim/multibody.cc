@@ -66,7 +66,7 @@ Eigen::Matrix3d matrix3(const Symmetric3& S) {
 }
 
 // S^-1 by the adjugate (S symmetric positive definite here: a composite inertia about its CoM).
-Symmetric3 inverse(const Symmetric3& S) {
+[[gnu::always_inline]] inline Symmetric3 inverse(const Symmetric3& S) {
   const double cxx = S.yy * S.zz - S.yz * S.yz, cxy = S.xz * S.yz - S.xy * S.zz, cxz = S.xy * S.yz - S.xz * S.yy;
   const double inverse_det = 1.0 / (S.xx * cxx + S.xy * cxy + S.xz * cxz);
   return Symmetric3{cxx * inverse_det, (S.xx * S.zz - S.xz * S.xz) * inverse_det, (S.xx * S.yy - S.xy * S.xy) * inverse_det,
@@ -335,8 +335,10 @@ void Multibody::derivative_n(const StateLayout& layout, const Eigen::Ref<const E
   solve_n<N>(k, gravity_m_s2_ * R.row(2).transpose(), base_wrench, tau_N_m.data(), base, qdd.data());
   L::position(xdot) = L::velocity(x);
   L::velocity(xdot) = R * (base.tail<3>() + w.cross(v_b));
-  const Eigen::Quaterniond qw = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
-  L::quaternion_coeffs(xdot) << 0.5 * qw.w(), 0.5 * qw.x(), 0.5 * qw.y(), 0.5 * qw.z();
+  // q' = 1/2 q (x) [0, w], the quaternion product written out.
+  L::quaternion_coeffs(xdot) << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
+      0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()), 0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z()),
+      0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
   L::body_rates(xdot) = base.head<3>();
   for (int i = 0; i < N; ++i) {
     xdot[layout.joint_q_index(i)] = qd_rad_s[i];
