@@ -300,7 +300,7 @@ struct FrameRenderer::Impl {
 
   // Opaque meshes [0, opaque_end) and [casters_end, ground) (other runs' trails, which cast no shadow),
   // then the translucent discs [opaque_end, casters_end) over everything opaque, without writing depth;
-  // all inside `layer`. The shadow lookup runs only inside `shadowed` (where the
+  // all inside `layer` and the band being drawn (targets->scissor). The shadow lookup runs only inside `shadowed` (where the
   // shadow volume is on screen): the opaque meshes are drawn there with it, and in the rest of the layer
   // (up to four bands around it) without it, so each pixel is rasterised once: with MSAA every
   // rasterised block costs four samples' depth tests and writes. The discs, next to the casters, always
@@ -309,11 +309,10 @@ struct FrameRenderer::Impl {
                  const PixelRect& shadowed) {
     glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
     glEnable(GL_SCISSOR_TEST);
-    if (shadowed.width > 0 && shadowed.height > 0) {
-      glScissor(shadowed.x, shadowed.y, shadowed.width, shadowed.height);
-      mesh_program->use();
-      mesh_program->set("u_clip_at_ground", 1);
-      mesh_program->set("u_disc", 0);
+    mesh_program->use();
+    mesh_program->set("u_clip_at_ground", 1);
+    mesh_program->set("u_disc", 0);
+    if (shadowed.width > 0 && shadowed.height > 0 && targets->scissor(shadowed)) {
       meshes->draw(0, opaque_end);
       meshes->draw(casters_end, ground);
     }
@@ -321,18 +320,17 @@ struct FrameRenderer::Impl {
     plain_mesh_program->set("u_clip_at_ground", 1);
     plain_mesh_program->set("u_disc", 0);
     for (const PixelRect& r : outside(layer, shadowed)) {
-      glScissor(r.x, r.y, r.width, r.height);
+      if (!targets->scissor(r)) continue;
       meshes->draw(0, opaque_end);
       meshes->draw(casters_end, ground);
     }
-    glScissor(layer.x, layer.y, layer.width, layer.height);
     mesh_program->use();
     mesh_program->set("u_clip_at_ground", 1);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     mesh_program->set("u_disc", 1);
-    if (opaque_end < casters_end) meshes->draw(opaque_end, casters_end);
+    if (opaque_end < casters_end && targets->scissor(layer)) meshes->draw(opaque_end, casters_end);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glDisable(GL_CLIP_DISTANCE0);
@@ -445,7 +443,7 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   m.device->make_current();
   if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
   m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
-                    !m.settings.msaa_whole_frame);
+                    !m.settings.msaa_whole_frame, m.settings.msaa_layer_max_pixels);
 
   // One instance upload per frame, in buffer order: opaque, translucent discs, ground (the draw order differs:
   // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
@@ -496,13 +494,16 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
   PixelRect layer = frame;
   if (m.targets->layered()) {
     layer = intersect(frame, screen_rect(bound_corners(m.all_batches, ground, *m.meshes), view_proj, width_px, height_px));
-    m.targets->begin_layer(layer);
   }
   const PixelRect shadowed =
       m.shadow_map ? intersect(layer, screen_rect(shadow_volume(m.casters, light), view_proj, width_px, height_px))
                    : PixelRect{};
-  m.mesh_pass(opaque_end, casters_end, ground, layer, shadowed);
-  m.targets->end_layer();
+  const int bands = m.targets->begin_layer(layer);  // one, unless a large frame's layer is taller than the buffer
+  for (int b = 0; b < bands; ++b) {
+    m.targets->begin_band(b);
+    m.mesh_pass(opaque_end, casters_end, ground, layer, shadowed);
+    m.targets->end_band();
+  }
   m.targets->read(out);
 }
 

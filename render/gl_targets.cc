@@ -59,28 +59,34 @@ void check_complete(const char* what) {
 
 }  // namespace
 
-void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa, bool layered) {
+void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa, bool layered,
+                          int max_layer_pixels) {
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
   layered = layered && samples > 1;
-  if (width_px == width_ && height_px == height_ && samples == samples_ && fxaa == fxaa_ && layered == layered_) return;
+  const int band_rows = layered ? std::clamp(max_layer_pixels / std::max(1, width_px), 1, height_px) : height_px;
+  if (width_px == width_ && height_px == height_ && samples == samples_ && fxaa == fxaa_ && layered == layered_ &&
+      band_rows == band_rows_) {
+    return;
+  }
   release();
   width_ = width_px;
   height_ = height_px;
   samples_ = samples;
   fxaa_ = fxaa;
   layered_ = layered;
+  band_rows_ = band_rows;
   if (fxaa) scene_texture_ = scene_texture(width_px, height_px);
   glGenFramebuffers(1, &draw_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   if (fxaa && samples == 1) {  // drawn straight into the filter's input
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_texture_, 0);
   } else {
-    color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, height_px);
+    color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, band_rows);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
   }
-  depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, width_px, height_px);
+  depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, width_px, band_rows);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   check_complete("scene");
   if (samples > 1) {
@@ -158,28 +164,49 @@ PixelRect FrameTargets::clamp_rect(const PixelRect& r) const {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-void FrameTargets::begin_layer(const PixelRect& rect) {
-  if (!layered_) return;
+int FrameTargets::begin_layer(const PixelRect& rect) {
+  if (!layered_) {
+    layer_ = band_ = {0, 0, width_, height_};
+    return 1;
+  }
   layer_ = clamp_rect(rect);
-  if (layer_.width == 0 || layer_.height == 0) return;
-  const int x1 = layer_.x + layer_.width, y1 = layer_.y + layer_.height;
+  if (layer_.width == 0 || layer_.height == 0) return 0;
+  return (layer_.height + band_rows_ - 1) / band_rows_;
+}
+
+void FrameTargets::begin_band(int index) {
+  if (!layered_) return;
+  const int y0 = layer_.y + index * band_rows_;
+  band_ = {layer_.x, y0, layer_.width, std::min(band_rows_, layer_.y + layer_.height - y0)};
+  // A buffer as tall as the frame is drawn unshifted (the same pixels as before the bands existed).
+  band_offset_y_ = band_rows_ < height_ ? band_.y : 0;
+  const int x1 = band_.x + band_.width, y1 = band_.y + band_.height, dy = band_offset_y_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fbo_);
-  glBlitFramebuffer(layer_.x, layer_.y, x1, y1, layer_.x, layer_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(band_.x, band_.y, x1, y1, band_.x, band_.y - dy, x1, y1 - dy, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  glEnable(GL_SCISSOR_TEST);  // nothing outside the rectangle is copied back
-  glScissor(layer_.x, layer_.y, layer_.width, layer_.height);
+  glViewport(0, -dy, width_, height_);
+  glEnable(GL_SCISSOR_TEST);  // nothing outside the band is copied back
+  scissor(band_);
   glClear(GL_DEPTH_BUFFER_BIT);
 }
 
-void FrameTargets::end_layer() const {
+bool FrameTargets::scissor(const PixelRect& rect) const {
+  const int x0 = std::max(rect.x, band_.x), y0 = std::max(rect.y, band_.y);
+  const int x1 = std::min(rect.x + rect.width, band_.x + band_.width);
+  const int y1 = std::min(rect.y + rect.height, band_.y + band_.height);
+  if (x1 <= x0 || y1 <= y0) return false;
+  glScissor(x0, y0 - band_offset_y_, x1 - x0, y1 - y0);
+  return true;
+}
+
+void FrameTargets::end_band() const {
   if (!layered_) return;
   glDisable(GL_SCISSOR_TEST);
-  if (layer_.width == 0 || layer_.height == 0) return;
-  const int x1 = layer_.x + layer_.width, y1 = layer_.y + layer_.height;
+  const int x1 = band_.x + band_.width, y1 = band_.y + band_.height, dy = band_offset_y_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  glBlitFramebuffer(layer_.x, layer_.y, x1, y1, layer_.x, layer_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(band_.x, band_.y - dy, x1, y1 - dy, band_.x, band_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 void FrameTargets::read(Image& out) const {

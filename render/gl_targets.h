@@ -18,17 +18,25 @@ class FrameTargets {
 
   // (Re)creates the buffers when the size, sample count or post filter changes; samples <= 1 means no
   // MSAA; `fxaa` (the device's FXAA program, nullptr for none) filters the resolved image before read-back.
-  // `layered` (with samples > 1): only what is drawn between begin_layer() and end_layer() is multisampled.
-  void ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa = nullptr, bool layered = false);
+  // `layered` (with samples > 1): only what is drawn between begin_band() and end_band() is multisampled, in a
+  // buffer of the frame's width and at most `max_layer_pixels` / width rows (at least one): a taller layer is
+  // drawn in bands of those rows, so the multisampled buffers need not cover a large frame (1080p: 66 MB).
+  void ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa = nullptr, bool layered = false,
+              int max_layer_pixels = 1 << 30);
   // The framebuffer drawn into first: the single-sample base when layered, else the only one.
   void bind_for_drawing() const;
-  // Layered: copies the base into the multisampled buffer (every sample) and binds it with a cleared depth;
-  // end_layer() resolves it back into the base. What is drawn in between is anti-aliased; the base (sky and
+  // Layered: sets the rectangle that is multisampled (GL pixel rows, bottom-up; clamped to the frame): where
+  // the meshes are on screen (the copy and the resolve cost a CPU rasteriser most of what MSAA costs), and
+  // returns in how many bands it is drawn (0 when empty). Not layered: the whole frame, one band.
+  int begin_layer(const PixelRect& rect);
+  // Layered: copies band `index` of the layer from the base into the multisampled buffer (every sample) and
+  // binds it with a cleared depth, the viewport placed so that frame pixel rows land on the band's rows;
+  // end_band() resolves it back into the base. What is drawn in between is anti-aliased; the base (sky and
   // ground, smooth by their own shaders) was drawn once per pixel instead of once per sample.
-  // Only `rect` (GL pixel rows, bottom-up; clamped to the frame) is copied, drawn and resolved: where the
-  // meshes are on screen (the copy and the resolve cost a CPU rasteriser most of what MSAA costs).
-  void begin_layer(const PixelRect& rect);
-  void end_layer() const;
+  void begin_band(int index);
+  void end_band() const;
+  // Scissors drawing to `rect` (frame pixels, GL rows) within the current band; false when nothing is left.
+  bool scissor(const PixelRect& rect) const;
   // Resolves MSAA, runs the post filter and reads the pixels into `out` (already width x height) in GL row order.
   void read(Image& out) const;
   // The background (sky and unshadowed ground), kept between frames: a view whose camera has not moved
@@ -45,8 +53,9 @@ class FrameTargets {
   void release();
   void run_fxaa() const;
   PixelRect clamp_rect(const PixelRect& r) const;
-  PixelRect layer_;
-  int width_ = 0, height_ = 0, samples_ = -1;
+  PixelRect layer_, band_;   // the layer; the band being drawn (frame pixels)
+  int band_offset_y_ = 0;    // frame row of the multisampled buffer's row 0 (0 when it spans the frame)
+  int width_ = 0, height_ = 0, samples_ = -1, band_rows_ = 0;
   bool layered_ = false;
   ShaderProgram* fxaa_ = nullptr;
   GLuint draw_fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;  // layered: the multisampled layer

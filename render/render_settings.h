@@ -80,6 +80,10 @@ struct RenderSettings {
   int msaa_samples = 4;                         // 0 or 1: none
   bool fxaa = false;                            // FXAA 3.11 post-process pass after the (resolved) scene
   bool msaa_whole_frame = false;                // multisample sky and ground too (before issue 16: the only way)
+  // Layered MSAA keeps a multisampled buffer of at most this many pixels (full frame width, fewer rows) and
+  // draws a taller layer in bands: at 1080p the 4-sample colour and depth buffers would be 66 MB, banded 30 MB.
+  // Frames up to 1280x720 fit in one band (drawn as before). Not a scene key; tests set it to force bands.
+  int msaa_layer_max_pixels = 1280 * 720;
   bool shadows = true;
   bool hud = true;
   std::string title;                            // HUD title ("" = scene file name)

@@ -333,3 +333,39 @@ TEST(FrameRendererBackground, StillCameraFramesEqualFreshlyDrawnOnes) {
 
 }  // namespace
 }  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// Layered MSAA in bands (a multisampled buffer of fewer rows than a large frame, the layer drawn band by band)
+// must give the picture of the one-band render: every band copied from the base, drawn with the meshes in the
+// right rows and resolved back. Only rasterisation rounding may differ (the viewport is shifted by whole rows):
+// a few edge pixels, never a missing or displaced part.
+TEST(FrameRendererBands, BandedLayerGivesTheOneBandPicture) {
+  const TrajectorySampler traj(demo_flight_table({}), "flight");
+  CameraPose camera;
+  camera.eye_m = {-3, -3.5, 2.5};
+  camera.target_m = {0, 0, 1};
+  constexpr int kBandW = 320, kBandH = 180;
+  RenderSettings one = small_settings();
+  RenderSettings banded = one;
+  banded.msaa_layer_max_pixels = kBandW * 13;  // 13-row bands: 14 of them over the whole frame
+  GlDevice device(one.backend);
+  FrameRenderer a(device, one, demo_airframe("quad_x"), traj), b(device, banded, demo_airframe("quad_x"), traj);
+  Image ia, ib;
+  for (double t : {0.5, 2.0, 3.5}) {
+    a.render(t, camera, kBandW, kBandH, ia);
+    b.render(t, camera, kBandW, kBandH, ib);
+    int differ = 0;
+    for (size_t i = 0; i < ia.rgba.size(); i += 4) {
+      differ += std::abs(int(ia.rgba[i]) - int(ib.rgba[i])) + std::abs(int(ia.rgba[i + 1]) - int(ib.rgba[i + 1])) +
+                    std::abs(int(ia.rgba[i + 2]) - int(ib.rgba[i + 2])) > 0;
+    }
+    // Measured: 2-3 pixels and 96-98 dB; a band drawn in the wrong rows gives ~400 pixels and ~30 dB.
+    EXPECT_LT(differ, kBandW * kBandH / 2000) << "t = " << t;  // under 0.05 % of the pixels
+    EXPECT_GT(psnr_db(ia, ib), 70.0) << "t = " << t;
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
