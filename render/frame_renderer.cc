@@ -439,9 +439,14 @@ FrameRenderer::~FrameRenderer() {
 std::string FrameRenderer::backend_description() const { return impl_->device->description(); }
 
 void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out) {
+  if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
+  render_into(t_s, camera, {0, 0, width_px, height_px}, out);
+}
+
+void FrameRenderer::render_into(double t_s, const CameraPose& camera, const PixelRect& rect, Image& out) {
   Impl& m = *impl_;
   m.device->make_current();
-  if (out.width != width_px || out.height != height_px) out = Image(width_px, height_px);
+  const int width_px = rect.width, height_px = rect.height;
   m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
                     !m.settings.msaa_whole_frame, m.settings.msaa_layer_max_pixels);
 
@@ -504,7 +509,7 @@ void FrameRenderer::render(double t_s, const CameraPose& camera, int width_px, i
     m.mesh_pass(opaque_end, casters_end, ground, layer, shadowed);
     m.targets->end_band();
   }
-  m.targets->read(out);
+  m.targets->read(out, rect.x, rect.y);
 }
 
 }  // namespace rotorlab

@@ -41,6 +41,9 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
   // Renders the 3D view at time t_s seen from `camera` into `out` (resized to width x height, RGBA, top row first).
   void render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out);
+  // The same picture drawn straight into `rect` of `frame` (top row first; rect inside the frame), the rest
+  // of the frame untouched: a view of a multi-view or panelled frame without a picture of its own to copy.
+  void render_into(double t_s, const CameraPose& camera, const PixelRect& rect, Image& frame);
   // The GL backend and renderer in words, e.g. "osmesa (llvmpipe (LLVM 15.0.6, 256 bits))".
   std::string backend_description() const;
 

@@ -209,7 +209,10 @@ void FrameTargets::end_band() const {
   glBlitFramebuffer(band_.x, band_.y - dy, x1, y1 - dy, band_.x, band_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-void FrameTargets::read(Image& out) const {
+void FrameTargets::read(Image& out, int x_px, int y_px) const {
+  if (x_px < 0 || y_px < 0 || x_px + width_ > out.width || y_px + height_ > out.height) {
+    throw std::logic_error("FrameTargets::read: the view does not fit the image");
+  }
   if (layered_) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);  // end_layer() resolved into the base
   } else if (samples_ > 1) {
@@ -226,7 +229,9 @@ void FrameTargets::read(Image& out) const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, post_fbo_);
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+  glPixelStorei(GL_PACK_ROW_LENGTH, out.width);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.pixel(x_px, y_px));
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
 }
 
 ShadowMap::ShadowMap(int size_px) : size_(size_px) {

@@ -37,8 +37,9 @@ class FrameTargets {
   void end_band() const;
   // Scissors drawing to `rect` (frame pixels, GL rows) within the current band; false when nothing is left.
   bool scissor(const PixelRect& rect) const;
-  // Resolves MSAA, runs the post filter and reads the pixels into `out` (already width x height) in GL row order.
-  void read(Image& out) const;
+  // Resolves MSAA, runs the post filter and reads the pixels into `out` (at least width x height) at column
+  // x_px, row y_px on, in GL row order: a view straight into its place in a larger frame.
+  void read(Image& out, int x_px = 0, int y_px = 0) const;
   // The background (sky and unshadowed ground), kept between frames: a view whose camera has not moved
   // gets it back by a copy (llvmpipe: a memcpy) instead of shading every pixel of the ground again. Only
   // where the base is single-sample (layered MSAA, no MSAA, FXAA); save_background() is a no-op otherwise.

@@ -38,7 +38,6 @@ bool stop_requested(const RenderJob& job) { return job.stop && job.stop->request
 // ---- The buffers in flight: a fixed set cycling free -> rendered -> encoded -> free.
 struct FrameSlot {
   Image frame;
-  std::vector<Image> views;  // each view's picture when it is less than the whole frame
   int64_t index = 0;
   double t_s = 0.0;
   int pending = 0;  // consumers still using the frame (guarded by the pool's mutex)
@@ -99,6 +98,17 @@ class FramePool {
   bool finished_ = false, cancelled_ = false;
 };
 
+}  // namespace
+
+void ViewSource::render_into(double t_s, const CameraPose& camera, const PixelRect& r, Image& frame) {
+  render(t_s, camera, r.width, r.height, picture_);
+  for (int y = 0; y < r.height; ++y) {
+    std::copy_n(picture_.pixel(0, y), static_cast<size_t>(r.width) * 4, frame.pixel(r.x, r.y + y));
+  }
+}
+
+namespace {
+
 // ---- The default views: OpenGL through FrameRenderer, every view on the job's one device.
 std::vector<Companion> companions_of(const RunView& view) {
   std::vector<Companion> out;
@@ -112,6 +122,9 @@ class GlView : public ViewSource {
       : release_{device}, renderer_(device, view.settings, view.airframe, *view.trajectory, companions_of(view)) {}
   void render(double t_s, const CameraPose& camera, int w, int h, Image& out) override {
     renderer_.render(t_s, camera, w, h, out);
+  }
+  void render_into(double t_s, const CameraPose& camera, const PixelRect& rect, Image& frame) override {
+    renderer_.render_into(t_s, camera, rect, frame);
   }
   std::string description() const override { return renderer_.backend_description(); }
 
@@ -162,13 +175,8 @@ void compose_frame(const RenderJob& job, Views& views, double t_s, FrameSlot& sl
     for (size_t i = 0; i < slot.frame.rgba.size(); i += 4) {  // panel background behind the overlays
       slot.frame.rgba[i] = 20, slot.frame.rgba[i + 1] = 22, slot.frame.rgba[i + 2] = 26, slot.frame.rgba[i + 3] = 255;
     }
-    slot.views.resize(views.runs.size());
-    for (size_t v = 0; v < views.runs.size(); ++v) {
-      const PixelRect& r = views.rects[v];
-      views.sources[v]->render(t_s, views.rigs[v].at(t_s), r.width, r.height, slot.views[v]);
-      for (int y = 0; y < r.height; ++y) {
-        std::copy_n(slot.views[v].pixel(0, y), static_cast<size_t>(r.width) * 4, slot.frame.pixel(r.x, r.y + y));
-      }
+    for (size_t v = 0; v < views.runs.size(); ++v) {  // each straight into its place: no picture to copy
+      views.sources[v]->render_into(t_s, views.rigs[v].at(t_s), views.rects[v], slot.frame);
     }
   }
   if (slot.frame.width != w || slot.frame.height != h) throw std::logic_error("the 3D view has the wrong size");
@@ -232,7 +240,7 @@ struct Run {
   int64_t done[kConsumers] = {0, 0};  // each written by its own thread only, read after join
   explicit Run(const RenderJob& j)
       : job(j), times(frame_times(j.settings, timeline(j))), consumers(consumers_of(j)),
-        pool(kFrameBuffers, consumers) {}
+        pool(frame_buffers(j.settings.width_px, j.settings.height_px), consumers) {}
   static std::vector<Consumer> consumers_of(const RenderJob& j) {
     std::vector<Consumer> c;
     if (j.video) c.push_back(kVideoConsumer);
@@ -330,6 +338,12 @@ RenderResult render_video(const RenderJob& job, const ViewSourceFactory& make_vi
 }
 
 }  // namespace
+
+int frame_buffers(int width_px, int height_px) {
+  constexpr int64_t kPoolBytes = 16 << 20;
+  const int64_t frame_bytes = std::max<int64_t>(1, int64_t(width_px) * int64_t(height_px) * 4);
+  return static_cast<int>(std::clamp<int64_t>(kPoolBytes / frame_bytes, 2, kFrameBuffers));
+}
 
 FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& trajectory) {
   const double t0 = trajectory.start_s(), t1 = trajectory.end_s();

@@ -1,7 +1,7 @@
 #pragma once
 // render_trajectory: a trajectory to DIR/video.mp4, DIR/frames/NNNNN.png or one still PNG.
 //
-// Threads joined by a small pool of reusable frame buffers (kFrameBuffers), so memory stays flat
+// Threads joined by a small pool of reusable frame buffers (frame_buffers()), so memory stays flat
 // however long the video: the render thread draws every view of the job (one FrameRenderer each, all on
 // one GlDevice made once and passed in), places each view's camera (CameraRig) and draws the overlays; the encode thread converts and encodes (VideoEncoder); with
 // --frames a PNG thread writes the frames. Each waits only when another is a whole pool behind.
@@ -34,7 +34,11 @@
 
 namespace rotorlab {
 
-constexpr int kFrameBuffers = 4;  // frames in flight between the threads
+constexpr int kFrameBuffers = 4;  // frames in flight between the threads, at most
+// How many frame buffers a video of this size cycles: kFrameBuffers while they hold at most 16 MiB of RGBA
+// (up to 1280x720), fewer for larger frames, at least 2 (one being drawn, one being encoded): at 1080p two
+// (the renderer is the slower side, so a deeper queue does not make the video sooner; it cost 17 MB of peak).
+int frame_buffers(int width_px, int height_px);
 
 class GlDevice;
 
@@ -113,7 +117,12 @@ class ViewSource {
  public:
   virtual ~ViewSource() = default;
   virtual void render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out) = 0;
+  // Into `rect` of `frame` (the rest untouched). Default: render() into a picture of its own, then copied.
+  virtual void render_into(double t_s, const CameraPose& camera, const PixelRect& rect, Image& frame);
   virtual std::string description() const { return ""; }
+
+ private:
+  Image picture_;  // the default render_into()'s
 };
 // Called on the render thread, once per view (a GL context is current on one thread at a time).
 using ViewSourceFactory = std::function<std::unique_ptr<ViewSource>(const RenderJob& job, const RunView& view)>;

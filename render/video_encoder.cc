@@ -124,7 +124,11 @@ void VideoEncoder::State::open_codec() {
   // Slice threads and a short lookahead: x264 then holds a few frames instead of a set per frame thread
   // (peak RSS of a whole render, bench_render_bench: 1080p 433 -> 351 MB, 720p 266 -> 230 MB). x264 alone
   // gets slower (720p 125 -> 95 frames/s) but the renderer is the bottleneck: end to end is unchanged.
-  av_dict_set(&opts, "x264-params", "sliced-threads=1:rc-lookahead=4", 0);
+  // Above 1280x720 also no B-pyramid: a B-frame used as a reference makes x264 keep 4 decoded frames instead of
+  // 2 (12 MB each at 1080p: peak 316 -> 293 MB, bench_render_bench 1080p); measured on the default scene's
+  // 1080p clip against a lossless encode: PSNR 44.34 -> 44.32 dB, the file 0.3 % smaller.
+  const bool large = int64_t(options.width_px) * options.height_px > 1280 * 720;
+  av_dict_set(&opts, "x264-params", large ? "sliced-threads=1:rc-lookahead=4:b-pyramid=none" : "sliced-threads=1:rc-lookahead=4", 0);
   const int rc = avcodec_open2(codec, h264, &opts);
   av_dict_free(&opts);
   check(rc, "cannot open the libx264 encoder");

@@ -373,5 +373,13 @@ TEST(RenderPipeline, ALongRenderCyclesTheSameFewBuffers) {
   EXPECT_EQ(probe_video((dir / "video.mp4").string()).frames, 480);
 }
 
+TEST(RenderPipeline, FewerBuffersInFlightForLargeFrames) {
+  // At most 16 MiB of RGBA frames queued (4 x 3.7 MB at 720p), never fewer than one drawn plus one encoded.
+  EXPECT_EQ(frame_buffers(320, 180), kFrameBuffers);
+  EXPECT_EQ(frame_buffers(1280, 720), 4);
+  EXPECT_EQ(frame_buffers(1920, 1080), 2);  // 8.3 MB each
+  EXPECT_EQ(frame_buffers(3840, 2160), 2);
+}
+
 }  // namespace
 }  // namespace rotorlab
