@@ -412,9 +412,11 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
 // through every link's acceleration.
 // a[p], f[p] and Ic[p] are read only for p = parent_[i] < i (the constructor refuses any other order), so
 // they are always filled first; GCC cannot see that through the runtime parent index of the instances for
-// few joints.
+// few joints. (Clang has no such warning and would reject the unknown name under -Werror.)
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <int N>
 void Multibody::solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench,
                         const double* tau_N_m, SpatialVector& base_acceleration, double* qdd_rad_s2) const {
@@ -502,7 +504,9 @@ void Multibody::solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const 
   base.lin -= lift;
   base_acceleration = vector6(base);
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 void Multibody::inverse_dynamics(const MultibodyState& s, const MultibodyAcceleration& acc, SpatialVector& base_wrench,
                                  JointVector& tau_N_m, SpatialVector* arm_on_base) const {
