@@ -30,7 +30,7 @@ std::string owner_of(int fd) {
 // The lock: flock on DIR/.rotorlab.lock. The holder unlinks the file when done, so after taking the lock
 // check that the file we hold is still the one at that path (else a finished run removed it in between
 // and a third run may hold a new one): retry then.
-OutputFolderLock lock_folder(const std::string& dir, const std::string& name) {
+OutputFolderLock lock_folder(const std::string& dir, const std::string& name, std::vector<std::string> created) {
   const std::string path = (fs::path(dir) / kOutputLockName).string();
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -53,11 +53,23 @@ OutputFolderLock lock_folder(const std::string& dir, const std::string& name) {
         unlink(path.c_str());
         throw std::runtime_error(name + " is not writable: " + std::strerror(error));
       }
-      return OutputFolderLock(path, fd);
+      return OutputFolderLock(path, fd, std::move(created));
     }
     close(fd);  // removed or replaced while we waited for it: take the new one
   }
   throw std::runtime_error(name + ": cannot lock it (the lock file keeps changing)");
+}
+
+// DIR and those of its parents that do not exist yet, innermost first.
+std::vector<std::string> missing_folders(const std::string& dir) {
+  std::vector<std::string> missing;
+  std::error_code error;
+  fs::path p = fs::absolute(dir, error).lexically_normal();
+  if (error) return missing;
+  if (p.filename().empty()) p = p.parent_path();  // "a/b/" normalises to a trailing empty name
+  // exists(p, error) says "no" for a missing path without an error; any other failure stops the walk.
+  for (; p.has_relative_path() && !fs::exists(p, error) && !error; p = p.parent_path()) missing.push_back(p.string());
+  return missing;
 }
 
 }  // namespace
@@ -66,10 +78,15 @@ OutputFolderLock::~OutputFolderLock() {
   if (fd_ < 0) return;
   unlink(path_.c_str());  // while still held, so no other run can hold the removed file
   close(fd_);
+  // rmdir(2) removes only an empty folder: whatever the command (or anyone else) wrote stays.
+  for (const std::string& dir : created_) {
+    if (rmdir(dir.c_str()) != 0) break;
+  }
 }
 
 OutputFolderLock prepare_output_folder(const std::string& dir) {
   const std::string name = "output folder '" + dir + "'";
+  std::vector<std::string> created = missing_folders(dir);
   std::error_code error;
   fs::create_directories(dir, error);
   if (!error && !fs::is_directory(dir, error) && !error) error = std::make_error_code(std::errc::not_a_directory);
@@ -80,7 +97,7 @@ OutputFolderLock prepare_output_folder(const std::string& dir) {
   if (f == nullptr) throw std::runtime_error(name + " is not writable: " + std::strerror(errno));
   std::fclose(f);
   fs::remove(probe, error);
-  return lock_folder(dir, name);
+  return lock_folder(dir, name, std::move(created));
 }
 
 }  // namespace rotorlab

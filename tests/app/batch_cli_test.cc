@@ -189,8 +189,11 @@ TEST_F(BatchCli, InterruptKeepsFinishedEntriesAndNoHalfOne) {
                                                      path("out/.rotorlab.lock"), 0.5);
   EXPECT_EQ(r.exit_code, 130) << r.output;
   EXPECT_TRUE(testing::temporaries_in(path("out")).empty());
-  for (const auto& e : fs::directory_iterator(path("out"))) {
-    ADD_FAILURE() << "left " << e.path() << " (no entry could finish in 0.5 s)";
+  // Nothing in the folder (or no folder: it goes with the lock when nothing was written into it).
+  if (fs::exists(path("out"))) {
+    for (const auto& e : fs::directory_iterator(path("out"))) {
+      ADD_FAILURE() << "left " << e.path() << " (no entry could finish in 0.5 s)";
+    }
   }
   // Its children went with it: nothing still writes into the folder.
   // ("[r]" so that the shell running pgrep, whose command line holds the pattern, does not match it.)

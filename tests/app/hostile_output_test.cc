@@ -115,6 +115,23 @@ TEST(FullDisk, CompareLeavesNoDiffImage) {
   EXPECT_TRUE(testing::temporaries_in(dir).empty());
 }
 
+// The folders the check created go with the lock when the command left them empty (a refusal after the
+// check); a folder that existed before, or holds anything, stays.
+TEST(OutputLock, FoldersItCreatedAreRemovedWhenLeftEmpty) {
+  const std::string top = fresh_dir("created");
+  const std::string leaf = top + "/a/b/";
+  { const OutputFolderLock lock = prepare_output_folder(leaf); }
+  EXPECT_FALSE(fs::exists(top)) << "all three levels were created by the check";
+
+  { const OutputFolderLock lock = prepare_output_folder(leaf);
+    std::ofstream(top + "/a/b/result.txt") << "kept\n"; }
+  EXPECT_TRUE(fs::exists(top + "/a/b/result.txt"));
+  fs::remove(top + "/a/b/result.txt");
+  { const OutputFolderLock lock = prepare_output_folder(leaf); }
+  EXPECT_TRUE(fs::is_directory(leaf)) << "it existed before this run";
+  fs::remove_all(top);
+}
+
 TEST(OutputLock, ASecondRunIntoAFolderInUseIsRefusedNamingTheOwner) {
   const std::string dir = fresh_dir("locked");
   {

@@ -152,8 +152,7 @@ TEST_P(TuneRefusal, ExitsTwoWithTheNumbersAndWritesNothing) {
   const CliRun r = run_rotorlab("tune " + c.args + " -o " + dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   for (const std::string& m : c.message) EXPECT_NE(r.output.find(m), std::string::npos) << "want: " << m << "\n" << r.output;
-  EXPECT_FALSE(fs::exists(fs::path(dir) / "tuned.yaml"));
-  EXPECT_FALSE(fs::exists(fs::path(dir) / "tune_report.txt"));
+  EXPECT_FALSE(fs::exists(dir)) << "a refusal leaves not even an empty -o folder";
   // The ratio's bound is worked from the measured inner loop: 3 x its tau.
   const size_t inner = r.output.find("measures tau "), bound = r.output.find("needs tau >= ");
   if (inner != std::string::npos && bound != std::string::npos) {
