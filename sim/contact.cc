@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <utility>
 
@@ -15,7 +16,10 @@ constexpr double kGearReferenceArm_m = 0.25;
 constexpr double kSkidHalfLength_m = 0.075, kSkidHalfSpacing_m = 0.055, kSkidCentreDepth_m = 0.088;
 constexpr double kSkidRadius_m = 0.005;
 constexpr double kMotorRadius_m = 0.0125, kBodyRadius_m = 0.040;
-constexpr double kStandingGroupM = 0.01;  // shapes this close to the lowest one stand on a floor together
+constexpr double kStandingGroupM = 0.01;
+// A surface is out of reach only beyond reach_m_ plus this much: far more than the round-off of a sphere
+// centre's distance, so skipping never drops a touch that the full test would have found.
+constexpr double kReachMargin_m = 1e-6;  // shapes this close to the lowest one stand on a floor together
 
 }  // namespace
 
@@ -100,6 +104,7 @@ Contact::Contact(ContactConfig config, const World& world, double mass_kg)
     : config_(std::move(config)),
       points_(contact_points(config_.shapes, mass_kg)),
       surfaces_(collision_surfaces(world)) {
+  for (const ContactPoint& p : points_) reach_m_ = std::max(reach_m_, p.position_m.norm() + p.radius_m);
   for (const ContactShape& c : config_.shapes) {
     channel_base_.push_back(channel_count_);
     channel_count_ += c.rolls ? 6 : 5;
@@ -175,12 +180,27 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   return -s.friction * t.normal_force_N / std::max(v_t.norm(), floor_m_s) * v_t;
 }
 
+uint64_t Contact::out_of_reach(const Motion& m) const {
+  uint64_t far = 0;
+  Eigen::Vector3d unused;
+  const size_t tested = std::min<size_t>(surfaces_.size(), 64);
+  for (size_t j = 0; j < tested; ++j) {
+    const Surface& s = surfaces_[j];
+    const double distance_m = s.kind == Surface::Kind::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
+                                                              : s.closest(m.position_m, unused);
+    if (distance_m > reach_m_ + kReachMargin_m) far |= uint64_t{1} << j;
+  }
+  return far;
+}
+
 template <class Visit>
 void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Visit visit) const {
   const double* state = states ? states->data() : nullptr;
   const size_t n = surfaces_.size();
+  const uint64_t far = out_of_reach(m);
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < n; ++j) {
+      if (j < 64 && (far >> j & 1u)) continue;
       Touch t;
       t.point = i;
       t.surface = j;

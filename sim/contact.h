@@ -20,6 +20,7 @@
 // it needs exceeds mu_s F_n. A capsule touches through the spheres at its two ends (exact against a flat
 // surface, where the deepest point of a segment is an end; a box edge between its ends is missed).
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,8 @@ class Contact final : public ForceElement {
   bool touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity = false) const;
   Eigen::Vector3d friction(const Touch& t, const double* slot, bool clamp) const;
   double friction_speed_squared(const Touch& t) const;  // the tangential speed friction acts against, squared
+  // Bit j: surface j (of the first 64; the others are always tested) is out of every point's reach.
+  uint64_t out_of_reach(const Motion& m) const;
   template <class Visit>
   void for_each_touch(const Motion& m, const Eigen::VectorXd* state, Visit visit) const;
 
@@ -98,6 +101,10 @@ class Contact final : public ForceElement {
   std::vector<Surface> surfaces_;
   std::vector<Eigen::Index> channel_base_;  // each shape's first channel
   Eigen::Index channel_count_ = 0;          // the shapes' channels (touchdown_speed follows)
+  // The farthest any sphere reaches from the CoG (|position| + radius): a surface farther than this from
+  // the CoG touches nothing, since a plane's or a box's signed distance changes by at most the distance
+  // moved. Skipping those keeps a vehicle in flight, or walls and boxes elsewhere in the room, cheap.
+  double reach_m_ = 0.0;
 };
 
 }  // namespace rotorlab
