@@ -280,8 +280,10 @@ bool Contact::supports_vehicle(const ForceInput& in) const {
   constexpr double kMinUpwardNormal = 0.7071;  // cos 45 deg
   // Checked every controller tick: stops at the first supporting touch (a standing vehicle pays for one).
   const Motion m = motion(in);
+  const uint64_t far = out_of_reach(m);
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < surfaces_.size(); ++j) {
+      if (j < 64 && (far >> j & 1u)) continue;
       Touch t;
       t.point = i;
       t.surface = j;

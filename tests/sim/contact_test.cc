@@ -258,6 +258,49 @@ TEST(Contact, FarFromEverySurfaceItAddsNothingAndTheRunIsUnchanged) {
   for (size_t j = 0; j < contract; ++j) ASSERT_EQ(with.trajectory.column(j), without.trajectory.column(j));
 }
 
+// The element skips a surface farther from the CoG than any sphere reaches (lever + radius). A sphere of
+// radius 2 cm, 0.3 m out along body y (reach 0.32 m), on a vehicle at rest yawed 90 degrees (the lever
+// points along world -x): 0.5 mm into a wall or a box face 0.3195 m from the CoG it is pushed out with
+// k delta = 1000 * 0.0005 = 0.5 N (no damping at rest), 0.5 mm short of it nothing; the same at the edge
+// of the reach as anywhere else.
+double push_at_the_edge_of_reach_N(double face_from_cog_m, bool box) {
+  ContactConfig config;
+  ContactShape sphere;
+  sphere.name = "tool";
+  sphere.from_m = sphere.to_m = Eigen::Vector3d(0.0, 0.3, 0.0);
+  sphere.radius_m = 0.02;
+  sphere.stiffness_N_m = 1000.0;
+  config.enabled = true;
+  config.shapes = {sphere};
+  World world;
+  world.ground.enabled = false;
+  Obstacle o;
+  o.shape = box ? Obstacle::Shape::kBox : Obstacle::Shape::kPlane;
+  // The box's +x face, or a plane facing +x, at x = -face_from_cog_m.
+  o.position_m = Eigen::Vector3d(box ? -face_from_cog_m - 0.5 : -face_from_cog_m, 0.0, 0.0);
+  o.size_m = Eigen::Vector3d(1.0, 1.0, 1.0);
+  if (!box) o.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, M_PI / 2, 0.0);  // local +z turned onto world +x
+  world.obstacles = {o};
+  const Contact contact(config, world, kMass);
+  const Model model(test::hummingbird("quad_x"), world);
+  PlantVector x = PlantVector::Zero(model.layout().size());
+  StateLayout::set_quaternion(x, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())));
+  const Eigen::VectorXd state = Eigen::VectorXd::Zero(contact.discrete_state_size());
+  ForceAccumulator acc;
+  acc.reset(model.rotor_count());
+  contact.add_forces(ForceInput{model, 0.0, x, &state}, acc);
+  EXPECT_NEAR(acc.force_world_N.y(), 0.0, 1e-12);
+  EXPECT_NEAR(acc.force_world_N.z(), 0.0, 1e-12);
+  return acc.force_world_N.x();
+}
+
+TEST(Contact, ASphereAtTheEdgeOfTheReachStillTouchesAWallOrABox) {
+  for (const bool box : {false, true}) {
+    EXPECT_NEAR(push_at_the_edge_of_reach_N(0.3195, box), 0.5, 1e-9) << (box ? "box" : "plane");
+    EXPECT_EQ(push_at_the_edge_of_reach_N(0.3205, box), 0.0) << (box ? "box" : "plane");
+  }
+}
+
 TEST(Contact, DefaultFeetSitUnderTheDrawnSkidEnds) {
   // Hummingbird arm 0.17 m: the gear mesh is scaled by 0.17 / 0.25 = 0.68 (render/airframe_model.cc).
   const std::vector<ContactShape> feet = airframe_shapes(test::hummingbird("quad_x"), ContactShape{});
