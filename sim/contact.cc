@@ -32,6 +32,7 @@ struct Contact::Motion {
 
 struct Contact::Touch {
   size_t point = 0, surface = 0;
+  bool level = false;        // the surface is a level plane (the ground): normal = +z exactly
   Eigen::Vector3d point_m;   // on the surface, world frame
   Eigen::Vector3d lever_m;   // from the CoG to point_m, world frame
   Eigen::Vector3d normal;    // outward, world frame
@@ -39,6 +40,16 @@ struct Contact::Touch {
   Eigen::Vector3d tangential_velocity_m_s;
   double penetration_rate_m_s;
   double normal_force_N;
+
+  // A vector's part along the normal, v . n, the vector a n, and v's part in the tangent plane,
+  // v - (v . n) n. On a level surface (n = +z) these are v's own coordinates: the same values (a product
+  // by the normal's 0 or 1 is exact) without the products, which a vehicle standing on the ground would
+  // otherwise pay for at every foot and evaluation.
+  double normal_part(const Eigen::Vector3d& v) const { return level ? v.z() : v.dot(normal); }
+  Eigen::Vector3d along_normal(double a) const { return level ? Eigen::Vector3d(0.0, 0.0, a) : Eigen::Vector3d(a * normal); }
+  Eigen::Vector3d tangential_part(const Eigen::Vector3d& v) const {
+    return level ? Eigen::Vector3d(v.x(), v.y(), 0.0) : Eigen::Vector3d(v - v.dot(normal) * normal);
+  }
 };
 
 std::vector<ContactShape> airframe_shapes(const Airframe& airframe, const ContactShape& defaults) {
@@ -105,6 +116,9 @@ Contact::Contact(ContactConfig config, const World& world, double mass_kg)
       points_(contact_points(config_.shapes, mass_kg)),
       surfaces_(collision_surfaces(world)) {
   for (const ContactPoint& p : points_) reach_m_ = std::max(reach_m_, p.position_m.norm() + p.radius_m);
+  for (const Surface& s : surfaces_) {
+    level_.push_back(s.kind == Surface::Kind::kPlane && s.world_from_local.col(2) == Eigen::Vector3d::UnitZ());
+  }
   for (const ContactShape& c : config_.shapes) {
     channel_base_.push_back(channel_count_);
     channel_count_ += c.rolls ? 6 : 5;
@@ -132,23 +146,29 @@ bool Contact::touch(const Motion& m, size_t point, size_t surface, Touch& out, b
   const Surface& s = surfaces_[surface];
   const Eigen::Vector3d centre_m = m.position_m + lever_m;
   double distance;
-  if (s.kind == Surface::Kind::kPlane) {  // the common case (the ground): its height, without a call
+  if (out.level) {  // the common case (the ground): its height, without a call
+    out.normal = Eigen::Vector3d::UnitZ();
+    distance = centre_m.z() - s.position_m.z();
+  } else if (s.kind == Surface::Kind::kPlane) {
     out.normal = s.world_from_local.col(2);
     distance = out.normal.dot(centre_m - s.position_m);
   } else {
-    distance = s.closest(centre_m, out.normal);
+    // Through a local: Touch's address must not escape to the call, so that the compiler keeps its
+    // members in registers in the loops that inline touch().
+    Eigen::Vector3d normal;
+    distance = s.closest(centre_m, normal);
+    out.normal = normal;
   }
   const double penetration = p.radius_m - distance;
   const bool touching = penetration > 0.0;
   if (!touching && !always_velocity) return false;  // most pairs stop here: the velocity is not needed
-  out.lever_m = lever_m - distance * out.normal;
+  out.lever_m = lever_m - out.along_normal(distance);
   out.point_m = m.position_m + out.lever_m;
   const Eigen::Vector3d v = m.velocity_m_s + m.omega_world_rad_s.cross(out.lever_m);
-  out.penetration_rate_m_s = -v.dot(out.normal);
-  out.tangential_velocity_m_s = v + out.penetration_rate_m_s * out.normal;
+  out.penetration_rate_m_s = -out.normal_part(v);
+  out.tangential_velocity_m_s = out.tangential_part(v);
   if (p.rolls) {
-    const Eigen::Vector3d a = m.world_from_body * p.roll_axis_body;
-    const Eigen::Vector3d along = a - a.dot(out.normal) * out.normal;
+    const Eigen::Vector3d along = out.tangential_part(m.world_from_body * p.roll_axis_body);
     if (along.squaredNorm() > 1e-18) out.roll_axis = along.normalized();
   }
   if (!touching) return false;
@@ -166,8 +186,7 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   const auto sliding = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return p.rolls ? Eigen::Vector3d(v.dot(t.roll_axis) * t.roll_axis) : v; };
   const Eigen::Vector3d v_t = sliding(t.tangential_velocity_m_s);
   if (mode == kStick) {
-    Eigen::Vector3d stretch = t.point_m - Eigen::Vector3d(slot[0], slot[1], slot[2]);
-    stretch = sliding(stretch - stretch.dot(t.normal) * t.normal);
+    const Eigen::Vector3d stretch = sliding(t.tangential_part(t.point_m - Eigen::Vector3d(slot[0], slot[1], slot[2])));
     Eigen::Vector3d f = -p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * v_t;
     const double limit = s.friction_static * t.normal_force_N;
     // Compared squared (no square root unless it clamps): a standing vehicle's stuck feet rarely do.
@@ -201,11 +220,20 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < n; ++j) {
       if (j < 64 && (far >> j & 1u)) continue;
-      Touch t;
-      t.point = i;
-      t.surface = j;
-      if (!touch(m, i, j, t)) continue;
-      visit(t, state ? state + static_cast<Eigen::Index>(i * n + j) * kSlot : nullptr);
+      const auto touch_and_visit = [&](bool level) {
+        Touch t;
+        t.point = i;
+        t.surface = j;
+        t.level = level;
+        if (touch(m, i, j, t)) visit(t, state ? state + static_cast<Eigen::Index>(i * n + j) * kSlot : nullptr);
+      };
+      // Two copies of the body: in the one for a level surface the compiler knows Touch::level and drops
+      // the products by the normal.
+      if (level_[j]) {
+        touch_and_visit(true);
+      } else {
+        touch_and_visit(false);
+      }
     }
   }
 }
@@ -219,7 +247,7 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero(), torque_world_N_m = Eigen::Vector3d::Zero();
   bool any = false;
   for_each_touch(m, in.state, [&](const Touch& t, const double* slot) {
-    const Eigen::Vector3d f = t.normal_force_N * t.normal + friction(t, slot, true);
+    const Eigen::Vector3d f = t.along_normal(t.normal_force_N) + friction(t, slot, true);
     force_N += f;
     torque_world_N_m += t.lever_m.cross(f);
     any = true;
@@ -238,34 +266,42 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   // A roller turns at the mean rate of its touching end points. A shape's points are consecutive
   // (contact_points), so the mean is summed while going through them: no per-step scratch vector.
   double roll_rate_sum = 0.0, rolling_points = 0.0;
+  const auto update = [&](size_t i, size_t j, bool level) {
+    double* slot = state.data() + static_cast<Eigen::Index>(i * n + j) * kSlot;
+    Touch t;
+    t.point = i;
+    t.surface = j;
+    t.level = level;
+    if (!touch(m, i, j, t, true)) {
+      slot[0] = t.penetration_rate_m_s;  // apart: the approach speed, which a touchdown next step logs
+      slot[3] = kApart;
+      return;
+    }
+    if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
+      roll_rate_sum += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
+      rolling_points += 1.0;
+    }
+    const double stick_speed = config_.stick_speed_m_s;
+    const bool slow = friction_speed_squared(t) < stick_speed * stick_speed;
+    if (slot[3] == kApart) touchdown_m_s = std::max(touchdown_m_s, slot[0]);
+    bool stick = slow;
+    if (slot[3] == kStick) {
+      const double limit_N = surfaces_[j].friction_static * t.normal_force_N;
+      stick = friction(t, slot, false).squaredNorm() <= limit_N * limit_N;
+    }
+    if (stick && slot[3] == kStick) return;  // keeps its anchor
+    slot[0] = t.point_m.x();
+    slot[1] = t.point_m.y();
+    slot[2] = t.point_m.z();
+    slot[3] = stick ? kStick : kSlip;
+  };
   for (size_t i = 0; i < points_.size(); ++i) {
     for (size_t j = 0; j < n; ++j) {
-      double* slot = state.data() + static_cast<Eigen::Index>(i * n + j) * kSlot;
-      Touch t;
-      t.point = i;
-      t.surface = j;
-      if (!touch(m, i, j, t, true)) {
-        slot[0] = t.penetration_rate_m_s;  // apart: the approach speed, which a touchdown next step logs
-        slot[3] = kApart;
-        continue;
+      if (level_[j]) {  // two copies, as in for_each_touch
+        update(i, j, true);
+      } else {
+        update(i, j, false);
       }
-      if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
-        roll_rate_sum += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
-        rolling_points += 1.0;
-      }
-      const double stick_speed = config_.stick_speed_m_s;
-      const bool slow = friction_speed_squared(t) < stick_speed * stick_speed;
-      if (slot[3] == kApart) touchdown_m_s = std::max(touchdown_m_s, slot[0]);
-      bool stick = slow;
-      if (slot[3] == kStick) {
-        const double limit_N = surfaces_[j].friction_static * t.normal_force_N;
-        stick = friction(t, slot, false).squaredNorm() <= limit_N * limit_N;
-      }
-      if (stick && slot[3] == kStick) continue;  // keeps its anchor
-      slot[0] = t.point_m.x();
-      slot[1] = t.point_m.y();
-      slot[2] = t.point_m.z();
-      slot[3] = stick ? kStick : kSlip;
     }
     const bool last_of_shape = i + 1 == points_.size() || points_[i + 1].shape != points_[i].shape;
     if (last_of_shape && rolling_points > 0.0) {
@@ -287,6 +323,7 @@ bool Contact::supports_vehicle(const ForceInput& in) const {
       Touch t;
       t.point = i;
       t.surface = j;
+      t.level = level_[j];
       if (touch(m, i, j, t) && t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal) return true;
     }
   }
@@ -317,7 +354,7 @@ std::vector<Channel> Contact::channels() const {
 void Contact::log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const {
   for_each_touch(motion(in), in.state, [&](const Touch& t, const double* slot) {
     const Eigen::Index base = channel_base_[points_[t.point].shape];
-    values.segment<3>(base) += t.normal_force_N * t.normal + friction(t, slot, true);
+    values.segment<3>(base) += t.along_normal(t.normal_force_N) + friction(t, slot, true);
     values[base + 3] += t.normal_force_N;
     values[base + 4] = 1.0;
   });

@@ -105,6 +105,7 @@ class Contact final : public ForceElement {
   // the CoG touches nothing, since a plane's or a box's signed distance changes by at most the distance
   // moved. Skipping those keeps a vehicle in flight, or walls and boxes elsewhere in the room, cheap.
   double reach_m_ = 0.0;
+  std::vector<char> level_;  // per surface: a plane whose normal is exactly +z (the ground; Touch::level)
 };
 
 }  // namespace rotorlab
