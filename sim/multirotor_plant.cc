@@ -6,6 +6,32 @@
 #include "sim/rotor_forces.h"
 
 namespace rotorlab {
+namespace {
+
+// accumulate_forces (force_element.h) for a plant's list, whose element 0 is always the rotors: the same
+// passes in the same order (every scene element's scale_rotors, the rotors' wrench, every scene element's
+// add_forces), with the rotors' wrench computed here rather than through a virtual call and the loop's
+// bookkeeping, which a vehicle on its feet would otherwise pay for in each of the four RK4 evaluations of a
+// step. RotorForces adds its wrench to the freshly reset sums first, as in accumulate_forces, so every bit is
+// the same.
+void rotor_and_scene_forces(const ForceElementList& elements, const ForceInput& in, const ElementStates& states,
+                            ForceAccumulator& acc) {
+  acc.reset(in.model.rotor_count());
+  ForceInput own = in;
+  for (size_t i = 1; i < elements.size(); ++i) {
+    own.state = states.empty() ? nullptr : &states[i];
+    elements[i]->scale_rotors(own, acc);
+  }
+  const Wrench w = rotor_wrench(in.model, in.x, acc.thrust_scale);
+  acc.force_body_N += w.head<3>();
+  acc.torque_body_N_m += w.tail<3>();
+  for (size_t i = 1; i < elements.size(); ++i) {
+    own.state = states.empty() ? nullptr : &states[i];
+    elements[i]->add_forces(own, acc);
+  }
+}
+
+}  // namespace
 
 MultirotorPlant::MultirotorPlant(const Airframe& airframe, World world, ForceElementList extra, ArmConfig arm)
     : model_(airframe, std::move(world), std::move(arm)),
@@ -55,7 +81,7 @@ void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVe
     body_.derivative(StateLayout::base(x), force_body_N, torque_body_N_m, ExternalLoad{}, StateLayout::base(xdot));
   } else {
     ForceAccumulator acc;
-    accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
+    rotor_and_scene_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
     body_.derivative(StateLayout::base(x), acc.force_body_N, acc.torque_body_N_m,
                      ExternalLoad{acc.force_world_N, Eigen::Vector3d::Zero()}, StateLayout::base(xdot));
   }
