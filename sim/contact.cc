@@ -126,9 +126,17 @@ Contact::Contact(ContactConfig config, const World& world, double mass_kg)
 }
 
 Eigen::Index Contact::discrete_state_size() const {
-  // ... then the touchdown speed, then each shape's roll angle.
+  // ... then the touchdown speed, then each shape's roll angle, then the landed switch.
+  return stands_slot() + 1;
+}
+
+Eigen::Index Contact::stands_slot() const {
   return static_cast<Eigen::Index>(points_.size() * surfaces_.size()) * kSlot + 1 +
          static_cast<Eigen::Index>(config_.shapes.size());
+}
+
+void Contact::init_discrete(const ForceInput& in, Eigen::VectorXd& state) const {
+  state[stands_slot()] = stands(in) ? 1.0 : 0.0;
 }
 
 Contact::Motion Contact::motion(const ForceInput& in) {
@@ -266,6 +274,9 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   // A roller turns at the mean rate of its touching end points. A shape's points are consecutive
   // (contact_points), so the mean is summed while going through them: no per-step scratch vector.
   double roll_rate_sum = 0.0, rolling_points = 0.0;
+  // The landed switch, from the touches the update has anyway: the controller reads it at this same state
+  // (its next tick), which then costs no second pass over the points.
+  bool stands_now = false;
   const auto update = [&](size_t i, size_t j, bool level) {
     double* slot = state.data() + static_cast<Eigen::Index>(i * n + j) * kSlot;
     Touch t;
@@ -277,6 +288,7 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
       slot[3] = kApart;
       return;
     }
+    stands_now = stands_now || supports(t);
     if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
       roll_rate_sum += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
       rolling_points += 1.0;
@@ -310,11 +322,20 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
     if (last_of_shape) roll_rate_sum = rolling_points = 0.0;
   }
   if (touchdown_m_s >= 0.0) state[touchdown_slot] = touchdown_m_s;
+  state[stands_slot()] = stands_now ? 1.0 : 0.0;
+}
+
+bool Contact::supports(const Touch& t) {
+  constexpr double kMinUpwardNormal = 0.7071;  // cos 45 deg
+  return t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal;
 }
 
 bool Contact::supports_vehicle(const ForceInput& in) const {
-  constexpr double kMinUpwardNormal = 0.7071;  // cos 45 deg
-  // Checked every controller tick: stops at the first supporting touch (a standing vehicle pays for one).
+  return in.state ? (*in.state)[stands_slot()] != 0.0 : stands(in);
+}
+
+bool Contact::stands(const ForceInput& in) const {
+  // Stops at the first supporting touch.
   const Motion m = motion(in);
   const uint64_t far = out_of_reach(m);
   for (size_t i = 0; i < points_.size(); ++i) {
@@ -324,7 +345,7 @@ bool Contact::supports_vehicle(const ForceInput& in) const {
       t.point = i;
       t.surface = j;
       t.level = level_[j];
-      if (touch(m, i, j, t) && t.normal_force_N > 0.0 && t.normal.z() >= kMinUpwardNormal) return true;
+      if (touch(m, i, j, t) && supports(t)) return true;
     }
   }
   return false;

@@ -68,11 +68,14 @@ class Contact final : public ForceElement {
   void add_forces(const ForceInput& in, ForceAccumulator& acc) const override;
 
   // Per point and surface [anchor x, y, z, mode (0 apart, 1 stick, 2 slip)] (apart: x holds the approach
-  // speed at the end of the last step), then the touchdown speed, then each shape's roll angle.
+  // speed at the end of the last step), then the touchdown speed, then each shape's roll angle, then
+  // whether the vehicle stood (supports_vehicle) at the state of the last update.
   Eigen::Index discrete_state_size() const override;
+  void init_discrete(const ForceInput& in, Eigen::VectorXd& state) const override;
   void update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const override;
   // Some point presses on a surface whose normal is within 45 degrees of up (ground, box top, a gentle slope;
-  // not a wall).
+  // not a wall). With in.state (the state updated at in.x, as the run holds it) the answer that the update
+  // found among the touches it had anyway; without it, worked out from in.x.
   bool supports_vehicle(const ForceInput& in) const override;
 
   // c_<name>_fx, _fy, _fz (N, world frame, on the vehicle), _fn (N, the normal force's size), _on (0/1)
@@ -90,6 +93,9 @@ class Contact final : public ForceElement {
   static Motion motion(const ForceInput& in);
   bool touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity = false) const;
   Eigen::Vector3d friction(const Touch& t, const double* slot, bool clamp) const;
+  static bool supports(const Touch& t);  // presses on a surface that faces up
+  bool stands(const ForceInput& in) const;  // supports_vehicle worked out from in.x
+  Eigen::Index stands_slot() const;
   double friction_speed_squared(const Touch& t) const;  // the tangential speed friction acts against, squared
   // Bit j: surface j (of the first 64; the others are always tested) is out of every point's reach.
   uint64_t out_of_reach(const Motion& m) const;

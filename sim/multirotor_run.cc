@@ -54,11 +54,13 @@ State measured_state(const StateLayout& layout, const PlantVector& x, double t_s
 
 namespace {
 
-// The landing gear's switch (State::on_ground) from the plant's elements (sim/contact.h).
-bool on_ground(const MultirotorPlant& plant, const PlantVector& x, double t_s) {
-  const ForceInput in{plant.model(), t_s, x};
-  for (const auto& element : plant.force_elements()) {
-    if (element->supports_vehicle(in)) return true;
+// The landing gear's switch (State::on_ground) from the plant's elements (sim/contact.h), each with its
+// discrete state (updated at x: contact keeps the switch there).
+bool on_ground(const MultirotorPlant& plant, const PlantVector& x, double t_s, const ElementStates& states) {
+  const ForceElementList& elements = plant.force_elements();
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const ForceInput in{plant.model(), t_s, x, states[i].size() > 0 ? &states[i] : nullptr};
+    if (elements[i]->supports_vehicle(in)) return true;
   }
   return false;
 }
@@ -91,7 +93,7 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
   data_.arm_integral = JointVector::Zero(plant_.layout().joint_count());
   data_.arm_reference = arm_reference_.at(0.0);
   State initial = measured_state(plant_.layout(), data_.x, 0.0);
-  initial.on_ground = on_ground(plant_, data_.x, 0.0);
+  initial.on_ground = on_ground(plant_, data_.x, 0.0, data_.element_states);
   controller_->reset(initial);
 }
 
@@ -108,7 +110,7 @@ bool MultirotorRun::advance(SimulationResult& result) {
       return false;
     }
     if (control_tick) {
-      s.on_ground = on_ground(plant_, data_.x, t_s);
+      s.on_ground = on_ground(plant_, data_.x, t_s, data_.element_states);
       data_.reference = reference_.at(t_s);
       data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
       if (plant_.has_arm()) control_arm(s, static_cast<double>(grid_.control_every) * step_s_);

@@ -301,6 +301,51 @@ TEST(Contact, ASphereAtTheEdgeOfTheReachStillTouchesAWallOrABox) {
   }
 }
 
+// The landed switch that the discrete update keeps (what the run's controller reads) against the one worked
+// out from the state alone, and both against the rule: some foot presses (F_n > 0) on a surface facing up.
+TEST(Contact, TheLandedSwitchKeptInTheStateIsTheOneWorkedOutFromThePose) {
+  World world;  // the ground at z = 0, and a wall facing +x at x = -1 m
+  Obstacle wall;
+  wall.shape = Obstacle::Shape::kPlane;
+  wall.position_m = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  wall.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, M_PI / 2, 0.0);  // local +z turned onto world +x
+  world.obstacles = {wall};
+  Scene s = landed_scene(5000.0, 50.0, 1.0, 0.001);
+  const Contact contact(s.contact, world, kMass);
+  const Model model(s.airframe, world);
+  const double touching_m = touching_height_m(s);
+  const ContactShape& foot = s.contact.shapes.front();
+  struct Case {
+    const char* what;
+    Eigen::Vector3d position_m, velocity_m_s;
+    bool stands;
+    Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
+  };
+  // Turned so that the body's -z (the feet) points at the wall, -x.
+  const Eigen::Quaterniond on_its_side(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  const Case cases[] = {
+      {"pressed 1 mm into the floor, at rest", {0, 0, touching_m - 0.001}, {0, 0, 0}, true},
+      {"1 cm above the floor", {0, 0, touching_m + 0.01}, {0, 0, 0}, false},
+      // F_n = k delta (1 + d delta') < 0 for delta' = -2 m/s, d = 50 s/m: clamped to 0, no push.
+      {"pressed 1 mm but leaving at 2 m/s", {0, 0, touching_m - 0.001}, {0, 0, 2}, false},
+      {"feet pressed 1 mm into the wall only", {-1.0 - foot.from_m.z() + foot.radius_m - 0.001, 0, 1}, {0, 0, 0}, false},
+  };
+  for (const Case& c : cases) {
+    PlantVector x = PlantVector::Zero(model.layout().size());
+    StateLayout::set_quaternion(x, c.attitude);
+    StateLayout::position(x) = c.position_m;
+    StateLayout::velocity(x) = c.velocity_m_s;
+    const ForceInput stateless{model, 0.0, x};
+    EXPECT_EQ(contact.supports_vehicle(stateless), c.stands) << c.what;
+    Eigen::VectorXd state = Eigen::VectorXd::Zero(contact.discrete_state_size());
+    contact.init_discrete(stateless, state);
+    EXPECT_EQ(contact.supports_vehicle(ForceInput{model, 0.0, x, &state}), c.stands) << c.what << " (init)";
+    state.setZero();
+    contact.update_discrete(ForceInput{model, 0.0, x, &state}, 0.001, state);
+    EXPECT_EQ(contact.supports_vehicle(ForceInput{model, 0.0, x, &state}), c.stands) << c.what << " (update)";
+  }
+}
+
 TEST(Contact, DefaultFeetSitUnderTheDrawnSkidEnds) {
   // Hummingbird arm 0.17 m: the gear mesh is scaled by 0.17 / 0.25 = 0.68 (render/airframe_model.cc).
   const std::vector<ContactShape> feet = airframe_shapes(test::hummingbird("quad_x"), ContactShape{});
