@@ -213,8 +213,9 @@ uint64_t Contact::out_of_reach(const Motion& m) const {
   const size_t tested = std::min<size_t>(surfaces_.size(), 64);
   for (size_t j = 0; j < tested; ++j) {
     const Surface& s = surfaces_[j];
-    const double distance_m = s.kind == Surface::Kind::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
-                                                              : s.closest(m.position_m, unused);
+    const double distance_m = level_[j]                        ? m.position_m.z() - s.position_m.z()
+                              : s.kind == Surface::Kind::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
+                                                                : s.closest(m.position_m, unused);
     if (distance_m > reach_m_ + kReachMargin_m) far |= uint64_t{1} << j;
   }
   return far;
@@ -289,17 +290,20 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
       return;
     }
     stands_now = stands_now || supports(t);
-    if (t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
+    if (points_[i].rolls && t.roll_axis.squaredNorm() > 0.0) {  // no slip across the axis: v = r w (axis x n)
       roll_rate_sum += t.tangential_velocity_m_s.dot(t.roll_axis.cross(t.normal)) / points_[i].radius_m;
       rolling_points += 1.0;
     }
-    const double stick_speed = config_.stick_speed_m_s;
-    const bool slow = friction_speed_squared(t) < stick_speed * stick_speed;
     if (slot[3] == kApart) touchdown_m_s = std::max(touchdown_m_s, slot[0]);
-    bool stick = slow;
+    // A stuck point stays stuck while the spring force it needs is within mu_s F_n; any other sticks when
+    // slower than the stick speed.
+    bool stick;
     if (slot[3] == kStick) {
       const double limit_N = surfaces_[j].friction_static * t.normal_force_N;
       stick = friction(t, slot, false).squaredNorm() <= limit_N * limit_N;
+    } else {
+      const double stick_speed = config_.stick_speed_m_s;
+      stick = friction_speed_squared(t) < stick_speed * stick_speed;
     }
     if (stick && slot[3] == kStick) return;  // keeps its anchor
     slot[0] = t.point_m.x();
