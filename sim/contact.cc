@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
 #include <utility>
 
@@ -49,6 +48,13 @@ struct Contact::Touch {
   Eigen::Vector3d along_normal(double a) const { return level ? Eigen::Vector3d(0.0, 0.0, a) : Eigen::Vector3d(a * normal); }
   Eigen::Vector3d tangential_part(const Eigen::Vector3d& v) const {
     return level ? Eigen::Vector3d(v.x(), v.y(), 0.0) : Eigen::Vector3d(v - v.dot(normal) * normal);
+  }
+  // A force made of tangential vectors (friction), and the total force F_n n + f_t: on a level surface the
+  // friction's z is 0 and the total's z is F_n, written so, which lets the compiler drop the products
+  // that would give them.
+  Eigen::Vector3d in_tangent_plane(const Eigen::Vector3d& f) const { return level ? Eigen::Vector3d(f.x(), f.y(), 0.0) : f; }
+  Eigen::Vector3d total_force(const Eigen::Vector3d& friction_N) const {
+    return level ? Eigen::Vector3d(friction_N.x(), friction_N.y(), normal_force_N) : Eigen::Vector3d(along_normal(normal_force_N) + friction_N);
   }
 };
 
@@ -195,7 +201,7 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   const Eigen::Vector3d v_t = sliding(t.tangential_velocity_m_s);
   if (mode == kStick) {
     const Eigen::Vector3d stretch = sliding(t.tangential_part(t.point_m - Eigen::Vector3d(slot[0], slot[1], slot[2])));
-    Eigen::Vector3d f = -p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * v_t;
+    Eigen::Vector3d f = t.in_tangent_plane(-p.stiffness_N_m * stretch - p.tangential_damping_N_s_m * v_t);
     const double limit = s.friction_static * t.normal_force_N;
     // Compared squared (no square root unless it clamps): a standing vehicle's stuck feet rarely do.
     if (clamp && f.squaredNorm() > limit * limit) f *= limit / f.norm();
@@ -204,45 +210,40 @@ Eigen::Vector3d Contact::friction(const Touch& t, const double* slot, bool clamp
   // Sliding, or touching since within this step (no mode yet): kinetic Coulomb, smoothed below the stick
   // speed in the latter case so a touchdown does not start with a full-size reversal.
   const double floor_m_s = mode == kSlip ? 1e-6 : config_.stick_speed_m_s;
-  return -s.friction * t.normal_force_N / std::max(v_t.norm(), floor_m_s) * v_t;
+  return t.in_tangent_plane(-s.friction * t.normal_force_N / std::max(v_t.norm(), floor_m_s) * v_t);
 }
 
-uint64_t Contact::out_of_reach(const Motion& m) const {
-  uint64_t far = 0;
+bool Contact::within_reach(const Motion& m, size_t surface) const {
+  const Surface& s = surfaces_[surface];
   Eigen::Vector3d unused;
-  const size_t tested = std::min<size_t>(surfaces_.size(), 64);
-  for (size_t j = 0; j < tested; ++j) {
-    const Surface& s = surfaces_[j];
-    const double distance_m = level_[j]                        ? m.position_m.z() - s.position_m.z()
-                              : s.kind == Surface::Kind::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
-                                                                : s.closest(m.position_m, unused);
-    if (distance_m > reach_m_ + kReachMargin_m) far |= uint64_t{1} << j;
-  }
-  return far;
+  const double distance_m = level_[surface]                  ? m.position_m.z() - s.position_m.z()
+                            : s.kind == Surface::Kind::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
+                                                              : s.closest(m.position_m, unused);
+  return distance_m <= reach_m_ + kReachMargin_m;
 }
 
+// Surface by surface (those within reach), point by point.
 template <class Visit>
 void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Visit visit) const {
   const double* state = states ? states->data() : nullptr;
   const size_t n = surfaces_.size();
-  const uint64_t far = out_of_reach(m);
-  for (size_t i = 0; i < points_.size(); ++i) {
-    for (size_t j = 0; j < n; ++j) {
-      if (j < 64 && (far >> j & 1u)) continue;
-      const auto touch_and_visit = [&](bool level) {
+  for (size_t j = 0; j < n; ++j) {
+    if (!within_reach(m, j)) continue;
+    const auto touch_points = [&](bool level) {
+      for (size_t i = 0; i < points_.size(); ++i) {
         Touch t;
         t.point = i;
         t.surface = j;
         t.level = level;
         if (touch(m, i, j, t)) visit(t, state ? state + static_cast<Eigen::Index>(i * n + j) * kSlot : nullptr);
-      };
-      // Two copies of the body: in the one for a level surface the compiler knows Touch::level and drops
-      // the products by the normal.
-      if (level_[j]) {
-        touch_and_visit(true);
-      } else {
-        touch_and_visit(false);
       }
+    };
+    // Two copies of the loop: in the one for a level surface the compiler knows Touch::level and drops
+    // the products by the normal.
+    if (level_[j]) {
+      touch_points(true);
+    } else {
+      touch_points(false);
     }
   }
 }
@@ -256,7 +257,7 @@ void Contact::for_each_touch(const Motion& m, const Eigen::VectorXd* states, Vis
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero(), torque_world_N_m = Eigen::Vector3d::Zero();
   bool any = false;
   for_each_touch(m, in.state, [&](const Touch& t, const double* slot) {
-    const Eigen::Vector3d f = t.along_normal(t.normal_force_N) + friction(t, slot, true);
+    const Eigen::Vector3d f = t.total_force(friction(t, slot, true));
     force_N += f;
     torque_world_N_m += t.lever_m.cross(f);
     any = true;
@@ -341,10 +342,9 @@ bool Contact::supports_vehicle(const ForceInput& in) const {
 bool Contact::stands(const ForceInput& in) const {
   // Stops at the first supporting touch.
   const Motion m = motion(in);
-  const uint64_t far = out_of_reach(m);
-  for (size_t i = 0; i < points_.size(); ++i) {
-    for (size_t j = 0; j < surfaces_.size(); ++j) {
-      if (j < 64 && (far >> j & 1u)) continue;
+  for (size_t j = 0; j < surfaces_.size(); ++j) {
+    if (!within_reach(m, j)) continue;
+    for (size_t i = 0; i < points_.size(); ++i) {
       Touch t;
       t.point = i;
       t.surface = j;
@@ -379,7 +379,7 @@ std::vector<Channel> Contact::channels() const {
 void Contact::log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const {
   for_each_touch(motion(in), in.state, [&](const Touch& t, const double* slot) {
     const Eigen::Index base = channel_base_[points_[t.point].shape];
-    values.segment<3>(base) += t.along_normal(t.normal_force_N) + friction(t, slot, true);
+    values.segment<3>(base) += t.total_force(friction(t, slot, true));
     values[base + 3] += t.normal_force_N;
     values[base + 4] = 1.0;
   });

@@ -20,7 +20,6 @@
 // it needs exceeds mu_s F_n. A capsule touches through the spheres at its two ends (exact against a flat
 // surface, where the deepest point of a segment is an end; a box edge between its ends is missed).
 #include <Eigen/Core>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -97,8 +96,8 @@ class Contact final : public ForceElement {
   bool stands(const ForceInput& in) const;  // supports_vehicle worked out from in.x
   Eigen::Index stands_slot() const;
   double friction_speed_squared(const Touch& t) const;  // the tangential speed friction acts against, squared
-  // Bit j: surface j (of the first 64; the others are always tested) is out of every point's reach.
-  uint64_t out_of_reach(const Motion& m) const;
+  // Some point may touch the surface (it is within reach_m_ of the CoG).
+  bool within_reach(const Motion& m, size_t surface) const;
   template <class Visit>
   void for_each_touch(const Motion& m, const Eigen::VectorXd* state, Visit visit) const;
 
