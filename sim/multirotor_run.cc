@@ -58,8 +58,9 @@ namespace {
 // discrete state (updated at x: contact keeps the switch there).
 bool on_ground(const MultirotorPlant& plant, const PlantVector& x, double t_s, const ElementStates& states) {
   const ForceElementList& elements = plant.force_elements();
+  ForceInput in{plant.model(), t_s, x};
   for (size_t i = 0; i < elements.size(); ++i) {
-    const ForceInput in{plant.model(), t_s, x, states[i].size() > 0 ? &states[i] : nullptr};
+    in.state = states[i].size() > 0 ? &states[i] : nullptr;
     if (elements[i]->supports_vehicle(in)) return true;
   }
   return false;
