@@ -90,11 +90,13 @@ class Contact final : public ForceElement {
   struct Motion;  // the body's pose and velocity at a state, what all points share
   struct Touch;   // one point on one surface at a state
   static Motion motion(const ForceInput& in);
+  // Whether the point touches the surface, and the touch's geometry in `out` (whose point, surface and level,
+  // level_[surface], the caller sets: a constant there lets the compiler drop the normal's products).
   bool touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity = false) const;
   Eigen::Vector3d friction(const Touch& t, const double* slot, bool clamp) const;
   static bool supports(const Touch& t);  // presses on a surface that faces up
   bool stands(const ForceInput& in) const;  // supports_vehicle worked out from in.x
-  Eigen::Index stands_slot() const;
+  Eigen::Index stands_slot() const;  // where the discrete state keeps the landed switch
   double friction_speed_squared(const Touch& t) const;  // the tangential speed friction acts against, squared
   // Some point may touch the surface (it is within reach_m_ of the CoG).
   bool within_reach(const Motion& m, size_t surface) const;
