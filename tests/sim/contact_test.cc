@@ -346,6 +346,50 @@ TEST(Contact, TheLandedSwitchKeptInTheStateIsTheOneWorkedOutFromThePose) {
   }
 }
 
+// The ground takes a shortcut (its normal is +z: the projections are coordinates); a box top at the same
+// height goes through the general formulas (Surface::closest, products by the normal). Both must give the
+// same wrench, for a tilted, moving, turning vehicle whose feet stick (anchors 1 mm off), slide, or have
+// just touched.
+TEST(Contact, TheGroundGivesTheForcesOfTheGeneralFormulasOnABoxTop) {
+  Scene s = landed_scene(5000.0, 50.0, 1.0, 0.001);
+  s.contact.shapes.resize(4);  // the feet
+  World ground_world;          // the ground at z = 0
+  World box_world;             // a box whose top is at z = 0
+  box_world.ground.enabled = false;
+  Obstacle box;
+  box.position_m = Eigen::Vector3d(0.0, 0.0, -0.5);
+  box.size_m = Eigen::Vector3d(10.0, 10.0, 1.0);
+  box_world.obstacles = {box};
+  const Contact on_ground(s.contact, ground_world, kMass), on_box(s.contact, box_world, kMass);
+  const Model model(s.airframe, ground_world);
+  PlantVector x = PlantVector::Zero(model.layout().size());
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(-0.03, Eigen::Vector3d::UnitY());
+  StateLayout::set_quaternion(x, q);
+  StateLayout::position(x) = Eigen::Vector3d(0.1, -0.2, touching_height_m(s) - 0.002);
+  StateLayout::velocity(x) = Eigen::Vector3d(0.2, -0.1, -0.05);
+  StateLayout::body_rates(x) = Eigen::Vector3d(0.3, -0.2, 0.5);
+  for (const double mode : {1.0, 2.0, 0.0}) {  // stick, slip, just touched
+    Eigen::VectorXd state = Eigen::VectorXd::Zero(on_ground.discrete_state_size());
+    for (size_t i = 0; i < on_ground.points().size(); ++i) {
+      const Eigen::Index slot = static_cast<Eigen::Index>(i) * 4;
+      const Eigen::Vector3d foot_m = StateLayout::position(x) + q * on_ground.points()[i].position_m;
+      state.segment<3>(slot) = Eigen::Vector3d(foot_m.x() + 0.001, foot_m.y() - 0.001, 0.0);
+      state[slot + 3] = mode;
+    }
+    ForceAccumulator a, b;
+    a.reset(model.rotor_count());
+    b.reset(model.rotor_count());
+    on_ground.add_forces(ForceInput{model, 0.0, x, &state}, a);
+    on_box.add_forces(ForceInput{model, 0.0, x, &state}, b);
+    EXPECT_GT(a.force_world_N.z(), 1.0) << mode;  // the feet press
+    EXPECT_GT(a.force_world_N.head<2>().norm(), 0.1) << mode;  // and friction acts
+    EXPECT_LT((a.force_world_N - b.force_world_N).norm(), 1e-9) << mode;
+    EXPECT_LT((a.torque_body_N_m - b.torque_body_N_m).norm(), 1e-9) << mode;
+  }
+}
+
 TEST(Contact, DefaultFeetSitUnderTheDrawnSkidEnds) {
   // Hummingbird arm 0.17 m: the gear mesh is scaled by 0.17 / 0.25 = 0.68 (render/airframe_model.cc).
   const std::vector<ContactShape> feet = airframe_shapes(test::hummingbird("quad_x"), ContactShape{});
