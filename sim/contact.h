@@ -67,11 +67,14 @@ class Contact final : public ForceElement {
   void add_forces(const ForceInput& in, ForceAccumulator& acc) const override;
 
   // Per point and surface [anchor x, y, z, mode (0 apart, 1 stick, 2 slip)] (apart: x holds the approach
-  // speed at the end of the last step), then the touchdown speed, then each shape's roll angle.
+  // speed at the end of the last step), then the touchdown speed, then each shape's roll angle, then
+  // whether the vehicle stood (supports_vehicle) at the state of the last update.
   Eigen::Index discrete_state_size() const override;
+  void init_discrete(const ForceInput& in, Eigen::VectorXd& state) const override;
   void update_discrete(const ForceInput& in, double h_s, Eigen::VectorXd& state) const override;
   // Some point presses on a surface whose normal is within 45 degrees of up (ground, box top, a gentle slope;
-  // not a wall).
+  // not a wall). With in.state (the state updated at in.x, as the run holds it) the answer that the update
+  // found among the touches it had anyway; without it, worked out from in.x.
   bool supports_vehicle(const ForceInput& in) const override;
 
   // c_<name>_fx, _fy, _fz (N, world frame, on the vehicle), _fn (N, the normal force's size), _on (0/1)
@@ -87,9 +90,16 @@ class Contact final : public ForceElement {
   struct Motion;  // the body's pose and velocity at a state, what all points share
   struct Touch;   // one point on one surface at a state
   static Motion motion(const ForceInput& in);
+  // Whether the point touches the surface, and the touch's geometry in `out` (whose point, surface and level,
+  // level_[surface], the caller sets: a constant there lets the compiler drop the normal's products).
   bool touch(const Motion& m, size_t point, size_t surface, Touch& out, bool always_velocity = false) const;
   Eigen::Vector3d friction(const Touch& t, const double* slot, bool clamp) const;
+  static bool supports(const Touch& t);  // presses on a surface that faces up
+  bool stands(const ForceInput& in) const;  // supports_vehicle worked out from in.x
+  Eigen::Index stands_slot() const;  // where the discrete state keeps the landed switch
   double friction_speed_squared(const Touch& t) const;  // the tangential speed friction acts against, squared
+  // Some point may touch the surface (it is within reach_m_ of the CoG).
+  bool within_reach(const Motion& m, size_t surface) const;
   template <class Visit>
   void for_each_touch(const Motion& m, const Eigen::VectorXd* state, Visit visit) const;
 
@@ -98,6 +108,11 @@ class Contact final : public ForceElement {
   std::vector<Surface> surfaces_;
   std::vector<Eigen::Index> channel_base_;  // each shape's first channel
   Eigen::Index channel_count_ = 0;          // the shapes' channels (touchdown_speed follows)
+  // The farthest any sphere reaches from the CoG (|position| + radius): a surface farther than this from
+  // the CoG touches nothing, since a plane's or a box's signed distance changes by at most the distance
+  // moved. Skipping those keeps a vehicle in flight, or walls and boxes elsewhere in the room, cheap.
+  double reach_m_ = 0.0;
+  std::vector<char> level_;  // per surface: a plane whose normal is exactly +z (the ground; Touch::level)
 };
 
 }  // namespace rotorlab

@@ -258,6 +258,138 @@ TEST(Contact, FarFromEverySurfaceItAddsNothingAndTheRunIsUnchanged) {
   for (size_t j = 0; j < contract; ++j) ASSERT_EQ(with.trajectory.column(j), without.trajectory.column(j));
 }
 
+// The element skips a surface farther from the CoG than any sphere reaches (lever + radius). A sphere of
+// radius 2 cm, 0.3 m out along body y (reach 0.32 m), on a vehicle at rest yawed 90 degrees (the lever
+// points along world -x): 0.5 mm into a wall or a box face 0.3195 m from the CoG it is pushed out with
+// k delta = 1000 * 0.0005 = 0.5 N (no damping at rest), 0.5 mm short of it nothing; the same at the edge
+// of the reach as anywhere else.
+double push_at_the_edge_of_reach_N(double face_from_cog_m, bool box) {
+  ContactConfig config;
+  ContactShape sphere;
+  sphere.name = "tool";
+  sphere.from_m = sphere.to_m = Eigen::Vector3d(0.0, 0.3, 0.0);
+  sphere.radius_m = 0.02;
+  sphere.stiffness_N_m = 1000.0;
+  config.enabled = true;
+  config.shapes = {sphere};
+  World world;
+  world.ground.enabled = false;
+  Obstacle o;
+  o.shape = box ? Obstacle::Shape::kBox : Obstacle::Shape::kPlane;
+  // The box's +x face, or a plane facing +x, at x = -face_from_cog_m.
+  o.position_m = Eigen::Vector3d(box ? -face_from_cog_m - 0.5 : -face_from_cog_m, 0.0, 0.0);
+  o.size_m = Eigen::Vector3d(1.0, 1.0, 1.0);
+  if (!box) o.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, M_PI / 2, 0.0);  // local +z turned onto world +x
+  world.obstacles = {o};
+  const Contact contact(config, world, kMass);
+  const Model model(test::hummingbird("quad_x"), world);
+  PlantVector x = PlantVector::Zero(model.layout().size());
+  StateLayout::set_quaternion(x, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())));
+  const Eigen::VectorXd state = Eigen::VectorXd::Zero(contact.discrete_state_size());
+  ForceAccumulator acc;
+  acc.reset(model.rotor_count());
+  contact.add_forces(ForceInput{model, 0.0, x, &state}, acc);
+  EXPECT_NEAR(acc.force_world_N.y(), 0.0, 1e-12);
+  EXPECT_NEAR(acc.force_world_N.z(), 0.0, 1e-12);
+  return acc.force_world_N.x();
+}
+
+TEST(Contact, ASphereAtTheEdgeOfTheReachStillTouchesAWallOrABox) {
+  for (const bool box : {false, true}) {
+    EXPECT_NEAR(push_at_the_edge_of_reach_N(0.3195, box), 0.5, 1e-9) << (box ? "box" : "plane");
+    EXPECT_EQ(push_at_the_edge_of_reach_N(0.3205, box), 0.0) << (box ? "box" : "plane");
+  }
+}
+
+// The landed switch that the discrete update keeps (what the run's controller reads) against the one worked
+// out from the state alone, and both against the rule: some foot presses (F_n > 0) on a surface facing up.
+TEST(Contact, TheLandedSwitchKeptInTheStateIsTheOneWorkedOutFromThePose) {
+  World world;  // the ground at z = 0, and a wall facing +x at x = -1 m
+  Obstacle wall;
+  wall.shape = Obstacle::Shape::kPlane;
+  wall.position_m = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  wall.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, M_PI / 2, 0.0);  // local +z turned onto world +x
+  world.obstacles = {wall};
+  Scene s = landed_scene(5000.0, 50.0, 1.0, 0.001);
+  const Contact contact(s.contact, world, kMass);
+  const Model model(s.airframe, world);
+  const double touching_m = touching_height_m(s);
+  const ContactShape& foot = s.contact.shapes.front();
+  struct Case {
+    const char* what;
+    Eigen::Vector3d position_m, velocity_m_s;
+    bool stands;
+    Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
+  };
+  // Turned so that the body's -z (the feet) points at the wall, -x.
+  const Eigen::Quaterniond on_its_side(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  const Case cases[] = {
+      {"pressed 1 mm into the floor, at rest", {0, 0, touching_m - 0.001}, {0, 0, 0}, true},
+      {"1 cm above the floor", {0, 0, touching_m + 0.01}, {0, 0, 0}, false},
+      // F_n = k delta (1 + d delta') < 0 for delta' = -2 m/s, d = 50 s/m: clamped to 0, no push.
+      {"pressed 1 mm but leaving at 2 m/s", {0, 0, touching_m - 0.001}, {0, 0, 2}, false},
+      {"feet pressed 1 mm into the wall only", {-1.0 - foot.from_m.z() + foot.radius_m - 0.001, 0, 1}, {0, 0, 0}, false},
+  };
+  for (const Case& c : cases) {
+    PlantVector x = PlantVector::Zero(model.layout().size());
+    StateLayout::set_quaternion(x, c.attitude);
+    StateLayout::position(x) = c.position_m;
+    StateLayout::velocity(x) = c.velocity_m_s;
+    const ForceInput stateless{model, 0.0, x};
+    EXPECT_EQ(contact.supports_vehicle(stateless), c.stands) << c.what;
+    Eigen::VectorXd state = Eigen::VectorXd::Zero(contact.discrete_state_size());
+    contact.init_discrete(stateless, state);
+    EXPECT_EQ(contact.supports_vehicle(ForceInput{model, 0.0, x, &state}), c.stands) << c.what << " (init)";
+    state.setZero();
+    contact.update_discrete(ForceInput{model, 0.0, x, &state}, 0.001, state);
+    EXPECT_EQ(contact.supports_vehicle(ForceInput{model, 0.0, x, &state}), c.stands) << c.what << " (update)";
+  }
+}
+
+// The ground takes a shortcut (its normal is +z: the projections are coordinates); a box top at the same
+// height goes through the general formulas (Surface::closest, products by the normal). Both must give the
+// same wrench, for a tilted, moving, turning vehicle whose feet stick (anchors 1 mm off), slide, or have
+// just touched.
+TEST(Contact, TheGroundGivesTheForcesOfTheGeneralFormulasOnABoxTop) {
+  Scene s = landed_scene(5000.0, 50.0, 1.0, 0.001);
+  s.contact.shapes.resize(4);  // the feet
+  World ground_world;          // the ground at z = 0
+  World box_world;             // a box whose top is at z = 0
+  box_world.ground.enabled = false;
+  Obstacle box;
+  box.position_m = Eigen::Vector3d(0.0, 0.0, -0.5);
+  box.size_m = Eigen::Vector3d(10.0, 10.0, 1.0);
+  box_world.obstacles = {box};
+  const Contact on_ground(s.contact, ground_world, kMass), on_box(s.contact, box_world, kMass);
+  const Model model(s.airframe, ground_world);
+  PlantVector x = PlantVector::Zero(model.layout().size());
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(-0.03, Eigen::Vector3d::UnitY());
+  StateLayout::set_quaternion(x, q);
+  StateLayout::position(x) = Eigen::Vector3d(0.1, -0.2, touching_height_m(s) - 0.002);
+  StateLayout::velocity(x) = Eigen::Vector3d(0.2, -0.1, -0.05);
+  StateLayout::body_rates(x) = Eigen::Vector3d(0.3, -0.2, 0.5);
+  for (const double mode : {1.0, 2.0, 0.0}) {  // stick, slip, just touched
+    Eigen::VectorXd state = Eigen::VectorXd::Zero(on_ground.discrete_state_size());
+    for (size_t i = 0; i < on_ground.points().size(); ++i) {
+      const Eigen::Index slot = static_cast<Eigen::Index>(i) * 4;
+      const Eigen::Vector3d foot_m = StateLayout::position(x) + q * on_ground.points()[i].position_m;
+      state.segment<3>(slot) = Eigen::Vector3d(foot_m.x() + 0.001, foot_m.y() - 0.001, 0.0);
+      state[slot + 3] = mode;
+    }
+    ForceAccumulator a, b;
+    a.reset(model.rotor_count());
+    b.reset(model.rotor_count());
+    on_ground.add_forces(ForceInput{model, 0.0, x, &state}, a);
+    on_box.add_forces(ForceInput{model, 0.0, x, &state}, b);
+    EXPECT_GT(a.force_world_N.z(), 1.0) << mode;  // the feet press
+    EXPECT_GT(a.force_world_N.head<2>().norm(), 0.1) << mode;  // and friction acts
+    EXPECT_LT((a.force_world_N - b.force_world_N).norm(), 1e-9) << mode;
+    EXPECT_LT((a.torque_body_N_m - b.torque_body_N_m).norm(), 1e-9) << mode;
+  }
+}
+
 TEST(Contact, DefaultFeetSitUnderTheDrawnSkidEnds) {
   // Hummingbird arm 0.17 m: the gear mesh is scaled by 0.17 / 0.25 = 0.68 (render/airframe_model.cc).
   const std::vector<ContactShape> feet = airframe_shapes(test::hummingbird("quad_x"), ContactShape{});
