@@ -59,6 +59,11 @@ void check_no_duplicate_keys(const YamlSection& s) {
   if (!s.node().IsMap()) return;
   std::vector<std::pair<std::string, int>> seen;  // key, 1-based line
   for (const auto& kv : s.node()) {
+    if (!kv.first.IsScalar()) {  // YAML allows `? [a, b] : 1`; no scene key is one (found by fuzz_scene)
+      throw InputError(s.file() + ":" + std::to_string(kv.first.Mark().line + 1) + ": a key in " +
+                       (s.path().empty() ? std::string("the top level") : "field '" + s.path() + "'") +
+                       " is a list or a map; allowed: plain names such as mass_kg");
+    }
     const std::string key = kv.first.Scalar();
     for (const auto& [earlier, line] : seen) {
       if (earlier == key) {

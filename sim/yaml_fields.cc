@@ -62,7 +62,8 @@ std::string YamlSection::where(const std::string& key) const {
   int line = node_.Mark().line;
   if (!key.empty() && node_.IsMap()) {
     for (const auto& kv : node_) {
-      if (kv.first.as<std::string>() == key) line = kv.first.Mark().line;
+      // Scalar(), not as<string>(): a list or map used as a key (refused by the loader) must not throw here.
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) line = kv.first.Mark().line;
     }
   }
   std::ostringstream out;

@@ -336,6 +336,15 @@ TEST(SceneLoaderErrors, DuplicateKeysAnywhere) {
   EXPECT_HAS(error_of("simulation: {}\nsimulation: {}\n"), "S:2: field 'simulation': appears twice");
 }
 
+// fuzz_scene's first finding (CI, 2026-12-16): a list as a key next to a duplicate key threw yaml-cpp's
+// bad conversion out of the loader (an uncaught exception instead of exit 2).
+TEST(SceneLoaderErrors, AListOrAMapAsAKeyIsRefusedWithItsLine) {
+  EXPECT_HAS(error_of("airframe: {preset: quad_x}\n? [a, b]\n: 1\nairframe: {preset: quad_x}\n"),
+             "S:2: a key in the top level is a list or a map; allowed: plain names");
+  EXPECT_HAS(error_of("airframe:\n  preset: quad_x\n  ? {x: 1}\n  : 2\n"),
+             "S:3: a key in field 'airframe' is a list or a map");
+}
+
 TEST(SceneLoaderErrors, SyntaxErrorAndMissingFile) {
   EXPECT_HAS(error_of("airframe:\n  mass_kg: [1, 2\n"), "S:3:");
   EXPECT_HAS(error_of("airframe:\n  mass_kg: [1, 2\n"), "YAML syntax error");
