@@ -15,10 +15,10 @@ constexpr double kGearReferenceArm_m = 0.25;
 constexpr double kSkidHalfLength_m = 0.075, kSkidHalfSpacing_m = 0.055, kSkidCentreDepth_m = 0.088;
 constexpr double kSkidRadius_m = 0.005;
 constexpr double kMotorRadius_m = 0.0125, kBodyRadius_m = 0.040;
-constexpr double kStandingGroupM = 0.01;
+constexpr double kStandingGroupM = 0.01;  // shapes this close to the lowest one stand on a floor together
 // A surface is out of reach only beyond reach_m_ plus this much: far more than the round-off of a sphere
 // centre's distance, so skipping never drops a touch that the full test would have found.
-constexpr double kReachMargin_m = 1e-6;  // shapes this close to the lowest one stand on a floor together
+constexpr double kReachMargin_m = 1e-6;
 
 }  // namespace
 
