@@ -13,6 +13,7 @@
 #include "render/image.h"
 #include "render/png_io.h"
 #include "tests/app/cli_run.h"
+#include "tests/app/scratch_files.h"
 #include "tests/app/output_state.h"
 
 namespace rotorlab {
@@ -22,11 +23,8 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::run_rotorlab;
 
-std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "hostile_output_" + std::to_string(getpid()) + "_" + name;
-  fs::remove_all(dir);
-  return dir;
-}
+// Per process (other build folders run these tests at the same time).
+std::string fresh_dir(const std::string& name) { return test::fresh_output_path("hostile_output_" + name); }
 
 // Runs with writes limited to `kib` KiB per file.
 CliRun run_with_file_limit(const std::string& arguments, int kib) {

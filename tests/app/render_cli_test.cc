@@ -7,6 +7,7 @@
 #include "tests/app/output_state.h"
 
 #include "tests/app/cli_run.h"
+#include "tests/app/scratch_files.h"
 
 #include <filesystem>
 #include <fstream>
@@ -21,15 +22,10 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::run_rotorlab;
 
-CliRun run(const std::string& arguments, const std::string& prefix = "") { return run_rotorlab(arguments, prefix); }
+// Per process (other build folders run these tests at the same time).
+std::string fresh_dir(const std::string& name) { return test::fresh_output_path("render_cli_" + name); }
 
-// Per process: other build folders run these tests at the same time, and a shared name let one run's
-// fresh_dir() remove another's folder mid-render.
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("render_cli_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir.string();
-}
+CliRun run(const std::string& arguments, const std::string& prefix = "") { return run_rotorlab(arguments, prefix); }
 
 const std::string kData = "tests/render/data/";
 // A tiny, fast render; kSmall also silences the progress bar and the no-scene notice.

@@ -19,6 +19,14 @@ inline std::string make_scratch_dir(const std::string& name) {
   return d;
 }
 
+// A per-process path TEMP/NAME_PID that does not exist (removed if it did): an output folder or file
+// for the program under test to create, as a user's -o would be.
+inline std::string fresh_output_path(const std::string& name) {
+  const std::string path = ::testing::TempDir() + name + "_" + std::to_string(getpid());
+  std::filesystem::remove_all(path);
+  return path;
+}
+
 // Writes `text` (bytes as given) to DIR/NAME and returns the path.
 inline std::string write_scratch_file(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/app/cli_run.h"
+#include "tests/app/scratch_files.h"
 
 #include <cmath>
 #include <filesystem>
@@ -20,18 +21,8 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::run_rotorlab;
 
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("tune_cli_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  return dir.string();
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// Per process (other build folders run these tests at the same time).
+std::string fresh_dir(const std::string& name) { return test::fresh_output_path("tune_cli_" + name); }
 
 struct Step {
   std::string channel;
@@ -130,7 +121,7 @@ TEST_P(TunePreset, AttitudeAndPosition) {
   // The attitude loop: the written file's own step experiment, re-measured by analyze.
   const auto attitude = analyze(dir + "/after/attitude.csv");
   expect_steps(attitude, "pitch", 0.2, 1);
-  const std::string tuned = read(dir + "/tuned.yaml");
+  const std::string tuned = test::read_scratch_file(dir + "/tuned.yaml");
   EXPECT_NE(tuned.find("# tuned (rate, inner loop of attitude): attitude tau 0."), std::string::npos) << tuned;
   EXPECT_NE(tuned.find("s (target 0.2 s), overshoot 0.00 %"), std::string::npos) << tuned;
   EXPECT_NE(tuned.find("; rad/s -> rad/s^2"), std::string::npos) << tuned;  // the old comment kept
