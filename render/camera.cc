@@ -38,7 +38,7 @@ struct Box {
 };
 
 // Everything the flight shows: flown path, reference path, waypoints, and the ground under them.
-Box flight_box(const TrajectorySampler& trajectory) {
+Box flight_box(const TrajectorySampler& trajectory, double floor_m) {
   Box box{Eigen::Vector3d::Constant(1e300), Eigen::Vector3d::Constant(-1e300)};
   auto add = [&box](const Eigen::Vector3d& p) {
     box.lo = box.lo.cwiseMin(p);
@@ -48,11 +48,11 @@ Box flight_box(const TrajectorySampler& trajectory) {
   for (const auto& p : trajectory.reference_path_m()) add(p);
   for (const auto& p : trajectory.waypoints_m()) add(p);
   if (box.lo.x() > box.hi.x()) add(Eigen::Vector3d::Zero());
-  // Room for the airframe around its centre; the ground (z = 0) stays the floor unless the path is below.
-  const double floor_m = box.lo.z() >= 0.0 ? 0.0 : box.lo.z() - kBodyRadius_m;
+  // Room for the airframe around its centre; the ground (z = floor_m) stays the floor unless the path is below.
+  const double lowest_m = box.lo.z() >= floor_m ? floor_m : box.lo.z() - kBodyRadius_m;
   box.lo -= Eigen::Vector3d::Constant(kBodyRadius_m);
   box.hi += Eigen::Vector3d::Constant(kBodyRadius_m);
-  box.lo.z() = floor_m;
+  box.lo.z() = lowest_m;
   const Eigen::Vector3d c = box.centre();
   const Eigen::Vector3d h = box.half().cwiseMax(kMinHalfExtent_m);
   return Box{c - h, c + h};
@@ -86,7 +86,7 @@ double fit_distance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vec
 // What auto framing keeps in view: the flown and reference paths, waypoints, the flight's "shadow" on
 // the ground, and the padded box corners (so a hover still shows some ground around the airframe).
 // Long logs are thinned: framing needs the shape, not every row.
-std::vector<Eigen::Vector3d> framing_points(const TrajectorySampler& trajectory, const Box& box) {
+std::vector<Eigen::Vector3d> framing_points(const TrajectorySampler& trajectory, const Box& box, double floor_m) {
   std::vector<Eigen::Vector3d> all = trajectory.path_m();
   const auto reference = trajectory.reference_path_m();
   const auto waypoints = trajectory.waypoints_m();
@@ -96,7 +96,7 @@ std::vector<Eigen::Vector3d> framing_points(const TrajectorySampler& trajectory,
   std::vector<Eigen::Vector3d> out;
   for (size_t i = 0; i < all.size(); i += stride) {
     out.push_back(all[i]);
-    out.emplace_back(all[i].x(), all[i].y(), std::min(0.0, all[i].z()));
+    out.emplace_back(all[i].x(), all[i].y(), std::min(floor_m, all[i].z()));
   }
   const Eigen::Vector3d c = box.centre(), h = box.half();
   if ((h - kMinHalfExtent_m).minCoeff() <= 1e-9) {
@@ -131,7 +131,8 @@ std::optional<double> heading_rad(const PoseSample& s) {
 
 }  // namespace
 
-CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m)
+CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m,
+                     double ground_height_m)
     : settings_(settings), start_s_(trajectory.start_s()), end_s_(trajectory.end_s()) {
   // The readable-size rule (kAutoMinVehicleShare): the vehicle's span 2 r over the frame height, 2 d tan(fov / 2)
   // in perspective at distance d, 2 h in an orthographic view of half height h. 0: no vehicle size known.
@@ -141,7 +142,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
   bool follows = false;  // auto, orbit, top and side follow the vehicle when the whole flight is too large
   Eigen::Vector3d follow_offset(settings.distance_m * kViewAzimuth.x(), settings.distance_m * kViewAzimuth.y(),
                                 settings.height_m);
-  const Box box = flight_box(trajectory);
+  const Box box = flight_box(trajectory, ground_height_m);
   static_pose_.fov_deg = settings.fov_deg;
   static_pose_.up = Eigen::Vector3d::UnitZ();
   static_pose_.target_m = box.centre();
@@ -177,7 +178,7 @@ CameraRig::CameraRig(const CameraSettings& settings, const TrajectorySampler& tr
     case CameraMode::kChase: {
       const Eigen::Vector3d dir = view_direction(0.0);
       const double fit_m =
-          fit_distance(framing_points(trajectory, box), box.centre(), dir, settings.fov_deg, kBodyRadius_m);
+          fit_distance(framing_points(trajectory, box, ground_height_m), box.centre(), dir, settings.fov_deg, kBodyRadius_m);
       static_pose_.eye_m = box.centre() + fit_m * dir;
       follows = settings.mode == CameraMode::kAuto && vehicle_radius_m > 0.0 && fit_m > readable_m;
       if (follows) follow_offset = kAutoFollowShare * readable_m * dir;

@@ -22,7 +22,10 @@ class CameraRig {
  public:
   // vehicle_radius_m (CoG to the furthest propeller tip; 0: unknown) lets auto, orbit, top and side keep the
   // vehicle readable (kAutoMinVehicleShare); fixed, follow and chase are placed as the settings say.
-  CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m = 0.0);
+  // ground_height_m: where the ground is drawn (RenderSettings::ground_height_m), the floor auto framing
+  // shows under the flight.
+  CameraRig(const CameraSettings& settings, const TrajectorySampler& trajectory, double vehicle_radius_m = 0.0,
+            double ground_height_m = 0.0);
   // Camera at frame time t_s. Follow and chase are smoothed, so call with increasing t_s for a video;
   // a single still is computed as if the video had played up to t_s.
   CameraPose at(double t_s) const;

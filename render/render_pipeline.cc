@@ -160,7 +160,8 @@ struct Views {
         throw std::logic_error("a view's viewport lies outside the frame");
       }
       sources.push_back(make_view(job, runs[i]));
-      rigs.emplace_back(runs[i].settings.camera, *runs[i].trajectory, build_airframe_model(runs[i].airframe).radius_m);
+      rigs.emplace_back(runs[i].settings.camera, *runs[i].trajectory, build_airframe_model(runs[i].airframe).radius_m,
+                        runs[i].settings.ground_height_m);
     }
   }
 };

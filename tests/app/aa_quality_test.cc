@@ -41,7 +41,7 @@ std::map<std::string, Scores> measure(const std::string& scene_name, const std::
   const SimulationResult sim = simulate(scene);
   const TrajectorySampler trajectory(sim.trajectory, scene_name);
   const RenderSettings base = settings_from_scene(scene);
-  const CameraRig rig(base.camera, trajectory, build_airframe_model(scene.airframe).radius_m);
+  const CameraRig rig(base.camera, trajectory, build_airframe_model(scene.airframe).radius_m, base.ground_height_m);
   GlDevice device(base.backend);
   RenderSettings reference_settings = base;
   set_aa_mode(reference_settings, "none");

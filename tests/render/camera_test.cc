@@ -117,6 +117,27 @@ TEST(CameraRig, AutoFramesEveryPathAndReferencePoint) {
   EXPECT_EQ(rig.at(0.0).eye_m, rig.at(19.0).eye_m);
 }
 
+TEST(CameraRig, AutoFramesTheFlightOverAGroundThatIsNotAtZeroHeight) {
+  // The spiral 10 m higher, over a ground at z = 10 m (a rooftop): the view shows the flight and the
+  // ground under it, and does not reach down to z = 0, 10 m below that ground.
+  const double ground_m = 10.0;
+  const TrajectorySampler traj = make_trajectory(20.0, [](double t) {
+    return Eigen::Vector3d(6.0 * std::cos(0.3 * t), 3.0 * std::sin(0.3 * t), 10.5 + 0.2 * t);
+  });
+  CameraSettings settings;
+  settings.mode = CameraMode::kAuto;
+  const CameraPose pose = CameraRig(settings, traj, 0.0, ground_m).at(3.0);
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& p : traj.path_m()) {
+    points.push_back(p);
+    points.emplace_back(p.x(), p.y(), ground_m);  // its shadow on the ground
+  }
+  for (double aspect : {1.0, 16.0 / 9.0}) expect_inside(pose, points, aspect);
+  // The flight spans z 10.5..14.5 over the floor at 10: the view's centre is between them, not halfway to z = 0.
+  EXPECT_GT(pose.target_m.z(), ground_m);
+  EXPECT_LT(pose.target_m.z(), 14.5);
+}
+
 // A square of side 16 m at 1 m/s, 2 m up: too large to show whole with a 0.3 m vehicle readable.
 Eigen::Vector3d square_m(double t) {
   const double side = 16.0, u = std::fmod(t, 4.0 * side);
