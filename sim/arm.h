@@ -53,6 +53,19 @@ struct ArmReferenceConfig {
   Interpolation interpolation = Interpolation::kStep;
 };
 
+// A payload the arm picks up (`arm.payload`, sim/arm_payload.h): a point mass that joins the last link at
+// offset_m (in that link's frame) at time pickup_s, in a perfectly inelastic, impulsive attach. Before,
+// it rests on a support in the world (velocity_m_s: the support's constant world velocity, 0 = a shelf).
+// Neither the arm's nor the vehicle's controller knows about it: it is the disturbance they must reject.
+struct ArmPayload {
+  double mass_kg = 0.0;  // 0: no payload
+  Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
+  double pickup_s = 0.0;
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
+
+  bool present() const { return mass_kg > 0.0; }
+};
+
 struct ArmConfig {
   Eigen::Vector3d mount_position_m = Eigen::Vector3d::Zero();  // joint 1 in the base frame (base CoG origin)
   Eigen::Vector3d mount_roll_pitch_yaw_rad = Eigen::Vector3d::Zero();
@@ -61,6 +74,7 @@ struct ArmConfig {
   double limit_damping_N_m_s_rad = 0.5;
   ArmControllerConfig controller;
   ArmReferenceConfig reference;
+  ArmPayload payload;
 
   bool present() const { return !links.empty(); }
   Eigen::Index joint_count() const { return static_cast<Eigen::Index>(links.size()); }

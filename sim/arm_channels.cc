@@ -18,10 +18,12 @@ ArmChannels::ArmChannels(TrajectorySchema& schema, const ArmConfig& arm) : joint
   }
   end_effector_ = schema.add3({"ee_x", "ee_y", "ee_z"}, "m", ChannelKind::kPosition, "arm");
   tool_offset_m_ = arm.links.back().offset_m;
+  payload_ = arm.payload.present();
+  if (payload_) payload_attached_ = schema.add({"payload_attached", "", ChannelKind::kScalar, "arm"});
 }
 
 void ArmChannels::write(const Multibody& tree, const MultibodyState& s, const JointVector& torque_N_m,
-                        const ArmReferenceSample& reference, RowWriter& row) const {
+                        const ArmReferenceSample& reference, bool payload_attached, RowWriter& row) const {
   if (joints_ == 0) return;
   for (Eigen::Index j = 0; j < joints_; ++j) {
     const H h = first_ + static_cast<H>(4 * j);
@@ -31,6 +33,7 @@ void ArmChannels::write(const Multibody& tree, const MultibodyState& s, const Jo
     row.set(h + 3, reference.q_rad[j]);
   }
   row.set_vector(end_effector_, end_effector_m(tree, s, tool_offset_m_));
+  if (payload_) row.set(payload_attached_, payload_attached ? 1.0 : 0.0);
 }
 
 }  // namespace rotorlab

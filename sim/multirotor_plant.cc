@@ -3,6 +3,7 @@
 #include <memory>
 #include <utility>
 
+#include "sim/arm_payload.h"
 #include "sim/rotor_forces.h"
 
 namespace rotorlab {
@@ -37,6 +38,8 @@ MultirotorPlant::MultirotorPlant(const Airframe& airframe, World world, ForceEle
     : model_(airframe, std::move(world), std::move(arm)),
       body_(model_.base().mass_kg, model_.base().inertia_kg_m2, model_.gravity_m_s2()),
       tree_(model_.base().mass_kg, model_.base().inertia_kg_m2, arm_links(model_.arm()), model_.gravity_m_s2()),
+      tree_with_payload_(model_.base().mass_kg, model_.base().inertia_kg_m2,
+                         links_with_payload(arm_links(model_.arm()), model_.arm().payload), model_.gravity_m_s2()),
       motors_(model_.rotors(), model_.motor_time_constant_s()),
       elements_{std::make_shared<RotorForces>()},
       free_air_(RotorVector::Ones(model_.rotor_count())) {
@@ -95,7 +98,7 @@ void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVe
 
 void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s,
                                  const JointVector& joint_torque_N_m, const ElementStates& states,
-                                 PlantVector& xdot) const {
+                                 PlantVector& xdot, bool payload_attached) const {
   if (!has_arm()) {
     derivative(t_s, x, command_rad_s, states, xdot);
     return;
@@ -104,13 +107,21 @@ void MultirotorPlant::derivative(double t_s, const PlantVector& x, const RotorVe
   accumulate_forces(elements_, ForceInput{model_, t_s, x}, states, acc);
   SpatialVector wrench;  // on the base, base coordinates: [torque about the CoG; force]
   wrench << acc.torque_body_N_m, acc.force_body_N + StateLayout::quaternion(x).conjugate() * acc.force_world_N;
-  tree_.derivative(layout(), x, wrench, joint_torque_N_m + acc.joint_torque_N_m, xdot);
+  multibody(payload_attached).derivative(layout(), x, wrench, joint_torque_N_m + acc.joint_torque_N_m, xdot);
   auto speeds_dot = layout().rotor_speeds(xdot);
   if (motors_.ideal()) {
     speeds_dot.setZero();
   } else {
     speeds_dot = motors_.derivative(layout().rotor_speeds(x), command_rad_s);
   }
+}
+
+void MultirotorPlant::attach_payload(PlantVector& x) const {
+  MultibodyState s = multibody_state(layout(), x);
+  rotorlab::attach_payload(tree_, tree_with_payload_, model_.arm().payload, s);
+  StateLayout::body_rates(x) = s.base_rates_rad_s;
+  StateLayout::velocity(x) = s.attitude * s.base_velocity_m_s;
+  layout().joint_qd(x) = s.qd_rad_s;
 }
 
 void MultirotorPlant::normalize(PlantVector& x) { StateLayout::quaternion_coeffs(x).normalize(); }

@@ -5,7 +5,9 @@
 // commands, held over each integration step.
 // With an arm (Model::arm() has links) the rigid body is replaced by the floating-base tree of
 // sim/multibody.h: the elements' base wrench acts on the base, their joint torques (damping, soft limits)
-// and the arm controller's on the joints. Without one the rigid-body path is untouched.
+// and the arm controller's on the joints. Without one the rigid-body path is untouched. With a payload
+// (sim/arm_payload.h) there are two trees, the arm before and after the pickup; which one moves the state
+// is the run's discrete state (RunData::payload_attached), passed in.
 #include <Eigen/Core>
 
 #include "sim/force_element.h"
@@ -28,6 +30,8 @@ class MultirotorPlant {
   const MotorBank& motors() const { return motors_; }
   const ForceElementList& force_elements() const { return elements_; }
   const Multibody& multibody() const { return tree_; }  // the base alone when there is no arm
+  // The tree before or after the payload's pickup (the same tree without a payload).
+  const Multibody& multibody(bool payload_attached) const { return payload_attached ? tree_with_payload_ : tree_; }
   bool has_arm() const { return layout().joint_count() > 0; }
 
   // Initial state; empty initial rotor speeds mean "hover speed" for every rotor; the arm's joints start
@@ -43,9 +47,12 @@ class MultirotorPlant {
   void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, PlantVector& xdot) const {
     derivative(t_s, x, command_rad_s, ElementStates{}, xdot);
   }
-  // The same with the arm's joint motor torques (held like the rotor commands; one per joint).
+  // The same with the arm's joint motor torques (held like the rotor commands; one per joint), moved by
+  // the tree after the payload's pickup if `payload_attached`.
   void derivative(double t_s, const PlantVector& x, const RotorVector& command_rad_s, const JointVector& joint_torque_N_m,
-                  const ElementStates& states, PlantVector& xdot) const;
+                  const ElementStates& states, PlantVector& xdot, bool payload_attached = false) const;
+  // The pickup's jump of the base twist and joint rates in x (sim/arm_payload.h); x's pose is unchanged.
+  void attach_payload(PlantVector& x) const;
   // Unit-norm quaternion after a step (integration drifts it off the unit sphere).
   static void normalize(PlantVector& x);
   void settle_ideal_motors(PlantVector& x, const RotorVector& command_rad_s) const;
@@ -54,6 +61,7 @@ class MultirotorPlant {
   Model model_;  // first: it validates the airframe before anything is sized by it
   RigidBody body_;
   Multibody tree_;
+  Multibody tree_with_payload_;  // tree_ with the payload merged into the last link
   MotorBank motors_;
   ForceElementList elements_;
   RotorVector free_air_;  // thrust scale 1 for every rotor

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/arm_payload.h"
 #include "sim/controller_registry.h"
 #include "sim/integrator.h"
 #include "sim/scene_force_elements.h"
@@ -81,6 +82,7 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
       arm_reference_(scene.arm.reference, plant_.initial_state(scene.initial, 0.0).segment(
                                               plant_.layout().joint_q_index(0), plant_.layout().joint_count())),
       arm_controller_(scene.arm.controller, plant_.multibody()),
+      pickup_(pickup_step(scene.arm.payload, scene.simulation.dynamics_step_s)),
       inverse_mixer_(scene.airframe.rotors),
       first_extra_((register_element_channels(), add_extra_channels(schema_, *controller_))),
       extra_count_(static_cast<Eigen::Index>(schema_.channels().size() - first_extra_)),
@@ -103,6 +105,10 @@ bool MultirotorRun::advance(SimulationResult& result) {
   const double t_s = time_s();
   const bool control_tick = (k % grid_.control_every) == 0;
   const bool log_tick = log_ && (k % grid_.log_every) == 0;
+  if (pickup_in_step(k) && pickup_.into_s == 0.0) {  // on the step boundary: the tick and row see the state after
+    plant_.attach_payload(data_.x);
+    data_.payload_attached = true;
+  }
   if (control_tick || log_tick || k >= grid_.total_steps) {
     State s = measured_state(plant_.layout(), data_.x, t_s);
     const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s, data_.x.allFinite());
@@ -135,32 +141,46 @@ bool MultirotorRun::advance(SimulationResult& result) {
       }
       row_.set_vector(first_extra_, data_.control.logged);
       if (plant_.has_arm()) {
-        arm_channels_.write(plant_.multibody(), multibody_state(plant_.layout(), data_.x), data_.joint_torque_N_m,
-                            data_.arm_reference, row_);
+        arm_channels_.write(plant_.multibody(data_.payload_attached), multibody_state(plant_.layout(), data_.x),
+                            data_.joint_torque_N_m, data_.arm_reference, data_.payload_attached, row_);
       }
       log_elements(t_s);
       result.trajectory.append(row_.row());
     }
   }
   if (k >= grid_.total_steps) return false;
-  if (plant_.has_arm()) {
-    const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
-      plant_.derivative(t, xs, data_.command_rad_s, data_.joint_torque_N_m, data_.element_states, xdot);
-    };
-    integrate_step(integrator_, f, t_s, step_s_, data_.x);
+  if (pickup_in_step(k)) {  // inside the step: integrate up to the pickup, attach, integrate the rest
+    integrate(t_s, pickup_.into_s);
+    plant_.attach_payload(data_.x);
+    data_.payload_attached = true;
+    integrate(t_s + pickup_.into_s, step_s_ - pickup_.into_s);
   } else {
-    const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
-      plant_.derivative(t, xs, data_.command_rad_s, data_.element_states, xdot);
-    };
-    integrate_step(integrator_, f, t_s, step_s_, data_.x);
+    integrate(t_s, step_s_);
   }
-  MultirotorPlant::normalize(data_.x);
   ++data_.step;
   if (has_discrete_states_) {
     update_element_states(plant_.force_elements(), ForceInput{plant_.model(), time_s(), data_.x}, step_s_,
                           data_.element_states);
   }
   return true;
+}
+
+bool MultirotorRun::pickup_in_step(long long k) const { return k == pickup_.step && !data_.payload_attached; }
+
+void MultirotorRun::integrate(double t_s, double h_s) {
+  if (plant_.has_arm()) {
+    const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
+      plant_.derivative(t, xs, data_.command_rad_s, data_.joint_torque_N_m, data_.element_states, xdot,
+                        data_.payload_attached);
+    };
+    integrate_step(integrator_, f, t_s, h_s, data_.x);
+  } else {
+    const auto f = [this](double t, const PlantVector& xs, PlantVector& xdot) {
+      plant_.derivative(t, xs, data_.command_rad_s, data_.element_states, xdot);
+    };
+    integrate_step(integrator_, f, t_s, h_s, data_.x);
+  }
+  MultirotorPlant::normalize(data_.x);
 }
 
 // The arm's tick, after the vehicle's: its joint torques, and with compensate_arm the vehicle's thrust and

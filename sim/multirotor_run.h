@@ -10,6 +10,7 @@
 
 #include "sim/arm_channels.h"
 #include "sim/arm_controller.h"
+#include "sim/arm_payload.h"
 #include "sim/arm_reference.h"
 #include "sim/controller.h"
 #include "sim/multirotor_channels.h"
@@ -35,6 +36,7 @@ struct RunData {
   JointVector joint_torque_N_m;
   JointVector arm_integral;
   ArmReferenceSample arm_reference;
+  bool payload_attached = false;  // the arm's payload has been picked up (sim/arm_payload.h)
 };
 
 class MultirotorRun {
@@ -64,6 +66,8 @@ class MultirotorRun {
   void register_element_channels();
   void control_arm(const State& s, double dt_s);
   void log_elements(double t_s);
+  bool pickup_in_step(long long k) const;  // step k holds the payload's pickup (still to come)
+  void integrate(double t_s, double h_s);
 
   MultirotorPlant plant_;
   Reference reference_;
@@ -77,6 +81,7 @@ class MultirotorRun {
   ArmChannels arm_channels_;  // after the contract's channels, before the elements'
   ArmReference arm_reference_;
   ArmController arm_controller_;
+  PickupStep pickup_;
   InverseMixer inverse_mixer_;  // re-allocates the vehicle's output with the arm's feed-forward
   struct ElementLog {  // one force element's channels in the row
     size_t element;

@@ -408,7 +408,7 @@ Scene load_scene(const std::string& path) {
   scene.wind = read_wind(root, scene.aerodynamics);
   scene.contact = read_contact(root, scene.airframe, scene.simulation);
   scene.ground_effect = read_ground_effect(root, scene.airframe);
-  scene.arm = read_arm(root, scene.airframe, dir.empty() ? "." : dir);
+  scene.arm = read_arm(root, scene.airframe, scene.simulation, dir.empty() ? "." : dir);
   if (scene.model == ModelKind::kPlanar && scene.arm.present()) {
     root.fail("arm", "is only simulated with the multirotor model (this scene's model is planar)");
   }

@@ -135,13 +135,29 @@ ArmReferenceConfig read_arm_reference(const YamlSection& s, const std::vector<Ar
   return ref;
 }
 
-// The rotors must lift the vehicle with its arm.
+// `arm.payload`: a point mass picked up by the last link during the run (sim/arm_payload.h).
+ArmPayload read_payload(const YamlSection& s, const std::vector<ArmLink>& links, const SimulationConfig& simulation) {
+  s.check_keys({"mass_kg", "offset_m", "pickup_s", "velocity_m_s"});
+  ArmPayload p;
+  p.mass_kg = s.number("mass_kg");
+  if (!(p.mass_kg > 0.0)) s.fail("mass_kg", "must be > 0 kg, got " + format_number(p.mass_kg));
+  p.offset_m = s.vec3("offset_m", links.back().offset_m);  // default: the end effector
+  p.pickup_s = s.number("pickup_s");
+  if (!(p.pickup_s >= 0.0 && p.pickup_s < simulation.duration_s)) {
+    s.fail("pickup_s", format_number(p.pickup_s) + " s is outside the run; allowed: 0 <= pickup_s < simulation.duration " +
+                           format_number(simulation.duration_s) + " s");
+  }
+  p.velocity_m_s = s.vec3("velocity_m_s", Eigen::Vector3d::Zero());
+  return p;
+}
+
+// The rotors must lift the vehicle with its arm (and its payload).
 void check_lift(const YamlSection& s, const Airframe& a, const ArmConfig& arm) {
-  double total_kg = a.mass_kg;
+  double total_kg = a.mass_kg + arm.payload.mass_kg;
   for (const ArmLink& l : arm.links) total_kg += l.mass_kg;
   const double max_lift_N = lift_factor_N_s2(a.rotors) * std::pow(a.rotors.front().max_speed_rad_s, 2);
   if (max_lift_N <= total_kg * a.gravity_m_s2) {
-    s.fail("links", "the vehicle with its arm weighs " + format_number(total_kg * a.gravity_m_s2) +
+    s.fail("links", "the vehicle with its arm" + std::string(arm.payload.present() ? " and payload" : "") + " weighs " + format_number(total_kg * a.gravity_m_s2) +
                         " N but the rotors lift at most " + format_number(max_lift_N) +
                         " N; allowed: lighter links or a stronger airframe");
   }
@@ -149,11 +165,13 @@ void check_lift(const YamlSection& s, const Airframe& a, const ArmConfig& arm) {
 
 }  // namespace
 
-ArmConfig read_arm(const YamlSection& root, const Airframe& airframe, const std::string& scene_dir) {
+ArmConfig read_arm(const YamlSection& root, const Airframe& airframe, const SimulationConfig& simulation,
+                   const std::string& scene_dir) {
   ArmConfig arm;
   if (!root.has("arm")) return arm;
   const YamlSection s = root.child("arm");
-  s.check_keys({"mount", "links", "limit_stiffness_N_m_rad", "limit_damping_N_m_s_rad", "controller", "reference"});
+  s.check_keys({"mount", "links", "limit_stiffness_N_m_rad", "limit_damping_N_m_s_rad", "controller", "reference",
+                "payload"});
   if (s.has("mount")) {
     const YamlSection mount = s.child("mount");
     mount.check_keys({"position_m", "roll_pitch_yaw", "roll_pitch_yaw_deg"});
@@ -172,6 +190,7 @@ ArmConfig read_arm(const YamlSection& root, const Airframe& airframe, const std:
   if (s.has("controller")) arm.controller = read_arm_controller(s.child("controller"));
   arm.reference = read_arm_reference(s.has("reference") ? s.child("reference") : YamlSection(YAML::Node(), s.file(), "arm.reference"),
                                      arm.links);
+  if (s.has("payload")) arm.payload = read_payload(s.child("payload"), arm.links, simulation);
   check_lift(s, airframe, arm);
   return arm;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The scene layer's reader for the `arm:` section (sim/arm.h): mount, links (joint, mass, CoM, inertia,
-// offset, mesh), the arm controller and the joint references, validated with file:line messages.
+// offset, mesh), the arm controller, the joint references and the payload, validated with file:line messages.
 #include <Eigen/Core>
 #include <string>
 
@@ -10,8 +10,12 @@
 
 namespace rotorlab {
 
-// The root's `arm` section; an empty ArmConfig (no links) when the scene has none.
-ArmConfig read_arm(const YamlSection& root, const Airframe& airframe, const std::string& scene_dir);
+struct SimulationConfig;
+
+// The root's `arm` section; an empty ArmConfig (no links) when the scene has none. `simulation` bounds
+// the payload's pickup time.
+ArmConfig read_arm(const YamlSection& root, const Airframe& airframe, const SimulationConfig& simulation,
+                   const std::string& scene_dir);
 
 // An inertia tensor under `key` of s ([Ixx, Iyy, Izz] or a 3x3 list of lists), or `fallback` if absent.
 // Throws InputError (file:line) unless symmetric positive definite with each principal moment at most the

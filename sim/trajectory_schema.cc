@@ -135,6 +135,7 @@ Channel known_channel(const std::string& name) {
       {"dq_*", "rad/s", ChannelKind::kRate, "arm"},
       {"tau_*", "N m", ChannelKind::kTorque, "arm"},
       {"ee_x|ee_y|ee_z", "m", ChannelKind::kPosition, "arm"},
+      {"payload_attached", "", ChannelKind::kScalar, "arm"},
   };
   for (const Known& k : known) {
     if (matches(name, k.pattern)) return {name, k.unit, k.kind, k.group};

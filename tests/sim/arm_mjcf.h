@@ -43,7 +43,8 @@ inline std::string inertia_attributes(const Eigen::Matrix3d& I) {
 
 // The vehicle and arm as MJCF: a free base (CoG at its origin), one hinge body per link, six site
 // actuators giving the body-frame wrench at the CoG and one motor per joint. No contact, no damping, no
-// armature: only what sim/multibody.h models.
+// armature: only what sim/multibody.h models. With a payload (arm.payload), the system after its pickup:
+// a body "payload" welded to the last link at the payload's offset, a point mass (no inertia of its own).
 inline std::string arm_mjcf(const ArmConfig& arm, double base_mass_kg, const Eigen::Matrix3d& base_inertia,
                             double gravity_m_s2, double h) {
   std::ostringstream x;
@@ -66,6 +67,10 @@ inline std::string arm_mjcf(const ArmConfig& arm, double base_mass_kg, const Eig
       << "<joint name=\"" << l.name << "\" type=\"hinge\" axis=\"" << vec(l.axis) << "\"/>\n"
       << "<inertial pos=\"" << vec(l.com_m) << "\" mass=\"" << l.mass_kg << "\" "
       << inertia_attributes(l.inertia_kg_m2) << "/>\n";
+  }
+  if (arm.payload.present()) {
+    x << "<body name=\"payload\" pos=\"" << vec(arm.payload.offset_m) << "\">\n<inertial pos=\"0 0 0\" mass=\""
+      << arm.payload.mass_kg << "\" diaginertia=\"0 0 0\"/>\n</body>\n";
   }
   for (size_t j = 0; j < arm.links.size(); ++j) x << "</body>\n";
   x << "</body>\n</worldbody>\n<actuator>\n";

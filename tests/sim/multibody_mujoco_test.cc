@@ -1,7 +1,8 @@
 // MuJoCo as the oracle for the coupled vehicle + arm dynamics (sim/multibody.h): the same vehicle and
 // 2-link arm written as MJCF, driven open loop by the same body wrench and joint torques (held over each
-// step), RK4 at 1 ms in both for 2 s. MuJoCo is an optional, test-only dependency (Debian's
-// libmujoco-dev, installed by .ci/install-deps.sh): without it this test skips with a message.
+// step), RK4 at 1 ms in both for 2 s; also the system after a payload pickup (sim/arm_payload.h) and the
+// pickup's jump. MuJoCo is an optional, test-only dependency (Debian's libmujoco-dev, installed by
+// .ci/install-deps.sh): without it this test skips with a message.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "sim/arm_payload.h"
 #include "sim/integrator.h"
 #include "sim/model.h"
 #include "sim/multibody.h"
@@ -38,13 +40,31 @@ void inputs(double t, double gravity_m_s2, Eigen::Vector3d& force, Eigen::Vector
   tau << 0.03 * std::sin(2.5 * t), -0.015 * std::cos(3.1 * t);
 }
 
+// The state just after the pickup of arm.payload (sim/arm_payload.h) from s.
+MultibodyState after_pickup(const ArmConfig& arm, double gravity_m_s2, MultibodyState s) {
+  const Multibody before(test::kTestBaseMassKg, test::test_base_inertia(), arm_links(arm), gravity_m_s2);
+  const Multibody after(test::kTestBaseMassKg, test::test_base_inertia(), links_with_payload(arm_links(arm), arm.payload),
+                        gravity_m_s2);
+  attach_payload(before, after, arm.payload, s);
+  return s;
+}
+
+void set_twist(const StateLayout& layout, PlantVector& x, const MultibodyState& s) {
+  StateLayout::body_rates(x) = s.base_rates_rad_s;
+  StateLayout::velocity(x) = s.attitude * s.base_velocity_m_s;
+  layout.joint_qd(x) = s.qd_rad_s;
+}
+
 struct Deviation {
   double position_m = 0.0;
   double joint_rad = 0.0;
 };
 
-Deviation compare_with_mujoco(double gravity_m_s2, double h = 1e-3, double* acceleration_error = nullptr) {
-  const ArmConfig arm = test::two_link_arm();
+// With a payload: the system after its pickup, from the state just after the jump (sim/arm_payload.h).
+Deviation compare_with_mujoco(double gravity_m_s2, double h = 1e-3, double* acceleration_error = nullptr,
+                              const ArmPayload& payload = {}) {
+  ArmConfig arm = test::two_link_arm();
+  arm.payload = payload;
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("rotorlab_arm_" + std::to_string(::getpid()) + ".xml")).string();
   std::ofstream(path) << test::arm_mjcf(arm, test::kTestBaseMassKg, test::test_base_inertia(), gravity_m_s2, h);
@@ -55,7 +75,8 @@ Deviation compare_with_mujoco(double gravity_m_s2, double h = 1e-3, double* acce
   if (m == nullptr) return {1e9, 1e9};
   mjData* d = mj_makeData(m);
 
-  const Multibody body(test::kTestBaseMassKg, test::test_base_inertia(), arm_links(arm), gravity_m_s2);
+  const Multibody body(test::kTestBaseMassKg, test::test_base_inertia(), links_with_payload(arm_links(arm), payload),
+                       gravity_m_s2);
   const StateLayout layout(2, 0);
   PlantVector x = PlantVector::Zero(layout.size());
   const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.2, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
@@ -65,6 +86,7 @@ Deviation compare_with_mujoco(double gravity_m_s2, double h = 1e-3, double* acce
   StateLayout::body_rates(x) = Eigen::Vector3d(0.15, -0.2, 0.25);
   layout.joint_q(x) << 0.4, -0.7;
   layout.joint_qd(x) << 0.5, -0.3;
+  if (payload.present()) set_twist(layout, x, after_pickup(arm, gravity_m_s2, multibody_state(layout, x)));
   // MuJoCo's free joint: qpos = position, quaternion (w x y z); qvel = world linear velocity, body rates.
   for (int i = 0; i < 3; ++i) d->qpos[i] = x[i];
   for (int i = 0; i < 4; ++i) d->qpos[3 + i] = x[StateLayout::kQuaternion + i];
@@ -163,6 +185,79 @@ TEST(MultibodyMujoco, MatchesMujocoWithoutGravity) {
   std::printf("without gravity: max |dp| = %.3g m, max |dq| = %.3g rad over 2 s\n", dev.position_m, dev.joint_rad);
   EXPECT_LE(dev.position_m, 1e-6);
   EXPECT_LE(dev.joint_rad, 1e-6);
+}
+
+// Payload pickup (sim/arm_payload.h): the system after it, with the payload a point mass welded to the
+// elbow, open loop from the state just after the jump, against MuJoCo at the same tolerances.
+const ArmPayload kPayload = test::moving_payload();
+
+TEST(MultibodyMujoco, AfterPayloadPickupMatchesMujoco) {
+  ArmPayload resting = kPayload;  // picked up from a shelf
+  resting.velocity_m_s.setZero();
+  for (double g : {9.81, 0.0}) {
+    const Deviation dev = compare_with_mujoco(g, 1e-3, nullptr, resting);
+    std::printf("after pickup, g = %g: max |dp| = %.3g m, max |dq| = %.3g rad over 2 s\n", g, dev.position_m,
+                dev.joint_rad);
+    EXPECT_LE(dev.position_m, 1e-6);
+    EXPECT_LE(dev.joint_rad, 1e-6);
+  }
+}
+
+// The jump itself from MuJoCo's own mass matrices and point Jacobian (qvel: the base's world velocity, its
+// body rates, the joint rates): M_after qvel+ = M_before qvel- + jacp^T m v_p, with jacp the world
+// Jacobian of the payload body's origin and M_after that of the model with the welded payload.
+TEST(MultibodyMujoco, PayloadJumpMatchesMujocosMassMatrices) {
+  ArmConfig arm = test::two_link_arm();
+  const auto load = [](const ArmConfig& a) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("rotorlab_payload_" + std::to_string(::getpid()) + ".xml")).string();
+    std::ofstream(path) << test::arm_mjcf(a, test::kTestBaseMassKg, test::test_base_inertia(), 9.81, 1e-3);
+    char error[1000] = "";
+    mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+    std::filesystem::remove(path);
+    EXPECT_NE(m, nullptr) << error;
+    return m;
+  };
+  mjModel* m0 = load(arm);
+  arm.payload = kPayload;
+  mjModel* m1 = load(arm);
+  ASSERT_TRUE(m0 != nullptr && m1 != nullptr);
+  ASSERT_EQ(m0->nv, 8);
+  mjData* d0 = mj_makeData(m0);
+  mjData* d1 = mj_makeData(m1);
+  const MultibodyState s = test::moving_arm_state();
+  const auto qvel = [](const MultibodyState& st) {
+    Eigen::Matrix<double, 8, 1> v;
+    v << st.attitude * st.base_velocity_m_s, st.base_rates_rad_s, st.qd_rad_s;
+    return v;
+  };
+  for (mjData* d : {d0, d1}) {
+    for (int i = 0; i < 3; ++i) d->qpos[i] = s.position_m[i];
+    d->qpos[3] = s.attitude.w();
+    d->qpos[4] = s.attitude.x();
+    d->qpos[5] = s.attitude.y();
+    d->qpos[6] = s.attitude.z();
+    d->qpos[7] = s.q_rad[0];
+    d->qpos[8] = s.q_rad[1];
+  }
+  mj_forward(m0, d0);
+  mj_forward(m1, d1);
+  using Square = Eigen::Matrix<double, 8, 8, Eigen::RowMajor>;
+  Square M0, M1;
+  mj_fullM(m0, M0.data(), d0->qM);
+  mj_fullM(m1, M1.data(), d1->qM);
+  const int payload_body = mj_name2id(m1, mjOBJ_BODY, "payload");
+  Eigen::Matrix<double, 3, 8, Eigen::RowMajor> jacp;
+  mj_jacBody(m1, d1, jacp.data(), nullptr, payload_body);
+  const Eigen::Matrix<double, 8, 1> theirs =
+      M1.llt().solve(M0 * qvel(s) + jacp.transpose() * (kPayload.mass_kg * kPayload.velocity_m_s));
+  const Eigen::Matrix<double, 8, 1> ours = qvel(after_pickup(arm, 9.81, s));
+  EXPECT_LT((ours - theirs).norm(), 1e-12 * theirs.norm()) << ours.transpose() << "\n" << theirs.transpose();
+  EXPECT_GT((ours - qvel(s)).norm(), 0.1);  // the jump is real
+  mj_deleteData(d0);
+  mj_deleteData(d1);
+  mj_deleteModel(m0);
+  mj_deleteModel(m1);
 }
 
 #else

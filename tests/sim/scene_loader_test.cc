@@ -463,5 +463,42 @@ TEST(SceneLoaderErrors, ArmBadInputNamesTheLine) {
   EXPECT_HAS(error_of(arm_scene(kElbow) + "  controler: {}\n"), "did you mean 'controller'");
 }
 
+// arm.payload (sim/arm_payload.h): read with the end effector as its default point, refused with file:line.
+TEST(SceneLoader, ReadsTheArmPayload) {
+  const Scene s = load_text(arm_scene(kElbow, "  payload: {mass_kg: 0.15, pickup_s: 4}\n"));
+  ASSERT_TRUE(s.arm.payload.present());
+  EXPECT_EQ(s.arm.payload.mass_kg, 0.15);
+  EXPECT_EQ(s.arm.payload.pickup_s, 4.0);
+  EXPECT_EQ(s.arm.payload.offset_m, Eigen::Vector3d::Zero());  // the elbow's offset: none given
+  const Scene moving = load_text(arm_scene(kElbow, "  payload: {mass_kg: 0.1, pickup_s: 0, offset_m: [0.1, 0, 0.02], "
+                                                   "velocity_m_s: [0.5, 0, 0]}\n"));
+  EXPECT_EQ(moving.arm.payload.offset_m, Eigen::Vector3d(0.1, 0, 0.02));
+  EXPECT_EQ(moving.arm.payload.velocity_m_s, Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_FALSE(load_text(arm_scene(kElbow)).arm.payload.present());
+}
+
+TEST(SceneLoaderErrors, ArmPayloadBadInputNamesTheLine) {
+  const auto payload = [](const std::string& fields) { return error_of(arm_scene(kElbow, "  payload: {" + fields + "}\n")); };
+  const std::string zero = payload("mass_kg: 0, pickup_s: 1");
+  EXPECT_HAS(zero, "S:10: field 'arm.payload.mass_kg'");
+  EXPECT_HAS(zero, "must be > 0 kg");
+  EXPECT_HAS(payload("mass_kg: -0.1, pickup_s: 1"), "must be > 0 kg");
+  EXPECT_HAS(payload("mass_kg: .nan, pickup_s: 1"), "expected a finite number");
+  EXPECT_HAS(payload("mass_kg: .inf, pickup_s: 1"), "expected a finite number");
+  const std::string late = payload("mass_kg: 0.1, pickup_s: 10");  // the default run lasts 10 s
+  EXPECT_HAS(late, "S:10: field 'arm.payload.pickup_s'");
+  EXPECT_HAS(late, "outside the run; allowed: 0 <= pickup_s < simulation.duration 10 s");
+  EXPECT_HAS(payload("mass_kg: 0.1, pickup_s: -0.5"), "outside the run");
+  EXPECT_HAS(payload("mass_kg: 0.1, pickup_s: .nan"), "expected a finite number");
+  EXPECT_HAS(payload("mass_kg: 0.1"), "S:10: field 'arm.payload.pickup_s'");
+  EXPECT_HAS(payload("pickup_s: 1"), "field 'arm.payload.mass_kg'");
+  EXPECT_HAS(payload("mass_kg: 0.1, pickup_s: 1, offset_m: [0, .inf, 0]"), "field 'arm.payload.offset_m'");
+  EXPECT_HAS(payload("mass_kg: 0.1, pickup_s: 1, offset_m: [0, 0]"), "field 'arm.payload.offset_m'");
+  EXPECT_HAS(payload("mass_kg: 0.1, pickup_s: 1, velocity_m_s: [0, 0, .nan]"), "field 'arm.payload.velocity_m_s'");
+  EXPECT_HAS(payload("mass_kg: 0.1, pickup_s: 1, pickup: 2"), "arm.payload");
+  EXPECT_HAS(payload("mass_kg: 30, pickup_s: 1"), "with its arm and payload weighs");
+  EXPECT_HAS(error_of(arm_scene(kElbow, "  payload: 0.1\n")), "S:10: field 'arm.payload'");
+}
+
 }  // namespace
 }  // namespace rotorlab

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "sim/arm.h"
+#include "sim/multibody.h"
 
 namespace rotorlab::test {
 
@@ -38,6 +39,30 @@ inline ArmConfig two_link_arm() {
   elbow.upper_rad = 3.0;
   arm.links = {shoulder, elbow};
   return arm;
+}
+
+// A tumbling, translating vehicle with both joints of two_link_arm() swinging (the payload tests' moment
+// of pickup).
+inline MultibodyState moving_arm_state() {
+  MultibodyState s;
+  s.position_m = Eigen::Vector3d(0.5, -0.2, 1.0);
+  s.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
+  s.base_rates_rad_s = Eigen::Vector3d(0.15, -0.6, 0.25);
+  s.base_velocity_m_s = Eigen::Vector3d(0.3, 0.2, -0.4);
+  s.q_rad = JointVector(2);
+  s.q_rad << 0.4, -0.7;
+  s.qd_rad_s = JointVector(2);
+  s.qd_rad_s << 1.5, -0.9;
+  return s;
+}
+
+// A payload off the elbow's axis, caught while it moves.
+inline ArmPayload moving_payload() {
+  ArmPayload p;
+  p.mass_kg = 0.15;
+  p.offset_m = Eigen::Vector3d(0.16, 0.01, -0.02);
+  p.velocity_m_s = Eigen::Vector3d(0.4, -0.2, 0.9);
+  return p;
 }
 
 constexpr double kTestBaseMassKg = 1.2;
