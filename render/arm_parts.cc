@@ -1,5 +1,7 @@
 #include "render/arm_parts.h"
 
+#include <cmath>
+
 #include "render/airframe_model.h"
 #include "sim/data_dir.h"
 #include "sim/rigid_body.h"
@@ -15,6 +17,21 @@ constexpr double kToolScale = 0.06;
 Eigen::Vector3d rpy_x_to(const Eigen::Vector3d& direction) {
   const Eigen::Matrix3d x_to_z = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return roll_pitch_yaw(Eigen::Quaterniond(rotation_z_to(direction.normalized()) * x_to_z));
+}
+
+// The payload: a ball of water's density (1000 kg/m^3: 0.15 kg is 66 mm across), centred on its point.
+PartSettings payload_part(const ArmConfig& arm) {
+  constexpr double kDensity_kg_m3 = 1000.0;
+  PartSettings p;
+  p.name = "arm_payload";
+  p.parent = "arm_" + arm.links.back().name;
+  p.position_m = arm.payload.offset_m;
+  p.mesh_file = shipped_mesh_path("sphere.obj");
+  p.scale = 2.0 * std::cbrt(3.0 * arm.payload.mass_kg / (4.0 * M_PI * kDensity_kg_m3));  // sphere.obj: radius 0.5
+  p.color_rgb = Eigen::Vector3d(0.15, 0.45, 0.85);
+  p.attach_column = "payload_attached";
+  p.detached_velocity_m_s = arm.payload.velocity_m_s;
+  return p;
 }
 
 }  // namespace
@@ -55,6 +72,7 @@ std::vector<PartSettings> arm_parts(const ArmConfig& arm) {
     tool.color_rgb = Eigen::Vector3d(0.85, 0.12, 0.10);
     parts.push_back(tool);
   }
+  if (arm.present() && arm.payload.present()) parts.push_back(payload_part(arm));
   return parts;
 }
 

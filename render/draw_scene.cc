@@ -106,6 +106,20 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
     }
   }
   part_order_ = part_evaluation_order(settings.parts);
+  part_attach_.resize(settings.parts.size());
+  for (size_t i = 0; i < settings.parts.size(); ++i) {
+    const std::string& column = settings.parts[i].attach_column;
+    if (column.empty()) continue;
+    if (!trajectory.has(column)) {
+      throw InputError("render.parts['" + settings.parts[i].name + "']: the trajectory has no column '" + column + "'");
+    }
+    const std::vector<double>& attached = trajectory.table().column(column);
+    const auto first = std::find_if(attached.begin(), attached.end(), [](double v) { return v >= 0.5; });
+    if (first == attached.end()) continue;
+    Attach& a = part_attach_[i];
+    a.t_s = trajectory.table().column("t")[static_cast<size_t>(first - attached.begin())];
+    a.world_from_part = world_from_parts(a.t_s, world_from_body_at(trajectory.at(a.t_s)))[i];
+  }
   for (const Obstacle& w : settings.world) {
     world_mesh_.push_back(w.shape == Obstacle::Shape::kMesh ? mesh_file(resolve_scene_path(w.mesh_file, settings.scene_dir)) : box_);
     bounds_.extend(w.position_m - 0.5 * w.size_m);
@@ -199,16 +213,35 @@ void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& worl
   }
 }
 
-void DrawScene::add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
+Eigen::Affine3d DrawScene::world_from_body_at(const PoseSample& pose) {
+  Eigen::Affine3d world_from_body = Eigen::Affine3d::Identity();
+  world_from_body.translate(pose.position_m);
+  world_from_body.rotate(pose.attitude);
+  return world_from_body;
+}
+
+std::vector<Eigen::Affine3d> DrawScene::world_from_parts(double t_s, const Eigen::Affine3d& world_from_body) const {
   const auto& parts = settings_.parts;
-  if (parts.empty()) return;
   std::vector<double> joints(parts.size(), 0.0);
   for (size_t i = 0; i < parts.size(); ++i) {
     if (!parts[i].joint_column.empty()) joints[i] = trajectory_.value(parts[i].joint_column, t_s);
   }
-  const auto frames = part_frames(parts, part_order_, joints);
+  std::vector<Eigen::Affine3d> frames = part_frames(parts, part_order_, joints);
+  for (Eigen::Affine3d& f : frames) f = world_from_body * f;
+  return frames;
+}
+
+void DrawScene::add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
+  const auto& parts = settings_.parts;
+  if (parts.empty()) return;
+  const auto frames = world_from_parts(t_s, world_from_body);
   for (size_t i = 0; i < parts.size(); ++i) {
-    Eigen::Affine3d m = world_from_body * frames[i];
+    Eigen::Affine3d m = frames[i];
+    if (!parts[i].attach_column.empty() && t_s < part_attach_[i].t_s) {  // still waiting to be picked up
+      const Attach& a = part_attach_[i];
+      if (!std::isfinite(a.t_s)) continue;
+      m = Eigen::Translation3d(parts[i].detached_velocity_m_s * (t_s - a.t_s)) * a.world_from_part;
+    }
     m.scale(parts[i].scale);
     batch_for(out.opaque, user_part_mesh_[i]).instances.push_back(instance(m, parts[i].color_rgb.cast<float>()));
   }
@@ -303,9 +336,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
   out.blended.clear();
   const PoseSample pose = trajectory_.at(t_s);
   out.airframe_position_m = pose.position_m;
-  Eigen::Affine3d world_from_body = Eigen::Affine3d::Identity();
-  world_from_body.translate(pose.position_m);
-  world_from_body.rotate(pose.attitude);
+  const Eigen::Affine3d world_from_body = world_from_body_at(pose);
   if (!settings_.hide_default_airframe) add_airframe(pose, world_from_body, out);
   add_parts(t_s, world_from_body, out);
   for (size_t i = 0; i < settings_.world.size(); ++i) {

@@ -6,6 +6,7 @@
 // at the airframe when the trajectory has wind_x, wind_y, wind_z. No GL here.
 #include <Eigen/Geometry>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -52,6 +53,8 @@ class DrawScene {
   double rotation_per_frame_rad(size_t rotor, const PoseSample& pose) const;
   void add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_parts(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
+  std::vector<Eigen::Affine3d> world_from_parts(double t_s, const Eigen::Affine3d& world_from_body) const;
+  static Eigen::Affine3d world_from_body_at(const PoseSample& pose);
   void add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
   void add_wind_arrow(double t_s, const Eigen::Vector3d& position_m, FrameBatches& out) const;
   void add_force_arrows(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;
@@ -68,6 +71,11 @@ class DrawScene {
   int box_ = 0, sphere_ = 0, arrow_ = 0, ground_ = 0, trail_ = -1, reference_ = -1;
   std::vector<int> user_part_mesh_, world_mesh_;
   std::vector<size_t> part_order_;
+  struct Attach {  // a part with an attach_column: when it joins, and its world pose then
+    double t_s = std::numeric_limits<double>::infinity();  // never: not drawn
+    Eigen::Affine3d world_from_part = Eigen::Affine3d::Identity();
+  };
+  std::vector<Attach> part_attach_;  // one per part
   std::vector<double> trail_times_s_;
   std::vector<Eigen::Vector3d> waypoints_m_;     // found once: each search copies the reference columns
   std::vector<double> times_s_;

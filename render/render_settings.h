@@ -37,6 +37,11 @@ struct PartSettings {
   std::string parent;                           // "" = body, or another part's name
   std::string joint_column;                     // CSV column with the joint angle in rad ("" = fixed)
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitY();      // joint rotation axis in the part frame
+  // A part that joins its parent during the run (the arm's payload, render/arm_parts.h): rides on it from
+  // the first row where this column is 1 on; before, it waits at the world pose it has at that row, moved
+  // back along detached_velocity_m_s (its support's motion). Never 1: not drawn. "" = always attached.
+  std::string attach_column;
+  Eigen::Vector3d detached_velocity_m_s = Eigen::Vector3d::Zero();
 };
 
 // A span of trajectory time played at its own speed (slow motion, or faster), in place of the base

@@ -38,5 +38,23 @@ TEST(ArmParts, EndEffectorPartFollowsTheDynamicsKinematics) {
   }
 }
 
+// A payload is a ball of water's density on the last link at the payload's point, joining at the row
+// where payload_attached is 1: 0.15 kg of water is a ball of radius (3 m / (4 pi rho))^(1/3) = 33.0 mm.
+TEST(ArmParts, PayloadIsABallSizedByItsMassAtItsPoint) {
+  ArmConfig arm = test::two_link_arm();
+  EXPECT_EQ(arm_parts(arm).size(), 5u);  // no payload: no part
+  arm.payload.mass_kg = 0.15;
+  arm.payload.offset_m = Eigen::Vector3d(0.16, 0.01, -0.02);
+  arm.payload.velocity_m_s = Eigen::Vector3d(0.3, 0, 0);
+  const std::vector<PartSettings> parts = arm_parts(arm);
+  ASSERT_EQ(parts.size(), 6u);
+  const PartSettings& p = parts.back();
+  EXPECT_EQ(p.parent, "arm_elbow");
+  EXPECT_EQ(p.position_m, arm.payload.offset_m);
+  EXPECT_EQ(p.attach_column, "payload_attached");
+  EXPECT_EQ(p.detached_velocity_m_s, arm.payload.velocity_m_s);
+  EXPECT_NEAR(p.scale, 2 * 0.032961, 2e-6);  // the sphere mesh has radius 0.5
+}
+
 }  // namespace
 }  // namespace rotorlab

@@ -195,6 +195,52 @@ TEST(DrawScene, JointColumnMissingFromTheTrajectoryIsAnInputError) {
   }
 }
 
+// Where the instances of the colour `rgb` are (their frames' origins).
+std::vector<Eigen::Vector3f> instances_coloured(const FrameBatches& batches, const Eigen::Vector3f& rgb) {
+  std::vector<Eigen::Vector3f> at;
+  for (const auto& b : batches.opaque) {
+    for (const auto& i : b.instances) {
+      if ((i.color_rgba.head<3>() - rgb).norm() < 1e-6f) at.push_back(i.model.col(3).head<3>());
+    }
+  }
+  return at;
+}
+
+// A part with an attach column (the arm's payload): on its parent from the first row where the column is 1;
+// before, waiting at its world position of that row, moved back along its support's velocity; a column
+// that never reaches 1 draws no part.
+TEST(DrawScene, AnAttachedPartWaitsWhereItIsPickedUp) {
+  TrajectoryTable table({"t", "x", "y", "z", "qw", "qx", "qy", "qz", "payload_attached"});
+  for (int k = 0; k <= 4; ++k) table.append({0.5 * k, 0.5 * k, 0, 1, 1, 0, 0, 0, k >= 2 ? 1.0 : 0.0});
+  const TrajectorySampler traj(table, "pickup");
+  Fixture f;
+  RenderSettings settings;
+  PartSettings load;
+  load.name = "load";
+  load.mesh_file = part_mesh_path("box.obj");
+  load.position_m = Eigen::Vector3d(0, 0, -0.3);
+  load.color_rgb = Eigen::Vector3d(0.1, 0.9, 0.3);
+  load.attach_column = "payload_attached";
+  load.detached_velocity_m_s = Eigen::Vector3d(0, 0.2, 0);
+  settings.parts.push_back(load);
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+  const Eigen::Vector3f green(0.1f, 0.9f, 0.3f);
+  FrameBatches batches;
+  scene.batches_at(0.5, {-3, -3, 2}, batches);  // picked up at t = 1 s at (1, 0, 0.7); 0.5 s before, 0.1 m back
+  auto at = instances_coloured(batches, green);
+  ASSERT_EQ(at.size(), 1u);
+  EXPECT_TRUE(at[0].isApprox(Eigen::Vector3f(1.0f, -0.1f, 0.7f), 1e-5f)) << at[0].transpose();
+  scene.batches_at(1.5, {-3, -3, 2}, batches);  // riding on the body
+  at = instances_coloured(batches, green);
+  ASSERT_EQ(at.size(), 1u);
+  EXPECT_TRUE(at[0].isApprox(Eigen::Vector3f(1.5f, 0.0f, 0.7f), 1e-5f)) << at[0].transpose();
+  TrajectoryTable never(table.columns());
+  for (int k = 0; k <= 4; ++k) never.append({0.5 * k, 0.5 * k, 0, 1, 1, 0, 0, 0, 0.0});
+  const TrajectorySampler missed(never, "missed");
+  DrawScene(settings, demo_airframe("quad_x"), missed, f.add()).batches_at(1.5, {-3, -3, 2}, batches);
+  EXPECT_TRUE(instances_coloured(batches, green).empty());
+}
+
 TEST(DrawScene, SceneInARelativeFolderFindsItsOwnMeshes) {
   // `rotorlab render tests/data/render_scenes/scene.yaml` from the source folder (the tests' cwd): the
   // scene folder is relative, and its meshes must be looked up there once, not under that folder twice.

@@ -57,6 +57,8 @@ TEST(ArmPayload, LinearAndAngularMomentumAreConservedAcrossTheJump) {
     const Eigen::Vector3d linear = m0.linear_N_s + p.mass_kg * v_p;
     const Eigen::Vector3d angular = m0.angular_N_m_s + at.cross(p.mass_kg * v_p);
     const MultibodyMomentum m1 = t.after.momentum(after);
+    std::printf("v_p = %.1f m/s: |dL| / |L| = %.2g, |dH| / |H| = %.2g\n", v_p.norm(),
+                (m1.linear_N_s - linear).norm() / linear.norm(), (m1.angular_N_m_s - angular).norm() / angular.norm());
     EXPECT_LT((m1.linear_N_s - linear).norm(), 1e-9 * linear.norm()) << v_p.transpose();
     EXPECT_LT((m1.angular_N_m_s - angular).norm(), 1e-9 * angular.norm()) << v_p.transpose();
     // The jump is real: the joints lose a good part of their rates, and q does not move.
@@ -95,6 +97,7 @@ TEST(ArmPayload, HangingArmLosesWhatAOneDimensionalPlasticImpactLoses) {
   EXPECT_LT(s.base_velocity_m_s.head<2>().norm() + s.base_rates_rad_s.norm() + s.qd_rad_s.norm(), 1e-13);
   const double lost = T0 - t.after.momentum(s).kinetic_J;
   const double expected = 0.5 * M * m / (M + m) * (V - v_p) * (V - v_p);
+  std::printf("1-D plastic impact: lost %.6g J, by hand %.6g J\n", lost, expected);
   EXPECT_NEAR(lost, expected, 1e-12 * expected);
 }
 
@@ -119,6 +122,8 @@ TEST(ArmPayload, EnergyLossIsThePlasticImpactOfAPointOnTheTree) {
   const double T0 = t.before.momentum(s).kinetic_J + 0.5 * p.mass_kg * p.velocity_m_s.squaredNorm();
   attach_payload(t.before, t.after, p, s);
   const double lost = T0 - t.after.momentum(s).kinetic_J;
+  std::printf("tumbling arm: lost %.6g J, impact formula %.6g J (relative %.2g)\n", lost, expected,
+              std::abs(lost - expected) / expected);
   EXPECT_GT(expected, 0.01);
   EXPECT_NEAR(lost, expected, 1e-10 * expected);
 }
@@ -197,6 +202,8 @@ TEST(ArmPayload, AfterPickupThePlantIsTheArmWithTheAugmentedLinkFromTheStart) {
     MultirotorPlant::normalize(x2);
     highest_elbow_rad = std::max(highest_elbow_rad, picked.layout().joint_q(x1)[1]);
   }
+  std::printf("after 2 s: |dp| = %.2g m, |dq| = %.2g rad\n", (StateLayout::position(x1) - StateLayout::position(x2)).norm(),
+              (picked.layout().joint_q(x1) - hand.layout().joint_q(x2)).norm());
   EXPECT_LT((StateLayout::position(x1) - StateLayout::position(x2)).norm(), 1e-9);
   EXPECT_LT((picked.layout().joint_q(x1) - hand.layout().joint_q(x2)).norm(), 1e-9);
   EXPECT_GT(highest_elbow_rad, 0.03);  // it did run into the limit

@@ -252,6 +252,7 @@ TEST(MultibodyMujoco, PayloadJumpMatchesMujocosMassMatrices) {
   const Eigen::Matrix<double, 8, 1> theirs =
       M1.llt().solve(M0 * qvel(s) + jacp.transpose() * (kPayload.mass_kg * kPayload.velocity_m_s));
   const Eigen::Matrix<double, 8, 1> ours = qvel(after_pickup(arm, 9.81, s));
+  std::printf("jump against MuJoCo's mass matrices: relative %.2g\n", (ours - theirs).norm() / theirs.norm());
   EXPECT_LT((ours - theirs).norm(), 1e-12 * theirs.norm()) << ours.transpose() << "\n" << theirs.transpose();
   EXPECT_GT((ours - qvel(s)).norm(), 0.1);  // the jump is real
   mj_deleteData(d0);
