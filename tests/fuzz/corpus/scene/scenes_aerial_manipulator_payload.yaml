@@ -1,11 +1,11 @@
-# Aerial manipulator picking up a payload: the flight of aerial_manipulator_compensated.yaml (hover at
-# 1.5 m, the 2-DoF arm reaching forward and down, t = 2..4 s, compensate_arm: true), and at t = 4.5 s the
-# end effector picks up a 0.15 kg payload resting there (`arm.payload`: a point mass that joins the elbow
-# link in a perfectly inelastic, impulsive attach), holds it until 6 s and brings it back under the
-# vehicle, t = 6..8 s. Neither controller knows about the payload: the arm's gravity compensation and the
-# feed-forward use the arm without it, so the joint error and the vehicle's position error after 4.5 s are
-# the payload's doing (README, "Aerial manipulator": the numbers). The renderer draws the payload as a blue
-# ball waiting where it is picked up, then carried by the arm.
+# Aerial manipulator picking up a payload: the vehicle and arm of aerial_manipulator_compensated.yaml
+# (hover at 1.5 m, compensate_arm: true), the arm reaching forward and down to [40, 50] deg, t = 2..4 s,
+# the end effector pointing down. At t = 4.5 s it picks up a 0.15 kg payload resting there (`arm.payload`:
+# a point mass that joins the elbow link in a perfectly inelastic, impulsive attach), holds it until 6 s
+# and brings it back under the vehicle, t = 6..8 s. Neither controller knows about the payload: the arm's
+# gravity compensation and the feed-forward use the arm without it, so the joint error and the vehicle's
+# position error after 4.5 s are the payload's doing (README, "Payload pickup": the numbers). The renderer
+# draws the payload as a blue ball waiting where it is picked up, then carried by the arm.
 airframe:
   preset: quad_x
 controller:
