@@ -15,6 +15,9 @@ struct Batch {
   int mesh = 0;
   int index_count = -1;  // -1: the whole mesh; fewer draws a prefix (the trail up to now)
   std::vector<Instance> instances;
+  // Moves with the airframe (its parts, arrows at it): redrawn every frame. The rest (world objects, axes,
+  // waypoints, the reference, the trail, which only grows) a still camera keeps between frames.
+  bool moving = false;
 };
 
 }  // namespace rotorlab

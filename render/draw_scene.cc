@@ -31,11 +31,11 @@ Instance instance(const Eigen::Affine3d& world_from_mesh, const Eigen::Vector3f&
   return i;
 }
 
-Batch& batch_for(std::vector<Batch>& batches, int mesh) {
+Batch& batch_for(std::vector<Batch>& batches, int mesh, bool moving) {
   for (Batch& b : batches) {
-    if (b.mesh == mesh && b.index_count < 0) return b;
+    if (b.mesh == mesh && b.index_count < 0 && b.moving == moving) return b;
   }
-  batches.push_back({mesh, -1, {}});
+  batches.push_back({mesh, -1, {}, moving});
   return batches.back();
 }
 
@@ -124,11 +124,12 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   bounds_.extend(bounds_.max() + Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
   trail_radius_m_ = settings.trail_radius_m.value_or(std::clamp(0.004 * extent_m, 0.012, 0.10));
   times_s_ = trajectory.table().column("t");
-  std::vector<Eigen::Vector3f> points;
   // Points every few radii: smooth at any viewing distance, and few triangles (each costs on a CPU rasteriser).
   const double spacing_m = 3.0 * trail_radius_m_;
-  decimate_path(path, times_s_, spacing_m, points, trail_times_s_);
-  if (points.size() >= 2) trail_ = add_mesh_(make_tube(points, static_cast<float>(trail_radius_m_), kTubeSides));
+  decimate_path(path, times_s_, spacing_m, trail_points_, trail_times_s_);
+  if (trail_points_.size() >= 2) {
+    trail_ = add_mesh_(make_tube(trail_points_, static_cast<float>(trail_radius_m_), kTubeSides));
+  }
   if (reference.size() >= 2) {
     std::vector<Eigen::Vector3f> ref_points;
     std::vector<double> ref_times;
@@ -158,6 +159,21 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   }
 }
 
+Eigen::AlignedBox3f DrawScene::trail_bounds(int from_index_count, int to_index_count) const {
+  // Segment i (6 * kTubeSides indices) joins rings i and i + 1, each within the radius of its point.
+  constexpr int kPerSegment = 6 * kTubeSides;
+  Eigen::AlignedBox3f box;
+  if (trail_points_.empty() || to_index_count <= from_index_count) return box;
+  const auto last = static_cast<size_t>(trail_points_.size() - 1);
+  const size_t first = std::min(last, static_cast<size_t>(std::max(0, from_index_count) / kPerSegment));
+  const size_t end = std::min(last, static_cast<size_t>((to_index_count + kPerSegment - 1) / kPerSegment));
+  for (size_t i = first; i <= end; ++i) box.extend(trail_points_[i]);
+  const auto r = static_cast<float>(1.01 * trail_radius_m_ + 1e-4);
+  box.extend(box.min() - Eigen::Vector3f::Constant(r));
+  box.extend(box.max() + Eigen::Vector3f::Constant(r));
+  return box;
+}
+
 double DrawScene::rotor_angle_rad(size_t rotor, double t_s) const {
   if (!have_rotor_speeds_ || times_s_.empty()) return 0.0;
   const auto& a = rotor_angle_[rotor];
@@ -181,7 +197,7 @@ double DrawScene::rotation_per_frame_rad(size_t rotor, const PoseSample& pose) c
 void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
   for (const PlacedPart& p : model_.parts) {
     const Eigen::Vector3f color = settings_.run_color_rgb ? run_tint(p.color_rgb, *settings_.run_color_rgb) : p.color_rgb;
-    batch_for(out.opaque, part_mesh_[static_cast<int>(p.mesh)]).instances.push_back(
+    batch_for(out.opaque, part_mesh_[static_cast<int>(p.mesh)], true).instances.push_back(
         instance(world_from_body * p.body_from_part, color));
   }
   for (const PropellerPlacement& prop : model_.propellers) {
@@ -189,12 +205,12 @@ void DrawScene::add_airframe(const PoseSample& pose, const Eigen::Affine3d& worl
     const bool blurred = rotation_per_frame_rad(rotor, pose) > kDiscThreshold_rad;
     Eigen::Affine3d hub = world_from_body * prop.body_from_hub;
     if (blurred) {
-      batch_for(out.blended, part_mesh_[static_cast<int>(PartMesh::kPropDisc)]).instances.push_back(
+      batch_for(out.blended, part_mesh_[static_cast<int>(PartMesh::kPropDisc)], true).instances.push_back(
           instance(hub, prop.color_rgb, kDiscAlpha));
     } else {
       hub.rotate(propeller_spin_rotation(prop.spin, rotor_angle_rad(rotor, pose.t_s)));
       const PartMesh mesh = prop.spin == Spin::kCW ? PartMesh::kPropCw : PartMesh::kPropCcw;
-      batch_for(out.opaque, part_mesh_[static_cast<int>(mesh)]).instances.push_back(instance(hub, prop.color_rgb));
+      batch_for(out.opaque, part_mesh_[static_cast<int>(mesh)], true).instances.push_back(instance(hub, prop.color_rgb));
     }
   }
 }
@@ -210,22 +226,23 @@ void DrawScene::add_parts(double t_s, const Eigen::Affine3d& world_from_body, Fr
   for (size_t i = 0; i < parts.size(); ++i) {
     Eigen::Affine3d m = world_from_body * frames[i];
     m.scale(parts[i].scale);
-    batch_for(out.opaque, user_part_mesh_[i]).instances.push_back(instance(m, parts[i].color_rgb.cast<float>()));
+    batch_for(out.opaque, user_part_mesh_[i], true).instances.push_back(instance(m, parts[i].color_rgb.cast<float>()));
   }
 }
 
 void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
   // World axes at the origin (a metric reference, 1 m unless the scene says), optional body axes on the airframe.
   const Eigen::Vector3f red(0.86f, 0.16f, 0.14f), green(0.18f, 0.70f, 0.22f), blue(0.18f, 0.36f, 0.92f);
-  Batch& arrows = batch_for(out.opaque, arrow_);
   const Eigen::Affine3d origin = Eigen::Affine3d::Identity();
   if (settings_.world_axes) {
+    Batch& arrows = batch_for(out.opaque, arrow_, false);
     const double length_m = settings_.world_axes_length_m;
     arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitX(), length_m), red));
     arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitY(), length_m), green));
     arrows.instances.push_back(instance(arrow_along(origin, Eigen::Vector3d::UnitZ(), length_m), blue));
   }
   if (settings_.body_axes) {
+    Batch& arrows = batch_for(out.opaque, arrow_, true);
     const double length_m = 1.6 * model_.radius_m;
     arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitX(), length_m), red));
     arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitY(), length_m), green));
@@ -237,7 +254,7 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
   }
   if (settings_.reference_path) {
     if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});
-    Batch& spheres = batch_for(out.opaque, sphere_);
+    Batch& spheres = batch_for(out.opaque, sphere_, false);
     const double diameter_m = std::max(0.06, 0.3 * model_.radius_m);
     for (const auto& w : waypoints_m_) {
       Eigen::Affine3d m = Eigen::Affine3d::Identity();
@@ -260,14 +277,14 @@ void DrawScene::add_wind_arrow(double t_s, const Eigen::Vector3d& position_m, Fr
   const double length_m = std::min(0.12 * speed_m_s, 1.5);
   Eigen::Affine3d base = Eigen::Affine3d::Identity();
   base.translate(position_m - along * (1.2 * model_.radius_m + length_m));
-  batch_for(out.opaque, arrow_).instances.push_back(instance(arrow_along(base, along, length_m), kWindColor));
+  batch_for(out.opaque, arrow_, true).instances.push_back(instance(arrow_along(base, along, length_m), kWindColor));
 }
 
 // Force arrows: a shaft of fixed thickness (legible at any length) along the force, length scale * |F|.
 void DrawScene::add_force_arrows(double t_s, const Eigen::Affine3d& world_from_body, FrameBatches& out) const {
   const ForceArrows& f = settings_.forces;
   if (!f.contact && !f.rotors) return;
-  Batch& arrows = batch_for(out.opaque, arrow_);
+  Batch& arrows = batch_for(out.opaque, arrow_, true);
   const auto add = [&](const Eigen::Vector3d& from_m, const Eigen::Vector3d& force_N, const Eigen::Vector3f& rgb) {
     const double length_m = f.scale_m_per_N * force_N.norm();
     if (!(length_m > 1e-3)) return;
@@ -316,7 +333,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
     // A plane is drawn as a slab of size_m whose top face is the plane (the solid lies behind it).
     if (w.shape == Obstacle::Shape::kPlane) m.translate(Eigen::Vector3d(0, 0, -0.5 * w.size_m.z()));
     m.scale(w.size_m);
-    batch_for(out.opaque, world_mesh_[i]).instances.push_back(instance(m, w.color_rgb.cast<float>()));
+    batch_for(out.opaque, world_mesh_[i], false).instances.push_back(instance(m, w.color_rgb.cast<float>()));
   }
   add_markers(t_s, world_from_body, out);
   add_wind_arrow(t_s, pose.position_m, out);

@@ -44,6 +44,9 @@ class DrawScene {
   const AirframeModel& airframe_model() const { return model_; }
   double trail_radius_m() const { return trail_radius_m_; }
   int trail_mesh() const { return trail_; }  // the trail batch's mesh id (-1: none)
+  // Box around the trail tube's triangles between index counts [from, to) of its batch (the segments one
+  // frame adds to an earlier one's): the only part of the picture the trail changes.
+  Eigen::AlignedBox3f trail_bounds(int from_index_count, int to_index_count) const;
 
   static constexpr double kDiscThreshold_rad = 0.6;
 
@@ -69,6 +72,7 @@ class DrawScene {
   std::vector<int> user_part_mesh_, world_mesh_;
   std::vector<size_t> part_order_;
   std::vector<double> trail_times_s_;
+  std::vector<Eigen::Vector3f> trail_points_;    // the tube's centre line (one ring of vertices each)
   std::vector<Eigen::Vector3d> waypoints_m_;     // found once: each search copies the reference columns
   std::vector<double> times_s_;
   std::vector<std::vector<double>> rotor_angle_;  // [rotor][row]

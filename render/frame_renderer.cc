@@ -65,28 +65,44 @@ std::pair<int, int> sky_rows(const Eigen::Matrix4f& inverse_view_proj, int heigh
   return {std::max(0, lo), std::min(height_px, hi)};
 }
 
-// Light clip-space xy box around the shadow casters (each opaque instance's mesh bounds), so the ground
-// shader looks the shadow map up only where a shadow can fall.
-Eigen::Vector4f caster_box(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes,
-                           const Eigen::Matrix4f& light) {
-  Eigen::Vector2f lo = Eigen::Vector2f::Constant(2.0f), hi = Eigen::Vector2f::Constant(-2.0f);
-  for (size_t b = 0; b < end; ++b) {
+// Corners of batches [begin, end)'s instance bounds, in the world.
+std::vector<Eigen::Vector3f> bound_corners(const std::vector<Batch>& batches, size_t begin, size_t end,
+                                           const MeshBuffer& meshes) {
+  std::vector<Eigen::Vector3f> corners;
+  for (size_t b = begin; b < end; ++b) {
     const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
     for (const Instance& i : batches[b].instances) {
-      const Eigen::Matrix4f m = light * i.model;
       for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector2f p = (m * box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).homogeneous()).head<2>();
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
+        const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c));
+        corners.push_back((i.model * p.homogeneous()).head<3>());
       }
     }
+  }
+  return corners;
+}
+
+std::vector<Eigen::Vector3f> box_corners(const Eigen::AlignedBox3f& box) {
+  std::vector<Eigen::Vector3f> corners;
+  for (int c = 0; c < 8; ++c) corners.push_back(box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
+  return corners;
+}
+
+// Light clip-space xy box around shadow casters (corners in the world), so the shaders look the shadow map
+// up only where a shadow can fall.
+Eigen::Vector4f light_box(const std::vector<Eigen::Vector3f>& corners, const Eigen::Matrix4f& light) {
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(2.0f), hi = Eigen::Vector2f::Constant(-2.0f);
+  for (const Eigen::Vector3f& q : corners) {
+    const Eigen::Vector2f p = (light * q.homogeneous()).head<2>();
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   }
   const Eigen::Vector2f margin = Eigen::Vector2f::Constant(0.01f);
   return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
 }
 
-// Pixels (GL rows) that the projections of `points` span, a pixel of margin around. The whole frame when a
-// point lies behind the camera (a projection is unbounded there).
+// Pixels (GL rows) that the projections of `points` span, a pixel of margin around (two on the far side:
+// multisampled edges). The whole frame when a point lies behind the camera (a projection is unbounded
+// there); empty for no points.
 PixelRect screen_rect(const std::vector<Eigen::Vector3f>& points, const Eigen::Matrix4f& view_proj, int width_px,
                       int height_px) {
   Eigen::Vector2f lo = Eigen::Vector2f::Constant(1e30f), hi = Eigen::Vector2f::Constant(-1e30f);
@@ -105,35 +121,54 @@ PixelRect screen_rect(const std::vector<Eigen::Vector3f>& points, const Eigen::M
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-// Corners of the first `end` batches' instance bounds, in the world.
-std::vector<Eigen::Vector3f> bound_corners(const std::vector<Batch>& batches, size_t end, const MeshBuffer& meshes) {
+// Where a shadow can fall: the caster box (light clip-space xy) from the casters' depth nearest the sun,
+// `near_z` (light clip space), away from the sun down to the ground plane (corners in the world). Receivers
+// nearer the sun than every caster are lit, and nothing is drawn below the ground.
+std::vector<Eigen::Vector3f> shadow_volume(const Eigen::Vector4f& box, float near_z, const Eigen::Matrix4f& light,
+                                           float ground_z) {
+  const Eigen::Matrix4f inverse = light.inverse();
   std::vector<Eigen::Vector3f> corners;
-  for (size_t b = 0; b < end; ++b) {
-    const Eigen::AlignedBox3f& box = meshes.bounds(batches[b].mesh);
-    for (const Instance& i : batches[b].instances) {
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c));
-        corners.push_back((i.model * p.homogeneous()).head<3>());
-      }
+  for (float x : {box.x(), box.z()}) {
+    for (float y : {box.y(), box.w()}) {
+      const Eigen::Vector4f a = inverse * Eigen::Vector4f(x, y, near_z, 1), b = inverse * Eigen::Vector4f(x, y, 1, 1);
+      const Eigen::Vector3f p = a.head<3>() / a.w(), q = b.head<3>() / b.w();
+      corners.push_back(p);
+      corners.push_back(p + (q - p) * ((p.z() - ground_z) / (p.z() - q.z())));
     }
   }
   return corners;
 }
 
-// Where a shadow can fall: the caster box (light clip-space xy) through the light's whole depth range,
-// corners in the world.
-std::vector<Eigen::Vector3f> shadow_volume(const Eigen::Vector4f& box, const Eigen::Matrix4f& light) {
+// Light clip-space depth of the casters' point nearest the sun, a margin nearer.
+float near_depth(const std::vector<Eigen::Vector3f>& corners, const Eigen::Matrix4f& light) {
+  float z = 1.0f;
+  for (const Eigen::Vector3f& q : corners) z = std::min(z, (light * q.homogeneous()).z());
+  return std::max(-1.0f, z - 0.01f);
+}
+
+// The ground (z = ground_z) under a light clip-space box: its corners traced along the light to the ground.
+std::vector<Eigen::Vector3f> shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, float ground_z) {
   const Eigen::Matrix4f inverse = light.inverse();
   std::vector<Eigen::Vector3f> corners;
   for (float x : {box.x(), box.z()}) {
     for (float y : {box.y(), box.w()}) {
-      for (float z : {-1.0f, 1.0f}) {
-        const Eigen::Vector4f p = inverse * Eigen::Vector4f(x, y, z, 1.0f);
-        corners.push_back(p.head<3>() / p.w());
-      }
+      const Eigen::Vector4f a = inverse * Eigen::Vector4f(x, y, -1, 1), b = inverse * Eigen::Vector4f(x, y, 1, 1);
+      const Eigen::Vector3f p = a.head<3>() / a.w(), q = b.head<3>() / b.w();
+      corners.push_back(p + (q - p) * ((p.z() - ground_z) / (p.z() - q.z())));
     }
   }
   return corners;
+}
+
+bool empty(const PixelRect& r) { return r.width <= 0 || r.height <= 0; }
+
+// The smallest rectangle holding both (an empty one adds nothing).
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+  if (empty(a)) return b;
+  if (empty(b)) return a;
+  const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 // Intersection of two rectangles (empty: zero width or height).
@@ -157,29 +192,6 @@ std::vector<PixelRect> outside(const PixelRect& outer, const PixelRect& inner) {
   return bands;
 }
 
-// The ground patch (z = ground_z) under a light clip-space box: its corners traced along the light to the
-// ground. An orthographic light maps the box to a parallelogram, i.e. an affine image of the unit ground quad.
-Instance shadow_patch(const Eigen::Vector4f& box, const Eigen::Matrix4f& light, const Eigen::Vector4f& color,
-                      float ground_z) {
-  const Eigen::Matrix4f inverse = light.inverse();
-  auto on_ground = [&](float x, float y) {
-    const Eigen::Vector4f a = inverse * Eigen::Vector4f(x, y, -1, 1), b = inverse * Eigen::Vector4f(x, y, 1, 1);
-    const Eigen::Vector3f p = a.head<3>() / a.w(), q = b.head<3>() / b.w();
-    return Eigen::Vector3f(p + (q - p) * ((p.z() - ground_z) / (p.z() - q.z())));
-  };
-  const Eigen::Vector3f c00 = on_ground(box.x(), box.y()), c10 = on_ground(box.z(), box.y());
-  const Eigen::Vector3f c01 = on_ground(box.x(), box.w());
-  Instance patch;  // columns: the two edges, z, the centre
-  const Eigen::Vector3f e1 = c10 - c00, e2 = c01 - c00, centre = c00 + 0.5f * (e1 + e2);
-  for (int r = 0; r < 3; ++r) {
-    patch.model(r, 0) = e1[r];
-    patch.model(r, 1) = e2[r];
-    patch.model(r, 3) = centre[r];
-  }
-  patch.color_rgba = color;
-  return patch;
-}
-
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -194,13 +206,26 @@ struct FrameRenderer::Impl {
   std::vector<Batch> uncast;  // companions' trails: drawn, but cast no shadow (their cost, not their picture)
   ShaderProgram* mesh_program = nullptr;        // with the shadow lookup when the view has shadows
   ShaderProgram* plain_mesh_program = nullptr;  // without it
-  Eigen::Vector4f casters = Eigen::Vector4f::Zero();  // this frame's caster box (light clip-space xy)
   ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
+  std::optional<ShadowMap> static_shadows;  // the static casters' part of the shadow map (a still camera's)
   FrameBatches frame;
   std::vector<Batch> all_batches;
-  std::optional<CameraPose> background_camera;  // the camera the saved background was drawn for
+  // The kept frame (FrameTargets' background): everything static, drawn from this camera at this size with
+  // this light, showing these static batches (trails as long as they were then).
+  std::optional<CameraPose> background_camera;
   Eigen::Vector2i background_size = Eigen::Vector2i::Zero();
+  Eigen::Matrix4f background_light = Eigen::Matrix4f::Zero();
+  std::vector<Batch> background_batches;
+  std::vector<std::pair<int, const DrawScene*>> trail_scenes;  // trail mesh id -> its run's scene
+
+  // all_batches in buffer order: [0, static_end) opaque static casters, [static_end, opaque_end) opaque
+  // moving casters, [opaque_end, casters_end) translucent discs (moving casters), [casters_end, ground)
+  // other runs' trails (static, cast no shadow), then the ground.
+  struct Layout {
+    size_t static_end = 0, opaque_end = 0, casters_end = 0, ground = 0;
+  };
+  Layout layout;
 
   float ground_z() const { return static_cast<float>(settings.ground_height_m); }
 
@@ -235,16 +260,18 @@ struct FrameRenderer::Impl {
     return ortho(lo.x() - m, hi.x() + m, lo.y() - m, hi.y() + m, -hi.z() - m, -lo.z() + m) * view;
   }
 
-  void shadow_pass(const Eigen::Matrix4f& light, size_t casters_end) {
+  // Batches [begin, end) into the shadow map, cleared first if `clear`.
+  void draw_shadows(const Eigen::Matrix4f& light, size_t begin, size_t end, bool clear) {
     shadow_map->bind_for_drawing();
-    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    if (clear) glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.0f);
     glFrontFace(GL_CCW);
     ShaderProgram& depth_program = device->depth_program();
     depth_program.use();
     depth_program.set("u_light_view_proj", light);
-    meshes->draw(0, casters_end);
+    meshes->draw(begin, end);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
@@ -278,41 +305,81 @@ struct FrameRenderer::Impl {
     }
   }
 
-  // The ground, in two parts: all of it without the shadow lookup, then the patch where shadows can fall
-  // (under the casters, seen from the sun) with it, over the first. Neither writes depth, so the patch
-  // never has to win a depth test against the coplanar ground: the rasteriser interpolates the huge,
-  // near-clipped ground quad's depth with errors larger than any polygon offset on some camera poses,
-  // and whole triangles of it then hid the patch (shadows flickered off for a frame).
-  // It is drawn first, right after the sky, and the meshes (clipped at its plane) come over it: it needs
-  // no depth at all.
-  // The first part belongs to the background (background_pass); shadow_patch_pass() draws the second.
-  void shadow_patch_pass(const Eigen::Matrix4f& light, size_t ground) {
+  // The picture inside `region` (frame pixels, GL rows) afresh: sky, ground, the ground's shadow patch and
+  // the meshes (multisampled), with `casters_end` batches in the shadow map; static ones only or, `moving`,
+  // all. Each pixel gets what one pass over the whole frame gives it (llvmpipe shades a pixel the same
+  // whatever the scissor), so a region drawn over the kept frame joins it without a seam.
+  void draw_region(const PixelRect& region, bool moving, const Eigen::Matrix4f& view_proj,
+                   const Eigen::Matrix4f& light, int width_px, int height_px) {
+    if (empty(region)) return;
+    const Layout& l = layout;
+    const size_t opaque_end = moving ? l.opaque_end : l.static_end, casters_end = moving ? l.casters_end : l.static_end;
+    targets->bind_for_drawing();
+    glFrontFace(GL_CW);  // the image is drawn upside down
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(region.x, region.y, region.width, region.height);
+    glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    sky_pass(view_proj, width_px, height_px, region);
     glDisable(GL_DEPTH_TEST);
-    if (shadow_map) {
-      device->ground_program().use();
-      const Instance whole = all_batches[ground].instances[0];
-      meshes->set_instance(ground, 0, shadow_patch(casters, light, whole.color_rgba, ground_z()));
-      meshes->draw(ground, ground + 1);
-      meshes->set_instance(ground, 0, whole);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(region.x, region.y, region.width, region.height);
+    device->plain_ground_program().use();
+    meshes->draw(l.ground, l.ground + 1);
+    std::vector<Eigen::Vector3f> casters = bound_corners(all_batches, 0, casters_end, *meshes);
+    const Eigen::Vector4f box = light_box(casters, light);
+    PixelRect shadowed;
+    if (shadow_map && !casters.empty()) {
+      // The ground again with the shadow lookup, where shadows can fall on it: the same ground quad (the
+      // same interpolated positions, so where no shadow falls the same pixels), scissored to the screen
+      // rectangle of the casters' shadow on the ground plane. Neither part writes depth: the meshes
+      // (clipped at the ground plane) come over them.
+      const PixelRect patch = intersect(region, screen_rect(shadow_patch(box, light, ground_z()), view_proj, width_px, height_px));
+      if (!empty(patch)) {
+        glScissor(patch.x, patch.y, patch.width, patch.height);
+        device->ground_program().use();
+        meshes->draw(l.ground, l.ground + 1);
+      }
+      shadowed = screen_rect(shadow_volume(box, near_depth(casters, light), light, ground_z()), view_proj, width_px,
+                             height_px);
     }
+    glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    std::vector<Eigen::Vector3f> drawn = bound_corners(all_batches, 0, opaque_end, *meshes);
+    const std::vector<Eigen::Vector3f> others = bound_corners(all_batches, l.casters_end, l.ground, *meshes);
+    drawn.insert(drawn.end(), others.begin(), others.end());
+    if (moving) {
+      casters = bound_corners(all_batches, l.opaque_end, l.casters_end, *meshes);  // the discs
+      drawn.insert(drawn.end(), casters.begin(), casters.end());
+    }
+    const PixelRect whole{0, 0, width_px, height_px};
+    const PixelRect layer = intersect(intersect(whole, region), screen_rect(drawn, view_proj, width_px, height_px));
+    shadowed = intersect(layer, shadowed);
+    const int bands = targets->begin_layer(layer);  // one, unless a large frame's layer is taller than the buffer
+    for (int b = 0; b < bands; ++b) {
+      targets->begin_band(b);
+      mesh_pass(opaque_end, moving ? l.casters_end : l.opaque_end, layer, shadowed);
+      targets->end_band();
+    }
+    targets->bind_for_drawing();
   }
 
   // Opaque meshes [0, opaque_end) and [casters_end, ground) (other runs' trails, which cast no shadow),
-  // then the translucent discs [opaque_end, casters_end) over everything opaque, without writing depth;
+  // then the translucent discs [layout.opaque_end, discs_end) over everything opaque, without writing depth;
   // all inside `layer` and the band being drawn (targets->scissor). The shadow lookup runs only inside `shadowed` (where the
   // shadow volume is on screen): the opaque meshes are drawn there with it, and in the rest of the layer
   // (up to four bands around it) without it, so each pixel is rasterised once: with MSAA every
   // rasterised block costs four samples' depth tests and writes. The discs, next to the casters, always
   // look it up.
-  void mesh_pass(size_t opaque_end, size_t casters_end, size_t ground, const PixelRect& layer,
-                 const PixelRect& shadowed) {
+  void mesh_pass(size_t opaque_end, size_t discs_end, const PixelRect& layer, const PixelRect& shadowed) {
+    const size_t casters_end = layout.casters_end, ground = layout.ground;
     glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
     glEnable(GL_SCISSOR_TEST);
     mesh_program->use();
     mesh_program->set("u_clip_at_ground", 1);
     mesh_program->set("u_disc", 0);
-    if (shadowed.width > 0 && shadowed.height > 0 && targets->scissor(shadowed)) {
+    if (!empty(shadowed) && targets->scissor(shadowed)) {
       meshes->draw(0, opaque_end);
       meshes->draw(casters_end, ground);
     }
@@ -324,43 +391,130 @@ struct FrameRenderer::Impl {
       meshes->draw(0, opaque_end);
       meshes->draw(casters_end, ground);
     }
-    mesh_program->use();
-    mesh_program->set("u_clip_at_ground", 1);
-    glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    mesh_program->set("u_disc", 1);
-    if (opaque_end < casters_end && targets->scissor(layer)) meshes->draw(opaque_end, casters_end);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
+    if (layout.opaque_end < discs_end && targets->scissor(layer)) {
+      mesh_program->use();
+      mesh_program->set("u_clip_at_ground", 1);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      mesh_program->set("u_disc", 1);
+      meshes->draw(layout.opaque_end, discs_end);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    }
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_SCISSOR_TEST);
   }
 
-  // Sky and unshadowed ground: everything of the frame that depends only on the camera (and the frame
-  // size). Drawn again only when the camera moved; a still camera (auto framing a flight, fixed, top,
-  // side) gets the last frame's back by a copy, the same pixels. The depth buffer is cleared either way.
-  void background_pass(const CameraPose& camera, const Eigen::Matrix4f& view_proj, int width_px, int height_px,
-                       size_t ground) {
-    const bool same = targets->has_background() && background_camera && width_px == background_size.x() &&
-                      height_px == background_size.y() && same_pose(camera, *background_camera);
-    if (same) {
-      targets->restore_background();
-      glClear(GL_DEPTH_BUFFER_BIT);
+  // The static batches (in buffer order: static casters, then other runs' trails).
+  std::vector<Batch> static_batches() const {
+    std::vector<Batch> out(all_batches.begin(), all_batches.begin() + long(layout.static_end));
+    out.insert(out.end(), all_batches.begin() + long(layout.casters_end), all_batches.begin() + long(layout.ground));
+    return out;
+  }
+
+  // Where the static part of the picture changed since the kept frame: the trails' new segments (or the
+  // removed ones, going back in time) and their shadows. Nothing when only that changed: the frame is
+  // drawn afresh (std::nullopt) when anything else did.
+  // `grown`: the changed casters' indices in all_batches.
+  std::optional<PixelRect> static_damage(const std::vector<Batch>& now, const Eigen::Matrix4f& view_proj,
+                                         const Eigen::Matrix4f& light, int width_px, int height_px,
+                                         std::vector<size_t>& grown) const {
+    const std::vector<Batch>& then = background_batches;
+    if (now.size() != then.size()) return std::nullopt;
+    PixelRect damage;
+    for (size_t i = 0; i < now.size(); ++i) {
+      const Batch &a = then[i], &b = now[i];
+      if (a.mesh != b.mesh || a.instances.size() != b.instances.size()) return std::nullopt;
+      for (size_t k = 0; k < a.instances.size(); ++k) {
+        if (a.instances[k].model != b.instances[k].model || a.instances[k].color_rgba != b.instances[k].color_rgba) {
+          return std::nullopt;
+        }
+      }
+      if (a.index_count == b.index_count) continue;
+      const auto owner = std::find_if(trail_scenes.begin(), trail_scenes.end(), [&](const auto& e) { return e.first == b.mesh; });
+      if (owner == trail_scenes.end() || a.index_count < 0 || b.index_count < 0 || a.instances.size() != 1) {
+        return std::nullopt;
+      }
+      const Eigen::AlignedBox3f added = owner->second->trail_bounds(std::min(a.index_count, b.index_count),
+                                                                    std::max(a.index_count, b.index_count));
+      std::vector<Eigen::Vector3f> corners = box_corners(added);
+      for (Eigen::Vector3f& c : corners) c = (a.instances[0].model * c.homogeneous()).head<3>();
+      damage = unite(damage, screen_rect(corners, view_proj, width_px, height_px));
+      if (shadow_map && i < layout.static_end) {  // a caster: its shadow on every receiver
+        grown.push_back(i);
+        damage = unite(damage, shadow_rect(corners, light, view_proj, width_px, height_px));
+      }
+    }
+    return intersect(damage, {0, 0, width_px, height_px});
+  }
+
+  // Where the shadow of casters (their bounds' corners in the world) can fall on screen.
+  PixelRect shadow_rect(const std::vector<Eigen::Vector3f>& corners, const Eigen::Matrix4f& light,
+                        const Eigen::Matrix4f& view_proj, int width_px, int height_px) const {
+    const std::vector<Eigen::Vector3f> volume =
+        shadow_volume(light_box(corners, light), near_depth(corners, light), light, ground_z());
+    return screen_rect(volume, view_proj, width_px, height_px);
+  }
+
+  // Where the moving meshes and their shadows are on screen: the part of the frame drawn anew each frame.
+  PixelRect moving_rect(const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light, int width_px,
+                        int height_px) const {
+    const std::vector<Eigen::Vector3f> corners = bound_corners(all_batches, layout.static_end, layout.casters_end, *meshes);
+    PixelRect r = screen_rect(corners, view_proj, width_px, height_px);
+    if (shadow_map && !corners.empty()) {
+      r = unite(r, shadow_rect(corners, light, view_proj, width_px, height_px));
+    }
+    return intersect(r, {0, 0, width_px, height_px});
+  }
+
+  // The frame, from the kept one where the camera and the light stood still: the static part is redrawn
+  // only where it changed (a trail grew) and kept, then the moving meshes are drawn over it, everything
+  // inside their rectangle. A moved camera or light, or any other change, draws the static part afresh.
+  // The static casters' shadow map is kept too (static_shadows): each frame copies it and adds the moving
+  // casters, the same depths as all of them drawn at once (the nearest wins whatever the order).
+  void draw_frame(const CameraPose& camera, const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light,
+                  int width_px, int height_px) {
+    const PixelRect whole{0, 0, width_px, height_px};
+    const Layout& l = layout;
+    if (!settings.keep_still_frame || !targets->keeps_background()) {
+      if (shadow_map) draw_shadows(light, 0, l.casters_end, true);
+      draw_region(whole, true, view_proj, light, width_px, height_px);
       return;
     }
-    glClearColor(kHorizon.x(), kHorizon.y(), kHorizon.z(), 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    sky_pass(view_proj, width_px, height_px);
-    glDisable(GL_DEPTH_TEST);
-    device->plain_ground_program().use();
-    meshes->draw(ground, ground + 1);
-    glEnable(GL_DEPTH_TEST);
-    if (targets->keeps_background()) {
+    const bool same = targets->has_background() && background_camera && width_px == background_size.x() &&
+                      height_px == background_size.y() && same_pose(camera, *background_camera) &&
+                      light == background_light;
+    std::vector<Batch> now = static_batches();
+    std::vector<size_t> grown;  // static casters that changed (trails grown)
+    const std::optional<PixelRect> damage =
+        same ? static_damage(now, view_proj, light, width_px, height_px, grown) : std::nullopt;
+    if (damage) targets->restore_background();
+    if (!damage || !empty(*damage)) {
+      if (shadow_map) {
+        if (!static_shadows) {
+          static_shadows.emplace(shadow_map->size());
+          shadow_map->bind_texture(GL_TEXTURE0);  // making the copy bound its texture in the map's place
+        }
+        if (damage) shadow_map->copy_from(*static_shadows);
+        draw_shadows(light, 0, l.static_end, !damage);
+        for (size_t b : grown) draw_shadows(light, b, b + 1, false);  // the trail again: its new segments
+        static_shadows->copy_from(*shadow_map);
+      }
+      draw_region(damage ? *damage : whole, false, view_proj, light, width_px, height_px);
       targets->save_background();
       background_camera = camera;
       background_size = {width_px, height_px};
+      background_light = light;
+      background_batches = std::move(now);
     }
+    const PixelRect moving = moving_rect(view_proj, light, width_px, height_px);
+    if (empty(moving)) return;
+    if (shadow_map) {
+      shadow_map->copy_from(*static_shadows);
+      draw_shadows(light, l.static_end, l.casters_end, false);
+    }
+    draw_region(moving, true, view_proj, light, width_px, height_px);
   }
 
   static bool same_pose(const CameraPose& a, const CameraPose& b) {
@@ -368,15 +522,16 @@ struct FrameRenderer::Impl {
            a.orthographic == b.orthographic && a.ortho_half_height_m == b.ortho_half_height_m;
   }
 
-  // Sky first, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for
-  // every pixel a full-screen pass touches).
-  void sky_pass(const Eigen::Matrix4f& view_proj, int width_px, int height_px) {
+  // Sky, without depth, only in the rows above the horizon (often none: a CPU rasteriser pays for every
+  // pixel a full-screen pass touches), within `region`.
+  void sky_pass(const Eigen::Matrix4f& view_proj, int width_px, int height_px, const PixelRect& region) {
     const Eigen::Matrix4f inverse_view_proj = view_proj.inverse();
     const auto [lo, hi] = sky_rows(inverse_view_proj, height_px);
-    if (hi <= lo) return;
+    const PixelRect rows = intersect(region, {0, lo, width_px, hi - lo});
+    if (empty(rows)) return;
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(0, lo, width_px, hi - lo);
+    glScissor(rows.x, rows.y, rows.width, rows.height);
     ShaderProgram& sky = device->sky_program();
     sky.use();
     sky.set("u_inverse_view_proj", inverse_view_proj);
@@ -428,6 +583,10 @@ void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const
   m.plain_mesh_program = &device.mesh_program(false);
   if (settings.shadows) m.shadow_map = &device.shadow_map();
   m.targets.emplace();
+  if (m.scene->trail_mesh() >= 0) m.trail_scenes.emplace_back(m.scene->trail_mesh(), &*m.scene);
+  for (const auto& c : m.companions) {
+    if (c->trail_mesh() >= 0) m.trail_scenes.emplace_back(c->trail_mesh(), c.get());
+  }
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -450,9 +609,9 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
   m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
                     !m.settings.msaa_whole_frame, m.settings.msaa_layer_max_pixels);
 
-  // One instance upload per frame, in buffer order: opaque, translucent discs, ground (the draw order differs:
-  // opaque, ground, discs). Everything before the ground casts shadows: a spinning propeller's disc shadow
-  // is what makes the airframe's shadow readable from the back of the room.
+  // One instance upload per frame, in buffer order (Impl::Layout): what stays, what moves, the ground. Every
+  // mesh before the ground but other runs' trails casts shadows: a spinning propeller's disc shadow is what
+  // makes the airframe's shadow readable from the back of the room.
   m.scene->batches_at(t_s, camera.eye_m, m.frame);
   m.uncast.clear();
   for (const auto& c : m.companions) {  // their ground is the view's: only their meshes are added
@@ -460,13 +619,18 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
     for (Batch& b : m.companion_frame.opaque) (b.mesh == c->trail_mesh() ? m.uncast : m.frame.opaque).push_back(b);
     m.frame.blended.insert(m.frame.blended.end(), m.companion_frame.blended.begin(), m.companion_frame.blended.end());
   }
-  // Buffer order: opaque casters, translucent discs (both cast shadows), opaque non-casters, ground.
-  m.all_batches = m.frame.opaque;
-  const size_t opaque_end = m.all_batches.size();
+  m.all_batches.clear();
+  for (bool moving : {false, true}) {
+    for (const Batch& b : m.frame.opaque) {
+      if (b.moving == moving) m.all_batches.push_back(b);
+    }
+    if (!moving) m.layout.static_end = m.all_batches.size();
+  }
+  m.layout.opaque_end = m.all_batches.size();
   m.all_batches.insert(m.all_batches.end(), m.frame.blended.begin(), m.frame.blended.end());
-  const size_t casters_end = m.all_batches.size();
+  m.layout.casters_end = m.all_batches.size();
   m.all_batches.insert(m.all_batches.end(), m.uncast.begin(), m.uncast.end());
-  const size_t ground = m.all_batches.size();
+  m.layout.ground = m.all_batches.size();
   m.all_batches.push_back(m.frame.ground);
   m.meshes->set_batches(m.all_batches);
 
@@ -474,11 +638,6 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
-  if (m.shadow_map) {
-    m.casters = caster_box(m.all_batches, casters_end, *m.meshes, light);
-    m.shadow_pass(light, casters_end);
-  }
-
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.
   m.targets->bind_for_drawing();
@@ -489,26 +648,10 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
   const Eigen::Matrix4f view_proj =
       flip * projection_matrix(camera, double(width_px) / double(height_px), near_m, kFar_m) * view_matrix(camera);
   m.set_lighting(view_proj, light, camera.eye_m.cast<float>(), distance_m);
-  m.background_pass(camera, view_proj, width_px, height_px, ground);
   // Sky and ground first (with layered MSAA once per pixel), then the meshes (multisampled) over them,
   // clipped at the ground plane. The ground drawn after the meshes and depth-tested against them (before
   // issue 16) hid a strip of their base where its interpolated depth erred (a wall's foot, the axes).
-  m.shadow_patch_pass(light, ground);
-  glDepthMask(GL_TRUE);
-  const PixelRect frame{0, 0, width_px, height_px};
-  PixelRect layer = frame;
-  if (m.targets->layered()) {
-    layer = intersect(frame, screen_rect(bound_corners(m.all_batches, ground, *m.meshes), view_proj, width_px, height_px));
-  }
-  const PixelRect shadowed =
-      m.shadow_map ? intersect(layer, screen_rect(shadow_volume(m.casters, light), view_proj, width_px, height_px))
-                   : PixelRect{};
-  const int bands = m.targets->begin_layer(layer);  // one, unless a large frame's layer is taller than the buffer
-  for (int b = 0; b < bands; ++b) {
-    m.targets->begin_band(b);
-    m.mesh_pass(opaque_end, casters_end, ground, layer, shadowed);
-    m.targets->end_band();
-  }
+  m.draw_frame(camera, view_proj, light, width_px, height_px);
   m.targets->read(out, rect.x, rect.y);
 }
 

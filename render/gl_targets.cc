@@ -171,16 +171,21 @@ int FrameTargets::begin_layer(const PixelRect& rect) {
   }
   layer_ = clamp_rect(rect);
   if (layer_.width == 0 || layer_.height == 0) return 0;
-  return (layer_.height + band_rows_ - 1) / band_rows_;
+  // Bands on a fixed grid of the frame's rows (band k: rows [k R, (k + 1) R)), whatever the layer: each
+  // row is always drawn with the same viewport shift, so a part of the frame drawn again (a still camera's
+  // moving rectangle) gets the same pixels as the whole frame drawn at once.
+  first_band_ = layer_.y / band_rows_;
+  return (layer_.y + layer_.height - 1) / band_rows_ - first_band_ + 1;
 }
 
 void FrameTargets::begin_band(int index) {
   if (!layered_) return;
-  const int y0 = layer_.y + index * band_rows_;
-  band_ = {layer_.x, y0, layer_.width, std::min(band_rows_, layer_.y + layer_.height - y0)};
+  const int grid_y = (first_band_ + index) * band_rows_;
+  const int y0 = std::max(layer_.y, grid_y), y1 = std::min(layer_.y + layer_.height, grid_y + band_rows_);
+  band_ = {layer_.x, y0, layer_.width, y1 - y0};
   // A buffer as tall as the frame is drawn unshifted (the same pixels as before the bands existed).
-  band_offset_y_ = band_rows_ < height_ ? band_.y : 0;
-  const int x1 = band_.x + band_.width, y1 = band_.y + band_.height, dy = band_offset_y_;
+  band_offset_y_ = band_rows_ < height_ ? grid_y : 0;
+  const int x1 = band_.x + band_.width, dy = band_offset_y_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fbo_);
   glBlitFramebuffer(band_.x, band_.y, x1, y1, band_.x, band_.y - dy, x1, y1 - dy, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -264,6 +269,13 @@ ShadowMap::~ShadowMap() {
 void ShadowMap::bind_for_drawing() const {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, size_, size_);
+}
+
+void ShadowMap::copy_from(const ShadowMap& other) const {
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, other.fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+  glBlitFramebuffer(0, 0, size_, size_, 0, 0, size_, size_, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
 void ShadowMap::bind_texture(GLenum unit) const {

@@ -30,7 +30,8 @@ class FrameTargets {
   // returns in how many bands it is drawn (0 when empty). Not layered: the whole frame, one band.
   int begin_layer(const PixelRect& rect);
   // Layered: copies band `index` of the layer from the base into the multisampled buffer (every sample) and
-  // binds it with a cleared depth, the viewport placed so that frame pixel rows land on the band's rows;
+  // binds it with a cleared depth, the viewport placed so that frame pixel rows land on the band's rows
+  // (bands lie on a fixed grid of rows: a row is drawn with the same shift whatever the layer);
   // end_band() resolves it back into the base. What is drawn in between is anti-aliased; the base (sky and
   // ground, smooth by their own shaders) was drawn once per pixel instead of once per sample.
   void begin_band(int index);
@@ -40,8 +41,8 @@ class FrameTargets {
   // Resolves MSAA, runs the post filter and reads the pixels into `out` (at least width x height) at column
   // x_px, row y_px on, in GL row order: a view straight into its place in a larger frame.
   void read(Image& out, int x_px = 0, int y_px = 0) const;
-  // The background (sky and unshadowed ground), kept between frames: a view whose camera has not moved
-  // gets it back by a copy (llvmpipe: a memcpy) instead of shading every pixel of the ground again. Only
+  // The background (the static part of the picture: FrameRenderer), kept between frames: a view whose
+  // camera has not moved gets it back by a copy (llvmpipe: a memcpy) instead of drawing it again. Only
   // where the base is single-sample (layered MSAA, no MSAA, FXAA); save_background() is a no-op otherwise.
   bool keeps_background() const { return layered_ || samples_ == 1; }
   void save_background();
@@ -56,6 +57,7 @@ class FrameTargets {
   PixelRect clamp_rect(const PixelRect& r) const;
   PixelRect layer_, band_;   // the layer; the band being drawn (frame pixels)
   int band_offset_y_ = 0;    // frame row of the multisampled buffer's row 0 (0 when it spans the frame)
+  int first_band_ = 0;       // the layer's first band on the grid of band_rows_ rows
   int width_ = 0, height_ = 0, samples_ = -1, band_rows_ = 0;
   bool layered_ = false;
   ShaderProgram* fxaa_ = nullptr;
@@ -75,6 +77,8 @@ class ShadowMap {
   ShadowMap& operator=(const ShadowMap&) = delete;
   void bind_for_drawing() const;  // sets the viewport too
   void bind_texture(GLenum unit) const;
+  // Copies `other`'s depth (the same size) into this map (llvmpipe: a memcpy).
+  void copy_from(const ShadowMap& other) const;
   int size() const { return size_; }
 
  private:

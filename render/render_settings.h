@@ -84,6 +84,9 @@ struct RenderSettings {
   // draws a taller layer in bands: at 1080p the 4-sample colour and depth buffers would be 66 MB, banded 30 MB.
   // Frames up to 1280x720 fit in one band (drawn as before). Not a scene key; tests set it to force bands.
   int msaa_layer_max_pixels = 1280 * 720;
+  // A still camera keeps the frame's static part (everything but what moves with the airframe) and redraws
+  // only the rectangles that changed. Not a scene key; tests turn it off for the one-pass reference picture.
+  bool keep_still_frame = true;
   bool shadows = true;
   bool hud = true;
   std::string title;                            // HUD title ("" = scene file name)

@@ -369,3 +369,93 @@ TEST(FrameRendererBands, BandedLayerGivesTheOneBandPicture) {
 
 }  // namespace
 }  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// The demo flight moved by `dx_m` along x (another run beside it).
+TrajectoryTable shifted(const TrajectoryTable& table, double dx_m) {
+  TrajectoryTable out(table.columns());
+  const size_t x = *table.index("x");
+  for (size_t r = 0; r < table.rows(); ++r) {
+    std::vector<double> row;
+    for (size_t c = 0; c < table.columns().size(); ++c) row.push_back(table.column(c)[r] + (c == x ? dx_m : 0.0));
+    out.append(row);
+  }
+  return out;
+}
+
+// Pixels of `a` and `b` that differ (any channel).
+int differing_pixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4) n += !std::equal(&a.rgba[i], &a.rgba[i] + 4, &b.rgba[i]);
+  return n;
+}
+
+// A still camera keeps the static part of the frame and redraws only the rectangles that changed: the
+// moving airframe with its shadow, and the trail's new segments with theirs. Every frame must be the very
+// picture one pass over the whole frame gives (keep_still_frame off), byte for byte: frames 1/30 s apart
+// (the trail gains a segment every frame or two) and a second apart (many segments at once), while the airframe's shadow crosses a box on the ground
+// (t = 5.5-6.3 s: the box's top is a receiver of a moving shadow, the box a static caster whose shadow
+// falls on the ground and on the airframe), after a moved camera and back, with another run in the view
+// (two moving rectangles, a second trail), in every AA mode that keeps the frame, and with the multisampled
+// layer in bands (1080p's way).
+TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
+  const TrajectoryTable table = demo_flight_table({});
+  const TrajectorySampler traj(table, "flight");
+  const TrajectorySampler beside(shifted(table, 1.2), "beside");
+  CameraPose still;
+  still.eye_m = {-6.0, -4.0, 3.0};
+  still.target_m = {-3.0, 0.3, 0.8};
+  CameraPose moved = still;
+  moved.eye_m.x() += 0.4;
+  std::vector<std::pair<double, const CameraPose*>> frames;
+  for (int k = 0; k < 8; ++k) frames.push_back({2.0 + k / 30.0, &still});
+  frames.push_back({4.0, &moved});
+  for (int k = 0; k < 24; ++k) frames.push_back({5.5 + k / 30.0, &still});
+  frames.push_back({7.0, &still});  // a second on: many new segments at once, their shadow far behind
+  frames.push_back({8.0, &still});
+  Obstacle box;
+  box.position_m = {-3.2, 0.35, 0.3};
+  box.size_m = {1.2, 1.2, 0.6};
+  box.color_rgb = {0.7, 0.3, 0.2};
+  constexpr int kDw = 320, kDh = 180;
+  struct Case {
+    const char* aa;
+    int layer_rows;  // 0: one band
+    bool companion;
+  };
+  for (const Case& c : {Case{"msaa4", 0, false}, Case{"none", 0, false}, Case{"fxaa", 0, false},
+                        Case{"msaa4", 37, false}, Case{"msaa4", 0, true}}) {
+    RenderSettings s = small_settings();
+    set_aa_mode(s, c.aa);
+    s.reference_path = true;
+    s.trail_radius_m = 0.04;  // a shadow of a few pixels
+    s.world = {box};
+    if (c.layer_rows > 0) s.msaa_layer_max_pixels = kDw * c.layer_rows;
+    RenderSettings one_pass = s;
+    one_pass.keep_still_frame = false;
+    std::vector<Companion> companions;
+    if (c.companion) {
+      RenderSettings cs = s;
+      cs.run_color_rgb = Eigen::Vector3d(0.2, 0.4, 0.9);
+      companions.push_back({cs, demo_airframe("quad_x"), &beside});
+    }
+    GlDevice device(s.backend);
+    FrameRenderer kept(device, s, demo_airframe("quad_x"), traj, companions);
+    FrameRenderer reference(device, one_pass, demo_airframe("quad_x"), traj, companions);
+    Image a, b;
+    int compared = 0;
+    for (const auto& [t, camera] : frames) {
+      kept.render(t, *camera, kDw, kDh, a);
+      reference.render(t, *camera, kDw, kDh, b);
+      EXPECT_EQ(differing_pixels(a, b), 0) << c.aa << ", " << c.layer_rows << "-row bands, companion " << c.companion
+                                           << ", t = " << t;
+      ++compared;
+    }
+    EXPECT_EQ(compared, 35);
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
