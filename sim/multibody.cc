@@ -9,12 +9,12 @@ namespace {
 
 // Featherstone's compact forms (Table 2.5): B_X_A = (E, r) with E turning A coordinates into B ones and r
 // the origin of B in A coordinates; a rigid-body inertia as (m, h = m c, Ibar = inertia about the origin).
-// Here E is kept as its transpose R = E^T (link axes in parent coordinates), which is what the joint
-// rotation gives. Spatial vectors are held as two 3-vectors (Spatial, [angular; linear] as SpatialVector):
+// Here E is kept as its transpose R = E^T (link axes in base coordinates), which is what the joint
+// rotations give. Spatial vectors are held as two 3-vectors (Spatial, [angular; linear] as SpatialVector):
 // the compiler keeps those in registers, where the halves of a 6-vector go through memory. The helpers run
 // several times per link in every evaluation (four per RK4 step), so they are forced inline.
 struct Transform {  // uninitialised, like Multibody::Inertia
-  Eigen::Matrix3d R;  // E^T: parent_from_link
+  Eigen::Matrix3d R;  // E^T: base_from_link
   Eigen::Vector3d r;
 };
 
@@ -73,8 +73,8 @@ Eigen::Matrix3d matrix3(const Symmetric3& S) {
                     cxy * inverse_det, cxz * inverse_det, (S.xy * S.xz - S.xx * S.yz) * inverse_det};
 }
 
-Spatial spatial(const SpatialVector& v) { return Spatial{v.head<3>(), v.tail<3>()}; }
-SpatialVector vector6(const Spatial& s) {
+[[gnu::always_inline]] inline Spatial spatial(const SpatialVector& v) { return Spatial{v.head<3>(), v.tail<3>()}; }
+[[gnu::always_inline]] inline SpatialVector vector6(const Spatial& s) {
   SpatialVector v;
   v << s.ang, s.lin;
   return v;
@@ -88,25 +88,16 @@ SpatialVector vector6(const Spatial& s) {
 }
 [[gnu::always_inline]] inline double dot(const Spatial& a, const Spatial& b) { return a.ang.dot(b.ang) + a.lin.dot(b.lin); }
 
-// X m (a motion vector from A to B coordinates).
-[[gnu::always_inline]] inline Spatial apply_motion(const Transform& X, const Spatial& m) {
-  return Spatial{X.R.transpose() * m.ang, X.R.transpose() * (m.lin - X.r.cross(m.ang))};
-}
+[[gnu::always_inline]] inline Spatial scaled(const Spatial& a, double k) { return Spatial{a.ang * k, a.lin * k}; }
 
-// X^T f (a force vector from B back to A coordinates).
-[[gnu::always_inline]] inline Spatial apply_force_transpose(const Transform& X, const Spatial& f) {
-  const Eigen::Vector3d lin = X.R * f.lin;
-  return Spatial{X.R * f.ang + X.r.cross(lin), lin};
+// v x m, the motion cross product: [w x m_ang; w x m_lin + v x m_ang] (Featherstone eq. 2.31).
+[[gnu::always_inline]] inline Spatial cross_motion(const Spatial& v, const Spatial& m) {
+  return Spatial{v.ang.cross(m.ang), v.ang.cross(m.lin) + v.lin.cross(m.ang)};
 }
 
 // I v (momentum of a body moving at v).
 [[gnu::always_inline]] inline Spatial apply_inertia(const BodyInertia& I, const Spatial& v) {
   return Spatial{I.Ibar * v.ang + I.h.cross(v.lin), I.m * v.lin - I.h.cross(v.ang)};
-}
-
-// I [e_z; 0] (a revolute-z joint's motion subspace).
-[[gnu::always_inline]] inline Spatial apply_inertia_to_z(const BodyInertia& I) {
-  return Spatial{Eigen::Vector3d(I.Ibar.xz, I.Ibar.yz, I.Ibar.zz), Eigen::Vector3d(-I.h.y(), I.h.x(), 0.0)};
 }
 
 // X^T I X: an inertia given in B coordinates expressed in A coordinates (Featherstone eq. 2.66 in compact
@@ -138,6 +129,16 @@ SpatialVector vector6(const Spatial& s) {
   to.Ibar += I.Ibar;
 }
 
+// S += k T.
+[[gnu::always_inline]] inline void add_scaled(Symmetric3& S, double k, const Symmetric3& T) {
+  S.xx += k * T.xx;
+  S.yy += k * T.yy;
+  S.zz += k * T.zz;
+  S.xy += k * T.xy;
+  S.xz += k * T.xz;
+  S.yz += k * T.yz;
+}
+
 // The force a body of inertia I needs for acceleration a at velocity v: I a + v x* I v (Table 5.1), with
 // v x* f = [w x n + v x f; w x f].
 [[gnu::always_inline]] inline Spatial body_force(const BodyInertia& I, const Spatial& a, const Spatial& v) {
@@ -161,43 +162,51 @@ Eigen::Vector3d lift_in_base(const Eigen::Quaterniond& q, double g) {
                              1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
 }
 
-// A in place by its Cholesky factor L (lower triangle), then A x = b solved in b (N <= kMaxJoints; N a
-// template parameter, so the loops unroll for the few joints an arm has). H is symmetric positive
-// definite, so is its Schur complement; a singular one gives NaN, which the run's divergence check reports.
+// A x = b solved in b by the factorisation A = L D L^T, L unit lower triangular (kept in A's lower
+// triangle), D diagonal (d, and its inverse): no square roots and one division per row, both
+// slow next to the multiplications here. N <= kMaxJoints is a template parameter, so the loops unroll for
+// the few joints an arm has. H is symmetric positive definite, so is its Schur complement; a singular one
+// gives infinities and NaN, which the run's divergence check reports.
 template <int N>
 using JointArray = std::array<double, static_cast<size_t>(N)>;
 template <int N>
 using JointMatrix = std::array<JointArray<N>, static_cast<size_t>(N)>;
 
 template <int N>
-void cholesky_solve(JointMatrix<N>& A, JointArray<N>& b) {
+void ldlt_solve(JointMatrix<N>& A, JointArray<N>& b) {
+  JointArray<N> d, inverse_d;
   for (int j = 0; j < N; ++j) {
-    double d = A[j][j];
-    for (int k = 0; k < j; ++k) d -= A[j][k] * A[j][k];
-    A[j][j] = std::sqrt(d);
+    d[j] = A[j][j];
+    for (int k = 0; k < j; ++k) d[j] -= A[j][k] * A[j][k] * d[k];
+    inverse_d[j] = 1.0 / d[j];
     for (int i = j + 1; i < N; ++i) {
-      double e = A[i][j];
-      for (int k = 0; k < j; ++k) e -= A[i][k] * A[j][k];
-      A[i][j] = e / A[j][j];
+      for (int k = 0; k < j; ++k) A[i][j] -= A[i][k] * A[j][k] * d[k];
+      A[i][j] *= inverse_d[j];
     }
   }
   for (int i = 0; i < N; ++i) {  // L y = b
     for (int k = 0; k < i; ++k) b[i] -= A[i][k] * b[k];
-    b[i] /= A[i][i];
   }
-  for (int i = N; i-- > 0;) {  // L^T x = y
+  for (int i = N; i-- > 0;) {  // L^T x = D^-1 y
+    b[i] *= inverse_d[i];
     for (int k = i + 1; k < N; ++k) b[i] -= A[k][i] * b[k];
-    b[i] /= A[i][i];
   }
 }
 
 }  // namespace
 
+// Every quantity of one evaluation in base coordinates, about the base origin (the "base frame" of
+// Featherstone sec. 9.3 used for the whole tree): a link's velocity, bias acceleration, axis and inertia
+// are each expressed there once, so the RNEA's backward sweep and the CRBA's composite inertias are plain
+// sums and the joint columns of H need no transform up the chain. The price, turning each link's inertia
+// into base coordinates, is the one transform per link that the composite inertias need anyway.
 struct Multibody::Kinematics {
-  std::array<Transform, kMaxJoints> X;  // parent -> link i
-  std::array<Spatial, kMaxJoints> v;    // link velocity, link coordinates
-  std::array<Spatial, kMaxJoints> c;    // v_i x s_i qd_i (velocity-product acceleration)
-  Spatial v0;                           // base twist
+  std::array<Transform, kMaxJoints> X;     // link i's internal axes (R) and origin (r) in base coordinates
+  std::array<Spatial, kMaxJoints> s;       // joint i's motion subspace [z_i; r_i x z_i], z_i its unit axis
+  std::array<Spatial, kMaxJoints> v;       // link velocity
+  std::array<Spatial, kMaxJoints> c;       // v_i x s_i qd_i (velocity-product acceleration)
+  std::array<BodyInertia, kMaxJoints> I;   // link inertia
+  Spatial v0;                              // base twist
 };
 
 std::vector<MultibodyLink> arm_links(const ArmConfig& arm) {
@@ -243,8 +252,45 @@ Multibody::Multibody(double base_mass_kg, const Eigen::Matrix3d& base_inertia_kg
     in.com = in.C.transpose() * l.com_m;
     in.inertia_com = in.C.transpose() * l.inertia_kg_m2 * in.C;
     I_[i] = body_inertia(l.mass_kg, in.com, in.inertia_com);
+    if (l.parent < 0) on_base_[i] = inertia_on_base(in, I_[i]);
   }
   I0_ = body_inertia(base_mass_kg_, Eigen::Vector3d::Zero(), base_inertia_);
+  inverse_total_mass_ = 1.0 / total_mass_kg();
+}
+
+// X^T I X for X = (J Rz(q), o) as a polynomial in c = cos q, s = sin q. With Rz(q) = P0 + c Pc + s Ps
+// (P0 = e_z e_z^T, Pc = diag(1, 1, 0), Ps the quarter turn in the xy plane), R = B0 + c Bc + s Bs with
+// B = J P. The rotated inertia R S R^T then has terms in 1, c, s, c^2, s^2 and cs, and c^2 = (1 + cos 2q) / 2,
+// s^2 = (1 - cos 2q) / 2, cs = sin 2q / 2. The shift of transform_inertia() is linear in u = R h, so it
+// adds to the 1, c and s terms.
+Multibody::InertiaOnBase Multibody::inertia_on_base(const InternalLink& in, const Inertia& I) {
+  Eigen::Matrix3d Pc = Eigen::Matrix3d::Zero(), Ps = Eigen::Matrix3d::Zero(), P0 = Eigen::Matrix3d::Zero();
+  P0(2, 2) = 1.0;
+  Pc(0, 0) = Pc(1, 1) = 1.0;
+  Ps(1, 0) = 1.0;
+  Ps(0, 1) = -1.0;
+  const Eigen::Matrix3d B0 = in.joint_frame * P0, Bc = in.joint_frame * Pc, Bs = in.joint_frame * Ps;
+  const Eigen::Matrix3d S = matrix3(I.Ibar);
+  const auto sandwich = [&](const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) -> Eigen::Matrix3d {
+    return A * S * B.transpose() + B * S * A.transpose();
+  };
+  const Eigen::Vector3d& r = in.origin;
+  // 2 (r.w) 1 - (w r^T + r w^T), transform_inertia()'s shift, for w = u + m r / 2.
+  const auto shift = [&](const Eigen::Vector3d& w) -> Eigen::Matrix3d {
+    return 2.0 * r.dot(w) * Eigen::Matrix3d::Identity() - (w * r.transpose() + r * w.transpose());
+  };
+  const Eigen::Matrix3d cc = Bc * S * Bc.transpose(), ss = Bs * S * Bs.transpose();
+  InertiaOnBase P;
+  P.constant.m = I.m;
+  P.constant.h = B0 * I.h + I.m * r;
+  P.h_c = Bc * I.h;
+  P.h_s = Bs * I.h;
+  P.constant.Ibar = symmetric3(B0 * S * B0.transpose() + 0.5 * (cc + ss) + shift(B0 * I.h + 0.5 * I.m * r));
+  P.I_c = symmetric3(sandwich(B0, Bc) + shift(P.h_c));
+  P.I_s = symmetric3(sandwich(B0, Bs) + shift(P.h_s));
+  P.I_2c = symmetric3(0.5 * (cc - ss));
+  P.I_2s = symmetric3(0.5 * sandwich(Bc, Bs));
+  return P;
 }
 
 double Multibody::total_mass_kg() const {
@@ -253,32 +299,55 @@ double Multibody::total_mass_kg() const {
   return m;
 }
 
-// joint_frame Rz(q): Rz's columns (c, s, 0), (-s, c, 0), (0, 0, 1) mix the first two columns.
-[[gnu::always_inline]] inline Eigen::Matrix3d Multibody::parent_from_link(size_t i, double q_rad) const {
-  const Eigen::Matrix3d& J = internal_[i].joint_frame;
-  const double c = std::cos(q_rad), s = std::sin(q_rad);
-  Eigen::Matrix3d R;
-  R.col(0) = c * J.col(0) + s * J.col(1);
-  R.col(1) = c * J.col(1) - s * J.col(0);
-  R.col(2) = J.col(2);
-  return R;
+// A link-on-the-base's inertia at c = cos q, s = sin q (see Multibody::InertiaOnBase).
+[[gnu::always_inline]] inline BodyInertia evaluate(const Multibody::InertiaOnBase& P, double c, double s) {
+  BodyInertia I = P.constant;
+  I.h += c * P.h_c + s * P.h_s;
+  add_scaled(I.Ibar, c, P.I_c);
+  add_scaled(I.Ibar, s, P.I_s);
+  add_scaled(I.Ibar, c * c - s * s, P.I_2c);
+  add_scaled(I.Ibar, 2.0 * c * s, P.I_2s);
+  return I;
 }
 
-// Velocities out from the base; a joint's own rate is [qd e_z; 0], so c_i = v_i x [qd e_z; 0] takes no
-// multiplication by an axis. N = joint_count(), a template parameter so the loop unrolls (see dispatch()).
+// Outwards from the base (Featherstone Table 5.1's forward pass in base coordinates). Link i's axes are
+// R_i = R_p J_i Rz(q_i) (J_i its constant joint frame, Rz's columns (c, s, 0), (-s, c, 0), (0, 0, 1) mix
+// the first two columns of R_p J_i), its origin r_i = r_p + R_p o_i; its axis z_i = R_i e_z, the last
+// column, does not depend on q_i. Velocities add along the chain, v_i = v_p + s_i qd_i, and
+// c_i = v_i x s_i qd_i = v_p x s_i qd_i (s_i x s_i = 0). N = joint_count(), a template parameter so the
+// loop unrolls (see with_joint_count()).
 template <int N>
 void Multibody::kinematics_n(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad,
                              const double* qd_rad_s, Kinematics& k) const {
   k.v0 = Spatial{w, v_b};
   for (size_t i = 0; i < static_cast<size_t>(N); ++i) {
     const int p = parent_[i];
-    k.X[i].R = parent_from_link(i, q_rad[i]);
-    k.X[i].r = internal_[i].origin;
-    Spatial& v = k.v[i];
-    v = apply_motion(k.X[i], p < 0 ? k.v0 : k.v[static_cast<size_t>(p)]);
+    const InternalLink& in = internal_[i];
+    Transform& X = k.X[i];
+    Eigen::Matrix3d A;  // R_p J_i
+    if (p < 0) {
+      A = in.joint_frame;
+      X.r = in.origin;
+    } else {
+      const Transform& Xp = k.X[static_cast<size_t>(p)];
+      A = Xp.R * in.joint_frame;
+      X.r = Xp.r + Xp.R * in.origin;
+    }
+    const double c = std::cos(q_rad[i]), sn = std::sin(q_rad[i]);
+    X.R.col(0) = c * A.col(0) + sn * A.col(1);
+    X.R.col(1) = c * A.col(1) - sn * A.col(0);
+    X.R.col(2) = A.col(2);
+    const Spatial s{A.col(2), X.r.cross(A.col(2))};
+    k.s[i] = s;
+    const Spatial& vp = p < 0 ? k.v0 : k.v[static_cast<size_t>(p)];
     const double qd = qd_rad_s[i];
-    v.ang.z() += qd;
-    k.c[i] = Spatial{Eigen::Vector3d(v.ang.y() * qd, -v.ang.x() * qd, 0.0), Eigen::Vector3d(v.lin.y() * qd, -v.lin.x() * qd, 0.0)};
+    k.c[i] = scaled(cross_motion(vp, s), qd);
+    k.v[i] = vp + scaled(s, qd);
+    if (p < 0) {
+      k.I[i] = evaluate(on_base_[i], c, sn);
+    } else {
+      k.I[i] = transform_inertia(X, I_[i]);
+    }
   }
 }
 
@@ -318,7 +387,7 @@ MultibodyState multibody_state(const StateLayout& layout, const Eigen::Ref<const
 // The attitude's rotation matrix is formed once and serves the three base-frame conversions (velocity in,
 // gravity in, acceleration out).
 template <int N>
-void Multibody::derivative_n(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
+[[gnu::flatten]] void Multibody::derivative_n(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
                              const SpatialVector& base_wrench, const JointVector& tau_N_m,
                              Eigen::Ref<Eigen::VectorXd> xdot) const {
   using L = StateLayout;
@@ -366,18 +435,12 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
   const JointVector zero = JointVector::Zero(q_rad.size());
   Kinematics k;
   kinematics(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), q_rad.data(), zero.data(), k);
-  // Composite inertias, leaves first (CRBA, Featherstone Table 6.2 with the base as a 6-DoF joint).
-  std::array<BodyInertia, kMaxJoints> Ic = I_;
+  // Composite inertias, leaves first (CRBA, Featherstone Table 6.2 with the base as a 6-DoF joint); in
+  // base coordinates a parent's composite is the plain sum of its children's.
+  std::array<BodyInertia, kMaxJoints> Ic = k.I;
   BodyInertia Ic0 = I0_;
   const auto n = links_.size();
-  for (size_t i = n; i-- > 0;) {
-    const BodyInertia up = transform_inertia(k.X[i], Ic[i]);
-    if (links_[i].parent < 0) {
-      add_inertia(Ic0, up);
-    } else {
-      add_inertia(Ic[static_cast<size_t>(links_[i].parent)], up);
-    }
-  }
+  for (size_t i = n; i-- > 0;) add_inertia(parent_[i] < 0 ? Ic0 : Ic[static_cast<size_t>(parent_[i])], Ic[i]);
   MassMatrix H = MassMatrix::Zero(dof(), dof());
   H.topLeftCorner<3, 3>() = matrix3(Ic0.Ibar);
   H.block<3, 3>(0, 3) = skew(Ic0.h);
@@ -385,16 +448,13 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
   H.block<3, 3>(3, 3) = Ic0.m * Eigen::Matrix3d::Identity();
   for (size_t i = 0; i < n; ++i) {
     const auto row = static_cast<Eigen::Index>(6 + i);
-    Spatial F = apply_inertia_to_z(Ic[i]);
-    H(row, row) = F.ang.z();
-    size_t j = i;
-    while (links_[j].parent >= 0) {
-      F = apply_force_transpose(k.X[j], F);
-      j = static_cast<size_t>(links_[j].parent);
+    const Spatial F = apply_inertia(Ic[i], k.s[i]);  // H's column for joint i: Ic_i s_i, projected below
+    H(row, row) = dot(k.s[i], F);
+    for (int j = parent_[i]; j >= 0; j = parent_[static_cast<size_t>(j)]) {
       const auto col = static_cast<Eigen::Index>(6 + j);
-      H(row, col) = H(col, row) = F.ang.z();
+      H(row, col) = H(col, row) = dot(k.s[static_cast<size_t>(j)], F);
     }
-    const SpatialVector column = vector6(apply_force_transpose(k.X[j], F));
+    const SpatialVector column = vector6(F);
     H.block<6, 1>(0, row) = column;
     H.block<1, 6>(row, 0) = column.transpose();
   }
@@ -418,7 +478,7 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 template <int N>
-void Multibody::solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench,
+void Multibody::solve_n(Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench,
                         const double* tau_N_m, SpatialVector& base_acceleration, double* qdd_rad_s2) const {
   constexpr auto n = static_cast<size_t>(N);
   // RNEA forward: accelerations with the base at rest (velocity products only) and each link's force.
@@ -428,50 +488,42 @@ void Multibody::solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const 
   std::array<Spatial, kMaxJoints> a, f;
   for (size_t i = 0; i < n; ++i) {
     const int p = parent_[i];
-    a[i] = p < 0 ? k.c[i] : apply_motion(k.X[i], a[static_cast<size_t>(p)]) + k.c[i];
-    f[i] = body_force(I_[i], a[i], k.v[i]);
+    a[i] = p < 0 ? k.c[i] : a[static_cast<size_t>(p)] + k.c[i];
+    f[i] = body_force(k.I[i], a[i], k.v[i]);
   }
-  // Backward: RNEA forces and CRBA composite inertias.
-  std::array<BodyInertia, kMaxJoints> Ic;
+  // Backward: RNEA forces and CRBA composite inertias, each a sum in base coordinates (k.I becomes Ic).
+  std::array<BodyInertia, kMaxJoints>& Ic = k.I;
   BodyInertia Ic0 = I0_;
   JointArray<N> rhs_j;
-  for (size_t i = 0; i < n; ++i) Ic[i] = I_[i];
   for (size_t i = n; i-- > 0;) {
-    rhs_j[i] = tau_N_m[i] - f[i].ang.z();
-    const Spatial up = apply_force_transpose(k.X[i], f[i]);
-    const BodyInertia Iup = transform_inertia(k.X[i], Ic[i]);
+    rhs_j[i] = tau_N_m[i] - dot(k.s[i], f[i]);
     const int p = parent_[i];
     if (p < 0) {
-      f0 += up;
-      add_inertia(Ic0, Iup);
+      f0 += f[i];
+      add_inertia(Ic0, Ic[i]);
     } else {
-      f[static_cast<size_t>(p)] += up;
-      add_inertia(Ic[static_cast<size_t>(p)], Iup);
+      f[static_cast<size_t>(p)] += f[i];
+      add_inertia(Ic[static_cast<size_t>(p)], Ic[i]);
     }
   }
-  // F (6 x n, base coordinates) and H_jj.
+  // F = [Ic_i s_i] (6 x n) and H_jj = s_j . F_i along each joint's path to the base.
   std::array<Spatial, kMaxJoints> F;
   JointMatrix<N> S;
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < i; ++j) S[i][j] = 0.0;  // joints off each other's path
   }
   for (size_t i = 0; i < n; ++i) {
-    Spatial Fi = apply_inertia_to_z(Ic[i]);
-    S[i][i] = Fi.ang.z();
-    size_t j = i;
-    while (parent_[j] >= 0) {
-      Fi = apply_force_transpose(k.X[j], Fi);
-      j = static_cast<size_t>(parent_[j]);
-      S[i][j] = Fi.ang.z();
-    }
-    F[i] = apply_force_transpose(k.X[j], Fi);
+    F[i] = apply_inertia(Ic[i], k.s[i]);
+    S[i][i] = dot(k.s[i], F[i]);
+    for (int j = parent_[i]; j >= 0; j = parent_[static_cast<size_t>(j)]) S[i][static_cast<size_t>(j)] = dot(k.s[static_cast<size_t>(j)], F[i]);
   }
-  // Ic0^-1 y for Ic0 = (m, h = m c, Ibar): w = Ic^-1 (n - c x f) with Ic the inertia about the composite
-  // CoM, v = (f + h x w) / m (the two block rows of Ic0 [w; v] = [n; f]).
+  // About the composite CoM c = h / m the tree's inertia Ic0 is block diagonal, diag(Ic, m 1), with
+  // Ic = Ibar - m (|c|^2 1 - c c^T) (inverted by its adjugate); a force y at the base origin has the moment
+  // y_c = y_ang - c x y_lin about c. So for forces x, y:  x^T Ic0^-1 y = x_c . Ic^-1 y_c + x_lin . y_lin / m,
+  // and Ic0^-1 y = [w; (y_lin + h x w) / m] with w = Ic^-1 y_c (the two block rows of Ic0 [w; v] = y).
   const double m = Ic0.m;
-  const double inverse_m = 1.0 / m;
+  const double inverse_m = inverse_total_mass_;
   const Eigen::Vector3d c = Ic0.h * inverse_m;
-  // Ic = Ibar - m (|c|^2 1 - c c^T), inverted by its adjugate (symmetric, so six cofactors).
   Symmetric3 Ic_com = Ic0.Ibar;
   const double mcc = m * c.squaredNorm();
   Ic_com.xx += m * c.x() * c.x() - mcc;
@@ -481,28 +533,28 @@ void Multibody::solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const 
   Ic_com.xz += m * c.x() * c.z();
   Ic_com.yz += m * c.y() * c.z();
   const Symmetric3 Ic_com_inverse = inverse(Ic_com);
-  const auto solve_composite = [&](const Spatial& y) {
-    const Eigen::Vector3d ang = Ic_com_inverse * (y.ang - c.cross(y.lin));
-    return Spatial{ang, (y.lin + Ic0.h.cross(ang)) * inverse_m};
-  };
-  const Spatial z = solve_composite(spatial(base_wrench) - f0);
-  std::array<Spatial, kMaxJoints> Y;
-  for (size_t i = 0; i < n; ++i) Y[i] = solve_composite(F[i]);
-  // The lower triangle of S = H_jj - F^T Ic0^-1 F.
+  const Spatial y = spatial(base_wrench) - f0;  // rhs_b
+  const Eigen::Vector3d w_y = Ic_com_inverse * (y.ang - c.cross(y.lin));
+  std::array<Eigen::Vector3d, kMaxJoints> F_c, w_F;  // F_i's moment about c, Ic^-1 of it
   for (size_t i = 0; i < n; ++i) {
-    rhs_j[i] -= dot(F[i], z);
-    for (size_t j = 0; j <= i; ++j) S[i][j] -= dot(F[i], Y[j]);
+    F_c[i] = F[i].ang - c.cross(F[i].lin);
+    w_F[i] = Ic_com_inverse * F_c[i];
   }
-  cholesky_solve<N>(S, rhs_j);
-  Spatial base = z;
+  // rhs_j - F^T Ic0^-1 rhs_b and the lower triangle of S = H_jj - F^T Ic0^-1 F.
+  for (size_t i = 0; i < n; ++i) {
+    rhs_j[i] -= F_c[i].dot(w_y) + F[i].lin.dot(y.lin) * inverse_m;
+    for (size_t j = 0; j <= i; ++j) S[i][j] -= F_c[i].dot(w_F[j]) + F[i].lin.dot(F[j].lin) * inverse_m;
+  }
+  ldlt_solve<N>(S, rhs_j);
+  // a_b = Ic0^-1 (rhs_b - F qdd), then gravity put back.
+  Eigen::Vector3d w = w_y, force = y.lin;
   for (size_t i = 0; i < n; ++i) {
     const double qdd = rhs_j[i];
     qdd_rad_s2[i] = qdd;
-    base.ang -= Y[i].ang * qdd;
-    base.lin -= Y[i].lin * qdd;
+    w -= w_F[i] * qdd;
+    force -= F[i].lin * qdd;
   }
-  base.lin -= lift;
-  base_acceleration = vector6(base);
+  base_acceleration << w, (force + Ic0.h.cross(w)) * inverse_m - lift;
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -512,28 +564,26 @@ void Multibody::inverse_dynamics(const MultibodyState& s, const MultibodyAcceler
                                  JointVector& tau_N_m, SpatialVector* arm_on_base) const {
   Kinematics k;
   kinematics(s.base_rates_rad_s, s.base_velocity_m_s, s.q_rad.data(), s.qd_rad_s.data(), k);
-  // RNEA (Featherstone Table 5.1): gravity as an upward acceleration of the world under the base.
+  // RNEA (Featherstone Table 5.1) in base coordinates: gravity as an upward acceleration of the world
+  // under the base.
   Spatial a0 = spatial(acc.base);
   a0.lin += lift_in_base(s.attitude, gravity_m_s2_);
   const Spatial f0 = body_force(I0_, a0, k.v0);
   std::array<Spatial, kMaxJoints> a, f;
   const auto n = links_.size();
   for (size_t i = 0; i < n; ++i) {
-    const MultibodyLink& l = links_[i];
-    const Spatial& ap = l.parent < 0 ? a0 : a[static_cast<size_t>(l.parent)];
-    a[i] = apply_motion(k.X[i], ap) + k.c[i];
-    a[i].ang.z() += acc.qdd_rad_s2[static_cast<Eigen::Index>(i)];
-    f[i] = body_force(I_[i], a[i], k.v[i]);
+    const int p = parent_[i];
+    a[i] = (p < 0 ? a0 : a[static_cast<size_t>(p)]) + k.c[i] + scaled(k.s[i], acc.qdd_rad_s2[static_cast<Eigen::Index>(i)]);
+    f[i] = body_force(k.I[i], a[i], k.v[i]);
   }
   tau_N_m.resize(joint_count());
   Spatial on_base{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (size_t i = n; i-- > 0;) {
-    tau_N_m[static_cast<Eigen::Index>(i)] = f[i].ang.z();
-    const Spatial up = apply_force_transpose(k.X[i], f[i]);
-    if (links_[i].parent < 0) {
-      on_base += up;
+    tau_N_m[static_cast<Eigen::Index>(i)] = dot(k.s[i], f[i]);
+    if (parent_[i] < 0) {
+      on_base += f[i];
     } else {
-      f[static_cast<size_t>(links_[i].parent)] += up;
+      f[static_cast<size_t>(parent_[i])] += f[i];
     }
   }
   base_wrench = vector6(f0 + on_base);
@@ -573,9 +623,11 @@ MultibodyMomentum Multibody::momentum(const MultibodyState& s) const {
   };
   add_body(poses[0], k.v0, base_mass_kg_, Eigen::Vector3d::Zero(), base_inertia_);
   for (size_t i = 0; i < links_.size(); ++i) {
-    const Eigen::Matrix3d& C = internal_[i].C;  // internal -> link coordinates
-    add_body(poses[i + 1], Spatial{C * k.v[i].ang, C * k.v[i].lin}, links_[i].mass_kg, links_[i].com_m,
-             links_[i].inertia_kg_m2);
+    // The link's velocity at its own origin, in scene link coordinates: C R_i^T [w; v - r_i x w].
+    const Eigen::Matrix3d E = internal_[i].C * k.X[i].R.transpose();
+    const Spatial& v = k.v[i];
+    add_body(poses[i + 1], Spatial{E * v.ang, E * (v.lin - k.X[i].r.cross(v.ang))}, links_[i].mass_kg,
+             links_[i].com_m, links_[i].inertia_kg_m2);
   }
   return out;
 }

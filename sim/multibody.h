@@ -1,8 +1,8 @@
 #pragma once
 // Multibody block: the vehicle and its arm as one floating-base tree in generalised coordinates
 // (Featherstone, "Rigid Body Dynamics Algorithms", 2008, ch. 2 spatial algebra, ch. 5 RNEA, ch. 6 CRBA,
-// ch. 9.3 floating bases). Spatial vectors are [angular; linear] (Featherstone's order), every body's
-// quantities in its own frame.
+// ch. 9.3 floating bases). Spatial vectors are [angular; linear] (Featherstone's order); inside
+// one evaluation every body's quantities are in base coordinates (sim/multibody.cc says why).
 //
 // Coordinates: the base pose (world position of the base origin = the airframe's CoG, unit quaternion
 // base -> world), the base twist in base coordinates (w body rates, v_b = R^T v the origin's velocity) and
@@ -14,7 +14,7 @@
 //   a_b the base's spatial acceleration in base coordinates: w' = a_b,ang and
 //      dv/dt (world) = R (a_b,lin + w x v_b)   (the classic spatial-to-classical conversion, eq. 2.47),
 //   f_b the external wrench on the base [torque about the base origin; force], base coordinates,
-//   tau the joint torques. H is symmetric positive definite; it is solved by Cholesky (LLT).
+//   tau the joint torques. H is symmetric positive definite; it is solved by blocks (sim/multibody.cc).
 // With no joints this is exactly the Newton-Euler rigid body of sim/rigid_body.h (tests/sim/multibody_test.cc).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -116,21 +116,29 @@ class Multibody {
     Symmetric3 Ibar;
   };
 
+  // A link on the base, whose axes in base coordinates are J Rz(q) with J and the origin fixed: its
+  // inertia in base coordinates is a trigonometric polynomial of its joint angle, h = h0 + c h_c + s h_s,
+  // Ibar = Ibar0 + c I_c + s I_s + cos(2q) I_2c + sin(2q) I_2s (c, s = cos q, sin q), which costs less than
+  // turning the inertia on every evaluation (sim/multibody.cc, inertia_on_base()).
+  struct InertiaOnBase {
+    Inertia constant;
+    Eigen::Vector3d h_c, h_s;
+    Symmetric3 I_c, I_s, I_2c, I_2s;
+  };
+
  private:
-  struct Kinematics;  // per-link transforms and velocities at one state
+  struct Kinematics;  // per-link poses, axes, velocities and inertias at one state, in base coordinates
   // Internally each link's frame is turned so that its joint axis is z (the link frame times C_i, with
-  // C_i e_z = axis_i): a joint's rotation is then Rz(q), its motion subspace [e_z; 0], and projecting on it
-  // takes a component instead of a dot product (Featherstone's revolute-z joints, sec. 4.4). Everything
-  // the class returns is in the scene's frames.
+  // C_i e_z = axis_i): a joint's rotation is then Rz(q), which mixes two columns only (Featherstone's
+  // revolute-z joints, sec. 4.4). Everything the class returns is in the scene's frames.
   struct InternalLink {
     Eigen::Matrix3d C;            // internal axes in link coordinates
-    Eigen::Matrix3d joint_frame;  // C_parent^T P C: parent_from_link = joint_frame Rz(q)
+    Eigen::Matrix3d joint_frame;  // C_parent^T P C: the link's internal axes in its parent's are joint_frame Rz(q)
     Eigen::Vector3d origin;       // the joint origin in the parent's internal coordinates
     Eigen::Vector3d com;          // the CoM in internal coordinates
     Eigen::Matrix3d inertia_com;  // about the CoM, internal axes
   };
-  // parent_from_link in internal coordinates.
-  Eigen::Matrix3d parent_from_link(size_t i, double q_rad) const;
+  static InertiaOnBase inertia_on_base(const InternalLink& in, const Inertia& I);
   // Kinematics from the base twist (base coordinates) and the joint angles and rates (joint_count() each).
   // kinematics() calls the N = joint_count() instance of kinematics_n(), derivative() and
   // forward_dynamics() those of kinematics_n() and solve_n(): with the number of joints known to the
@@ -141,9 +149,10 @@ class Multibody {
   void kinematics(const Eigen::Vector3d& w, const Eigen::Vector3d& v_b, const double* q_rad, const double* qd_rad_s,
                   Kinematics& k) const;
   // Forward dynamics at kinematics k, `lift` = R^T [0, 0, g] (gravity as an upward acceleration): the
-  // base's spatial acceleration and the N joint accelerations.
+  // base's spatial acceleration and the N joint accelerations. k's link inertias are used up as scratch
+  // (they become the composite inertias).
   template <int N>
-  void solve_n(const Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench, const double* tau_N_m,
+  void solve_n(Kinematics& k, const Eigen::Vector3d& lift, const SpatialVector& base_wrench, const double* tau_N_m,
                SpatialVector& base_acceleration, double* qdd_rad_s2) const;
   template <int N>
   void derivative_n(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x, const SpatialVector& base_wrench,
@@ -153,8 +162,10 @@ class Multibody {
   std::array<int, kMaxJoints> parent_{};  // links_[i].parent, kept next to the other per-link arrays
   std::array<Inertia, kMaxJoints> I_;  // each link's, in its own (internal) coordinates
   std::array<InternalLink, kMaxJoints> internal_;
+  std::array<InertiaOnBase, kMaxJoints> on_base_;  // for the links whose parent is the base
   Inertia I0_;                          // the base's
   double base_mass_kg_;
+  double inverse_total_mass_;  // 1 / (base + links): the composite inertia's mass, every evaluation
   Eigen::Matrix3d base_inertia_;
   double gravity_m_s2_;
 };
