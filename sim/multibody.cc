@@ -385,11 +385,12 @@ MultibodyState multibody_state(const StateLayout& layout, const Eigen::Ref<const
 }
 
 // The attitude's rotation matrix is formed once and serves the three base-frame conversions (velocity in,
-// gravity in, acceleration out).
+// gravity in, acceleration out). Flattened (kinematics_n and solve_n inlined): the per-link quantities then
+// pass from one to the other mostly in registers, about 2 % fewer instructions per RK4 step.
 template <int N>
 [[gnu::flatten]] void Multibody::derivative_n(const StateLayout& layout, const Eigen::Ref<const Eigen::VectorXd>& x,
-                             const SpatialVector& base_wrench, const JointVector& tau_N_m,
-                             Eigen::Ref<Eigen::VectorXd> xdot) const {
+                                              const SpatialVector& base_wrench, const JointVector& tau_N_m,
+                                              Eigen::Ref<Eigen::VectorXd> xdot) const {
   using L = StateLayout;
   const Eigen::Quaterniond q = L::quaternion(x);
   const Eigen::Matrix3d R = q.toRotationMatrix();
@@ -463,7 +464,7 @@ MassMatrix Multibody::mass_matrix(const JointVector& q_rad) const {
 
 // One pass of each algorithm over one kinematics evaluation: the RNEA bias forces and the CRBA composite
 // inertias in the same backward sweep, then H [a_b; qdd] = rhs solved by blocks. The base block of H is
-// the whole tree's composite rigid-body inertia Ic0, whose inverse is closed form (solve_composite), so
+// the whole tree's composite rigid-body inertia Ic0, whose inverse is closed form (see below), so
 // only the n x n Schur complement S = H_jj - F^T Ic0^-1 F needs a factorisation:
 //   qdd = S^-1 (rhs_j - F^T Ic0^-1 rhs_b),   a_b = Ic0^-1 (rhs_b - F qdd).
 // Gravity is left out of the RNEA and put back at the end: uniform gravity is the acceleration e =
