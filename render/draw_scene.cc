@@ -131,12 +131,11 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
     trail_ = add_mesh_(make_tube(trail_points_, static_cast<float>(trail_radius_m_), kTubeSides));
   }
   if (reference.size() >= 2) {
-    std::vector<Eigen::Vector3f> ref_points;
     std::vector<double> ref_times;
     decimate_path(reference, std::vector<double>(times_s_.begin(), times_s_.begin() + long(reference.size())),
-                  spacing_m, ref_points, ref_times);
-    if (ref_points.size() >= 2) {
-      reference_ = add_mesh_(make_tube(ref_points, static_cast<float>(0.5 * trail_radius_m_), kTubeSides));
+                  spacing_m, reference_points_, ref_times);
+    if (reference_points_.size() >= 2) {
+      reference_ = add_mesh_(make_tube(reference_points_, static_cast<float>(0.5 * trail_radius_m_), kTubeSides));
     }
   }
 
@@ -172,6 +171,24 @@ Eigen::AlignedBox3f DrawScene::trail_bounds(int from_index_count, int to_index_c
   box.extend(box.min() - Eigen::Vector3f::Constant(r));
   box.extend(box.max() + Eigen::Vector3f::Constant(r));
   return box;
+}
+
+std::vector<Eigen::AlignedBox3f> DrawScene::tube_boxes(int mesh, int index_count, int segments) const {
+  constexpr int kPerSegment = 6 * kTubeSides;
+  const std::vector<Eigen::Vector3f>* points = mesh < 0 ? nullptr : mesh == trail_ ? &trail_points_ : mesh == reference_ ? &reference_points_ : nullptr;
+  std::vector<Eigen::AlignedBox3f> boxes;
+  if (!points || points->size() < 2 || segments < 1) return boxes;
+  const size_t all = points->size() - 1;  // segments in the tube
+  const size_t drawn = index_count < 0 ? all : std::min(all, static_cast<size_t>((index_count + kPerSegment - 1) / kPerSegment));
+  const auto r = static_cast<float>(1.01 * trail_radius_m_ + 1e-4);  // the trail's radius, the reference's twice
+  for (size_t first = 0; first < drawn; first += static_cast<size_t>(segments)) {
+    Eigen::AlignedBox3f box;
+    for (size_t i = first; i <= std::min(drawn, first + static_cast<size_t>(segments)); ++i) box.extend((*points)[i]);
+    box.extend(box.min() - Eigen::Vector3f::Constant(r));
+    box.extend(box.max() + Eigen::Vector3f::Constant(r));
+    boxes.push_back(box);
+  }
+  return boxes;
 }
 
 double DrawScene::rotor_angle_rad(size_t rotor, double t_s) const {

@@ -47,6 +47,10 @@ class DrawScene {
   // Box around the trail tube's triangles between index counts [from, to) of its batch (the segments one
   // frame adds to an earlier one's): the only part of the picture the trail changes.
   Eigen::AlignedBox3f trail_bounds(int from_index_count, int to_index_count) const;
+  // Boxes around runs of `segments` consecutive segments of this scene's tube mesh `mesh` (trail or
+  // reference path), over its first `index_count` indices (-1: all): where a shadow can fall on the tube,
+  // far tighter than the whole tube's bounds. Empty when `mesh` is not one of them.
+  std::vector<Eigen::AlignedBox3f> tube_boxes(int mesh, int index_count, int segments) const;
 
   static constexpr double kDiscThreshold_rad = 0.6;
 
@@ -73,6 +77,7 @@ class DrawScene {
   std::vector<size_t> part_order_;
   std::vector<double> trail_times_s_;
   std::vector<Eigen::Vector3f> trail_points_;    // the tube's centre line (one ring of vertices each)
+  std::vector<Eigen::Vector3f> reference_points_;  // the reference tube's
   std::vector<Eigen::Vector3d> waypoints_m_;     // found once: each search copies the reference columns
   std::vector<double> times_s_;
   std::vector<std::vector<double>> rotor_angle_;  // [rotor][row]

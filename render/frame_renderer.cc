@@ -192,6 +192,34 @@ std::vector<PixelRect> outside(const PixelRect& outer, const PixelRect& inner) {
   return bands;
 }
 
+long area(const PixelRect& r) { return long(r.width) * long(r.height); }
+
+// Rectangles to redraw: each clipped to the frame, empty ones left out, and two joined where their union
+// costs little more than both (each redrawn rectangle costs a pass over every mesh's vertices besides its
+// pixels, about as much as 6000 pixels at 720p on llvmpipe; scaled with the frame, as a share of it).
+std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px) {
+  const long slack_px = long(width_px) * long(height_px) / 150;
+  std::vector<PixelRect> out;
+  for (const PixelRect& r : rects) {
+    const PixelRect c = intersect(r, {0, 0, width_px, height_px});
+    if (!empty(c)) out.push_back(c);
+  }
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < out.size() && !merged; ++i) {
+      for (size_t j = i + 1; j < out.size() && !merged; ++j) {
+        const PixelRect u = unite(out[i], out[j]);
+        if (area(u) <= area(out[i]) + area(out[j]) + slack_px) {
+          out[i] = u;
+          out.erase(out.begin() + long(j));
+          merged = true;
+        }
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -413,16 +441,17 @@ struct FrameRenderer::Impl {
     return out;
   }
 
-  // Where the static part of the picture changed since the kept frame: the trails' new segments (or the
-  // removed ones, going back in time) and their shadows. Nothing when only that changed: the frame is
-  // drawn afresh (std::nullopt) when anything else did.
+  // Where the static part of the picture changed since the kept frame: the trails' new segments and their
+  // shadows. No rectangle when nothing did: the frame is drawn afresh (std::nullopt) when anything else
+  // changed, a trail shortened included (its shadow cannot be taken out of the kept shadow map).
   // `grown`: the changed casters' indices in all_batches.
-  std::optional<PixelRect> static_damage(const std::vector<Batch>& now, const Eigen::Matrix4f& view_proj,
-                                         const Eigen::Matrix4f& light, int width_px, int height_px,
-                                         std::vector<size_t>& grown) const {
+  std::optional<std::vector<PixelRect>> static_damage(const std::vector<Batch>& now, const Eigen::Matrix4f& view_proj,
+                                                      const Eigen::Matrix4f& light, int width_px, int height_px,
+                                                      std::vector<size_t>& grown) const {
     const std::vector<Batch>& then = background_batches;
     if (now.size() != then.size()) return std::nullopt;
-    PixelRect damage;
+    std::vector<PixelRect> damage;
+    std::vector<std::vector<Eigen::Vector3f>> receivers;
     for (size_t i = 0; i < now.size(); ++i) {
       const Batch &a = then[i], &b = now[i];
       if (a.mesh != b.mesh || a.instances.size() != b.instances.size()) return std::nullopt;
@@ -433,44 +462,100 @@ struct FrameRenderer::Impl {
       }
       if (a.index_count == b.index_count) continue;
       const auto owner = std::find_if(trail_scenes.begin(), trail_scenes.end(), [&](const auto& e) { return e.first == b.mesh; });
-      if (owner == trail_scenes.end() || a.index_count < 0 || b.index_count < 0 || a.instances.size() != 1) {
+      if (owner == trail_scenes.end() || a.index_count < 0 || b.index_count < a.index_count || a.instances.size() != 1) {
         return std::nullopt;
       }
-      const Eigen::AlignedBox3f added = owner->second->trail_bounds(std::min(a.index_count, b.index_count),
-                                                                    std::max(a.index_count, b.index_count));
-      std::vector<Eigen::Vector3f> corners = box_corners(added);
+      std::vector<Eigen::Vector3f> corners = box_corners(owner->second->trail_bounds(a.index_count, b.index_count));
       for (Eigen::Vector3f& c : corners) c = (a.instances[0].model * c.homogeneous()).head<3>();
-      damage = unite(damage, screen_rect(corners, view_proj, width_px, height_px));
+      damage.push_back(screen_rect(corners, view_proj, width_px, height_px));
       if (shadow_map && i < layout.static_end) {  // a caster: its shadow on every receiver
         grown.push_back(i);
-        damage = unite(damage, shadow_rect(corners, light, view_proj, width_px, height_px));
+        if (receivers.empty()) receivers = receiver_boxes();
+        const std::vector<PixelRect> shadow = shadow_rects(corners, light, view_proj, width_px, height_px, receivers);
+        damage.insert(damage.end(), shadow.begin(), shadow.end());
       }
     }
-    return intersect(damage, {0, 0, width_px, height_px});
+    return joined(damage, width_px, height_px);
   }
 
-  // Where the shadow of casters (their bounds' corners in the world) can fall on screen.
-  PixelRect shadow_rect(const std::vector<Eigen::Vector3f>& corners, const Eigen::Matrix4f& light,
-                        const Eigen::Matrix4f& view_proj, int width_px, int height_px) const {
-    const std::vector<Eigen::Vector3f> volume =
-        shadow_volume(light_box(corners, light), near_depth(corners, light), light, ground_z());
-    return screen_rect(volume, view_proj, width_px, height_px);
+  // The tube meshes' runs of segments (DrawScene::tube_boxes), of this view's runs.
+  std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b) const {
+    constexpr int kSegmentsPerBox = 8;
+    std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
+    for (size_t c = 0; c < companions.size() && boxes.empty(); ++c) {
+      boxes = companions[c]->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
+    }
+    return boxes;
+  }
+
+  // Corners (world) of boxes around every static mesh a shadow can fall on: the static casters and other
+  // runs' trails; a tube as runs of its segments (its whole box would reach from the sky to the ground).
+  std::vector<std::vector<Eigen::Vector3f>> receiver_boxes() const {
+    std::vector<std::vector<Eigen::Vector3f>> out;
+    for (size_t b = 0; b < layout.ground; ++b) {
+      if (b == layout.static_end) b = layout.casters_end;
+      if (b >= layout.ground) break;
+      const Batch& batch = all_batches[b];
+      std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
+      if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
+      for (const Instance& i : batch.instances) {
+        for (const Eigen::AlignedBox3f& box : boxes) {
+          std::vector<Eigen::Vector3f> corners = box_corners(box);
+          for (Eigen::Vector3f& c : corners) c = (i.model * c.homogeneous()).head<3>();
+          out.push_back(std::move(corners));
+        }
+      }
+    }
+    return out;
+  }
+
+  // Where the shadow of casters (their bounds' corners in the world) can fall on screen: the ground under
+  // their box seen from the sun, and each receiver's part inside their shadow volume (that box, from the
+  // casters' depth nearest the sun away from it), the light-space box of both. Rectangles of each, rather
+  // than one from the casters down to the ground: with the sun's slant that is much of the frame, redrawn
+  // with MSAA and shadow lookups where nothing changed.
+  std::vector<PixelRect> shadow_rects(const std::vector<Eigen::Vector3f>& corners, const Eigen::Matrix4f& light,
+                                      const Eigen::Matrix4f& view_proj, int width_px, int height_px,
+                                      const std::vector<std::vector<Eigen::Vector3f>>& receivers) const {
+    const Eigen::Vector4f box = light_box(corners, light);
+    const float near_z = near_depth(corners, light);
+    std::vector<PixelRect> out = {screen_rect(shadow_patch(box, light, ground_z()), view_proj, width_px, height_px)};
+    const Eigen::Matrix4f inverse = light.inverse();
+    for (const std::vector<Eigen::Vector3f>& receiver : receivers) {
+      Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
+      for (const Eigen::Vector3f& c : receiver) {
+        const Eigen::Vector3f p = (light * c.homogeneous()).head<3>();
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      lo = lo.cwiseMax(Eigen::Vector3f(box.x(), box.y(), near_z));
+      hi = hi.cwiseMin(Eigen::Vector3f(box.z(), box.w(), 1e30f));
+      if ((lo.array() > hi.array()).any()) continue;
+      std::vector<Eigen::Vector3f> part;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector4f q = inverse * Eigen::Vector4f(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z(), 1);
+        part.push_back(q.head<3>() / q.w());
+      }
+      out.push_back(screen_rect(part, view_proj, width_px, height_px));
+    }
+    return out;
   }
 
   // Where the moving meshes and their shadows are on screen: the part of the frame drawn anew each frame.
-  PixelRect moving_rect(const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light, int width_px,
-                        int height_px) const {
+  std::vector<PixelRect> moving_rects(const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light, int width_px,
+                                      int height_px) const {
     const std::vector<Eigen::Vector3f> corners = bound_corners(all_batches, layout.static_end, layout.casters_end, *meshes);
-    PixelRect r = screen_rect(corners, view_proj, width_px, height_px);
+    std::vector<PixelRect> rects = {screen_rect(corners, view_proj, width_px, height_px)};
     if (shadow_map && !corners.empty()) {
-      r = unite(r, shadow_rect(corners, light, view_proj, width_px, height_px));
+      const std::vector<PixelRect> shadow = shadow_rects(corners, light, view_proj, width_px, height_px, receiver_boxes());
+      rects.insert(rects.end(), shadow.begin(), shadow.end());
     }
-    return intersect(r, {0, 0, width_px, height_px});
+    return joined(rects, width_px, height_px);
   }
 
   // The frame, from the kept one where the camera and the light stood still: the static part is redrawn
   // only where it changed (a trail grew) and kept, then the moving meshes are drawn over it, everything
-  // inside their rectangle. A moved camera or light, or any other change, draws the static part afresh.
+  // inside their rectangles (theirs and their shadow's on each receiver). A moved camera or light, or any other change, draws the static part afresh.
   // The static casters' shadow map is kept too (static_shadows): each frame copies it and adds the moving
   // casters, the same depths as all of them drawn at once (the nearest wins whatever the order).
   void draw_frame(const CameraPose& camera, const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light,
@@ -487,34 +572,38 @@ struct FrameRenderer::Impl {
                       light == background_light;
     std::vector<Batch> now = static_batches();
     std::vector<size_t> grown;  // static casters that changed (trails grown)
-    const std::optional<PixelRect> damage =
+    const std::optional<std::vector<PixelRect>> damage =
         same ? static_damage(now, view_proj, light, width_px, height_px, grown) : std::nullopt;
     if (damage) targets->restore_background();
-    if (!damage || !empty(*damage)) {
+    if (!damage || !damage->empty()) {
       if (shadow_map) {
         if (!static_shadows) {
           static_shadows.emplace(shadow_map->size());
           shadow_map->bind_texture(GL_TEXTURE0);  // making the copy bound its texture in the map's place
         }
+        // The kept static casters' depths and the grown trails again (the same depths where they were, the
+        // nearest wins), or all static casters afresh.
         if (damage) shadow_map->copy_from(*static_shadows);
-        draw_shadows(light, 0, l.static_end, !damage);
-        for (size_t b : grown) draw_shadows(light, b, b + 1, false);  // the trail again: its new segments
+        if (!damage) draw_shadows(light, 0, l.static_end, true);
+        for (size_t b : grown) draw_shadows(light, b, b + 1, false);
         static_shadows->copy_from(*shadow_map);
       }
-      draw_region(damage ? *damage : whole, false, view_proj, light, width_px, height_px);
+      for (const PixelRect& r : damage ? *damage : std::vector<PixelRect>{whole}) {
+        draw_region(r, false, view_proj, light, width_px, height_px);
+      }
       targets->save_background();
       background_camera = camera;
       background_size = {width_px, height_px};
       background_light = light;
       background_batches = std::move(now);
     }
-    const PixelRect moving = moving_rect(view_proj, light, width_px, height_px);
-    if (empty(moving)) return;
+    const std::vector<PixelRect> moving = moving_rects(view_proj, light, width_px, height_px);
+    if (moving.empty()) return;
     if (shadow_map) {
       shadow_map->copy_from(*static_shadows);
       draw_shadows(light, l.static_end, l.casters_end, false);
     }
-    draw_region(moving, true, view_proj, light, width_px, height_px);
+    for (const PixelRect& r : moving) draw_region(r, true, view_proj, light, width_px, height_px);
   }
 
   static bool same_pose(const CameraPose& a, const CameraPose& b) {

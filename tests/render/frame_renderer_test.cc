@@ -399,7 +399,9 @@ int differing_pixels(const Image& a, const Image& b) {
 // (t = 5.5-6.3 s: the box's top is a receiver of a moving shadow, the box a static caster whose shadow
 // falls on the ground and on the airframe), after a moved camera and back, with another run in the view
 // (two moving rectangles, a second trail), in every AA mode that keeps the frame, and with the multisampled
-// layer in bands (1080p's way).
+// layer in bands (1080p's way), and back in time (a shorter trail). The shadows' rectangles are split per
+// receiver (the ground under the casters, the trail's and reference's runs of segments, the box): leaving
+// out the receivers' rectangles, or the ground's, fails this test.
 TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
   const TrajectoryTable table = demo_flight_table({});
   const TrajectorySampler traj(table, "flight");
@@ -415,6 +417,7 @@ TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
   for (int k = 0; k < 24; ++k) frames.push_back({5.5 + k / 30.0, &still});
   frames.push_back({7.0, &still});  // a second on: many new segments at once, their shadow far behind
   frames.push_back({8.0, &still});
+  frames.push_back({6.5, &still});  // back in time: a shorter trail (drawn afresh: its shadow is in the kept map)
   Obstacle box;
   box.position_m = {-3.2, 0.35, 0.3};
   box.size_m = {1.2, 1.2, 0.6};
@@ -453,7 +456,7 @@ TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
                                            << ", t = " << t;
       ++compared;
     }
-    EXPECT_EQ(compared, 35);
+    EXPECT_EQ(compared, 36);
   }
 }
 
