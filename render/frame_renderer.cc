@@ -288,9 +288,9 @@ struct FrameRenderer::Impl {
     return ortho(lo.x() - m, hi.x() + m, lo.y() - m, hi.y() + m, -hi.z() - m, -lo.z() + m) * view;
   }
 
-  // Batches [begin, end) into the shadow map, cleared first if `clear`.
-  void draw_shadows(const Eigen::Matrix4f& light, size_t begin, size_t end, bool clear) {
-    shadow_map->bind_for_drawing();
+  // Batches [begin, end) into `map` (the device's shadow map or the kept static one), cleared first if `clear`.
+  void draw_shadows(const ShadowMap& map, const Eigen::Matrix4f& light, size_t begin, size_t end, bool clear) {
+    map.bind_for_drawing();
     glDisable(GL_SCISSOR_TEST);
     if (clear) glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -563,7 +563,7 @@ struct FrameRenderer::Impl {
     const PixelRect whole{0, 0, width_px, height_px};
     const Layout& l = layout;
     if (!settings.keep_still_frame || !targets->keeps_background()) {
-      if (shadow_map) draw_shadows(light, 0, l.casters_end, true);
+      if (shadow_map) draw_shadows(*shadow_map, light, 0, l.casters_end, true);
       draw_region(whole, true, view_proj, light, width_px, height_px);
       return;
     }
@@ -575,18 +575,19 @@ struct FrameRenderer::Impl {
     const std::optional<std::vector<PixelRect>> damage =
         same ? static_damage(now, view_proj, light, width_px, height_px, grown) : std::nullopt;
     if (damage) targets->restore_background();
+    bool map_is_static = false;  // the shadow map holds the static casters only (just drawn or copied)
     if (!damage || !damage->empty()) {
       if (shadow_map) {
         if (!static_shadows) {
           static_shadows.emplace(shadow_map->size());
           shadow_map->bind_texture(GL_TEXTURE0);  // making the copy bound its texture in the map's place
         }
-        // The kept static casters' depths and the grown trails again (the same depths where they were, the
-        // nearest wins), or all static casters afresh.
-        if (damage) shadow_map->copy_from(*static_shadows);
-        if (!damage) draw_shadows(light, 0, l.static_end, true);
-        for (size_t b : grown) draw_shadows(light, b, b + 1, false);
-        static_shadows->copy_from(*shadow_map);
+        // Into the kept map: the grown trails again (the same depths where they were, the nearest wins), or
+        // all static casters afresh; then one copy into the map the shaders read.
+        if (!damage) draw_shadows(*static_shadows, light, 0, l.static_end, true);
+        for (size_t b : grown) draw_shadows(*static_shadows, light, b, b + 1, false);
+        shadow_map->copy_from(*static_shadows);
+        map_is_static = true;
       }
       for (const PixelRect& r : damage ? *damage : std::vector<PixelRect>{whole}) {
         draw_region(r, false, view_proj, light, width_px, height_px);
@@ -600,8 +601,8 @@ struct FrameRenderer::Impl {
     const std::vector<PixelRect> moving = moving_rects(view_proj, light, width_px, height_px);
     if (moving.empty()) return;
     if (shadow_map) {
-      shadow_map->copy_from(*static_shadows);
-      draw_shadows(light, l.static_end, l.casters_end, false);
+      if (!map_is_static) shadow_map->copy_from(*static_shadows);
+      draw_shadows(*shadow_map, light, l.static_end, l.casters_end, false);
     }
     for (const PixelRect& r : moving) draw_region(r, true, view_proj, light, width_px, height_px);
   }
