@@ -173,36 +173,35 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
 }
 
 Eigen::AlignedBox3f DrawScene::trail_bounds(int from_index_count, int to_index_count) const {
-  // Segment i (6 * kTubeSides indices) joins rings i and i + 1, each within the radius of its point.
-  constexpr int kPerSegment = 6 * kTubeSides;
-  Eigen::AlignedBox3f box;
-  if (trail_points_.empty() || to_index_count <= from_index_count) return box;
+  if (trail_points_.empty() || to_index_count <= from_index_count) return Eigen::AlignedBox3f();
   const auto last = static_cast<size_t>(trail_points_.size() - 1);
-  const size_t first = std::min(last, static_cast<size_t>(std::max(0, from_index_count) / kPerSegment));
-  const size_t end = std::min(last, static_cast<size_t>((to_index_count + kPerSegment - 1) / kPerSegment));
-  for (size_t i = first; i <= end; ++i) box.extend(trail_points_[i]);
-  const auto r = static_cast<float>(1.01 * trail_radius_m_ + 1e-4);
-  box.extend(box.min() - Eigen::Vector3f::Constant(r));
-  box.extend(box.max() + Eigen::Vector3f::Constant(r));
-  return box;
+  const size_t first = std::min(last, static_cast<size_t>(std::max(0, from_index_count) / kIndicesPerSegment));
+  const size_t end = std::min(last, static_cast<size_t>((to_index_count + kIndicesPerSegment - 1) / kIndicesPerSegment));
+  return rings_box(trail_points_, first, end);
 }
 
 std::vector<Eigen::AlignedBox3f> DrawScene::tube_boxes(int mesh, int index_count, int segments) const {
-  constexpr int kPerSegment = 6 * kTubeSides;
   const std::vector<Eigen::Vector3f>* points = mesh < 0 ? nullptr : mesh == trail_ ? &trail_points_ : mesh == reference_ ? &reference_points_ : nullptr;
   std::vector<Eigen::AlignedBox3f> boxes;
   if (!points || points->size() < 2 || segments < 1) return boxes;
   const size_t all = points->size() - 1;  // segments in the tube
-  const size_t drawn = index_count < 0 ? all : std::min(all, static_cast<size_t>((index_count + kPerSegment - 1) / kPerSegment));
-  const auto r = static_cast<float>(1.01 * trail_radius_m_ + 1e-4);  // the trail's radius, the reference's twice
+  const size_t drawn =
+      index_count < 0 ? all : std::min(all, static_cast<size_t>((index_count + kIndicesPerSegment - 1) / kIndicesPerSegment));
   for (size_t first = 0; first < drawn; first += static_cast<size_t>(segments)) {
-    Eigen::AlignedBox3f box;
-    for (size_t i = first; i <= std::min(drawn, first + static_cast<size_t>(segments)); ++i) box.extend((*points)[i]);
-    box.extend(box.min() - Eigen::Vector3f::Constant(r));
-    box.extend(box.max() + Eigen::Vector3f::Constant(r));
-    boxes.push_back(box);
+    boxes.push_back(rings_box(*points, first, std::min(drawn, first + static_cast<size_t>(segments))));
   }
   return boxes;
+}
+
+// Segment i (kIndicesPerSegment indices) joins rings i and i + 1, each within the radius of its point: the
+// box of points first..last, grown by the trail's radius (the reference tube's is half of it).
+Eigen::AlignedBox3f DrawScene::rings_box(const std::vector<Eigen::Vector3f>& points, size_t first, size_t last) const {
+  Eigen::AlignedBox3f box;
+  for (size_t i = first; i <= last; ++i) box.extend(points[i]);
+  const auto r = static_cast<float>(1.01 * trail_radius_m_ + 1e-4);
+  box.extend(box.min() - Eigen::Vector3f::Constant(r));
+  box.extend(box.max() + Eigen::Vector3f::Constant(r));
+  return box;
 }
 
 double DrawScene::rotor_angle_rad(size_t rotor, double t_s) const {
@@ -300,7 +299,7 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
   }
   if (settings_.trail && trail_ >= 0) {
     const auto kept = std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin();
-    if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * 6 * kTubeSides, {instance(origin, settings_.run_color_rgb ? settings_.run_color_rgb->cast<float>() : Eigen::Vector3f(kTrailColor.head<3>()))}});
+    if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * kIndicesPerSegment, {instance(origin, settings_.run_color_rgb ? settings_.run_color_rgb->cast<float>() : Eigen::Vector3f(kTrailColor.head<3>()))}});
   }
   if (settings_.reference_path) {
     if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});

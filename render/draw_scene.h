@@ -56,6 +56,9 @@ class DrawScene {
   static constexpr double kDiscThreshold_rad = 0.6;
 
  private:
+  // Indices of one tube segment (make_tube: two triangles per side).
+  static constexpr int kIndicesPerSegment = 6 * kTubeSides;
+  Eigen::AlignedBox3f rings_box(const std::vector<Eigen::Vector3f>& points, size_t first, size_t last) const;
   int mesh_file(const std::string& path);
   double rotation_per_frame_rad(size_t rotor, const PoseSample& pose) const;
   void add_airframe(const PoseSample& pose, const Eigen::Affine3d& world_from_body, FrameBatches& out) const;

@@ -105,10 +105,7 @@ bool MultirotorRun::advance(SimulationResult& result) {
   const double t_s = time_s();
   const bool control_tick = (k % grid_.control_every) == 0;
   const bool log_tick = log_ && (k % grid_.log_every) == 0;
-  if (pickup_in_step(k) && pickup_.into_s == 0.0) {  // on the step boundary: the tick and row see the state after
-    plant_.attach_payload(data_.x);
-    data_.payload_attached = true;
-  }
+  if (pickup_in_step(k) && pickup_.into_s == 0.0) pick_up_payload();  // on the step boundary: the tick and row see it
   if (control_tick || log_tick || k >= grid_.total_steps) {
     State s = measured_state(plant_.layout(), data_.x, t_s);
     const std::string why = divergence_reason(s.position_m, s.velocity_m_s, s.body_rates_rad_s, data_.x.allFinite());
@@ -151,8 +148,7 @@ bool MultirotorRun::advance(SimulationResult& result) {
   if (k >= grid_.total_steps) return false;
   if (pickup_in_step(k)) {  // inside the step: integrate up to the pickup, attach, integrate the rest
     integrate(t_s, pickup_.into_s);
-    plant_.attach_payload(data_.x);
-    data_.payload_attached = true;
+    pick_up_payload();
     integrate(t_s + pickup_.into_s, step_s_ - pickup_.into_s);
   } else {
     integrate(t_s, step_s_);
@@ -166,6 +162,11 @@ bool MultirotorRun::advance(SimulationResult& result) {
 }
 
 bool MultirotorRun::pickup_in_step(long long k) const { return k == pickup_.step && !data_.payload_attached; }
+
+void MultirotorRun::pick_up_payload() {
+  plant_.attach_payload(data_.x);
+  data_.payload_attached = true;
+}
 
 void MultirotorRun::integrate(double t_s, double h_s) {
   if (plant_.has_arm()) {

@@ -67,6 +67,7 @@ class MultirotorRun {
   void control_arm(const State& s, double dt_s);
   void log_elements(double t_s);
   bool pickup_in_step(long long k) const;  // step k holds the payload's pickup (still to come)
+  void pick_up_payload();                  // the pickup's jump in data_.x, and the attached flag
   void integrate(double t_s, double h_s);
 
   MultirotorPlant plant_;

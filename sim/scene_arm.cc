@@ -157,9 +157,9 @@ void check_lift(const YamlSection& s, const Airframe& a, const ArmConfig& arm) {
   for (const ArmLink& l : arm.links) total_kg += l.mass_kg;
   const double max_lift_N = lift_factor_N_s2(a.rotors) * std::pow(a.rotors.front().max_speed_rad_s, 2);
   if (max_lift_N <= total_kg * a.gravity_m_s2) {
-    s.fail("links", "the vehicle with its arm" + std::string(arm.payload.present() ? " and payload" : "") + " weighs " + format_number(total_kg * a.gravity_m_s2) +
-                        " N but the rotors lift at most " + format_number(max_lift_N) +
-                        " N; allowed: lighter links or a stronger airframe");
+    const std::string what = arm.payload.present() ? "the vehicle with its arm and payload" : "the vehicle with its arm";
+    s.fail("links", what + " weighs " + format_number(total_kg * a.gravity_m_s2) + " N but the rotors lift at most " +
+                        format_number(max_lift_N) + " N; allowed: lighter links or a stronger airframe");
   }
 }
 
