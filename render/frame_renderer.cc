@@ -100,6 +100,17 @@ Eigen::Vector4f light_box(const std::vector<Eigen::Vector3f>& corners, const Eig
   return Eigen::Vector4f(lo.x() - margin.x(), lo.y() - margin.y(), hi.x() + margin.x(), hi.y() + margin.y());
 }
 
+// Shadow-map texels under a light clip-space box (light_box: already a margin around its casters), a texel
+// more on each side for rasterisation's rounding; empty for an empty box.
+PixelRect texel_rect(const Eigen::Vector4f& box, int size_px) {
+  if (box.x() > box.z() || box.y() > box.w()) return {0, 0, 0, 0};
+  const auto texel = [size_px](float ndc, float round_by) {
+    return static_cast<int>(std::clamp(std::floor((ndc * 0.5f + 0.5f) * float(size_px) + round_by), 0.0f, float(size_px)));
+  };
+  const int x0 = texel(box.x(), -1.0f), x1 = texel(box.z(), 2.0f), y0 = texel(box.y(), -1.0f), y1 = texel(box.w(), 2.0f);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 // Pixels (GL rows) that the projections of `points` span, a pixel of margin around (two on the far side:
 // multisampled edges). The whole frame when a point lies behind the camera (a projection is unbounded
 // there); empty for no points.
@@ -246,6 +257,12 @@ struct FrameRenderer::Impl {
   Eigen::Matrix4f background_light = Eigen::Matrix4f::Zero();
   std::vector<Batch> background_batches;
   std::vector<std::pair<int, const DrawScene*>> trail_scenes;  // trail mesh id -> its run's scene
+  // What the last frame drew over the kept frame and the kept static shadow map: the base's rectangles
+  // (the moving meshes and their shadows), the device map's texels (the moving casters) and the map's
+  // version after it, so the next frame copies the kept parts back only there.
+  std::vector<PixelRect> moving_drawn;
+  PixelRect moving_texels;
+  int64_t map_version = -1;
 
   // all_batches in buffer order: [0, static_end) opaque static casters, [static_end, opaque_end) opaque
   // moving casters, [opaque_end, casters_end) translucent discs (moving casters), [casters_end, ground)
@@ -289,7 +306,7 @@ struct FrameRenderer::Impl {
   }
 
   // Batches [begin, end) into `map` (the device's shadow map or the kept static one), cleared first if `clear`.
-  void draw_shadows(const ShadowMap& map, const Eigen::Matrix4f& light, size_t begin, size_t end, bool clear) {
+  void draw_shadows(ShadowMap& map, const Eigen::Matrix4f& light, size_t begin, size_t end, bool clear) {
     map.bind_for_drawing();
     glDisable(GL_SCISSOR_TEST);
     if (clear) glClear(GL_DEPTH_BUFFER_BIT);
@@ -444,10 +461,11 @@ struct FrameRenderer::Impl {
   // Where the static part of the picture changed since the kept frame: the trails' new segments and their
   // shadows. No rectangle when nothing did: the frame is drawn afresh (std::nullopt) when anything else
   // changed, a trail shortened included (its shadow cannot be taken out of the kept shadow map).
-  // `grown`: the changed casters' indices in all_batches.
+  // `grown`: the changed casters' indices in all_batches; `grown_corners`: their new segments' box corners.
   std::optional<std::vector<PixelRect>> static_damage(const std::vector<Batch>& now, const Eigen::Matrix4f& view_proj,
                                                       const Eigen::Matrix4f& light, int width_px, int height_px,
-                                                      std::vector<size_t>& grown) const {
+                                                      std::vector<size_t>& grown,
+                                                      std::vector<Eigen::Vector3f>& grown_corners) const {
     const std::vector<Batch>& then = background_batches;
     if (now.size() != then.size()) return std::nullopt;
     std::vector<PixelRect> damage;
@@ -470,6 +488,7 @@ struct FrameRenderer::Impl {
       damage.push_back(screen_rect(corners, view_proj, width_px, height_px));
       if (shadow_map && i < layout.static_end) {  // a caster: its shadow on every receiver
         grown.push_back(i);
+        grown_corners.insert(grown_corners.end(), corners.begin(), corners.end());
         if (receivers.empty()) receivers = receiver_boxes();
         const std::vector<PixelRect> shadow = shadow_rects(corners, light, view_proj, width_px, height_px, receivers);
         damage.insert(damage.end(), shadow.begin(), shadow.end());
@@ -556,8 +575,10 @@ struct FrameRenderer::Impl {
   // The frame, from the kept one where the camera and the light stood still: the static part is redrawn
   // only where it changed (a trail grew) and kept, then the moving meshes are drawn over it, everything
   // inside their rectangles (theirs and their shadow's on each receiver). A moved camera or light, or any other change, draws the static part afresh.
-  // The static casters' shadow map is kept too (static_shadows): each frame copies it and adds the moving
-  // casters, the same depths as all of them drawn at once (the nearest wins whatever the order).
+  // The static casters' shadow map is kept too (static_shadows): each frame copies it back where the last
+  // frame's moving casters wrote and adds this frame's, the same depths as all of them drawn at once (the
+  // nearest wins whatever the order). Copies of the kept frame and map, like the redrawing, cover only what
+  // changed: whole, they were a quarter of the render thread's time (perf, issue 16).
   void draw_frame(const CameraPose& camera, const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light,
                   int width_px, int height_px) {
     const PixelRect whole{0, 0, width_px, height_px};
@@ -572,9 +593,10 @@ struct FrameRenderer::Impl {
                       light == background_light;
     std::vector<Batch> now = static_batches();
     std::vector<size_t> grown;  // static casters that changed (trails grown)
+    std::vector<Eigen::Vector3f> grown_corners;
     const std::optional<std::vector<PixelRect>> damage =
-        same ? static_damage(now, view_proj, light, width_px, height_px, grown) : std::nullopt;
-    if (damage) targets->restore_background();
+        same ? static_damage(now, view_proj, light, width_px, height_px, grown, grown_corners) : std::nullopt;
+    if (damage) targets->restore_background(moving_drawn);  // the rest of the base still is the kept frame
     bool map_is_static = false;  // the shadow map holds the static casters only (just drawn or copied)
     if (!damage || !damage->empty()) {
       if (shadow_map) {
@@ -583,28 +605,45 @@ struct FrameRenderer::Impl {
           shadow_map->bind_texture(GL_TEXTURE0);  // making the copy bound its texture in the map's place
         }
         // Into the kept map: the grown trails again (the same depths where they were, the nearest wins), or
-        // all static casters afresh; then one copy into the map the shaders read.
+        // all static casters afresh; then copied into the map the shaders read where it changed.
         if (!damage) draw_shadows(*static_shadows, light, 0, l.static_end, true);
         for (size_t b : grown) draw_shadows(*static_shadows, light, b, b + 1, false);
-        shadow_map->copy_from(*static_shadows);
+        restore_static_shadows(texel_rect(light_box(grown_corners, light), shadow_map->size()), !damage);
         map_is_static = true;
       }
       for (const PixelRect& r : damage ? *damage : std::vector<PixelRect>{whole}) {
         draw_region(r, false, view_proj, light, width_px, height_px);
       }
-      targets->save_background();
+      if (damage) targets->save_background(*damage);
+      else targets->save_background();
       background_camera = camera;
       background_size = {width_px, height_px};
       background_light = light;
       background_batches = std::move(now);
     }
-    const std::vector<PixelRect> moving = moving_rects(view_proj, light, width_px, height_px);
-    if (moving.empty()) return;
+    moving_drawn = moving_rects(view_proj, light, width_px, height_px);
+    if (moving_drawn.empty()) return;
     if (shadow_map) {
-      if (!map_is_static) shadow_map->copy_from(*static_shadows);
+      if (!map_is_static) restore_static_shadows({0, 0, 0, 0}, false);
       draw_shadows(*shadow_map, light, l.static_end, l.casters_end, false);
+      moving_texels = texel_rect(light_box(bound_corners(all_batches, l.static_end, l.casters_end, *meshes), light),
+                                 shadow_map->size());
+      map_version = shadow_map->version();
     }
-    for (const PixelRect& r : moving) draw_region(r, true, view_proj, light, width_px, height_px);
+    for (const PixelRect& r : moving_drawn) draw_region(r, true, view_proj, light, width_px, height_px);
+  }
+
+  // The device's shadow map back to the kept static casters' alone: the texels the moving casters wrote last
+  // frame and `changed` (where the kept map changed) copied from it, or all of it when `all` or when anything
+  // else wrote the map since (another view on the device).
+  void restore_static_shadows(const PixelRect& changed, bool all) {
+    if (all || shadow_map->version() != map_version) {
+      shadow_map->copy_from(*static_shadows);
+    } else {
+      shadow_map->copy_from(*static_shadows, unite(moving_texels, changed));
+    }
+    moving_texels = {0, 0, 0, 0};
+    map_version = shadow_map->version();
   }
 
   static bool same_pose(const CameraPose& a, const CameraPose& b) {

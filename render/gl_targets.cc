@@ -127,8 +127,12 @@ void FrameTargets::run_fxaa() const {
   glEnable(GL_DEPTH_TEST);
 }
 
-void FrameTargets::save_background() {
+void FrameTargets::save_background() { save_background({{0, 0, width_, height_}}); }
+
+void FrameTargets::save_background(const std::vector<PixelRect>& rects) {
   if (!keeps_background()) return;
+  const bool whole = rects.size() == 1 && clamp_rect(rects[0]).width == width_ && clamp_rect(rects[0]).height == height_;
+  if (!whole && !background_saved_) throw std::logic_error("FrameTargets: a part of the background saved before all of it");
   if (!background_fbo_) {
     glGenFramebuffers(1, &background_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, background_fbo_);
@@ -136,21 +140,29 @@ void FrameTargets::save_background() {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, background_rb_);
     check_complete("background");
   }
-  // Same size, format and sample count, no scissor: llvmpipe copies the memory (util_try_blit_via_copy_region).
-  glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, layered_ ? resolve_fbo_ : draw_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, background_fbo_);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  copy_rects(layered_ ? resolve_fbo_ : draw_fbo_, background_fbo_, rects);
   background_saved_ = true;
   bind_for_drawing();
 }
 
-void FrameTargets::restore_background() const {
-  glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layered_ ? resolve_fbo_ : draw_fbo_);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+void FrameTargets::restore_background() const { restore_background({{0, 0, width_, height_}}); }
+
+void FrameTargets::restore_background(const std::vector<PixelRect>& rects) const {
+  copy_rects(background_fbo_, layered_ ? resolve_fbo_ : draw_fbo_, rects);
   bind_for_drawing();
+}
+
+// Same size, format and sample count, no scissor: llvmpipe copies the memory (util_try_blit_via_copy_region).
+void FrameTargets::copy_rects(GLuint from, GLuint to, const std::vector<PixelRect>& rects) const {
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  for (const PixelRect& r : rects) {
+    const PixelRect c = clamp_rect(r);
+    if (c.width == 0 || c.height == 0) continue;
+    const int x1 = c.x + c.width, y1 = c.y + c.height;
+    glBlitFramebuffer(c.x, c.y, x1, y1, c.x, c.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
 }
 
 void FrameTargets::bind_for_drawing() const {
@@ -266,16 +278,23 @@ ShadowMap::~ShadowMap() {
   glDeleteTextures(1, &texture_);
 }
 
-void ShadowMap::bind_for_drawing() const {
+void ShadowMap::bind_for_drawing() {
+  ++version_;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, size_, size_);
 }
 
-void ShadowMap::copy_from(const ShadowMap& other) const {
+void ShadowMap::copy_from(const ShadowMap& other) { copy_from(other, {0, 0, size_, size_}); }
+
+void ShadowMap::copy_from(const ShadowMap& other, const PixelRect& texels) {
+  ++version_;
+  const int x0 = std::clamp(texels.x, 0, size_), y0 = std::clamp(texels.y, 0, size_);
+  const int x1 = std::clamp(texels.x + texels.width, x0, size_), y1 = std::clamp(texels.y + texels.height, y0, size_);
+  if (x1 == x0 || y1 == y0) return;
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, other.fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
-  glBlitFramebuffer(0, 0, size_, size_, 0, 0, size_, size_, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
 void ShadowMap::bind_texture(GLenum unit) const {

@@ -4,6 +4,9 @@
 // and the shadow map (a depth texture).
 #include <glad/gl.h>
 
+#include <cstdint>
+#include <vector>
+
 #include "render/image.h"
 #include "render/shader.h"
 
@@ -44,16 +47,21 @@ class FrameTargets {
   // The background (the static part of the picture: FrameRenderer), kept between frames: a view whose
   // camera has not moved gets it back by a copy (llvmpipe: a memcpy) instead of drawing it again. Only
   // where the base is single-sample (layered MSAA, no MSAA, FXAA); save_background() is a no-op otherwise.
+  // The partial forms copy only `rects` (frame pixels, GL rows): a still camera's frame differs from the
+  // kept one only where the moving meshes were drawn and where the static part changed (issue 16).
   bool keeps_background() const { return layered_ || samples_ == 1; }
   void save_background();
+  void save_background(const std::vector<PixelRect>& rects);  // after a whole save only
   bool has_background() const { return background_saved_; }
   void restore_background() const;  // into the base; binds it for drawing again
+  void restore_background(const std::vector<PixelRect>& rects) const;
   int samples() const { return samples_; }
   bool layered() const { return layered_; }
 
  private:
   void release();
   void run_fxaa() const;
+  void copy_rects(GLuint from, GLuint to, const std::vector<PixelRect>& rects) const;
   PixelRect clamp_rect(const PixelRect& r) const;
   PixelRect layer_, band_;   // the layer; the band being drawn (frame pixels)
   int band_offset_y_ = 0;    // frame row of the multisampled buffer's row 0 (0 when it spans the frame)
@@ -75,14 +83,20 @@ class ShadowMap {
   ~ShadowMap();
   ShadowMap(const ShadowMap&) = delete;
   ShadowMap& operator=(const ShadowMap&) = delete;
-  void bind_for_drawing() const;  // sets the viewport too
+  void bind_for_drawing();  // sets the viewport too
   void bind_texture(GLenum unit) const;
-  // Copies `other`'s depth (the same size) into this map (llvmpipe: a memcpy).
-  void copy_from(const ShadowMap& other) const;
+  // Copies `other`'s depth (the same size) into this map (llvmpipe: a memcpy), all of it or the texels
+  // inside `texels`.
+  void copy_from(const ShadowMap& other);
+  void copy_from(const ShadowMap& other, const PixelRect& texels);
   int size() const { return size_; }
+  // Counts the writes (bind_for_drawing, copy_from): a view that shares the device's map knows from it
+  // whether the map still holds what it left there.
+  int64_t version() const { return version_; }
 
  private:
   int size_;
+  int64_t version_ = 0;
   GLuint fbo_ = 0, texture_ = 0;
 };
 

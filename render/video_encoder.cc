@@ -5,7 +5,6 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <algorithm>
@@ -15,6 +14,7 @@ extern "C" {
 #include <thread>
 
 #include "render/render_overrides.h"
+#include "render/rgba_to_yuv.h"
 #include "sim/atomic_file.h"
 #include "sim/input_error.h"
 
@@ -76,13 +76,12 @@ struct VideoEncoder::State {
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  SwsContext* sws = nullptr;
+  std::unique_ptr<RgbaToYuv420> converter;  // only the rows that changed since the last frame
   int64_t frames = 0;
   bool file_open = false;
   bool done = false;
 
   ~State() {
-    sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
@@ -147,12 +146,7 @@ void VideoEncoder::State::open_converter() {
   frame->width = options.width_px;
   frame->height = options.height_px;
   check(av_frame_get_buffer(frame, 0), "cannot allocate a video frame");
-  sws = sws_getContext(options.width_px, options.height_px, AV_PIX_FMT_RGBA, options.width_px, options.height_px,
-                       AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
-  if (!sws) throw std::runtime_error("cannot create the RGBA to YUV420p converter");
-  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-  // Source full-range RGB (1), destination limited-range YUV (0); brightness 0, contrast and saturation 1.0.
-  sws_setColorspaceDetails(sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  converter = std::make_unique<RgbaToYuv420>(options.width_px, options.height_px);
 }
 
 void VideoEncoder::State::open() {
@@ -204,9 +198,8 @@ void VideoEncoder::add_frame(const Image& image) {
                                 std::to_string(s.options.height_px));
   }
   check(av_frame_make_writable(s.frame), "cannot reuse the video frame");  // the encoder may still hold it
-  const uint8_t* src[1] = {image.rgba.data()};
-  const int src_stride[1] = {image.width * 4};
-  sws_scale(s.sws, src, src_stride, 0, image.height, s.frame->data, s.frame->linesize);
+  // The frame keeps the last conversion (av_frame_make_writable copies it if the encoder still held it).
+  s.converter->convert(image, s.frame->data, s.frame->linesize);
   s.frame->pts = s.frames++;
   s.encode(s.frame);
 }

@@ -447,13 +447,19 @@ TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
     GlDevice device(s.backend);
     FrameRenderer kept(device, s, demo_airframe("quad_x"), traj, companions);
     FrameRenderer reference(device, one_pass, demo_airframe("quad_x"), traj, companions);
-    Image a, b;
+    // Both views share the device's shadow map. The kept view's frames one after the other (it copies back
+    // only the texels its moving casters wrote last frame), or, with the companion, interleaved with the
+    // other view's (which writes all of the map in between: the kept view copies all of it back).
+    std::vector<Image> a(frames.size()), b(frames.size());
+    for (size_t k = 0; k < frames.size(); ++k) {
+      kept.render(frames[k].first, *frames[k].second, kDw, kDh, a[k]);
+      if (c.companion) reference.render(frames[k].first, *frames[k].second, kDw, kDh, b[k]);
+    }
     int compared = 0;
-    for (const auto& [t, camera] : frames) {
-      kept.render(t, *camera, kDw, kDh, a);
-      reference.render(t, *camera, kDw, kDh, b);
-      EXPECT_EQ(differing_pixels(a, b), 0) << c.aa << ", " << c.layer_rows << "-row bands, companion " << c.companion
-                                           << ", t = " << t;
+    for (size_t k = 0; k < frames.size(); ++k) {
+      if (!c.companion) reference.render(frames[k].first, *frames[k].second, kDw, kDh, b[k]);
+      EXPECT_EQ(differing_pixels(a[k], b[k]), 0) << c.aa << ", " << c.layer_rows << "-row bands, companion "
+                                                 << c.companion << ", t = " << frames[k].first;
       ++compared;
     }
     EXPECT_EQ(compared, 36);
