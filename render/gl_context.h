@@ -21,8 +21,11 @@ class GlContext {
 };
 
 // Creates and makes current the context of `kind`. Throws std::runtime_error naming the backend,
-// the reason, and the other backend to try.
-std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind);
+// the reason, and the other backend to try. `cpu_raster_threads` (>= 0) asks Mesa's llvmpipe (OSMesa, and
+// EGL without a GPU) for that many rasteriser threads, 0 for none (the calling thread rasterises): llvmpipe
+// reads LP_NUM_THREADS once per process, when the first context is made, so only the process's first
+// context can choose; a value the user set in the environment wins. -1: Mesa's default (one per core).
+std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind, int cpu_raster_threads = -1);
 
 // Backend factories (each in its own file). Throw std::runtime_error with the reason.
 std::unique_ptr<GlContext> create_osmesa_context();

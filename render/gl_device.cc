@@ -17,7 +17,8 @@ void bind_shadow_sampler(ShaderProgram& p) {
 
 }  // namespace
 
-GlDevice::GlDevice(GlBackendKind backend) : context_(create_gl_context(backend)), backend_(backend) {
+GlDevice::GlDevice(GlBackendKind backend, int cpu_raster_threads)
+    : context_(create_gl_context(backend, cpu_raster_threads)), backend_(backend) {
   t_current = this;
   const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
   ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex,

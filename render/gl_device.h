@@ -21,9 +21,10 @@ constexpr int kShadowMapSize_px = 1024;
 
 class GlDevice {
  public:
-  // Creates the context of `backend` (throws std::runtime_error naming it, see create_gl_context) and
-  // compiles the shaders; the context is current on the calling thread afterwards.
-  explicit GlDevice(GlBackendKind backend);
+  // Creates the context of `backend` (throws std::runtime_error naming it, see create_gl_context, which
+  // also says what `cpu_raster_threads` does) and compiles the shaders; the context is current on the
+  // calling thread afterwards.
+  explicit GlDevice(GlBackendKind backend, int cpu_raster_threads = -1);
   ~GlDevice();
   GlDevice(const GlDevice&) = delete;
   GlDevice& operator=(const GlDevice&) = delete;

@@ -346,6 +346,17 @@ int frame_buffers(int width_px, int height_px) {
   return static_cast<int>(std::clamp<int64_t>(kPoolBytes / frame_bytes, 2, kFrameBuffers));
 }
 
+int cpu_raster_threads(const RenderJob& job, unsigned cores) {
+  if (cores > 2) return -1;
+  for (const RunView& v : job_views(job)) {
+    const RenderSettings& s = v.settings;
+    const CameraMode m = s.camera.mode;
+    const bool still = m == CameraMode::kAuto || m == CameraMode::kFixed || m == CameraMode::kTop || m == CameraMode::kSide;
+    if (!still || !s.keep_still_frame || s.fxaa || s.msaa_whole_frame) return -1;  // whole frames each time
+  }
+  return 0;
+}
+
 FrameTimes frame_times(const RenderSettings& settings, const TrajectorySampler& trajectory) {
   const double t0 = trajectory.start_s(), t1 = trajectory.end_s();
   const double start = std::isnan(settings.start_s) ? t0 : settings.start_s;
@@ -422,7 +433,7 @@ RenderResult render_trajectory(const RenderJob& job) {
     if (job.still_s) check_still(job);
     else frame_times(job.settings, timeline(job));
   }
-  GlDevice device(job.settings.backend);
+  GlDevice device(job.settings.backend, cpu_raster_threads(job, std::thread::hardware_concurrency()));
   return render_trajectory(job, device);
 }
 

@@ -40,6 +40,13 @@ constexpr int kFrameBuffers = 4;  // frames in flight between the threads, at mo
 // (the renderer is the slower side, so a deeper queue does not make the video sooner; it cost 17 MB of peak).
 int frame_buffers(int width_px, int height_px);
 
+struct RenderJob;
+// llvmpipe's rasteriser threads for a job's device (create_gl_context): 0 (the render thread rasterises)
+// on a machine of at most two cores when every view keeps a still camera's frame, since each frame then
+// draws a few small rectangles and x264 needs the other core; measured on two cores, end to end 10 %
+// faster without the threads, and a moving camera's whole frames 15 % slower. -1 (Mesa's default) else.
+int cpu_raster_threads(const RenderJob& job, unsigned cores);
+
 class GlDevice;
 
 // One run in the frame: its trajectory, airframe, look and camera, and where it goes.

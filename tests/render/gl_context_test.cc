@@ -5,6 +5,11 @@
 
 #include "render/gl_context.h"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
 namespace rotorlab {
 namespace {
 
@@ -19,6 +24,44 @@ void expect_core_33(GlBackendKind kind) {
 
 TEST(GlContext, OsmesaGivesCoreProfile33) { expect_core_33(GlBackendKind::kOsmesa); }
 TEST(GlContext, EglSurfacelessGivesCoreProfile33) { expect_core_33(GlBackendKind::kEgl); }
+
+// Threads of this process named llvmpipe-N: Mesa's rasteriser threads.
+int llvmpipe_threads() {
+  int n = 0;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream comm(task.path() / "comm");
+    std::string name;
+    std::getline(comm, name);
+    n += name.rfind("llvmpipe-", 0) == 0;
+  }
+  return n;
+}
+
+// Each check in a process of its own (re-run, not forked: llvmpipe sets itself up once per process, at
+// its first context): asked for no rasteriser thread the process has none, by default one per core, and
+// a user's LP_NUM_THREADS wins. The variable is taken out again (rotorlab batch's children must not
+// inherit a choice made for one render).
+void expect_threads(const char* user_value, int asked, int expected) {
+  EXPECT_EXIT(
+      {
+        if (user_value) setenv("LP_NUM_THREADS", user_value, 1);
+        else unsetenv("LP_NUM_THREADS");
+        const auto context = create_gl_context(GlBackendKind::kOsmesa, asked);
+        const char* after = std::getenv("LP_NUM_THREADS");
+        const bool env_kept = user_value ? after && std::string(after) == user_value : after == nullptr;
+        std::exit(llvmpipe_threads() == expected && env_kept ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "")
+      << "LP_NUM_THREADS " << (user_value ? user_value : "unset") << ", asked " << asked << ", expected " << expected;
+}
+
+TEST(GlContextDeathTest, RasteriserThreadsAsAskedUnlessTheUserSetThem) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  expect_threads(nullptr, 0, 0);
+  expect_threads(nullptr, -1, cores > 1 ? std::min(cores, 16) : 0);  // Mesa's default, LP_MAX_THREADS 16
+  expect_threads("1", 0, 1);
+}
 
 TEST(GlContext, ContextsCanBeCreatedOneAfterTheOtherOnOneThread) {
   for (int i = 0; i < 2; ++i) {

@@ -381,5 +381,33 @@ TEST(RenderPipeline, FewerBuffersInFlightForLargeFrames) {
   EXPECT_EQ(frame_buffers(3840, 2160), 2);
 }
 
+TEST(RenderPipeline, NoRasteriserThreadsOnTwoCoresOnlyWhenEveryViewKeepsAStillFrame) {
+  RenderJob job;
+  for (CameraMode still : {CameraMode::kAuto, CameraMode::kFixed, CameraMode::kTop, CameraMode::kSide}) {
+    job.settings.camera.mode = still;
+    EXPECT_EQ(cpu_raster_threads(job, 2), 0);
+    EXPECT_EQ(cpu_raster_threads(job, 1), 0);
+    EXPECT_EQ(cpu_raster_threads(job, 4), -1);  // cores to spare: Mesa's default
+  }
+  for (CameraMode moving : {CameraMode::kFollow, CameraMode::kOrbit, CameraMode::kChase}) {
+    job.settings.camera.mode = moving;
+    EXPECT_EQ(cpu_raster_threads(job, 2), -1);
+  }
+  job.settings.camera.mode = CameraMode::kAuto;
+  for (int change = 0; change < 3; ++change) {  // each draws whole frames with a still camera too
+    RenderJob whole = job;
+    whole.settings.keep_still_frame = change != 0;
+    whole.settings.fxaa = change == 1;
+    whole.settings.msaa_whole_frame = change == 2;
+    EXPECT_EQ(cpu_raster_threads(whole, 2), -1) << change;
+  }
+  RunView still_view, follow_view;
+  follow_view.settings.camera.mode = CameraMode::kFollow;
+  job.views = {still_view, still_view};
+  EXPECT_EQ(cpu_raster_threads(job, 2), 0);
+  job.views = {still_view, follow_view};  // one view draws whole frames: the threads help it
+  EXPECT_EQ(cpu_raster_threads(job, 2), -1);
+}
+
 }  // namespace
 }  // namespace rotorlab
