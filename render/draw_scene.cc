@@ -66,6 +66,19 @@ std::string resolve_scene_path(const std::string& path, const std::string& scene
   return (std::filesystem::path(scene_dir) / p).string();
 }
 
+std::vector<std::string> DrawScene::mesh_files(const RenderSettings& settings) {
+  std::vector<std::string> out;
+  for (int m = 0; m < static_cast<int>(PartMesh::kCount); ++m) {
+    out.push_back(part_mesh_path(part_mesh_file(static_cast<PartMesh>(m))));
+  }
+  for (const char* shipped : {"box.obj", "sphere.obj", "arrow.obj"}) out.push_back(part_mesh_path(shipped));
+  for (const PartSettings& p : settings.parts) out.push_back(resolve_scene_path(p.mesh_file, settings.scene_dir));
+  for (const Obstacle& w : settings.world) {
+    if (w.shape == Obstacle::Shape::kMesh) out.push_back(resolve_scene_path(w.mesh_file, settings.scene_dir));
+  }
+  return out;
+}
+
 int DrawScene::mesh_file(const std::string& path) {
   const auto it = mesh_by_path_.find(path);
   if (it != mesh_by_path_.end()) return it->second;

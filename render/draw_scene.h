@@ -30,6 +30,9 @@ class DrawScene {
  public:
   using AddMesh = std::function<int(const MeshData&)>;
   using LoadMesh = std::function<MeshData(const std::string& path)>;  // a mesh file (e.g. a device's cache)
+  // The mesh files a scene of these settings reads (the shipped parts, the settings' parts and world
+  // meshes), for a device to read ahead (GlDevice's mesh_files).
+  static std::vector<std::string> mesh_files(const RenderSettings& settings);
   DrawScene(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory,
             const AddMesh& add_mesh, const LoadMesh& load = load_mesh);
 

@@ -17,8 +17,8 @@ void bind_shadow_sampler(ShaderProgram& p) {
 
 }  // namespace
 
-GlDevice::GlDevice(GlBackendKind backend, int cpu_raster_threads)
-    : context_(create_gl_context(backend, cpu_raster_threads)), backend_(backend) {
+GlDevice::GlDevice(GlBackendKind backend, int cpu_raster_threads, const std::vector<std::string>& mesh_files)
+    : mesh_files_(mesh_files), context_(create_gl_context(backend, cpu_raster_threads)), backend_(backend) {
   t_current = this;
   const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
   ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex,
@@ -87,12 +87,6 @@ ShadowMap& GlDevice::shadow_map() {
     shadow_map_ = std::make_unique<ShadowMap>(kShadowMapSize_px);
   }
   return *shadow_map_;
-}
-
-const MeshData& GlDevice::mesh_file(const std::string& path) {
-  auto it = mesh_files_.find(path);
-  if (it == mesh_files_.end()) it = mesh_files_.emplace(path, load_mesh(path)).first;
-  return it->second;
 }
 
 }  // namespace rotorlab

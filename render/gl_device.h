@@ -4,12 +4,13 @@
 // Views (FrameRenderer) keep only what is their own: the run's geometry, instances and render targets.
 // One thread at a time: release() it on one thread before another uses it (EGL refuses a context that
 // is current elsewhere). Every use makes it current on the calling thread first.
-#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/gl_context.h"
 #include "render/mesh.h"
+#include "render/mesh_file_cache.h"
 
 namespace rotorlab {
 
@@ -23,8 +24,8 @@ class GlDevice {
  public:
   // Creates the context of `backend` (throws std::runtime_error naming it, see create_gl_context, which
   // also says what `cpu_raster_threads` does) and compiles the shaders; the context is current on the
-  // calling thread afterwards.
-  explicit GlDevice(GlBackendKind backend, int cpu_raster_threads = -1);
+  // calling thread afterwards. `mesh_files` are read meanwhile, on a thread of their own (MeshFileCache).
+  explicit GlDevice(GlBackendKind backend, int cpu_raster_threads = -1, const std::vector<std::string>& mesh_files = {});
   ~GlDevice();
   GlDevice(const GlDevice&) = delete;
   GlDevice& operator=(const GlDevice&) = delete;
@@ -44,15 +45,15 @@ class GlDevice {
 
   // The contents of a mesh file, read once per device (assimp's parsing is the slow part of a new view).
   // Throws InputError naming the file, as load_mesh does.
-  const MeshData& mesh_file(const std::string& path);
+  const MeshData& mesh_file(const std::string& path) { return mesh_files_.get(path); }
 
  private:
-  std::unique_ptr<GlContext> context_;  // first member: destroyed last, after every GL object
+  MeshFileCache mesh_files_;            // first: it starts reading before the context is made
+  std::unique_ptr<GlContext> context_;  // destroyed after every GL object
   GlBackendKind backend_;
   std::unique_ptr<ShaderProgram> mesh_program_[2], ground_program_, plain_ground_program_, sky_program_,
       depth_program_, fxaa_program_;
   std::unique_ptr<ShadowMap> shadow_map_;
-  std::map<std::string, MeshData> mesh_files_;
 };
 
 }  // namespace rotorlab

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "render/airframe_model.h"
+#include "render/draw_scene.h"
 #include "render/frame_renderer.h"
 #include "render/gl_device.h"
 #include "render/png_io.h"
@@ -433,7 +434,14 @@ RenderResult render_trajectory(const RenderJob& job) {
     if (job.still_s) check_still(job);
     else frame_times(job.settings, timeline(job));
   }
-  GlDevice device(job.settings.backend, cpu_raster_threads(job, std::thread::hardware_concurrency()));
+  std::vector<std::string> meshes;  // read while the context is made
+  for (const RunView& v : job_views(job)) {
+    for (const std::string& f : DrawScene::mesh_files(v.settings)) meshes.push_back(f);
+    for (const RunView::Companion& c : v.companions) {
+      for (const std::string& f : DrawScene::mesh_files(c.settings)) meshes.push_back(f);
+    }
+  }
+  GlDevice device(job.settings.backend, cpu_raster_threads(job, std::thread::hardware_concurrency()), meshes);
   return render_trajectory(job, device);
 }
 

@@ -113,9 +113,12 @@ void VideoEncoder::State::open_codec() {
   codec->color_primaries = AVCOL_PRI_BT709;
   codec->color_trc = AVCOL_TRC_BT709;
   codec->color_range = AVCOL_RANGE_MPEG;
-  // At most four (slice) threads: x264 would pick 1.5 per core, 24 on a 16-core machine, each with its own
-  // buffers; four outrun the renderer everywhere we measured.
-  codec->thread_count = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  // One thread on two cores or fewer: the renderer keeps the other core busy and slice threads only take
+  // turns with it (bench_render_bench paired, issue 16: 0.94 of the wall time with one, still and moving
+  // cameras alike, the same CPU). At most four (slice) threads elsewhere: x264 would pick 1.5 per core, 24
+  // on a 16-core machine, each with its own buffers; four outrun the renderer everywhere we measured.
+  const unsigned cores = std::thread::hardware_concurrency();
+  codec->thread_count = cores <= 2 ? 1 : static_cast<int>(std::min(cores, 4u));
   if (format->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* opts = nullptr;
   av_dict_set(&opts, "preset", options.preset.c_str(), 0);

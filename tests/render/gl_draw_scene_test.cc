@@ -136,6 +136,33 @@ TEST(DrawScene, SlowRotorsShowBladesFastOnesTranslucentDiscs) {
   EXPECT_TRUE(batches.blended.empty());
 }
 
+// What a device reads ahead (GlDevice's mesh_files) is what the scene reads: none missed, none extra.
+TEST(DrawScene, MeshFilesNamesEveryFileTheSceneReads) {
+  Fixture f;
+  RenderSettings settings;
+  PartSettings rig;
+  rig.name = "rig";
+  rig.mesh_file = "examples/arm_link.obj";
+  settings.parts.push_back(rig);
+  Obstacle mesh;
+  mesh.shape = Obstacle::Shape::kMesh;
+  mesh.mesh_file = ROTORLAB_SOURCE_DIR "/meshes/gear.obj";
+  settings.world.push_back(mesh);
+  settings.scene_dir = ROTORLAB_SOURCE_DIR "/meshes";
+  std::vector<std::string> read;
+  const TrajectorySampler traj(demo_flight_table({}), "flight");
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add(), [&read](const std::string& path) {
+    read.push_back(path);
+    return load_mesh(path);
+  });
+  std::vector<std::string> named = DrawScene::mesh_files(settings);
+  std::sort(read.begin(), read.end());
+  std::sort(named.begin(), named.end());
+  named.erase(std::unique(named.begin(), named.end()), named.end());
+  EXPECT_EQ(read, named);
+  EXPECT_NE(std::find(named.begin(), named.end(), ROTORLAB_SOURCE_DIR "/meshes/examples/arm_link.obj"), named.end());
+}
+
 TEST(DrawScene, TrailGrowsWithTimeAndHidingTheAirframeLeavesOnlyParts) {
   Fixture f;
   RenderSettings settings;
