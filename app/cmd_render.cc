@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/command.h"
@@ -245,7 +246,7 @@ int run_run(const std::vector<std::string>& args) {
   const OutputFolderLock lock = prepare_output_folder(job.out_dir);
   SimulateOptions simulate_options;
   simulate_options.stop = &InterruptSignals::stop();
-  const SimulationResult sim = simulate(scene, simulate_options);
+  SimulationResult sim = simulate(scene, simulate_options);
   const std::string csv = (fs::path(job.out_dir) / "trajectory.csv").string();
   sim.trajectory.write_csv(csv);
   std::printf("wrote %s (%zu rows)\n", csv.c_str(), sim.trajectory.rows());
@@ -257,7 +258,7 @@ int run_run(const std::vector<std::string>& args) {
   if (sim.diverged) std::fprintf(stderr, "rotorlab run: %s; rendering the rows up to then\n", sim.message.c_str());
   const int checks = sim.diverged ? 0 : report_flight_checks("run", scene, sim.trajectory, has_flag(args, "--strict"));
   if (!has_flag(args, "--no-plots")) write_plots(scene, job.settings.title, sim.trajectory, job.out_dir);
-  const TrajectorySampler trajectory(sim.trajectory, csv);
+  const TrajectorySampler trajectory(std::move(sim.trajectory), csv);  // not copied: a long flight's table is large
   job.trajectory = &trajectory;
   const int code = render_with(job, args, hud_title(job.settings, scenes[0], csv), &scene);
   if (code != kExitOk) return code;

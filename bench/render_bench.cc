@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/airframe_model.h"
@@ -60,10 +61,10 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
   Scene scene = load_scene(scene_file);
   scene.simulation.duration_s = seconds;
   const double sim_c0 = cpu_s();
-  const SimulationResult sim = simulate(scene);
+  SimulationResult sim = simulate(scene);
   const double sim_s = cpu_s() - sim_c0;
   const double t_sim = now_s();
-  const TrajectorySampler trajectory(sim.trajectory, "default.yaml (simulated)");
+  const TrajectorySampler trajectory(std::move(sim.trajectory), "default.yaml (simulated)");
 
   RenderJob job;
   job.settings.scene_dir = std::filesystem::path(scene_file).parent_path().string();
