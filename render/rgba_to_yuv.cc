@@ -12,8 +12,6 @@ extern "C" {
 namespace rotorlab {
 namespace {
 
-constexpr size_t kMaxContexts = 32;  // distinct run heights kept; more (rare) start the cache afresh
-
 // Rows [first, last) of `plane` (stride bytes apart, `width` bytes each) appended to / taken from `saved`.
 void save_rows(const uint8_t* plane, int stride, int width, int first, int last, std::vector<uint8_t>& saved) {
   for (int y = first; y < last; ++y) saved.insert(saved.end(), plane + long(y) * stride, plane + long(y) * stride + width);
@@ -34,15 +32,20 @@ RgbaToYuv420::RgbaToYuv420(int width_px, int height_px) : width_px_(width_px), h
 }
 
 RgbaToYuv420::~RgbaToYuv420() {
-  for (auto& [height, c] : contexts_) sws_freeContext(c);
+  for (auto& [height, c] : contexts_) sws_freeContext(c.sws);
 }
 
 SwsContext* RgbaToYuv420::context(int height_px) {
   const auto found = contexts_.find(height_px);
-  if (found != contexts_.end()) return found->second;
+  if (found != contexts_.end()) {
+    found->second.last_use = ++uses_;
+    return found->second.sws;
+  }
   if (contexts_.size() >= kMaxContexts) {
-    for (auto& [height, c] : contexts_) sws_freeContext(c);
-    contexts_.clear();
+    const auto oldest = std::min_element(contexts_.begin(), contexts_.end(),
+                                         [](const auto& a, const auto& b) { return a.second.last_use < b.second.last_use; });
+    sws_freeContext(oldest->second.sws);
+    contexts_.erase(oldest);
   }
   SwsContext* c = sws_getContext(width_px_, height_px, AV_PIX_FMT_RGBA, width_px_, height_px, AV_PIX_FMT_YUV420P,
                                  SWS_BILINEAR, nullptr, nullptr, nullptr);
@@ -50,7 +53,7 @@ SwsContext* RgbaToYuv420::context(int height_px) {
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   // Source full-range RGB (1), destination limited-range YUV (0); brightness 0, contrast and saturation 1.0.
   sws_setColorspaceDetails(c, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-  contexts_.emplace(height_px, c);
+  contexts_.emplace(height_px, Context{c, ++uses_});
   return c;
 }
 
@@ -58,6 +61,7 @@ SwsContext* RgbaToYuv420::context(int height_px) {
 // context on either side inside the frame; the planes' rows of that context are left as they were.
 void RgbaToYuv420::convert_rows(const Image& image, int first, int last, uint8_t* const planes[3],
                                 const int strides[3]) {
+  last = std::min(height_px_, first + (last - first + kRunQuantumRows - 1) / kRunQuantumRows * kRunQuantumRows);
   const int a = std::max(0, first - kMarginRows), b = std::min(height_px_, last + kMarginRows);
   const int keep_a = std::max(a, first - kReachRows), keep_b = std::min(b, last + kReachRows);
   const int chroma_width = width_px_ / 2;

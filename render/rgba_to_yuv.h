@@ -11,6 +11,9 @@
 // With that margin every row is exactly what a whole-frame conversion gives it (compared byte for byte in
 // the tests); rows that did not move keep what the previous conversion wrote, which is the same.
 // A frame that changed everywhere (a moving camera) is one run: the whole frame in one call, as before.
+// Runs are converted in multiples of kRunQuantumRows (more rows than changed give the same values), so
+// that few run heights occur, and at most kMaxContexts swscale contexts are kept (least recently used
+// out): 370 KB each at 1080p, and a 10-minute video meets many heights.
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -26,6 +29,8 @@ class RgbaToYuv420 {
   static constexpr int kTileRows = 16;
   static constexpr int kReachRows = 2;   // even: a chroma row per two luma rows
   static constexpr int kMarginRows = 4;  // the reach and the two more rows that filter reads
+  static constexpr int kRunQuantumRows = 64;
+  static constexpr size_t kMaxContexts = 8;
 
   RgbaToYuv420(int width_px, int height_px);
   ~RgbaToYuv420();
@@ -45,7 +50,12 @@ class RgbaToYuv420 {
 
   int width_px_, height_px_;
   std::vector<uint8_t> previous_;  // the last frame's RGBA (empty before the first)
-  std::map<int, SwsContext*> contexts_;
+  struct Context {
+    SwsContext* sws = nullptr;
+    int64_t last_use = 0;
+  };
+  std::map<int, Context> contexts_;  // by run height (with its margins)
+  int64_t uses_ = 0;
   std::vector<uint8_t> margins_;   // the margin rows' values, put back after a run's conversion
   int64_t rows_seen_ = 0, rows_converted_ = 0;
 };

@@ -75,8 +75,13 @@ void expect_equal_to_whole_frames(int w, int h) {
   const std::vector<std::vector<std::pair<int, int>>> changes = {
       {},         {{0, 1}},   {{h - 1, h}}, {{15, 17}}, {{40, 41}, {70, 90}}, {{0, h}},  {},
       {{3, 5}},   {{31, 33}}, {{h - 20, h - 3}}, {{16, 32}, {48, 64}}, {{100, 102}}};
-  for (size_t k = 0; k < changes.size(); ++k) {
-    for (const auto& [first, last] : changes[k]) scribble(image, first, last, rng);
+  std::vector<std::vector<std::pair<int, int>>> all = changes;
+  for (int k = 0; k < 24; ++k) {  // bands of random places and heights: more run heights than contexts kept
+    const int first = int(rng() % unsigned(h)), rows = 1 + int(rng() % unsigned(std::max(1, h / 3)));
+    all.push_back({{first, first + rows}});
+  }
+  for (size_t k = 0; k < all.size(); ++k) {
+    for (const auto& [first, last] : all[k]) scribble(image, first, last, rng);
     planes.convert_with(converter, image);
     const Planes expected = whole_frame(image);
     for (int p = 0; p < 3; ++p) {
@@ -101,12 +106,12 @@ TEST(RgbaToYuv420, ConvertsTheChangedTilesOnly) {
   EXPECT_EQ(converter.rows_converted(), 180);  // the first frame: all
   planes.convert_with(converter, image);
   EXPECT_EQ(converter.rows_converted(), 180);  // nothing changed
-  image.rgba[size_t(20) * 320 * 4 + 7] ^= 1;   // one byte of row 20: its tile, rows 16..31
+  image.rgba[size_t(20) * 320 * 4 + 7] ^= 1;   // one byte of row 20: its tile, rows 16..31, as a run of 64
   planes.convert_with(converter, image);
-  EXPECT_EQ(converter.rows_converted(), 180 + RgbaToYuv420::kTileRows);
+  EXPECT_EQ(converter.rows_converted(), 180 + RgbaToYuv420::kRunQuantumRows);
   image.rgba.back() ^= 1;  // the last row: the short last tile, rows 176..179
   planes.convert_with(converter, image);
-  EXPECT_EQ(converter.rows_converted(), 180 + RgbaToYuv420::kTileRows + 4);
+  EXPECT_EQ(converter.rows_converted(), 180 + RgbaToYuv420::kRunQuantumRows + 4);
   EXPECT_EQ(converter.rows_seen(), 4 * 180);
 }
 
