@@ -18,7 +18,7 @@ void bind_shadow_sampler(ShaderProgram& p) {
 }  // namespace
 
 GlDevice::GlDevice(GlBackendKind backend, int cpu_raster_threads, const std::vector<std::string>& mesh_files)
-    : mesh_files_(mesh_files), context_(create_gl_context(backend, cpu_raster_threads)), backend_(backend) {
+    : context_(create_gl_context(backend, cpu_raster_threads)), mesh_files_(mesh_files), backend_(backend) {
   t_current = this;
   const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
   ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex,

@@ -24,7 +24,8 @@ class GlDevice {
  public:
   // Creates the context of `backend` (throws std::runtime_error naming it, see create_gl_context, which
   // also says what `cpu_raster_threads` does) and compiles the shaders; the context is current on the
-  // calling thread afterwards. `mesh_files` are read meanwhile, on a thread of their own (MeshFileCache).
+  // calling thread afterwards. `mesh_files` are read meanwhile (from the context on), on a thread of their
+  // own (MeshFileCache).
   explicit GlDevice(GlBackendKind backend, int cpu_raster_threads = -1, const std::vector<std::string>& mesh_files = {});
   ~GlDevice();
   GlDevice(const GlDevice&) = delete;
@@ -48,8 +49,10 @@ class GlDevice {
   const MeshData& mesh_file(const std::string& path) { return mesh_files_.get(path); }
 
  private:
-  MeshFileCache mesh_files_;            // first: it starts reading before the context is made
-  std::unique_ptr<GlContext> context_;  // destroyed after every GL object
+  std::unique_ptr<GlContext> context_;  // first member: destroyed last, after every GL object
+  // Starts reading once the context is made: create_gl_context may set LP_NUM_THREADS, and no other thread
+  // may run while the environment changes.
+  MeshFileCache mesh_files_;
   GlBackendKind backend_;
   std::unique_ptr<ShaderProgram> mesh_program_[2], ground_program_, plain_ground_program_, sky_program_,
       depth_program_, fxaa_program_;

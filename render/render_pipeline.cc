@@ -434,7 +434,7 @@ RenderResult render_trajectory(const RenderJob& job) {
     if (job.still_s) check_still(job);
     else frame_times(job.settings, timeline(job));
   }
-  std::vector<std::string> meshes;  // read while the context is made
+  std::vector<std::string> meshes;  // read on a thread of their own from the context on
   for (const RunView& v : job_views(job)) {
     for (const std::string& f : DrawScene::mesh_files(v.settings)) meshes.push_back(f);
     for (const RunView::Companion& c : v.companions) {
