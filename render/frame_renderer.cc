@@ -611,11 +611,9 @@ struct FrameRenderer::Impl {
         restore_static_shadows(texel_rect(light_box(grown_corners, light), shadow_map->size()), !damage);
         map_is_static = true;
       }
-      for (const PixelRect& r : damage ? *damage : std::vector<PixelRect>{whole}) {
-        draw_region(r, false, view_proj, light, width_px, height_px);
-      }
-      if (damage) targets->save_background(*damage);
-      else targets->save_background();
+      const std::vector<PixelRect> redrawn = damage ? *damage : std::vector<PixelRect>{whole};
+      for (const PixelRect& r : redrawn) draw_region(r, false, view_proj, light, width_px, height_px);
+      targets->save_background(redrawn);
       background_camera = camera;
       background_size = {width_px, height_px};
       background_light = light;

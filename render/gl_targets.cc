@@ -127,8 +127,6 @@ void FrameTargets::run_fxaa() const {
   glEnable(GL_DEPTH_TEST);
 }
 
-void FrameTargets::save_background() { save_background({{0, 0, width_, height_}}); }
-
 void FrameTargets::save_background(const std::vector<PixelRect>& rects) {
   if (!keeps_background()) return;
   const bool whole = rects.size() == 1 && clamp_rect(rects[0]).width == width_ && clamp_rect(rects[0]).height == height_;
@@ -144,8 +142,6 @@ void FrameTargets::save_background(const std::vector<PixelRect>& rects) {
   background_saved_ = true;
   bind_for_drawing();
 }
-
-void FrameTargets::restore_background() const { restore_background({{0, 0, width_, height_}}); }
 
 void FrameTargets::restore_background(const std::vector<PixelRect>& rects) const {
   copy_rects(background_fbo_, layered_ ? resolve_fbo_ : draw_fbo_, rects);

@@ -47,14 +47,13 @@ class FrameTargets {
   // The background (the static part of the picture: FrameRenderer), kept between frames: a view whose
   // camera has not moved gets it back by a copy (llvmpipe: a memcpy) instead of drawing it again. Only
   // where the base is single-sample (layered MSAA, no MSAA, FXAA); save_background() is a no-op otherwise.
-  // The partial forms copy only `rects` (frame pixels, GL rows): a still camera's frame differs from the
-  // kept one only where the moving meshes were drawn and where the static part changed (issue 16).
+  // Both copy only `rects` (frame pixels, GL rows): a still camera's frame differs from the kept one only
+  // where the moving meshes were drawn and where the static part changed (issue 16). The first save must
+  // be the whole frame.
   bool keeps_background() const { return layered_ || samples_ == 1; }
-  void save_background();
-  void save_background(const std::vector<PixelRect>& rects);  // after a whole save only
+  void save_background(const std::vector<PixelRect>& rects);
   bool has_background() const { return background_saved_; }
-  void restore_background() const;  // into the base; binds it for drawing again
-  void restore_background(const std::vector<PixelRect>& rects) const;
+  void restore_background(const std::vector<PixelRect>& rects) const;  // into the base; binds it for drawing
   int samples() const { return samples_; }
   bool layered() const { return layered_; }
 

@@ -136,19 +136,26 @@ TEST(DrawScene, SlowRotorsShowBladesFastOnesTranslucentDiscs) {
   EXPECT_TRUE(batches.blended.empty());
 }
 
-// What a device reads ahead (GlDevice's mesh_files) is what the scene reads: none missed, none extra.
-TEST(DrawScene, MeshFilesNamesEveryFileTheSceneReads) {
-  Fixture f;
+// Settings with one part, "rig": the shipped example arm link, named relative to meshes/.
+RenderSettings settings_with_rig(const std::string& joint_column = "") {
   RenderSettings settings;
   PartSettings rig;
   rig.name = "rig";
   rig.mesh_file = "examples/arm_link.obj";
+  rig.joint_column = joint_column;
   settings.parts.push_back(rig);
+  settings.scene_dir = ROTORLAB_SOURCE_DIR "/meshes";
+  return settings;
+}
+
+// What a device reads ahead (GlDevice's mesh_files) is what the scene reads: none missed, none extra.
+TEST(DrawScene, MeshFilesNamesEveryFileTheSceneReads) {
+  Fixture f;
+  RenderSettings settings = settings_with_rig();
   Obstacle mesh;
   mesh.shape = Obstacle::Shape::kMesh;
   mesh.mesh_file = ROTORLAB_SOURCE_DIR "/meshes/gear.obj";
   settings.world.push_back(mesh);
-  settings.scene_dir = ROTORLAB_SOURCE_DIR "/meshes";
   std::vector<std::string> read;
   const TrajectorySampler traj(demo_flight_table({}), "flight");
   const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add(), [&read](const std::string& path) {
@@ -165,13 +172,7 @@ TEST(DrawScene, MeshFilesNamesEveryFileTheSceneReads) {
 
 TEST(DrawScene, TrailGrowsWithTimeAndHidingTheAirframeLeavesOnlyParts) {
   Fixture f;
-  RenderSettings settings;
-  PartSettings rig;
-  rig.name = "rig";
-  rig.mesh_file = "examples/arm_link.obj";
-  rig.joint_column = "arm";
-  settings.parts.push_back(rig);
-  settings.scene_dir = ROTORLAB_SOURCE_DIR "/meshes";
+  RenderSettings settings = settings_with_rig("arm");
   settings.hide_default_airframe = true;
   DemoFlightOptions o;
   o.joint_column = "arm";
