@@ -13,6 +13,7 @@ PACKAGES=(
   python3-glad             # generates the OpenGL 3.3 core function loader at build time
   libpng-dev               # PNG frames
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 (libx264 inside libavcodec)
+  libxxhash-dev            # hashes of the video's row tiles: only changed rows are converted to YUV
   libfreetype-dev libfontconfig-dev fonts-dejavu-core  # HUD text (fontconfig finds the font file)
   libplplot-dev plplot-driver-cairo  # plots
   libmujoco-dev            # test-only: MuJoCo, the oracle of the arm dynamics (tests/sim/multibody_mujoco_test.cc)

@@ -5,6 +5,7 @@ find_package(Freetype REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # the video's changed rows (rgba_to_yuv.cc)
 
 # The GL 3.3 core function loader is generated at build time by glad (Debian's python3-glad) from the
 # Khronos XML it ships: each backend hands its own GetProcAddress to gladLoadGL.
@@ -36,6 +37,6 @@ pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 target_link_libraries(rotorlab_render
   PUBLIC rotorlab_core rotorlab_sim
   PRIVATE rotorlab_glad assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::FONTCONFIG PkgConfig::OSMESA PkgConfig::EGL
-          PkgConfig::LIBAV Threads::Threads ${CMAKE_DL_LIBS})
+          PkgConfig::LIBAV PkgConfig::XXHASH Threads::Threads ${CMAKE_DL_LIBS})
 # Tests decode MP4s and read PNGs directly.
 target_link_libraries(rotorlab_render INTERFACE PkgConfig::LIBAV PNG::PNG)

@@ -3,6 +3,7 @@
 extern "C" {
 #include <libswscale/swscale.h>
 }
+#include <xxhash.h>
 
 #include <algorithm>
 #include <cstring>
@@ -91,16 +92,18 @@ void RgbaToYuv420::convert(const Image& image, uint8_t* const planes[3], const i
                                 std::to_string(image.height) + ", not " + std::to_string(width_px_) + "x" +
                                 std::to_string(height_px_));
   }
-  const bool first_frame = previous_.empty();
-  if (first_frame) previous_.resize(image.rgba.size());
+  const int tiles = (height_px_ + kTileRows - 1) / kTileRows;
+  const bool first_frame = tile_hashes_.empty();
+  if (first_frame) tile_hashes_.resize(size_t(tiles));
   const size_t row_bytes = size_t(width_px_) * 4;
   int run_start = -1;  // first row of the run of changed tiles being gathered
-  for (int y0 = 0; y0 < height_px_; y0 += kTileRows) {
-    const int y1 = std::min(height_px_, y0 + kTileRows);
-    const size_t offset = size_t(y0) * row_bytes, bytes = size_t(y1 - y0) * row_bytes;
-    const bool changed = first_frame || std::memcmp(&previous_[offset], &image.rgba[offset], bytes) != 0;
+  for (int tile = 0; tile < tiles; ++tile) {
+    const int y0 = tile * kTileRows, y1 = std::min(height_px_, y0 + kTileRows);
+    const XXH128_hash_t h = XXH3_128bits(&image.rgba[size_t(y0) * row_bytes], size_t(y1 - y0) * row_bytes);
+    const TileHash hash{h.low64, h.high64};
+    const bool changed = first_frame || !(tile_hashes_[size_t(tile)] == hash);
+    tile_hashes_[size_t(tile)] = hash;
     if (changed) {
-      std::memcpy(&previous_[offset], &image.rgba[offset], bytes);
       if (run_start < 0) run_start = y0;
     } else if (run_start >= 0) {
       convert_rows(image, run_start, y0, planes, strides);

@@ -4,7 +4,10 @@
 // picture (FrameRenderer's damage rectangles) and the HUD's few lines: converting every row was a sixth of
 // a whole render's CPU (issue 16).
 //
-// The frame is compared with the previous one in tiles of kTileRows rows. swscale's 2:1 chroma filter reads
+// The frame is compared with the previous one in tiles of kTileRows rows, by each tile's 128-bit XXH3 hash
+// (libxxhash): a last-frame copy would be 8 MB at 1080p, and hashing reads the frame once where comparing
+// read it and the copy and wrote the changed tiles back (a tile taken as unchanged though it changed needs
+// two different tiles with the same 128-bit hash: odds of 2^-128 per tile and frame). swscale's 2:1 chroma filter reads
 // a row beyond each pair it averages, so a run of changed rows [first, last) moves the rows
 // [first - kReachRows, last + kReachRows); those are converted by a swscale context of the run plus
 // kMarginRows on either side, and the rows of the margin beyond the reach get their earlier values back.
@@ -49,7 +52,11 @@ class RgbaToYuv420 {
   void convert_rows(const Image& image, int first, int last, uint8_t* const planes[3], const int strides[3]);
 
   int width_px_, height_px_;
-  std::vector<uint8_t> previous_;  // the last frame's RGBA (empty before the first)
+  struct TileHash {
+    uint64_t low = 0, high = 0;
+    bool operator==(const TileHash& o) const { return low == o.low && high == o.high; }
+  };
+  std::vector<TileHash> tile_hashes_;  // the last frame's, per tile (empty before the first)
   struct Context {
     SwsContext* sws = nullptr;
     int64_t last_use = 0;
