@@ -733,8 +733,12 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
   Impl& m = *impl_;
   m.device->make_current();
   const int width_px = rect.width, height_px = rect.height;
+  const int64_t frame_px = int64_t(width_px) * height_px;
+  const int band_px = frame_px <= m.settings.msaa_layer_max_pixels
+                          ? int(frame_px)
+                          : std::min(m.settings.msaa_band_max_pixels, m.settings.msaa_layer_max_pixels);
   m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
-                    !m.settings.msaa_whole_frame, m.settings.msaa_layer_max_pixels);
+                    !m.settings.msaa_whole_frame, band_px);
 
   // One instance upload per frame, in buffer order (Impl::Layout): what stays, what moves, the ground. Every
   // mesh before the ground but other runs' trails casts shadows: a spinning propeller's disc shadow is what

@@ -85,10 +85,14 @@ struct RenderSettings {
   int msaa_samples = 4;                         // 0 or 1: none
   bool fxaa = false;                            // FXAA 3.11 post-process pass after the (resolved) scene
   bool msaa_whole_frame = false;                // multisample sky and ground too (before issue 16: the only way)
-  // Layered MSAA keeps a multisampled buffer of at most this many pixels (full frame width, fewer rows) and
-  // draws a taller layer in bands: at 1080p the 4-sample colour and depth buffers would be 66 MB, banded 30 MB.
-  // Frames up to 1280x720 fit in one band (drawn as before). Not a scene key; tests set it to force bands.
+  // Layered MSAA: a frame of up to msaa_layer_max_pixels pixels is multisampled in one band (drawn as before
+  // bands existed); a larger one in bands of the frame's width and at most msaa_band_max_pixels pixels (and no
+  // more than msaa_layer_max_pixels), drawn one after the other. The 4-sample colour and depth buffers of a
+  // whole 1080p frame would be 66 MB; bands of 240 rows take 15 MB, as fast as 480 rows (bench_render_bench
+  // 1080p, still and follow cameras, paired: 0.98-0.99 of the wall time). Not scene keys; tests set them to
+  // force bands.
   int msaa_layer_max_pixels = 1280 * 720;
+  int msaa_band_max_pixels = 1920 * 240;
   // A still camera keeps the frame's static part (everything but what moves with the airframe) and redraws
   // only the rectangles that changed. Not a scene key; tests turn it off for the one-pass reference picture.
   bool keep_still_frame = true;

@@ -7,6 +7,8 @@ extern "C" {
 #include <libavutil/opt.h>
 }
 
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -27,10 +29,17 @@ std::string av_error(int code) {
   return text;
 }
 
-// libav* logs every encode's statistics to stderr; keep only real errors (the progress bar owns stderr).
-void quiet_libav_logs() {
+// Once per process, before the first encoder opens: libav* logs every encode's statistics to stderr, so
+// only real errors are kept (the progress bar owns stderr). And x264 puts each frame of 2 MB or more on
+// transparent huge pages (madvise MADV_HUGEPAGE); the kernel's khugepaged then turns every 2 MB range of them
+// with a page in use into a whole huge page, slowly, over minutes: a 10-minute 1080p render's peak grew to
+// 318.9 MB with them against 304.3 MB without (issue 16), for no measurable speed (bench_render_bench 720p,
+// paired: 0.985 of the wall time, 0.99 of the CPU without). PR_SET_THP_DISABLE is the process's switch; it
+// fails only on kernels before 3.15, which then keep huge pages as before.
+void set_up_process_once() {
   static const bool once = [] {
     av_log_set_level(AV_LOG_ERROR);
+    prctl(PR_SET_THP_DISABLE, 1, 0, 0, 0);
     return true;
   }();
   (void)once;
@@ -153,7 +162,7 @@ void VideoEncoder::State::open_converter() {
 }
 
 void VideoEncoder::State::open() {
-  quiet_libav_logs();
+  set_up_process_once();
   check_video_options(options);
   check(avformat_alloc_output_context2(&format, nullptr, "mp4", tmp_path.c_str()), "cannot set up an MP4 file");
   open_codec();

@@ -4,6 +4,8 @@
 
 #include "tests/app/output_state.h"
 
+#include <sys/prctl.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -144,6 +146,18 @@ TEST(VideoEncoder, UnfinishedEncodeLeavesNoFile) {
   }  // destroyed without finish(): a failed render
   EXPECT_FALSE(fs::exists(path));
   EXPECT_TRUE(testing::temporaries_in(path.parent_path().string()).empty());
+}
+
+// x264's frames on transparent huge pages grow a long render's memory by whole 2-MB pages (issue 16): the
+// first encoder turns them off for the process.
+TEST(VideoEncoder, TurnsTransparentHugePagesOffForTheProcess) {
+  const fs::path path = scratch("no_huge_pages.mp4");
+  VideoOptions o;
+  o.width_px = 64;
+  o.height_px = 48;
+  VideoEncoder encoder(path.string(), o);
+  EXPECT_EQ(prctl(PR_GET_THP_DISABLE, 0, 0, 0, 0), 1);
+  encoder.abort();
 }
 
 TEST(VideoEncoder, AbortRemovesTheTemporary) {
