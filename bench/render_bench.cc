@@ -90,7 +90,7 @@ void end_to_end(const std::vector<std::string>& args, double seconds, const std:
               static_cast<double>(r.frames) / (t_end - t_sim));
   std::printf("  total          %.3f s  (%.1f frames/s end to end; target <= 3 s, >= 100 frames/s)\n", t_end - t0,
               static_cast<double>(r.frames) / (t_end - t0));
-  std::printf("  peak RSS       %.1f MB\n", peak_rss_mb());
+  std::printf("  peak RSS       %.1f MiB\n", peak_rss_mb());
   std::printf("  CPU            %.3f s (all threads, render+encode)\n", cpu_s() - cpu0);
   if (arg(args, "--stages", "1") == "0") return;
 
