@@ -7,9 +7,10 @@
 // The frame is compared with the previous one in tiles of kTileRows rows, by each tile's 128-bit XXH3 hash
 // (libxxhash): a last-frame copy would be 8 MB at 1080p, and hashing reads the frame once where comparing
 // read it and the copy and wrote the changed tiles back (a tile taken as unchanged though it changed needs
-// two different tiles with the same 128-bit hash: odds of 2^-128 per tile and frame). swscale's 2:1 chroma filter reads
-// a row beyond each pair it averages, so a run of changed rows [first, last) moves the rows
-// [first - kReachRows, last + kReachRows); those are converted by a swscale context of the run plus
+// two different tiles with the same 128-bit hash: odds of 2^-128 per tile and frame).
+//
+// swscale's 2:1 chroma filter reads a row beyond each pair it averages, so a run of changed rows
+// [first, last) moves the rows [first - kReachRows, last + kReachRows); those are converted by a swscale context of the run plus
 // kMarginRows on either side, and the rows of the margin beyond the reach get their earlier values back.
 // With that margin every row is exactly what a whole-frame conversion gives it (compared byte for byte in
 // the tests); rows that did not move keep what the previous conversion wrote, which is the same.

@@ -33,8 +33,8 @@ std::string av_error(int code) {
 // only real errors are kept (the progress bar owns stderr). And x264 puts each frame of 2 MB or more on
 // transparent huge pages (madvise MADV_HUGEPAGE); the kernel's khugepaged then turns every 2 MB range of them
 // with a page in use into a whole huge page, slowly, over minutes: a 10-minute 1080p render's peak grew to
-// 318.9 MB with them against 304.3 MB without (issue 16), for no measurable speed (bench_render_bench 720p,
-// paired: 0.985 of the wall time, 0.99 of the CPU without). PR_SET_THP_DISABLE is the process's switch; it
+// 318 856 kB with them against 304 344 kB without (issue 16), for no measurable speed (bench_render_bench
+// 720p, paired: 0.985 of the wall time, 0.99 of the CPU without). PR_SET_THP_DISABLE is the process's switch; it
 // fails only on kernels before 3.15, which then keep huge pages as before.
 void set_up_process_once() {
   static const bool once = [] {

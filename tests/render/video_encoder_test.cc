@@ -28,6 +28,13 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
+VideoOptions video_of(int width_px, int height_px) {
+  VideoOptions o;
+  o.width_px = width_px;
+  o.height_px = height_px;
+  return o;
+}
+
 // Smooth synthetic frame k: a diagonal colour gradient that moves 2 px per frame, plus a white square.
 Image synthetic_frame(int w, int h, int k) {
   Image image(w, h);
@@ -52,9 +59,7 @@ void encode(const fs::path& path, const VideoOptions& o, int frames) {
 
 TEST(VideoEncoder, WritesH264Yuv420pWithExactFramesAndDuration) {
   const fs::path path = scratch("basic.mp4");
-  VideoOptions o;
-  o.width_px = 96;
-  o.height_px = 64;
+  VideoOptions o = video_of(96, 64);
   o.fps = 30;
   encode(path, o, 45);
   ASSERT_TRUE(fs::exists(path));
@@ -73,9 +78,7 @@ TEST(VideoEncoder, WritesH264Yuv420pWithExactFramesAndDuration) {
 
 TEST(VideoEncoder, OtherFrameRateKeepsDurationFramesOverFps) {
   const fs::path path = scratch("fps25.mp4");
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   o.fps = 25;
   o.crf = 30;
   o.preset = "ultrafast";
@@ -87,9 +90,7 @@ TEST(VideoEncoder, OtherFrameRateKeepsDurationFramesOverFps) {
 
 TEST(VideoEncoder, DecodedFramesMatchTheInput) {
   const fs::path path = scratch("fidelity.mp4");
-  VideoOptions o;
-  o.width_px = 128;
-  o.height_px = 96;
+  VideoOptions o = video_of(128, 96);
   o.crf = 18;  // the synthetic square's hard edges cost more than smooth renders do at the default 23
   encode(path, o, 12);
   for (int k : {0, 5, 11}) {
@@ -105,9 +106,7 @@ TEST(VideoEncoder, DecodedFramesMatchTheInput) {
 }
 
 TEST(VideoEncoder, OddSizeIsRefusedWithAClearMessage) {
-  VideoOptions o;
-  o.width_px = 321;
-  o.height_px = 180;
+  VideoOptions o = video_of(321, 180);
   try {
     VideoEncoder encoder(scratch("odd.mp4").string(), o);
     FAIL();
@@ -136,9 +135,7 @@ TEST(VideoEncoder, BadOptionsNameWhatIsAllowed) {
 
 TEST(VideoEncoder, UnfinishedEncodeLeavesNoFile) {
   const fs::path path = scratch("unfinished.mp4");
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   {
     VideoEncoder encoder(path.string(), o);
     for (int k = 0; k < 5; ++k) encoder.add_frame(synthetic_frame(64, 48, k));
@@ -152,9 +149,7 @@ TEST(VideoEncoder, UnfinishedEncodeLeavesNoFile) {
 // first encoder turns them off for the process.
 TEST(VideoEncoder, TurnsTransparentHugePagesOffForTheProcess) {
   const fs::path path = scratch("no_huge_pages.mp4");
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   VideoEncoder encoder(path.string(), o);
   EXPECT_EQ(prctl(PR_GET_THP_DISABLE, 0, 0, 0, 0), 1);
   encoder.abort();
@@ -162,9 +157,7 @@ TEST(VideoEncoder, TurnsTransparentHugePagesOffForTheProcess) {
 
 TEST(VideoEncoder, AbortRemovesTheTemporary) {
   const fs::path path = scratch("aborted.mp4");
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   VideoEncoder encoder(path.string(), o);
   encoder.add_frame(synthetic_frame(64, 48, 0));
   encoder.abort();
@@ -173,26 +166,20 @@ TEST(VideoEncoder, AbortRemovesTheTemporary) {
 }
 
 TEST(VideoEncoder, WrongFrameSizeThrows) {
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   VideoEncoder encoder(scratch("wrong_size.mp4").string(), o);
   EXPECT_THROW(encoder.add_frame(Image(32, 48)), std::invalid_argument);
 }
 
 TEST(VideoEncoder, UnwritableFolderFailsCleanly) {
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   EXPECT_THROW(VideoEncoder("/nonexistent/dir/v.mp4", o), std::runtime_error);
 }
 
 // Unique per run (two renders into one folder once shared video.tmp.mp4), next to the final name so the
 // rename is atomic, and still ending in .mp4.
 TEST(VideoEncoder, TemporaryPathIsUniqueAndSitsNextToTheFinalOne) {
-  VideoOptions o;
-  o.width_px = 64;
-  o.height_px = 48;
+  VideoOptions o = video_of(64, 48);
   const fs::path path = scratch("unique.mp4");
   VideoEncoder a(path.string(), o), b(path.string(), o);
   EXPECT_NE(a.temporary_path(), b.temporary_path());
