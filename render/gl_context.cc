@@ -12,30 +12,18 @@ namespace rotorlab {
 
 std::string backend_name(GlBackendKind kind) { return gl_backend_names()[static_cast<size_t>(kind)]; }
 
-namespace {
+ScopedRasterThreads::ScopedRasterThreads(int threads)
+    : set_(threads >= 0 && std::getenv("LP_NUM_THREADS") == nullptr) {
+  if (set_) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+}
 
-// LP_NUM_THREADS set while a context is made, unless the user set it, and taken out again after: it is
-// read then, and child processes (rotorlab batch's) must not inherit a choice made for this render.
-class RasterThreadsChoice {
- public:
-  explicit RasterThreadsChoice(int threads) : set_(threads >= 0 && std::getenv("LP_NUM_THREADS") == nullptr) {
-    if (set_) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
-  }
-  ~RasterThreadsChoice() {
-    if (set_) unsetenv("LP_NUM_THREADS");
-  }
-  RasterThreadsChoice(const RasterThreadsChoice&) = delete;
-  RasterThreadsChoice& operator=(const RasterThreadsChoice&) = delete;
-
- private:
-  bool set_;
-};
-
-}  // namespace
+ScopedRasterThreads::~ScopedRasterThreads() {
+  if (set_) unsetenv("LP_NUM_THREADS");
+}
 
 std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind, int cpu_raster_threads) {
   const std::string other = backend_name(kind == GlBackendKind::kEgl ? GlBackendKind::kOsmesa : GlBackendKind::kEgl);
-  const RasterThreadsChoice threads(cpu_raster_threads);
+  const ScopedRasterThreads threads(cpu_raster_threads);
   try {
     return kind == GlBackendKind::kEgl ? create_egl_context() : create_osmesa_context();
   } catch (const std::exception& e) {

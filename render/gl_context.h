@@ -27,6 +27,20 @@ class GlContext {
 // context can choose; a value the user set in the environment wins. -1: Mesa's default (one per core).
 std::unique_ptr<GlContext> create_gl_context(GlBackendKind kind, int cpu_raster_threads = -1);
 
+// LP_NUM_THREADS set to `threads` (>= 0) for this object's lifetime, unless the user set it, and taken out
+// again after: llvmpipe reads it when a context is made, and child processes (rotorlab batch's) must not
+// inherit a choice made for one render. -1 leaves the environment alone.
+class ScopedRasterThreads {
+ public:
+  explicit ScopedRasterThreads(int threads);
+  ~ScopedRasterThreads();
+  ScopedRasterThreads(const ScopedRasterThreads&) = delete;
+  ScopedRasterThreads& operator=(const ScopedRasterThreads&) = delete;
+
+ private:
+  bool set_;
+};
+
 // Backend factories (each in its own file). Throw std::runtime_error with the reason.
 std::unique_ptr<GlContext> create_osmesa_context();
 std::unique_ptr<GlContext> create_egl_context();

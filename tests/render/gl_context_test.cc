@@ -6,9 +6,7 @@
 #include "render/gl_context.h"
 
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <thread>
+#include <string>
 
 namespace rotorlab {
 namespace {
@@ -25,42 +23,66 @@ void expect_core_33(GlBackendKind kind) {
 TEST(GlContext, OsmesaGivesCoreProfile33) { expect_core_33(GlBackendKind::kOsmesa); }
 TEST(GlContext, EglSurfacelessGivesCoreProfile33) { expect_core_33(GlBackendKind::kEgl); }
 
-// Threads of this process named llvmpipe-N: Mesa's rasteriser threads.
-int llvmpipe_threads() {
-  int n = 0;
-  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
-    std::ifstream comm(task.path() / "comm");
-    std::string name;
-    std::getline(comm, name);
-    n += name.rfind("llvmpipe-", 0) == 0;
-  }
-  return n;
+// What llvmpipe is told: LP_NUM_THREADS while the context is made. Counting Mesa's threads instead would
+// test the driver (its threads name themselves some time after they start, so a count races).
+std::string lp_num_threads() {
+  const char* value = std::getenv("LP_NUM_THREADS");
+  return value ? value : "unset";
 }
 
-// Each check in a process of its own (re-run, not forked: llvmpipe sets itself up once per process, at
-// its first context): asked for no rasteriser thread the process has none, by default one per core, and
-// a user's LP_NUM_THREADS wins. The variable is taken out again (rotorlab batch's children must not
-// inherit a choice made for one render).
-void expect_threads(const char* user_value, int asked, int expected) {
+TEST(ScopedRasterThreads, SetsTheAskedCountWhileAliveAndTakesItOutAfter) {
+  unsetenv("LP_NUM_THREADS");
+  {
+    const ScopedRasterThreads none(0);
+    EXPECT_EQ(lp_num_threads(), "0");
+  }
+  EXPECT_EQ(lp_num_threads(), "unset");
+  {
+    const ScopedRasterThreads three(3);
+    EXPECT_EQ(lp_num_threads(), "3");
+  }
+  EXPECT_EQ(lp_num_threads(), "unset");
+}
+
+TEST(ScopedRasterThreads, MesasDefaultLeavesTheEnvironmentAlone) {
+  unsetenv("LP_NUM_THREADS");
+  {
+    const ScopedRasterThreads mesa_default(-1);
+    EXPECT_EQ(lp_num_threads(), "unset");
+  }
+  EXPECT_EQ(lp_num_threads(), "unset");
+}
+
+TEST(ScopedRasterThreads, TheUsersValueWinsAndStays) {
+  setenv("LP_NUM_THREADS", "1", 1);
+  {
+    const ScopedRasterThreads none(0);
+    EXPECT_EQ(lp_num_threads(), "1");
+  }
+  EXPECT_EQ(lp_num_threads(), "1");
+  unsetenv("LP_NUM_THREADS");
+}
+
+// The context is made under the choice and the environment is as before once it exists (each check in a
+// process of its own: llvmpipe sets itself up once per process, at its first context).
+void expect_environment_kept(const char* user_value, int asked) {
   EXPECT_EXIT(
       {
         if (user_value) setenv("LP_NUM_THREADS", user_value, 1);
         else unsetenv("LP_NUM_THREADS");
         const auto context = create_gl_context(GlBackendKind::kOsmesa, asked);
-        const char* after = std::getenv("LP_NUM_THREADS");
-        const bool env_kept = user_value ? after && std::string(after) == user_value : after == nullptr;
-        std::exit(llvmpipe_threads() == expected && env_kept ? 0 : 1);
+        const bool kept = lp_num_threads() == (user_value ? user_value : "unset");
+        std::exit(kept && query_gl_info().major >= 3 ? 0 : 1);
       },
       ::testing::ExitedWithCode(0), "")
-      << "LP_NUM_THREADS " << (user_value ? user_value : "unset") << ", asked " << asked << ", expected " << expected;
+      << "LP_NUM_THREADS " << (user_value ? user_value : "unset") << ", asked " << asked;
 }
 
 TEST(GlContextDeathTest, RasteriserThreadsAsAskedUnlessTheUserSetThem) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  expect_threads(nullptr, 0, 0);
-  expect_threads(nullptr, -1, cores > 1 ? std::min(cores, 16) : 0);  // Mesa's default, LP_MAX_THREADS 16
-  expect_threads("1", 0, 1);
+  expect_environment_kept(nullptr, 0);
+  expect_environment_kept(nullptr, -1);
+  expect_environment_kept("1", 0);
 }
 
 TEST(GlContext, ContextsCanBeCreatedOneAfterTheOtherOnOneThread) {
