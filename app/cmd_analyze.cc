@@ -10,9 +10,10 @@
 #include "app/command.h"
 #include "app/multi_run.h"
 #include "app/output_folder.h"
-#include "plot/step_response.h"
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
+#include "plot/step_figures.h"
+#include "trajectory/step_metrics.h"
+#include "core/input_error.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {
@@ -42,7 +43,7 @@ void print_report(const std::vector<std::string>& args, const std::vector<StepMe
   std::fputs(out.c_str(), stdout);
 }
 
-// Several runs: one report, run by run within each step (plot/step_response.h compare_runs).
+// Several runs: one report, run by run within each step (trajectory/step_metrics.h compare_runs).
 int analyze_several(const std::vector<std::string>& args, const std::vector<std::string>& csvs) {
   std::vector<std::string> labels = flag_values(args, "--label");
   if (!labels.empty() && labels.size() != csvs.size()) {

@@ -1,8 +1,8 @@
 // rotorlab batch MANIFEST.yaml -o DIR [--jobs N] [--force] [--quiet]
 // rotorlab batch MANIFEST.yaml -o DIR --slurm [--partition P --time T --cpus-per-task C] [--wait]
 // rotorlab batch MANIFEST.yaml -o DIR --entry K | --collect      (what the Slurm jobs run)
-// Every entry of the manifest (app/batch_manifest.h) into DIR/<id>/, each by child processes of this program
-// (app/batch_entry.h), N at a time; then DIR/summary.csv and DIR/index.html (app/batch_report.h). A bad
+// Every entry of the manifest (app/batch/batch_manifest.h) into DIR/<id>/, each by child processes of this program
+// (app/batch/batch_entry.h), N at a time; then DIR/summary.csv and DIR/index.html (app/batch/batch_report.h). A bad
 // manifest exits 2 before any work; a bad entry is a failed row, never a stopped batch.
 #include <algorithm>
 #include <atomic>
@@ -11,15 +11,15 @@
 #include <mutex>
 #include <thread>
 
-#include "app/batch_entry.h"
-#include "app/batch_manifest.h"
-#include "app/batch_report.h"
-#include "app/batch_slurm.h"
-#include "app/child_process.h"
+#include "app/batch/batch_entry.h"
+#include "app/batch/batch_manifest.h"
+#include "app/batch/batch_report.h"
+#include "app/batch/batch_slurm.h"
+#include "app/batch/child_process.h"
 #include "app/command.h"
 #include "app/interrupt_signals.h"
 #include "app/output_folder.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

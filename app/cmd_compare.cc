@@ -1,6 +1,6 @@
 // rotorlab compare A.png B.png [image options] | rotorlab compare A.csv B.csv [trajectory options]
 // Images: the golden-image check of the test suite, for students' own renders (metric:
-// render/image_compare.h), optionally over the 3D view only. Trajectories: RMS and max differences of
+// render/image/image_compare.h), optionally over the 3D view only. Trajectories: RMS and max differences of
 // position, attitude and rotor speeds (app/trajectory_compare.h).
 // Exit codes: 0 within tolerance, 1 outside, 2 bad input (missing or unreadable file, size mismatch, bad option),
 // 4 a runtime failure (the --diff image cannot be written: 1 is taken by "outside").
@@ -14,10 +14,10 @@
 #include "app/command.h"
 #include "app/compare_masks.h"
 #include "app/trajectory_compare.h"
-#include "render/image_compare.h"
-#include "render/png_io.h"
-#include "sim/input_error.h"
-#include "sim/stop_request.h"
+#include "render/image/image_compare.h"
+#include "render/image/png_io.h"
+#include "core/input_error.h"
+#include "core/stop_request.h"
 
 namespace rotorlab {
 namespace {

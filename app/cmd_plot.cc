@@ -14,8 +14,8 @@
 #include "plot/ground_effect_figure.h"
 #include "plot/run_comparison.h"
 #include "plot/state_plots.h"
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
+#include "core/input_error.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

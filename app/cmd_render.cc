@@ -2,7 +2,7 @@
 // rotorlab run SCENE.yaml -o DIR [--duration S] [--frames] [--still T] [--panels SPEC] [--no-plots] [--quiet] [render options]
 // `render` draws a trajectory CSV (from `simulate` or any other source) to DIR/video.mp4; `run` simulates
 // the scene to DIR/trajectory.csv first. The scene gives the airframe and its `render:` section; the command
-// line overrides it (render/render_overrides.h). Exit codes (app/command.h): 0 done, 2 bad input, 1 render
+// line overrides it (render/settings/render_overrides.h). Exit codes (app/command.h): 0 done, 2 bad input, 1 render
 // failure or an output folder that cannot be written (checked before any work), 3 (run) the simulation
 // diverged (the rows up to then are rendered; before a second row: nothing is plotted or rendered) or a flight
 // check warned under --strict, 130 interrupted.
@@ -27,14 +27,14 @@
 #include "app/trajectory_import.h"
 #include "plot/scope_panels.h"
 #include "plot/state_plots.h"
-#include "render/hud_overlay.h"
-#include "render/render_overrides.h"
-#include "render/render_pipeline.h"
-#include "render/render_settings.h"
-#include "render/trajectory_sampler.h"
-#include "sim/input_error.h"
-#include "sim/scene.h"
-#include "sim/simulator.h"
+#include "render/overlay/hud_overlay.h"
+#include "render/settings/render_overrides.h"
+#include "render/pipeline/render_pipeline.h"
+#include "render/settings/render_settings.h"
+#include "trajectory/trajectory_sampler.h"
+#include "core/input_error.h"
+#include "sim/spec/scene.h"
+#include "sim/run/simulator.h"
 
 namespace rotorlab {
 namespace {
@@ -129,7 +129,7 @@ constexpr const char* kRunUsage =
     "[--quiet] "
     "[render options as for render]";
 
-// The options both commands share, then the render overrides (render/render_overrides.h).
+// The options both commands share, then the render overrides (render/settings/render_overrides.h).
 std::string shared_help() {
   return "  --frames               also write every frame as a PNG (default: video only)\n"
          "  --still T              write one PNG of trajectory time T, seconds, instead of the video\n"

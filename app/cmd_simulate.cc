@@ -15,8 +15,8 @@
 #include "app/output_folder.h"
 #include "app/scene_loading.h"
 #include "app/simulation_overrides.h"
-#include "sim/input_error.h"
-#include "sim/simulator.h"
+#include "core/input_error.h"
+#include "sim/run/simulator.h"
 
 namespace rotorlab {
 namespace {
@@ -54,7 +54,7 @@ int run_simulate(const std::vector<std::string>& args) {
   result.trajectory.write_csv(csv);
 
   if (result.diverged) {
-    // "simulation diverged at t = T s: REASON" (sim/simulator.h).
+    // "simulation diverged at t = T s: REASON" (sim/run/simulator.h).
     std::fprintf(stderr, "rotorlab simulate: %s\n", result.message.c_str());
     std::fprintf(stderr, "rotorlab simulate: wrote the %zu rows up to then to %s\n", result.trajectory.rows(),
                  csv.c_str());

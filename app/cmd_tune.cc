@@ -1,5 +1,5 @@
 // rotorlab tune SCENE.yaml --target LOOP=TAU [--target ...] -o DIR: gains for the cascade PID or a planar
-// exercise that give each targeted loop its time constant (plot/gain_tuner.h), written as DIR/tuned.yaml (the
+// exercise that give each targeted loop its time constant (sim/tune/gain_tuner.h), written as DIR/tuned.yaml (the
 // scene's own text with the new gains, each commented), DIR/tune_report.{txt,json} and DIR/before|after/
 // (step figures and the experiments' CSVs). A target it cannot meet is bad input (exit 2) with the numbers.
 #include <cstdio>
@@ -13,11 +13,11 @@
 #include "app/interrupt_signals.h"
 #include "app/output_folder.h"
 #include "app/scene_loading.h"
-#include "plot/gain_tuner.h"
+#include "sim/tune/gain_tuner.h"
 #include "plot/tune_report.h"
-#include "sim/atomic_file.h"
-#include "sim/input_error.h"
-#include "sim/scene_tuned_gains.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
+#include "sim/loader/scene_tuned_gains.h"
 
 namespace rotorlab {
 namespace {

@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "app/interrupt_signals.h"
-#include "sim/input_error.h"
-#include "sim/input_limits.h"
-#include "sim/work_limits.h"
+#include "core/input_error.h"
+#include "core/input_limits.h"
+#include "core/work_limits.h"
 
 namespace rotorlab {
 namespace {
@@ -57,7 +57,7 @@ std::string program_usage() {
 
 bool asks_for_help(const std::vector<std::string>& args) { return has_flag(args, "--help") || has_flag(args, "-h"); }
 
-// --no-limits, accepted by every command, lifts the work limits (sim/work_limits.h) for this call only.
+// --no-limits, accepted by every command, lifts the work limits (core/work_limits.h) for this call only.
 std::vector<std::string> apply_limits_flag(const std::vector<std::string>& args) {
   restore_default_work_limits();
   std::vector<std::string> rest;

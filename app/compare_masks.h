@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "render/image.h"
-#include "render/image_compare.h"
+#include "render/image/image.h"
+#include "render/image/image_compare.h"
 
 namespace rotorlab {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "app/command.h"
-#include "sim/flight_checks.h"
+#include "sim/run/flight_checks.h"
 
 namespace rotorlab {
 

@@ -1,9 +1,9 @@
 #pragma once
-// After `simulate` or `run`: the flight checks of sim/flight_checks.h printed as warnings, and --strict.
+// After `simulate` or `run`: the flight checks of sim/run/flight_checks.h printed as warnings, and --strict.
 #include <string>
 
-#include "sim/scene.h"
-#include "sim/trajectory_table.h"
+#include "sim/spec/scene.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

@@ -4,7 +4,7 @@
 // mid-write. The previous handlers come back when the guard goes.
 #include <csignal>
 
-#include "sim/stop_request.h"
+#include "core/stop_request.h"
 
 namespace rotorlab {
 

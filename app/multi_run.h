@@ -2,7 +2,7 @@
 // Several runs in one video: `rotorlab render --trajectory A.csv --trajectory B.csv ... [--scene S ...]
 // [--label L ...] [--layout overlay|split]`.
 //   overlay: every vehicle in the first run's world and camera, each airframe body and trail in its own colour
-//            (render/run_legend.h run_color), a legend of the labels; the HUD shows the first run's numbers.
+//            (render/overlay/run_legend.h run_color), a legend of the labels; the HUD shows the first run's numbers.
 //   split:   2 to 4 panes (side by side for 2, 2x2 for 3 and 4), each with its own camera following its own
 //            run and its own HUD titled by its label, its trail in the run's colour; every pane shows the same trajectory time.
 // Scenes: none (airframes by rotor columns), one for every run, or one per run. Labels: --label (one per run),
@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_overlay.h"
-#include "render/render_pipeline.h"
-#include "render/trajectory_sampler.h"
-#include "sim/scene.h"
+#include "render/overlay/frame_overlay.h"
+#include "render/pipeline/render_pipeline.h"
+#include "trajectory/trajectory_sampler.h"
+#include "sim/spec/scene.h"
 
 namespace rotorlab {
 

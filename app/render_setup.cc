@@ -3,10 +3,10 @@
 #include <filesystem>
 
 #include "app/command.h"
-#include "render/arm_parts.h"
+#include "render/view/arm_parts.h"
 #include "plot/scope_panels.h"
-#include "sim/input_error.h"
-#include "sim/scene_document.h"
+#include "core/input_error.h"
+#include "sim/loader/scene_document.h"
 
 namespace rotorlab {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_overlay.h"
-#include "render/render_settings.h"
-#include "render/trajectory_sampler.h"
-#include "sim/scene.h"
+#include "render/overlay/frame_overlay.h"
+#include "render/settings/render_settings.h"
+#include "trajectory/trajectory_sampler.h"
+#include "sim/spec/scene.h"
 
 namespace rotorlab {
 

@@ -4,8 +4,9 @@
 
 #include "app/render_setup.h"
 #include "plot/scope_panels.h"
-#include "sim/flight_checks.h"
-#include "sim/scene_document.h"
+#include "sim/loader/load_scene.h"
+#include "sim/run/flight_checks.h"
+#include "sim/loader/scene_document.h"
 
 namespace rotorlab {
 namespace {

@@ -4,14 +4,14 @@
 // a typo anywhere in the file fails at load, in every command, with the same "FILE:LINE: field '...'"
 // message and exit 2, before anything is simulated or rendered (`simulate` used to accept
 // `render: {widht: 640}` and only `render` refused it):
-//   render      parse_render_settings (render/render_settings.h);
+//   render      parse_render_settings (render/settings/render_settings.h);
 //   panels      read_panel_layout (plot/scope_panels.h).
 // It also warns on stderr about reference waypoints (and an initial position) below the floor: the
 // ground is not physical without a contact section, so such a target is flown underground.
 #include <string>
 #include <vector>
 
-#include "sim/scene.h"
+#include "sim/spec/scene.h"
 
 namespace rotorlab {
 

@@ -3,8 +3,8 @@
 #include <limits>
 
 #include "app/command.h"
-#include "sim/input_error.h"
-#include "sim/simulator.h"
+#include "core/input_error.h"
+#include "sim/run/simulator.h"
 
 namespace rotorlab {
 

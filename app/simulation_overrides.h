@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.h"
+#include "sim/spec/scene.h"
 
 namespace rotorlab {
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "app/trajectory_import.h"
-#include "render/trajectory_sampler.h"
-#include "sim/angles.h"
-#include "sim/input_error.h"
+#include "trajectory/trajectory_sampler.h"
+#include "core/angles.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

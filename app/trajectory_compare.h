@@ -1,7 +1,7 @@
 #pragma once
 // Comparing two trajectory tables (`rotorlab compare A.csv B.csv`, for grading a submission against a
 // reference): over the common time span, B is interpolated onto A's row times (positions and rotor
-// speeds linearly, attitude by slerp: render/trajectory_sampler.h) and the differences are reduced to
+// speeds linearly, attitude by slerp: trajectory/trajectory_sampler.h) and the differences are reduced to
 // RMS and maximum.
 //   position: |p_A - p_B| in m
 //   attitude: the angle of the rotation between the two attitudes (quaternion angular distance), deg;
@@ -9,7 +9,7 @@
 //   rotor speeds: w_i,A - w_i,B in rad/s, the RMS over every rotor and sample
 #include <string>
 
-#include "sim/trajectory_table.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/angles.h"
+#include "core/angles.h"
 
 namespace rotorlab {
 namespace {

@@ -1,10 +1,10 @@
 #pragma once
 // Trajectory files from other tools, made drawable: NED (z down) files converted to rotorlab's world, and
 // position-only files given a level attitude. rotorlab's world is z-up with x east, y north (ENU,
-// sim/airframe.h) and its body frame FLU; PX4 and MATLAB's UAV Toolbox write NED with an FRD body.
+// sim/model/airframe.h) and its body frame FLU; PX4 and MATLAB's UAV Toolbox write NED with an FRD body.
 #include <string>
 
-#include "sim/trajectory_table.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

@@ -1,9 +1,9 @@
 // Aerial manipulator speed. (1) Closed loop, scenes/aerial_manipulator.yaml (quad_x + 2-DoF arm: cascade
 // PID, arm PID with gravity compensation, motors, rotor forces, joint forces, RK4 over the multibody tree),
 // logging off, one core: steps per CPU second (target >= 300,000). (2) The same vehicle + 2-link arm open
-// loop, RK4 at 1 ms, sim/multibody.h against MuJoCo's mj_step (RK4) when MuJoCo was found at configure
+// loop, RK4 at 1 ms, sim/dynamics/multibody.h against MuJoCo's mj_step (RK4) when MuJoCo was found at configure
 // time: steps per CPU second of each and their ratio (target >= 10x). Both sides integrate the same model
-// (tests/sim/arm_mjcf.h writes it; tests/sim/multibody_mujoco_test.cc checks they agree to 1e-6), with the
+// (tests/support/arm_mjcf.h writes it; tests/sim/dynamics/multibody_mujoco_test.cc checks they agree to 1e-6), with the
 // same inputs each step, the same RK4 at 1 ms, on one thread; a step is one call of the library's own step
 // (rk4_step over Multibody::derivative plus the quaternion renormalisation; mj_step).
 // `bench_arm_bench --once`: the closed loop simulated once and kOnceSteps open-loop steps of each, no
@@ -15,11 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "sim/integrator.h"
-#include "sim/model.h"
-#include "sim/multibody.h"
-#include "sim/simulator.h"
-#include "tests/sim/test_arm.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/loader/load_scene.h"
+#include "sim/model/model.h"
+#include "sim/dynamics/multibody.h"
+#include "sim/run/simulator.h"
+#include "tests/support/test_arm.h"
 
 #ifdef ROTORLAB_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -28,7 +29,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tests/sim/arm_mjcf.h"
+#include "tests/support/arm_mjcf.h"
 #endif
 
 namespace {
@@ -147,7 +148,7 @@ class MujocoOpenLoop {
       return;
     }
     d_ = mj_makeData(m_);
-    d_->ctrl[2] = thrust_N();  // body-frame z force at the CoG (tests/sim/arm_mjcf.h's actuators)
+    d_->ctrl[2] = thrust_N();  // body-frame z force at the CoG (tests/support/arm_mjcf.h's actuators)
   }
   ~MujocoOpenLoop() {
     if (d_ != nullptr) mj_deleteData(d_);

@@ -11,12 +11,12 @@
 
 #include "plot/plot_groups.h"
 #include "plot/scope_panels.h"
-#include "render/camera.h"
-#include "render/draw_demo_flight.h"
-#include "render/frame_renderer.h"
-#include "render/png_io.h"
-#include "sim/scene.h"
-#include "sim/simulator.h"
+#include "render/view/camera.h"
+#include "render/view/demo_flight.h"
+#include "render/gl/frame_renderer.h"
+#include "render/image/png_io.h"
+#include "sim/loader/load_scene.h"
+#include "sim/run/simulator.h"
 
 using namespace rotorlab;
 

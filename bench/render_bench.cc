@@ -18,15 +18,15 @@
 #include <utility>
 #include <vector>
 
-#include "render/airframe_model.h"
-#include "render/camera.h"
-#include "render/frame_renderer.h"
-#include "render/hud_overlay.h"
-#include "render/render_overrides.h"
-#include "render/render_pipeline.h"
-#include "render/video_encoder.h"
-#include "sim/scene.h"
-#include "sim/simulator.h"
+#include "render/view/airframe_model.h"
+#include "render/view/camera.h"
+#include "render/gl/frame_renderer.h"
+#include "render/overlay/hud_overlay.h"
+#include "render/settings/render_overrides.h"
+#include "render/pipeline/render_pipeline.h"
+#include "render/video/video_encoder.h"
+#include "sim/loader/load_scene.h"
+#include "sim/run/simulator.h"
 
 using namespace rotorlab;
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/contact.h"
-#include "sim/simulator.h"
+#include "sim/forces/contact.h"
+#include "sim/run/simulator.h"
 
 namespace {
 

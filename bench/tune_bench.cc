@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "plot/gain_tuner.h"
-#include "sim/scene_tuned_gains.h"
+#include "sim/tune/gain_tuner.h"
+#include "sim/loader/load_scene.h"
+#include "sim/loader/scene_tuned_gains.h"
 
 namespace {
 

@@ -1,9 +1,6 @@
-# rotorlab_plot: scopes — state plots with PLplot (cairo drivers), video panels, step-response analysis.
+# rotorlab_plot: scopes — state plots with PLplot (cairo drivers), video panels, step-response figures.
+# No GL: plots and panels draw into render/image's images; the renderer composes them into frames.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
-file(GLOB ROTORLAB_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(rotorlab_plot STATIC ${ROTORLAB_PLOT_SOURCES})
-target_include_directories(rotorlab_plot PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(rotorlab_plot PRIVATE ${ROTORLAB_WARNINGS})
 # PLplot is public: the stream tests (and any caller drawing into a PlplotStream) call it directly.
-# No GL: plots and panels draw into rotorlab_core's images; the renderer composes them into frames.
-target_link_libraries(rotorlab_plot PUBLIC rotorlab_core rotorlab_sim PkgConfig::PLPLOT)
+rotorlab_library(rotorlab_plot DIRS plot
+  PUBLIC rotorlab_image rotorlab_loader rotorlab_sim PkgConfig::PLPLOT PRIVATE rotorlab_yaml)

@@ -11,14 +11,14 @@
 #include <map>
 
 #include "plot/plplot_stream.h"
-#include "sim/format_double.h"
-#include "sim/ground_effect.h"
-#include "sim/model.h"
+#include "core/format_number.h"
+#include "sim/forces/ground_effect.h"
+#include "sim/model/model.h"
 
 namespace rotorlab {
 namespace {
 
-std::string fixed(double v, int decimals) { return format_double(v, ("%." + std::to_string(decimals) + "f").c_str()); }
+std::string fixed(double v, int decimals) { return format_number(v, ("%." + std::to_string(decimals) + "f").c_str()); }
 
 double rotor_radius_m(const Scene& scene) { return scene.airframe.rotors.front().propeller_radius_m; }
 

@@ -16,8 +16,8 @@
 
 #include "plot/scope_axes.h"
 #include "plot/state_plots.h"
-#include "sim/scene.h"
-#include "sim/trajectory_table.h"
+#include "sim/spec/scene.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

@@ -1,7 +1,7 @@
 #include "plot/plot_groups.h"
 
-#include "sim/angles.h"
-#include "sim/trajectory_schema.h"
+#include "core/angles.h"
+#include "trajectory/trajectory_schema.h"
 
 #include <algorithm>
 #include <cmath>
@@ -158,7 +158,7 @@ std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string
   return specs;
 }
 
-// The arm's joints, named by their reference columns q_<joint>_ref (sim/arm_channels.h), in table order.
+// The arm's joints, named by their reference columns q_<joint>_ref (sim/run/arm_channels.h), in table order.
 std::vector<std::string> arm_joint_names(const TrajectoryTable& table) {
   std::vector<std::string> joints;
   for (const ColumnSpec& c : matching(table, "q_", "_ref", false)) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "plot/scope_axes.h"
-#include "sim/trajectory_table.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

@@ -9,9 +9,9 @@
 #include <mutex>
 #include <string>
 
-#include "sim/atomic_file.h"
+#include "core/atomic_file.h"
 #include "plot/plot_style.h"
-#include "render/image.h"
+#include "render/image/image.h"
 
 namespace rotorlab {
 
@@ -25,7 +25,7 @@ int series_dark_color(const PlotStyle& style, int i);
 class PlplotStream {
  public:
   // File output. `driver`: "pngcairo", "svg" (PLplot's own: text stays text) or "pdfcairo". Draws into a
-  // unique temporary next to PATH (sim/atomic_file.h); finish() checks that the file came out whole and
+  // unique temporary next to PATH (core/atomic_file.h); finish() checks that the file came out whole and
   // renames it to PATH, so a failure or a full disk never leaves a half figure under the final name.
   // Throws std::runtime_error if the file cannot be created.
   PlplotStream(const std::string& driver, const std::string& path, int width_px, int height_px,

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

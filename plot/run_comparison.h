@@ -14,7 +14,7 @@
 #include "plot/plot_groups.h"
 #include "plot/scope_panels.h"
 #include "plot/state_plots.h"
-#include "sim/trajectory_table.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

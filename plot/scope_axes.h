@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "plot/plplot_stream.h"
-#include "render/image.h"
+#include "render/image/image.h"
 
 namespace rotorlab {
 

@@ -8,8 +8,8 @@
 
 #include "plot/plot_groups.h"
 #include "plot/plplot_stream.h"
-#include "sim/input_error.h"
-#include "sim/yaml_fields.h"
+#include "core/input_error.h"
+#include "core/yaml/yaml_fields.h"
 
 namespace rotorlab {
 

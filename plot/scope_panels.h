@@ -20,12 +20,12 @@
 #include <vector>
 
 #include "plot/scope_axes.h"
-#include "render/frame_overlay.h"
-#include "render/trajectory_sampler.h"
+#include "render/overlay/frame_overlay.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 
-class YamlSection;  // sim/yaml_fields.h (the scene layer): only the readers below take one
+class YamlSection;  // core/yaml/yaml_fields.h (the scene layer): only the readers below take one
 
 struct PanelLayout {
   enum class Side { kRight, kBottom };

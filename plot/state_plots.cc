@@ -7,8 +7,9 @@
 #include "plot/ground_effect_figure.h"
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
-#include "plot/step_response.h"
-#include "sim/input_error.h"
+#include "plot/step_figures.h"
+#include "trajectory/step_metrics.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "plot/plot_groups.h"
-#include "sim/scene.h"
-#include "sim/stop_request.h"
-#include "sim/trajectory_table.h"
+#include "sim/spec/scene.h"
+#include "core/stop_request.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

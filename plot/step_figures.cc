@@ -8,7 +8,7 @@
 
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
-#include "sim/angles.h"
+#include "core/angles.h"
 
 namespace rotorlab {
 namespace {
@@ -84,6 +84,13 @@ std::vector<std::string> write_step_figures(const TrajectoryTable& table, const 
     stream.finish();
     written.push_back(path);
   }
+  return written;
+}
+
+std::vector<std::string> write_step_report(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
+                                           const std::string& dir) {
+  std::vector<std::string> written = write_step_tables(steps, step_channels(table), dir);
+  for (std::string& figure : write_step_figures(table, steps, dir)) written.push_back(std::move(figure));
   return written;
 }
 

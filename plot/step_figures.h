@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "plot/step_response.h"
-#include "sim/trajectory_table.h"
+#include "trajectory/step_metrics.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 
@@ -15,5 +15,12 @@ namespace rotorlab {
 // Returns the paths written. Creates dir. Angles are drawn in degrees.
 std::vector<std::string> write_step_figures(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
                                             const std::string& dir, int width_px = 1600, int height_px = 900);
+
+// Writes the report of `steps` (from analyze_steps(table)): dir/step_response.txt, .csv and .json (each via
+// a temporary file and rename) and one figure dir/step_<channel>.png per channel with steps
+// (write_step_figures); creates dir. Returns the paths written, in that order. Throws
+// std::runtime_error if a file cannot be written.
+std::vector<std::string> write_step_report(const TrajectoryTable& table, const std::vector<StepMetrics>& steps,
+                                           const std::string& dir);
 
 }  // namespace rotorlab

@@ -5,13 +5,13 @@
 #include <map>
 
 #include "plot/step_figures.h"
-#include "sim/atomic_file.h"
-#include "sim/format_double.h"
+#include "core/atomic_file.h"
+#include "core/format_number.h"
 
 namespace rotorlab {
 namespace {
 
-std::string num(double v, const char* fmt = "%.4g") { return format_double(v, fmt); }
+std::string num(double v, const char* fmt = "%.4g") { return format_number(v, fmt); }
 
 std::string opt(const std::optional<double>& v, const char* unit) {
   return v ? num(*v) + " " + unit : std::string("-");

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "plot/gain_tuner.h"
-#include "sim/scene_tuned_gains.h"
+#include "sim/tune/gain_tuner.h"
+#include "sim/loader/scene_tuned_gains.h"
 
 namespace rotorlab {
 

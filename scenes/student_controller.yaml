@@ -1,6 +1,6 @@
-# A student's own controller: sim/pd_hover_controller.cc is a complete example (a small-angle PD
+# A student's own controller: sim/control/pd_hover_controller.cc is a complete example (a small-angle PD
 # position controller + PD attitude controller in one file, registered with one line
-# X("pd_hover", make_pd_hover_controller) in sim/controller_registry.cc). Copy it, rename it,
+# X("pd_hover", make_pd_hover_controller) in sim/loader/controller_registry.cc). Copy it, rename it,
 # register it, and select it here with controller.type. Its keys (defaults shown) are read and checked
 # by its own factory.
 airframe:

@@ -1,7 +1,7 @@
 # Window-cleaning quadrotor (coursework example, paper section 4.2): a quad_x with a cleaning roller on a
 # boom at the front, a foam (squeegee) block at the back and a water tank under the body takes off from the
 # floor, flies to the window and sweeps it in a raster at 0.3 m/s, pressing the roller against the glass
-# with 2 N. Contact is modelled (sim/contact.h): the roller is a capsule that rolls (it turns with the
+# with 2 N. Contact is modelled (sim/forces/contact.h): the roller is a capsule that rolls (it turns with the
 # contact speed: column c_roller_roll, which the roller mesh's joint reads) and slides only along its axis;
 # the feet, motors and body touch the floor. The controller (window_cleaner) controls the force along the
 # wall's normal and the position in its plane (README "Window cleaner").

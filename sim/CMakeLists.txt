@@ -1,10 +1,13 @@
-# rotorlab_sim: the multirotor model as blocks (see README "Blocks").
-file(GLOB ROTORLAB_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(rotorlab_sim STATIC ${ROTORLAB_SIM_SOURCES})
-target_include_directories(rotorlab_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(rotorlab_sim PRIVATE ${ROTORLAB_WARNINGS})
-target_link_libraries(rotorlab_sim PUBLIC Eigen3::Eigen yaml-cpp)
-# Meshes are found at run time (sim/data_dir.h): in the build tree through this link, installed under
+# rotorlab_sim: the multirotor model as the paper's blocks, one folder per layer (docs/architecture.md).
+# No YAML: a scene is a typed struct (sim/spec), built in code or by the loader.
+rotorlab_library(rotorlab_sim
+  DIRS sim/model sim/reference sim/forces sim/dynamics sim/control sim/sensors sim/estimators sim/planar
+       sim/spec sim/run sim/tune
+  PUBLIC rotorlab_trajectory rotorlab_core)
+# rotorlab_loader: YAML scene files -> sim/spec (one reader per section and per controller). Nothing in
+# sim/ includes it.
+rotorlab_library(rotorlab_loader DIRS sim/loader PUBLIC rotorlab_sim PRIVATE rotorlab_yaml)
+# Meshes are found at run time (core/data_dir.h): in the build tree through this link, installed under
 # share/rotorlab.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/rotorlab)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/meshes ${PROJECT_BINARY_DIR}/share/rotorlab/meshes SYMBOLIC)

@@ -1,7 +1,7 @@
 // Anti-aliasing quality, measured: frames of three shipped scenes (default, window cleaner, tilted hexa)
 // rendered in each AA mode are compared with a reference of the same frame rendered at 4x the width and
 // height without AA and box-filtered down (16 samples per pixel on an ordered grid). PSNR over the whole
-// frame and over the reference's edges (render/image_quality.h). The default mode must come within
+// frame and over the reference's edges (render/image/image_quality.h). The default mode must come within
 // 0.5 dB of MSAA 4x over the whole frame (the only MSAA before issue 16) on both, and no AA must be
 // clearly worse (the metric sees aliasing). ROTORLAB_AA_ALL=1 prints every mode (README's table).
 #include <gtest/gtest.h>
@@ -14,15 +14,15 @@
 #include <string>
 
 #include "app/render_setup.h"
-#include "render/airframe_model.h"
-#include "render/camera.h"
-#include "render/frame_renderer.h"
-#include "render/gl_device.h"
-#include "render/image_quality.h"
-#include "render/png_io.h"
-#include "render/render_overrides.h"
-#include "sim/scene.h"
-#include "sim/simulator.h"
+#include "render/view/airframe_model.h"
+#include "render/view/camera.h"
+#include "render/gl/frame_renderer.h"
+#include "render/gl/gl_device.h"
+#include "render/image/image_quality.h"
+#include "render/image/png_io.h"
+#include "render/settings/render_overrides.h"
+#include "sim/loader/load_scene.h"
+#include "sim/run/simulator.h"
 
 namespace rotorlab {
 namespace {

@@ -3,13 +3,13 @@
 // tau ln 50, in text, CSV and JSON; exit 2 on bad input.
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
+#include "tests/support/cli_run.h"
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include "sim/trajectory_table.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

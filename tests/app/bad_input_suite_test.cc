@@ -1,6 +1,6 @@
 // Issue 9: the bad-input suite. Generated hostile inputs for every command — scene values (NaN, inf, huge,
 // negative, absurd steps), every shipped bad scene, malformed trajectory CSVs fed to plot, analyze and
-// render, and bad options — each run in process (tests/app/in_process.h) and checked for the documented
+// render, and bad options — each run in process (tests/support/in_process.h) and checked for the documented
 // exit code, a message naming the file:line or the option, and an output folder with nothing under a final
 // name and no temporaries.
 #include <gtest/gtest.h>
@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "tests/app/in_process.h"
-#include "tests/app/output_state.h"
-#include "tests/app/scratch_files.h"
+#include "tests/support/in_process.h"
+#include "tests/support/output_state.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {

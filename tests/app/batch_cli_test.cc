@@ -11,12 +11,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/csv_rows.h"
-#include "render/png_io.h"
-#include "render/video_probe.h"
-#include "tests/app/cli_run.h"
-#include "tests/app/scratch_files.h"
-#include "tests/app/output_state.h"
+#include "app/batch/csv_rows.h"
+#include "render/image/png_io.h"
+#include "render/video/video_probe.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
+#include "tests/support/output_state.h"
 
 namespace rotorlab {
 namespace {

@@ -11,9 +11,9 @@
 #include <regex>
 #include <sstream>
 
-#include "render/png_io.h"
-#include "tests/app/cli_run.h"
-#include "tests/app/scratch_files.h"
+#include "render/image/png_io.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {

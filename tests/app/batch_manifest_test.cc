@@ -1,6 +1,6 @@
-// The batch manifest (app/batch_manifest.h): entries, globs, shared options, and every bad manifest refused
+// The batch manifest (app/batch/batch_manifest.h): entries, globs, shared options, and every bad manifest refused
 // with its file:line before any work.
-#include "app/batch_manifest.h"
+#include "app/batch/batch_manifest.h"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

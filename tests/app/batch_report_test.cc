@@ -1,9 +1,9 @@
-// The batch's summary.csv and gallery page (app/batch_report.h) and their CSV quoting (app/csv_rows.h).
-#include "app/batch_report.h"
+// The batch's summary.csv and gallery page (app/batch/batch_report.h) and their CSV quoting (app/batch/csv_rows.h).
+#include "app/batch/batch_report.h"
 
 #include <gtest/gtest.h>
 
-#include "app/csv_rows.h"
+#include "app/batch/csv_rows.h"
 
 namespace rotorlab {
 namespace {

@@ -17,11 +17,11 @@
 #include <sstream>
 #include <thread>
 
-#include "app/csv_rows.h"
-#include "render/video_probe.h"
-#include "tests/app/cli_run.h"
-#include "tests/app/scratch_files.h"
-#include "tests/app/output_state.h"
+#include "app/batch/csv_rows.h"
+#include "render/video/video_probe.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
+#include "tests/support/output_state.h"
 
 namespace rotorlab {
 namespace {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "app/command.h"
-#include "sim/input_error.h"
-#include "tests/app/cli_run.h"
-#include "tests/app/in_process.h"
+#include "core/input_error.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/in_process.h"
 
 namespace rotorlab {
 namespace {

@@ -2,7 +2,7 @@
 // compare_fixtures.md) and checks its exit codes: 0 within tolerance, 1 outside, 2 bad input.
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
+#include "tests/support/cli_run.h"
 
 #include <filesystem>
 #include <fstream>

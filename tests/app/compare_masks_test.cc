@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
+#include "core/input_error.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "app/scene_loading.h"
-#include "render/png_io.h"
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
+#include "render/image/png_io.h"
+#include "core/input_error.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "tests/app/in_process.h"
-#include "tests/app/output_state.h"
-#include "tests/app/scratch_files.h"
+#include "tests/support/in_process.h"
+#include "tests/support/output_state.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {

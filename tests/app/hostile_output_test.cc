@@ -10,11 +10,11 @@
 #include <string>
 
 #include "app/output_folder.h"
-#include "render/image.h"
-#include "render/png_io.h"
-#include "tests/app/cli_run.h"
-#include "tests/app/scratch_files.h"
-#include "tests/app/output_state.h"
+#include "render/image/image.h"
+#include "render/image/png_io.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
+#include "tests/support/output_state.h"
 
 namespace rotorlab {
 namespace {

@@ -3,13 +3,13 @@
 // disjoint time spans, too many runs, label counts) exits 2 naming the file or option and writes nothing.
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
+#include "tests/support/cli_run.h"
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include "sim/trajectory_table.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

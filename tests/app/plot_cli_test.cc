@@ -2,7 +2,7 @@
 // bad input.
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
+#include "tests/support/cli_run.h"
 
 #include <cmath>
 #include <filesystem>
@@ -11,9 +11,9 @@
 
 #include "app/command.h"
 #include "plot/state_plots.h"
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
-#include "tests/plot/svg_text.h"
+#include "core/input_error.h"
+#include "trajectory/trajectory_table.h"
+#include "tests/support/svg_text.h"
 
 namespace rotorlab {
 namespace {

@@ -1,13 +1,13 @@
 // Runs the real `rotorlab render` / `rotorlab run` (ROTORLAB_EXE): exit codes and messages for bad
 // input, what a successful render writes, and that Ctrl-C leaves no video under the final name.
-// (The MP4's contents are decoded and checked in tests/render/render_output_test.cc.)
+// (The MP4's contents are decoded and checked in tests/render/pipeline/render_output_test.cc.)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "tests/app/output_state.h"
+#include "tests/support/output_state.h"
 
-#include "tests/app/cli_run.h"
-#include "tests/app/scratch_files.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
 
 #include <filesystem>
 #include <fstream>

@@ -11,9 +11,10 @@
 
 #include "app/command.h"
 #include "app/scene_loading.h"
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
-#include "tests/app/in_process.h"
+#include "core/input_error.h"
+#include "sim/loader/load_scene.h"
+#include "trajectory/trajectory_table.h"
+#include "tests/support/in_process.h"
 
 namespace rotorlab {
 namespace {

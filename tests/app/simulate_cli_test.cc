@@ -3,8 +3,8 @@
 // scenes reach every waypoint. Runs with the source directory as cwd (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
-#include "tests/app/output_state.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/output_state.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.h"
-#include "sim/trajectory_table.h"
+#include "sim/loader/load_scene.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/command.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

@@ -4,8 +4,8 @@
 // tolerance; the tuner aims within 2 %). Refusals: exit 2, the reason in numbers, no tuned.yaml.
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
-#include "tests/app/scratch_files.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
 
 #include <cmath>
 #include <filesystem>

@@ -12,5 +12,5 @@ function(rotorlab_fuzzer name source)
 endfunction()
 
 rotorlab_fuzzer(fuzz_scene fuzz_scene.cc rotorlab_app)
-rotorlab_fuzzer(fuzz_trajectory_csv fuzz_trajectory_csv.cc rotorlab_sim)
-rotorlab_fuzzer(fuzz_png fuzz_png.cc rotorlab_core)
+rotorlab_fuzzer(fuzz_trajectory_csv fuzz_trajectory_csv.cc rotorlab_trajectory)
+rotorlab_fuzzer(fuzz_png fuzz_png.cc rotorlab_image)

@@ -2,7 +2,7 @@
 #include <cstdint>
 
 #include "app/scene_loading.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

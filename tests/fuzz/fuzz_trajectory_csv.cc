@@ -1,8 +1,8 @@
 // Fuzzes the trajectory CSV reader (TrajectoryTable::read_csv: plot, render, compare, analyze inputs).
 #include <cstdint>
 
-#include "sim/input_error.h"
-#include "sim/trajectory_table.h"
+#include "core/input_error.h"
+#include "trajectory/trajectory_table.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

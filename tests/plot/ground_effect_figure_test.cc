@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "sim/simulator.h"
-#include "tests/sim/test_scenes.h"
+#include "sim/run/simulator.h"
+#include "tests/support/test_scenes.h"
 
 namespace rotorlab {
 namespace {

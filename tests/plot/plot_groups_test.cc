@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "tests/plot/test_trajectory.h"
+#include "tests/support/test_trajectory.h"
 
 namespace rotorlab {
 namespace {
@@ -41,7 +41,7 @@ TEST(PlotGroups, ContactDrawsTheShapesThatTouchedAndTheCommandDashed) {
   EXPECT_EQ(g.data->series.size(), 2u);
 }
 
-// The arm's columns (sim/arm_channels.h): each joint's angle solid against its reference dashed in the
+// The arm's columns (sim/run/arm_channels.h): each joint's angle solid against its reference dashed in the
 // same colour, in degrees; the torque figure has the joints' torques and not the vehicle's tau_x.
 TEST(PlotGroups, ArmJointAnglesAgainstTheirReferencesAndJointTorques) {
   TrajectoryTable table({"t", "tau_x", "q_shoulder", "dq_shoulder", "tau_shoulder", "q_shoulder_ref", "q_elbow",

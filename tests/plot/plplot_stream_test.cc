@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/app/output_state.h"
+#include "tests/support/output_state.h"
 #include <plplot.h>
 
 #include <filesystem>
 
-#include "render/png_io.h"
+#include "render/image/png_io.h"
 
 namespace rotorlab {
 namespace {

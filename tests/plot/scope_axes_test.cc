@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "plot/plplot_stream.h"
-#include "tests/plot/svg_text.h"
+#include "tests/support/svg_text.h"
 
 namespace rotorlab {
 namespace {

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/input_error.h"
-#include "sim/yaml_fields.h"
-#include "tests/plot/test_trajectory.h"
-#include "tests/render/golden.h"
+#include "core/input_error.h"
+#include "core/yaml/yaml_fields.h"
+#include "tests/support/test_trajectory.h"
+#include "tests/support/golden.h"
 
 namespace rotorlab {
 namespace {

@@ -4,16 +4,16 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/app/output_state.h"
+#include "tests/support/output_state.h"
 
 #include <filesystem>
 #include <fstream>
 
-#include "render/png_io.h"
-#include "sim/scene.h"
-#include "tests/plot/svg_text.h"
-#include "tests/plot/test_trajectory.h"
-#include "tests/render/golden.h"
+#include "render/image/png_io.h"
+#include "sim/loader/load_scene.h"
+#include "tests/support/svg_text.h"
+#include "tests/support/test_trajectory.h"
+#include "tests/support/golden.h"
 
 namespace rotorlab {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "render/png_io.h"
+#include "render/image/png_io.h"
 
 namespace rotorlab {
 namespace {

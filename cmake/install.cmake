@@ -1,0 +1,1 @@
+# cmake --install: libraries, headers and a CMake package config (filled in below).

@@ -1,0 +1,52 @@
+#include "core/data_dir.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+namespace rotorlab {
+namespace fs = std::filesystem;
+
+std::string data_dir() {
+  std::vector<fs::path> tried;
+  if (const char* env = std::getenv("ROTORLAB_DATA_DIR"); env && *env) tried.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  if (!ec) {
+    tried.push_back(exe_dir / ".." / "share" / "rotorlab");
+    tried.push_back(exe_dir / "share" / "rotorlab");
+  }
+  std::string list;
+  for (const fs::path& p : tried) {
+    if (fs::is_directory(p / "meshes", ec)) return fs::weakly_canonical(p, ec).string();
+    list += (list.empty() ? "" : ", ") + p.lexically_normal().string();
+  }
+  throw std::runtime_error("rotorlab's data folder (meshes/) was not found; tried " + list +
+                           "; set ROTORLAB_DATA_DIR to the folder that holds meshes/");
+}
+
+std::string shipped_mesh_path(const std::string& name) {
+  static const std::string dir = data_dir();  // the executable does not move while it runs
+  return (fs::path(dir) / "meshes" / name).string();
+}
+
+std::string find_mesh_file(const std::string& name, const std::string& scene_dir, std::vector<std::string>& tried) {
+  const fs::path given(name);
+  std::vector<fs::path> candidates;
+  if (given.is_absolute()) {
+    candidates.push_back(given);
+  } else {
+    candidates.push_back(fs::path(scene_dir.empty() ? "." : scene_dir) / given);
+    candidates.push_back(fs::path(data_dir()) / "meshes" / given);
+  }
+  tried.clear();
+  for (const fs::path& p : candidates) {
+    std::error_code ec;
+    // Absolute: DrawScene resolves relative paths against the scene's folder again.
+    if (fs::is_regular_file(p, ec)) return fs::absolute(p).lexically_normal().string();
+    tried.push_back(p.lexically_normal().string());
+  }
+  return "";
+}
+
+}  // namespace rotorlab

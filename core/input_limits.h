@@ -1,0 +1,37 @@
+#pragma once
+// Input limits: how large a file a reader accepts, checked before the library that parses it allocates by
+// it (README "Input limits"). Unlike the work limits (core/work_limits.h), --no-limits does not lift them:
+// they are far above any real scene, mesh or image, and protect the parsers (yaml-cpp, assimp, libpng)
+// from documents built to exhaust memory or time (a "billion laughs" of nested YAML aliases, a PNG header
+// claiming 10^9 pixels).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace rotorlab {
+
+struct InputLimits {
+  static constexpr std::uintmax_t kMaxSceneFileBytes = 4u << 20;   // 4 MiB: ~100k waypoints
+  // Nodes visited with every alias expanded (yaml-cpp shares an aliased node, so a 1 kB document can
+  // stand for 10^9 nodes to whoever walks it); counted, not built, by check_yaml_bounds.
+  static constexpr long kMaxYamlNodes = 1'000'000;
+  static constexpr int kMaxYamlDepth = 64;                          // nested maps/sequences
+  static constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;  // 256 MiB before assimp reads it
+  static constexpr long kMaxMeshVertices = 10'000'000;             // after import, all meshes of the file
+  static constexpr long kMaxMeshFaces = 10'000'000;
+  static constexpr std::uintmax_t kMaxPngFileBytes = 256u << 20;
+  static constexpr long long kMaxImagePixels = 8192LL * 8192LL;    // the largest frame (work_limits)
+  static constexpr int kMaxImageSide = 65536;
+  // Text fitted to a width glyph by glyph (HUD title, legends): render.title, --label.
+  static constexpr std::size_t kMaxTitleBytes = 500;
+  static constexpr std::size_t kMaxLabelBytes = 200;
+};
+
+// Throws InputError "PATH: WHAT is N bytes, more than the limit of M (README "Input limits")" when the
+// file is larger than `max_bytes`; does nothing when it cannot be stat'ed (the reader reports that).
+void check_file_size(const std::string& path, std::uintmax_t max_bytes, const std::string& what);
+
+// "4 MiB" / "256 MiB" / "1000 bytes" for messages.
+std::string format_bytes(std::uintmax_t bytes);
+
+}  // namespace rotorlab

@@ -1,0 +1,44 @@
+#include "core/work_limits.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/input_error.h"
+#include "core/format_number.h"
+
+namespace rotorlab {
+namespace {
+
+WorkLimits& limits() {
+  static WorkLimits l;
+  return l;
+}
+
+}  // namespace
+
+const WorkLimits& work_limits() { return limits(); }
+
+void lift_work_limits() { limits() = WorkLimits{kMaxCount, kMaxCount, kMaxCount}; }
+
+void restore_default_work_limits() { limits() = WorkLimits{}; }
+
+void check_work(const std::string& where, double count, double limit, const std::string& noun) {
+  const double bound = std::fmin(limit, kMaxCount);
+  if (count >= 0.0 && count <= bound) return;
+  // Counts a person can still read in full are printed exactly (50000001, not 5e+07).
+  char exact[32];
+  std::snprintf(exact, sizeof exact, "%.0f", count);
+  const std::string n = std::isnan(count)          ? "NaN"
+                        : !std::isfinite(count)    ? "infinitely many"
+                        : std::fabs(count) < 1e12 ? std::string(exact)
+                                                   : format_number(count);
+  throw InputError(where + ": " + n + " " + noun + " exceed the limit of " + format_number(bound) +
+                   (bound < kMaxCount ? " (README \"Input limits\"); pass --no-limits to allow it" : ""));
+}
+
+long long checked_count(const std::string& where, double value, double limit, const std::string& noun) {
+  check_work(where, value, limit, noun);
+  return std::llround(value);
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,57 @@
+#pragma once
+// FrameRenderer: the 3D view of a trajectory at any time, drawn off-screen with OpenGL 3.3 core — one
+// view (Filament's View) on a GlDevice that any number of views share (context, shaders, mesh files).
+// Static geometry (part meshes, world objects, trail and reference tubes) is uploaded once; each frame
+// uploads only the instance transforms, renders a shadow map and the MSAA scene, resolves and reads back.
+#include <memory>
+#include <vector>
+
+#include "render/view/camera.h"
+#include "render/gl/gl_device.h"
+#include "render/image/image.h"
+#include "render/settings/render_settings.h"
+#include "trajectory/trajectory_sampler.h"
+#include "sim/model/airframe.h"
+
+namespace rotorlab {
+
+// Unit vector from the ground towards the sun (world frame): shadows fall along its negative.
+Eigen::Vector3d sun_direction();
+
+// Another run drawn into the same view (the `overlay` layout of several runs): its own airframe, trajectory
+// and look (its run_color_rgb); the ground, sky and lighting are the view's.
+struct Companion {
+  RenderSettings settings;
+  Airframe airframe;
+  const TrajectorySampler* trajectory = nullptr;  // must outlive the renderer
+};
+
+class FrameRenderer {
+ public:
+  // Creates the GL context of settings.backend (OSMesa default, EGL second) on the calling thread — the pipeline
+  // constructs and uses it on its render thread. Throws std::runtime_error with a clear message if the backend
+  // cannot start (say which backend, why, and to try the other one). Mesh files that cannot be read throw
+  // InputError naming the file.
+  FrameRenderer(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory);
+  // A view on a shared device (which must outlive it; settings.backend is the device's).
+  FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
+                const TrajectorySampler& trajectory, const std::vector<Companion>& companions = {});
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+  // Renders the 3D view at time t_s seen from `camera` into `out` (resized to width x height, RGBA, top row first).
+  void render(double t_s, const CameraPose& camera, int width_px, int height_px, Image& out);
+  // The same picture drawn straight into `rect` of `frame` (top row first; rect inside the frame), the rest
+  // of the frame untouched: a view of a multi-view or panelled frame without a picture of its own to copy.
+  void render_into(double t_s, const CameraPose& camera, const PixelRect& rect, Image& frame);
+  // The GL backend and renderer in words, e.g. "osmesa (llvmpipe (LLVM 15.0.6, 256 bits))".
+  std::string backend_description() const;
+
+ private:
+  void init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
+            const TrajectorySampler& trajectory, const std::vector<Companion>& companions);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotorlab

@@ -1,0 +1,1 @@
+#include "render/image/image.h"

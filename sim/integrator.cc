@@ -1,9 +1,0 @@
-#include "sim/integrator.h"
-
-namespace rotorlab {
-
-std::string integrator_name(IntegratorKind kind) {
-  return kind == IntegratorKind::kEuler ? "euler" : "rk4";
-}
-
-}  // namespace rotorlab

@@ -1,0 +1,33 @@
+#pragma once
+// The scene layer of `rotorlab tune`: the gains a scene flies, read from its document, and the scene
+// file rewritten with new gains. yaml-cpp emits YAML but drops comments and layout, so tuned.yaml is the
+// original TEXT with each gain's value replaced in place, at the position yaml-cpp's Mark gives for its
+// node, and a trailing comment on that line; a gain the file leaves out (a built-in default) is added
+// as `KEY: VALUE` in its section (a new line in a block map, a first entry in a flow map {...}).
+#include <string>
+#include <vector>
+
+#include "sim/spec/scene.h"
+#include "sim/tune/gain_text.h"
+#include "sim/tune/tune_loops.h"
+
+namespace rotorlab {
+
+// The gains of a tunable scene: a planar exercise with a controller (modes pitch, position, height,
+// full), or a 6-DoF scene with `controller: {type: cascade_pid}` (the default). Throws InputError
+// "FILE:LINE: field 'controller.type': ..." (or 'planar.mode') naming what tune can tune, otherwise.
+TunableGains read_tunable_gains(const Scene& scene);
+
+struct GainText {
+  std::string key;      // dotted path: "controller.rate.kp", "planar.gains.pitch.kp"
+  std::string value;    // YAML text: "41.2" or "[41.2, 41.2, 12]"
+  std::string comment;  // trailing comment, without '#'
+};
+
+// `text` (the scene file `file`) with every edit applied, one after another (each re-parsed, so a section
+// added by one edit receives the next). An old comment on an edited line is kept after the new one
+// (its "TODO" dropped). Throws InputError "FILE:LINE: field 'KEY': ..." where a value is neither a number
+// nor a flow list [a, b, c] (a block list is not rewritten) or a section is not a map.
+std::string apply_gain_texts(const std::string& text, const std::string& file, const std::vector<GainText>& edits);
+
+}  // namespace rotorlab

@@ -1,0 +1,76 @@
+#include "sim/run/flight_checks.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "core/format_number.h"
+
+namespace rotorlab {
+namespace {
+
+bool below_floor(double z_m, const FlightLimits& limits) {
+  return limits.floor_z_m && z_m < *limits.floor_z_m - limits.floor_tolerance_m;
+}
+
+double nearest_anchor_m(const Eigen::Vector3d& p_m, const std::vector<Eigen::Vector3d>& anchors_m) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& a : anchors_m) best = std::min(best, (p_m - a).norm());
+  return best;
+}
+
+std::string floor_text(const FlightLimits& limits) {
+  return "floor z = " + format_number(*limits.floor_z_m) + " m, tolerance " + format_number(limits.floor_tolerance_m) + " m";
+}
+
+}  // namespace
+
+FlightLimits flight_limits_for(const Scene& scene) {
+  FlightLimits limits;
+  if (scene.world.ground.enabled) {
+    limits.floor_z_m = scene.world.ground.height_m;
+  } else {
+    limits.floor_z_m.reset();
+  }
+  limits.anchors_m.push_back(scene.initial.position_m);
+  for (const Waypoint& w : scene.reference.waypoints) limits.anchors_m.push_back(w.position_m);
+  return limits;
+}
+
+std::vector<FlightViolation> check_flight(const TrajectoryTable& trajectory, const FlightLimits& limits) {
+  const auto& t = trajectory.column("t");
+  const auto& x = trajectory.column("x");
+  const auto& y = trajectory.column("y");
+  const auto& z = trajectory.column("z");
+  std::optional<FlightViolation> floor, volume;
+  for (size_t i = 0; i < trajectory.rows() && !(floor && volume); ++i) {
+    if (!floor && below_floor(z[i], limits)) {
+      floor = FlightViolation{FlightFinding::kBelowFloor, t[i], z[i],
+                              "below the floor at t = " + format_number(t[i]) + " s: z = " + format_number(z[i]) + " m (" +
+                                  floor_text(limits) + ")"};
+    }
+    if (volume || limits.anchors_m.empty()) continue;
+    const double d_m = nearest_anchor_m(Eigen::Vector3d(x[i], y[i], z[i]), limits.anchors_m);
+    if (d_m > limits.max_distance_m) {
+      volume = FlightViolation{FlightFinding::kOutsideVolume, t[i], d_m,
+                               "outside the flight volume at t = " + format_number(t[i]) + " s: (" + format_number(x[i]) + ", " +
+                                   format_number(y[i]) + ", " + format_number(z[i]) + ") m is " + format_number(d_m) +
+                                   " m from the start and every waypoint (limit " + format_number(limits.max_distance_m) +
+                                   " m)"};
+    }
+  }
+  std::vector<FlightViolation> out;
+  if (floor) out.push_back(*floor);
+  if (volume) out.push_back(*volume);
+  return out;
+}
+
+std::vector<size_t> waypoints_below_floor(const ReferenceConfig& reference, const FlightLimits& limits) {
+  std::vector<size_t> out;
+  for (size_t i = 0; i < reference.waypoints.size(); ++i) {
+    if (below_floor(reference.waypoints[i].position_m.z(), limits)) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace rotorlab

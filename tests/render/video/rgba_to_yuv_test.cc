@@ -1,0 +1,127 @@
+#include "render/video/rgba_to_yuv.h"
+
+#include <gtest/gtest.h>
+
+extern "C" {
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <random>
+
+namespace rotorlab {
+namespace {
+
+// Three planes as libav allocates them: rows 64-byte aligned with padding after the last (swscale's SIMD
+// stores run past the row's end).
+struct Planes {
+  int width, height;
+  int strides[3];
+  std::vector<uint8_t> data[3];
+  Planes(int w, int h) : width(w), height(h) {
+    for (int p = 0; p < 3; ++p) {
+      const int pw = p == 0 ? w : w / 2, ph = p == 0 ? h : h / 2;
+      strides[p] = (pw + 63) / 64 * 64;
+      data[p].assign(size_t(strides[p]) * size_t(ph) + 256, 0);
+    }
+  }
+  uint8_t* planes[3] = {};
+  uint8_t* const* pointers() {
+    for (int p = 0; p < 3; ++p) planes[p] = data[p].data();
+    return planes;
+  }
+  void convert_with(RgbaToYuv420& converter, const Image& image) { converter.convert(image, pointers(), strides); }
+  // Plane p's pixels, row after row (without the padding).
+  std::vector<uint8_t> pixels(int p) const {
+    const int pw = p == 0 ? width : width / 2, ph = p == 0 ? height : height / 2;
+    std::vector<uint8_t> out;
+    for (int y = 0; y < ph; ++y) out.insert(out.end(), data[p].begin() + long(y) * strides[p], data[p].begin() + long(y) * strides[p] + pw);
+    return out;
+  }
+};
+
+// The reference: swscale converting the whole frame in one call, with the encoder's settings (bilinear,
+// BT.709, full-range RGB to limited-range YUV).
+Planes whole_frame(const Image& image) {
+  Planes out(image.width, image.height);
+  SwsContext* c = sws_getContext(image.width, image.height, AV_PIX_FMT_RGBA, image.width, image.height,
+                                 AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  sws_setColorspaceDetails(c, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  const uint8_t* src[1] = {image.rgba.data()};
+  const int src_stride[1] = {image.width * 4};
+  sws_scale(c, src, src_stride, 0, image.height, out.pointers(), out.strides);
+  sws_freeContext(c);
+  return out;
+}
+
+// Rows [first, last) of `image` (clipped to it) filled with noise: every bit of a converted row depends on them.
+void scribble(Image& image, int first, int last, std::mt19937& rng) {
+  first = std::clamp(first, 0, image.height);
+  last = std::clamp(last, 0, image.height);
+  for (int y = first; y < last; ++y) {
+    for (int x = 0; x < image.width * 4; ++x) image.rgba[size_t(y) * size_t(image.width) * 4 + size_t(x)] = uint8_t(rng());
+  }
+}
+
+// Frame after frame with bands of rows changed (at the top and bottom edges, across tile borders, single
+// rows, two bands a tile apart, everything, nothing): each conversion equals the whole frame's byte for byte.
+void expect_equal_to_whole_frames(int w, int h) {
+  std::mt19937 rng(16);
+  Image image(w, h);
+  scribble(image, 0, h, rng);
+  RgbaToYuv420 converter(w, h);
+  Planes planes(w, h);
+  const std::vector<std::vector<std::pair<int, int>>> changes = {
+      {},         {{0, 1}},   {{h - 1, h}}, {{15, 17}}, {{40, 41}, {70, 90}}, {{0, h}},  {},
+      {{3, 5}},   {{31, 33}}, {{h - 20, h - 3}}, {{16, 32}, {48, 64}}, {{100, 102}}};
+  std::vector<std::vector<std::pair<int, int>>> all = changes;
+  for (int k = 0; k < 24; ++k) {  // bands of random places and heights: more run heights than contexts kept
+    const int first = int(rng() % unsigned(h)), rows = 1 + int(rng() % unsigned(std::max(1, h / 3)));
+    all.push_back({{first, first + rows}});
+  }
+  for (size_t k = 0; k < all.size(); ++k) {
+    for (const auto& [first, last] : all[k]) scribble(image, first, last, rng);
+    planes.convert_with(converter, image);
+    const Planes expected = whole_frame(image);
+    for (int p = 0; p < 3; ++p) {
+      EXPECT_TRUE(planes.pixels(p) == expected.pixels(p)) << w << "x" << h << ", frame " << k << ", plane " << p;
+    }
+  }
+}
+
+TEST(RgbaToYuv420, ChangedRowsOnlyGiveTheWholeFramesConversion) {
+  expect_equal_to_whole_frames(320, 180);  // 180 rows: the last tile is 4 rows
+  expect_equal_to_whole_frames(1280, 720);
+  expect_equal_to_whole_frames(64, 6);  // shorter than a tile and its margins
+}
+
+TEST(RgbaToYuv420, ConvertsTheChangedTilesOnly) {
+  std::mt19937 rng(3);
+  Image image(320, 180);
+  scribble(image, 0, 180, rng);
+  RgbaToYuv420 converter(320, 180);
+  Planes planes(320, 180);
+  planes.convert_with(converter, image);
+  EXPECT_EQ(converter.rows_converted(), 180);  // the first frame: all
+  planes.convert_with(converter, image);
+  EXPECT_EQ(converter.rows_converted(), 180);  // nothing changed
+  image.rgba[size_t(20) * 320 * 4 + 7] ^= 1;   // one byte of row 20: its tile, rows 16..31, as a run of 64
+  planes.convert_with(converter, image);
+  EXPECT_EQ(converter.rows_converted(), 180 + RgbaToYuv420::kRunQuantumRows);
+  image.rgba.back() ^= 1;  // the last row: the short last tile, rows 176..179
+  planes.convert_with(converter, image);
+  EXPECT_EQ(converter.rows_converted(), 180 + RgbaToYuv420::kRunQuantumRows + 4);
+  EXPECT_EQ(converter.rows_seen(), 4 * 180);
+}
+
+TEST(RgbaToYuv420, RefusesOddSizesAndFramesOfAnotherSize) {
+  EXPECT_THROW(RgbaToYuv420(321, 180), std::invalid_argument);
+  EXPECT_THROW(RgbaToYuv420(320, 0), std::invalid_argument);
+  RgbaToYuv420 converter(320, 180);
+  Planes planes(320, 180);
+  EXPECT_THROW(planes.convert_with(converter, Image(320, 182)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rotorlab

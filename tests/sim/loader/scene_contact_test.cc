@@ -1,0 +1,130 @@
+// Tests the scene layer's contact, ground-effect and world readers (sim/loader/scene_contact.h, sim/loader/scene_world.h):
+// defaults, and each bad input with its FILE:LINE, field and what is allowed.
+#include "sim/loader/scene_contact.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "core/input_error.h"
+#include "tests/support/scene_text.h"
+
+namespace rotorlab {
+namespace {
+
+using test::error_of;
+using test::load_text;
+
+#define EXPECT_HAS(message, text) EXPECT_NE((message).find(text), std::string::npos) << (message)
+
+constexpr const char* kOnTheFloor = "initial: {position: [0, 0, 0.0632]}\n";
+
+TEST(SceneContact, OffWithoutTheSectionAndTheGroundOnByDefault) {
+  const Scene s = load_text("# defaults\n");
+  EXPECT_FALSE(s.contact.enabled);
+  EXPECT_EQ(s.ground_effect.model, GroundEffectModel::kNone);
+  EXPECT_TRUE(s.world.ground.enabled);
+  EXPECT_EQ(s.world.ground.height_m, 0.0);
+}
+
+TEST(SceneContact, AnEmptySectionGivesTheAirframesShapesWithTheDefaults) {
+  const Scene s = load_text(std::string("contact: {}\n") + kOnTheFloor);
+  EXPECT_TRUE(s.contact.enabled);
+  ASSERT_EQ(s.contact.shapes.size(), 9u);  // 4 feet, 4 motors, body
+  EXPECT_EQ(s.contact.shapes[0].stiffness_N_m, 5000.0);
+  EXPECT_EQ(s.contact.shapes[8].name, "body");
+}
+
+TEST(SceneContact, ToolShapesAndTheirOwnStiffness) {
+  const Scene s = load_text(std::string("contact:\n  airframe_shapes: false\n  shapes:\n") +
+                            "    - {name: roller, shape: capsule, from_m: [0.3, -0.1, 0], to_m: [0.3, 0.1, 0], radius_m: 0.02, stiffness_N_m: 800}\n" +
+                            "    - {name: tip, position_m: [0, 0, 0.2], radius_m: 0.01}\n" + "initial: {position: [0, 0, 1]}\n");
+  ASSERT_EQ(s.contact.shapes.size(), 2u);
+  EXPECT_EQ(s.contact.shapes[0].kind, ContactShape::Kind::kCapsule);
+  EXPECT_EQ(s.contact.shapes[0].stiffness_N_m, 800.0);
+  EXPECT_EQ(s.contact.shapes[1].kind, ContactShape::Kind::kSphere);
+}
+
+TEST(SceneContact, BadInputNamesTheLineTheFieldAndWhatIsAllowed) {
+  EXPECT_HAS(error_of("contact: {stiffness_N_m: -5}\n"), "S:1: field 'contact.stiffness_N_m': must be > 0 N/m, got -5");
+  EXPECT_HAS(error_of("contact: {damping_s_m: -1}\n"), "field 'contact.damping_s_m': must be >= 0 s/m");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: r, radius_m: 0, position_m: [0, 0, 1]}\n"),
+             "S:3: field 'contact.shapes[0].radius_m': must be > 0 m, got 0");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: r, shape: capsule, from_m: [0, 0, 1], to_m: [0, 0, 1]}\n"),
+             "equals from_m");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: foot1, position_m: [0, 0, 1]}\n"), "'foot1' is used twice");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: a-b, position_m: [0, 0, 1]}\n"), "allowed: letters, digits and _");
+  EXPECT_HAS(error_of("contact:\n  shapes:\n    - {name: a, shape: cube, position_m: [0, 0, 1]}\n"), "sphere, capsule");
+  EXPECT_HAS(error_of("world: {ground: {friction: -0.1}}\n"), "field 'world.ground.friction': must be >= 0");
+  EXPECT_HAS(error_of("world: {ground: {friction: 0.5, friction_static: 0.4}}\n"),
+             "field 'world.ground.friction_static': (0.4) is below friction (0.5)");
+  EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: box, position_m: [5, 0, 1], friction: -1}\n"),
+             "S:3: field 'world.objects[0].friction': must be >= 0");
+  EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: plane, position_m: [5, 0, 1], normal: [0, 0, 0]}\n"),
+             "field 'world.objects[0].normal': must not be zero");
+  EXPECT_HAS(error_of("ground_effect: {model: hover}\n"), "none, cheeseman_bennett, sanchez_cuevas");
+  EXPECT_HAS(error_of("ground_effect: {model: cheeseman_bennett, min_height_over_radius: 0.2}\n"), "allowed: > 0.25");
+  EXPECT_HAS(error_of("ground_effect: {model: sanchez_cuevas, body_lift_coefficient: -1}\n"), "must be >= 0");
+  EXPECT_HAS(error_of("ground_effect: {model: sanchez_cuevas, body_lift_coefficient: 50}\n"),
+             "field 'ground_effect.body_lift_coefficient': the sanchez_cuevas ratio at z/R = 0.5 is");
+}
+
+TEST(SceneContact, AStiffnessTheStepCannotIntegrateSaysWhichValueToChange) {
+  // 9 shapes; the stiffest mode at k = 1e6 N/m: one motor, k (1/m + r^2 / J_min) -> ~3100 rad/s, x 1 ms > 0.5.
+  const std::string e = error_of("contact: {stiffness_N_m: 1.0e6}\n" + std::string(kOnTheFloor));
+  EXPECT_HAS(e, "S:1: field 'contact.stiffness_N_m'");
+  EXPECT_HAS(e, "too fast for simulation.dynamics_step_s 0.001 s (rk4 needs omega h <= 0.5)");
+  EXPECT_HAS(e, "allowed: contact stiffness_N_m <= ");
+  EXPECT_HAS(e, "or simulation.dynamics_step_s <= ");
+  // What the message offers works: the step it names loads.
+  const size_t at = e.find("dynamics_step_s <= ") + 19;
+  const double step = std::stod(e.substr(at));
+  EXPECT_NO_THROW(load_text("contact: {stiffness_N_m: 1.0e6}\nsimulation: {dynamics_step_s: " + std::to_string(step * 0.999) +
+                            ", duration_s: 1}\n" + kOnTheFloor));
+}
+
+TEST(SceneContact, AVehicleStartingInsideTheFloorIsRefusedWithHowFarToMoveIt) {
+  const std::string e = error_of("contact: {}\ninitial: {position: [0, 0, 0]}\n");
+  EXPECT_HAS(e, "S:2: field 'initial.position': contact shape 'foot1' starts 0.06324 m inside ground");
+  EXPECT_HAS(e, "move it 0.06324 m along [0, 0, 1]");
+  EXPECT_NO_THROW(load_text(std::string("contact: {}\n") + kOnTheFloor));
+  EXPECT_NO_THROW(load_text("contact: {}\nworld: {ground: false}\ninitial: {position: [0, 0, 0]}\n"));
+}
+
+TEST(SceneContact, PlanesAndAMovedGround) {
+  const Scene s = load_text(
+      "world:\n  ground: {height_m: -1, friction: 0.8, friction_static: 0.9}\n  objects:\n"
+      "    - {shape: plane, position_m: [2, 0, 0], normal: [-1, 0, 0], friction: 0.3}\n");
+  EXPECT_EQ(s.world.ground.height_m, -1.0);
+  EXPECT_EQ(s.world.ground.friction_static, 0.9);
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  EXPECT_EQ(s.world.obstacles[0].shape, Obstacle::Shape::kPlane);
+  EXPECT_NEAR(s.world.obstacles[0].signed_distance_m({1.5, 0, 0}), 0.5, 1e-12);  // in front of the wall
+  EXPECT_NEAR(s.world.obstacles[0].signed_distance_m({2.5, 0, 0}), -0.5, 1e-12);
+  EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: plane, position_m: [0.1, 0, 0], normal: [-1, 0, 0]}\n"),
+             "the plane overlaps the vehicle at its start");
+}
+
+TEST(SceneContact, PayloadsAddMassAndInertiaAboutTheCoG) {
+  // Two 0.1 kg points at x = +-0.2 m balance; J gains 2 m x^2 = 0.008 about y and z, nothing about x.
+  const Scene s = load_text(
+      "airframe:\n  payloads:\n    - {name: a, mass_kg: 0.1, position_m: [0.2, 0, 0]}\n"
+      "    - {name: b, mass_kg: 0.1, position_m: [-0.2, 0, 0], inertia_kg_m2: [1e-4, 2e-4, 3e-4]}\n");
+  EXPECT_NEAR(s.airframe.mass_kg, 0.7, 1e-12);
+  EXPECT_NEAR(s.airframe.inertia_kg_m2(0, 0), 3.65e-3 + 1e-4, 1e-12);
+  EXPECT_NEAR(s.airframe.inertia_kg_m2(1, 1), 3.68e-3 + 0.008 + 2e-4, 1e-12);
+  EXPECT_NEAR(s.airframe.inertia_kg_m2(2, 2), 7.03e-3 + 0.008 + 3e-4, 1e-12);
+  // Off-diagonal: -m x z for a point at (x, 0, z): two points (0.1, 0, 0.1) and (-0.1, 0, -0.1) balance too.
+  const Scene d = load_text("airframe:\n  payloads:\n    - {name: a, mass_kg: 0.1, position_m: [0.1, 0, 0.1]}\n"
+                            "    - {name: b, mass_kg: 0.1, position_m: [-0.1, 0, -0.1]}\n");
+  EXPECT_NEAR(d.airframe.inertia_kg_m2(0, 2), -2 * 0.1 * 0.1 * 0.1, 1e-12);
+  EXPECT_HAS(error_of("airframe:\n  payloads:\n    - {name: a, mass_kg: 0.1, position_m: [0.2, 0, 0]}\n"),
+             "field 'airframe.payloads': move the body's CoG to [0.0333333, 0, 0] m; allowed: payloads that balance");
+}
+
+}  // namespace
+}  // namespace rotorlab

@@ -1,0 +1,165 @@
+// The scenes this block ships (planar exercises A-D, open loop, student controller) load and behave, and so
+// do the blank hand-outs of the exercises (scenes/exercises/).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <tuple>
+
+#include "sim/loader/scene_document.h"
+#include "sim/loader/load_scene.h"
+#include "sim/run/simulator.h"
+
+namespace rotorlab {
+namespace {
+
+SimulationResult run(const std::string& name) {
+  const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/" + name);
+  SimulationResult r = simulate(s);
+  EXPECT_FALSE(r.diverged) << name << ": " << r.message;
+  return r;
+}
+
+double at(const TrajectoryTable& t, const std::string& column, double time_s) {
+  const auto& ts = t.column("t");
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (ts[i] >= time_s - 1e-9) return t.column(column)[i];
+  }
+  return NAN;
+}
+
+TEST(ShippedScenes, PlanarAOpenLoopHoversThenTilts) {
+  const TrajectoryTable t = run("planar_a_open_loop.yaml").trajectory;
+  EXPECT_NEAR(at(t, "z", 1.0), 5.0, 1e-9);  // T = m g, level: hovers
+  // +-0.005 N m for 0.2 s each: theta = (0.005 / 3.68e-3) * 0.2^2 = 0.0543 rad.
+  EXPECT_NEAR(at(t, "theta", 2.0), 0.005 / 3.68e-3 * 0.04, 1e-6);
+  EXPECT_GT(at(t, "x", 3.0), 0.0);
+}
+
+TEST(ShippedScenes, PlanarBFollowsPitchSteps) {
+  const TrajectoryTable t = run("planar_b_pitch.yaml").trajectory;
+  EXPECT_NEAR(at(t, "theta", 1.99), 10.0 * M_PI / 180.0, 1e-3);
+  EXPECT_NEAR(at(t, "theta", 3.49), -5.0 * M_PI / 180.0, 1e-3);
+  EXPECT_NEAR(at(t, "z", 5.0), 2.0, 1e-3);
+}
+
+TEST(ShippedScenes, PlanarCAndDReachTheirWaypoints) {
+  const TrajectoryTable c = run("planar_c_position.yaml").trajectory;
+  EXPECT_NEAR(at(c, "x", 7.99), 1.0, 0.02);
+  EXPECT_NEAR(at(c, "x", 15.0), -1.0, 0.02);
+  const TrajectoryTable d = run("planar_d_height.yaml").trajectory;
+  EXPECT_NEAR(at(d, "z", 5.99), 2.0, 0.02);
+  EXPECT_NEAR(at(d, "x", 12.99), 2.0, 0.02);
+  EXPECT_NEAR(at(d, "z", 20.0), 1.0, 0.02);
+  EXPECT_NEAR(at(d, "x", 20.0), 0.0, 0.02);
+}
+
+TEST(ShippedScenes, OpenLoopHoversThenFalls) {
+  const TrajectoryTable t = run("open_loop.yaml").trajectory;
+  EXPECT_NEAR(at(t, "z", 1.0), 20.0, 1e-9);
+  EXPECT_LT(at(t, "y", 2.5), 0.0);       // positive roll tilts thrust towards -y
+  EXPECT_GT(at(t, "r", 2.5), 0.0);       // positive yaw torque
+  EXPECT_LT(at(t, "vz", 5.0), -5.0);     // motors off for 1 s
+}
+
+TEST(ShippedScenes, StudentControllerFliesItsWaypoints) {
+  const TrajectoryTable t = run("student_controller.yaml").trajectory;
+  EXPECT_NEAR(at(t, "x", 12.0), 0.0, 0.03);
+  EXPECT_NEAR(at(t, "z", 12.0), 1.0, 0.03);
+  EXPECT_NEAR(at(t, "x", 5.99), 1.0, 0.05);
+  EXPECT_NEAR(at(t, "yaw", 6.0), M_PI / 2, 0.1);  // minimum-jerk yaw arrives at 90 deg at t = 6 s
+}
+
+TEST(ShippedScenes, FullyActuatedTiltedHexaHoldsHeightThroughItsYawSteps) {
+  // At 8 s (yaw 0 -> 90 deg with a 1 m step in y at z = 1.5 m) the yaw and sideways demands saturate the
+  // rotors; thrust must be kept (the planar-rotor hexa loses 3 mm in the same manoeuvre). No rotor is
+  // commanded to 0 on every arm while the controller asks for thrust.
+  const TrajectoryTable t = run("tilted_hexa_fully_actuated.yaml").trajectory;
+  const auto& ts = t.column("t");
+  double z_min_m = INFINITY;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (ts[i] >= 8.0 && ts[i] < 12.0) z_min_m = std::min(z_min_m, t.column("z")[i]);
+    double highest_cmd = 0.0;
+    for (int k = 1; k <= 6; ++k) highest_cmd = std::max(highest_cmd, t.column("w" + std::to_string(k) + "_cmd")[i]);
+    ASSERT_GT(highest_cmd, 100.0) << "every rotor cut at t = " << ts[i];
+  }
+  EXPECT_GT(z_min_m, 1.5 - 0.01);
+  EXPECT_NEAR(at(t, "y", 19.99), 1.0, 0.005);
+  EXPECT_NEAR(at(t, "z", 19.99), 1.0, 0.005);
+}
+
+// The hand-outs (scenes/exercises/) have every gain written out as 0 and A only its hover input, so each
+// must load, run to its end and leave the vehicle exactly where it started: with zero gains the planar
+// cascades command tau = 0 and T = m g / cos(0) = m g (height loops: T = m (g + 0)), so x'' = z'' = theta''
+// = 0 from rest. A gain that slipped back in (or a default taken instead of the 0) moves it.
+void expect_at_rest(const std::string& name, double height_m, double duration_s) {
+  const TrajectoryTable t = run("exercises/" + name).trajectory;
+  ASSERT_GT(t.rows(), 0u) << name;
+  EXPECT_NEAR(t.column("t").back(), duration_s, 1e-9) << name;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    ASSERT_NEAR(t.column("x")[i], 0.0, 1e-12) << name << " row " << i;
+    ASSERT_NEAR(t.column("z")[i], height_m, 1e-12) << name << " row " << i;
+    ASSERT_NEAR(t.column("theta")[i], 0.0, 1e-12) << name << " row " << i;
+  }
+}
+
+TEST(ShippedScenes, ExerciseHandOutsRunAndStayAtRest) {
+  expect_at_rest("planar_a_open_loop.yaml", 5.0, 6.0);
+  expect_at_rest("planar_b_pitch.yaml", 2.0, 5.0);
+  expect_at_rest("planar_c_position.yaml", 2.0, 15.0);
+  expect_at_rest("planar_d_height.yaml", 1.0, 20.0);
+}
+
+TEST(ShippedScenes, ExerciseHandOutsCarryNoTunedGain) {
+  // Every gain key in a hand-out is 0: the solutions (scenes/planar_*.yaml) are kept apart.
+  for (const char* name : {"planar_b_pitch.yaml", "planar_c_position.yaml", "planar_d_height.yaml"}) {
+    const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/exercises/" + name);
+    const YAML::Node gains = scene_root(s).node()["planar"]["gains"];
+    ASSERT_TRUE(gains.IsMap()) << name;
+    int loops = 0;
+    for (const auto& loop : gains) {
+      if (!loop.second.IsMap()) continue;  // max_pitch_rad, max_speed_m_s are limits, not gains
+      ++loops;
+      for (const char* k : {"kp", "ki", "kd"}) {
+        if (loop.second[k]) {
+          EXPECT_EQ(loop.second[k].as<double>(), 0.0) << name << " " << loop.first.Scalar() << "." << k;
+        }
+      }
+      EXPECT_TRUE(loop.second["kp"]) << name << " " << loop.first.Scalar() << ": kp left out takes the tuned default";
+    }
+    EXPECT_GE(loops, 2) << name;
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// scenes/compare_controllers/: the same step waypoints, each controller at every waypoint (5 cm) before the next.
+TEST(ShippedScenes, CompareControllersEachReachEveryWaypoint) {
+  for (const char* c : {"cascade_pid", "geometric", "backstepping"}) {
+    const TrajectoryTable t = run(std::string("compare_controllers/") + c + ".yaml").trajectory;
+    for (const auto& [time_s, x, y, z] : {std::tuple{5.99, 2.0, 0.0, 1.0}, {10.99, 2.0, 2.0, 2.0}, {16.0, 0.0, 0.0, 1.0}}) {
+      const double e = std::hypot(at(t, "x", time_s) - x, at(t, "y", time_s) - y, at(t, "z", time_s) - z);
+      EXPECT_LT(e, 0.05) << c << " at " << time_s;
+    }
+  }
+}
+
+// scenes/recovery/: from 170 degrees of roll the geometric controller is upright (within 10 degrees) from 1.5 s
+// on and back within 10 cm of where it started by the end (it drifts 0.9 m sideways while it turns over);
+// the cascade is still upside down and falling (free fall from rest: 6 - g t^2 / 2 = -24.7 m at 2.5 s).
+TEST(ShippedScenes, RecoveryGeometricRightsItselfTheCascadeFalls) {
+  const TrajectoryTable g = run("recovery/geometric.yaml").trajectory;
+  for (const double time_s : {1.5, 2.0, 2.5}) EXPECT_LT(std::abs(at(g, "roll", time_s)), 10.0 * M_PI / 180.0) << time_s;
+  EXPECT_LT(std::hypot(at(g, "x", 2.5), at(g, "y", 2.5), at(g, "z", 2.5) - 6.0), 0.1);
+  const TrajectoryTable c = run("recovery/cascade_pid.yaml").trajectory;
+  EXPECT_GT(std::abs(at(c, "roll", 2.5)), 2.5);
+  EXPECT_NEAR(at(c, "z", 2.5), 6.0 - 0.5 * 9.81 * 2.5 * 2.5, 1.0);
+}
+
+}  // namespace
+}  // namespace rotorlab

@@ -1,0 +1,3 @@
+# rotorlab_trajectory: the file that joins sim/ and render/: its column schema, the table, the sampler
+# that interpolates it for a frame, and the step metrics read off it.
+rotorlab_library(rotorlab_trajectory DIRS trajectory PUBLIC rotorlab_core)
