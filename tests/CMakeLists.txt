@@ -34,6 +34,9 @@ function(rotorlab_tests_in dir)
   endif()
 endfunction()
 
+# The layering rule of docs/architecture.md over every source (reads files only: links no library).
+rotorlab_test(layering_tests SOURCES layering/include_rules_test.cc LIBS "")
+
 rotorlab_tests_in(sim DIRS core trajectory sim LIBS rotorlab_loader rotorlab_sim rotorlab_yaml)
 if(TARGET rotorlab_render)
   # Tests decode MP4s and read PNGs directly.
