@@ -47,9 +47,9 @@ class Controller {
   // dt_s: controller period (time since the previous tick).
   virtual ControlOutput update(const State& state, const ReferenceSample& reference, double dt_s) = 0;
   // A copy with the same internal state (integrators, filters), for snapshots of a run
-  // (sim/run/multirotor_run.h). nullptr: this controller cannot be snapshotted. A controller whose members
-  // are all values implements it in one line: return std::make_unique<MyController>(*this);
-  virtual std::unique_ptr<Controller> clone() const { return nullptr; }
+  // (sim/run/multirotor_run.h). Every controller has one, so every run can be snapshotted; a controller
+  // whose members are all values implements it in one line: return std::make_unique<MyController>(*this);
+  virtual std::unique_ptr<Controller> clone() const = 0;
   // Extra trajectory columns this controller logs (its errors, desired angles, ...), after the contract's
   // columns, at most kMaxLoggedSignals: name, SI unit, kind (trajectory/trajectory_schema.h). Each update() then
   // fills ControlOutput::logged with one value per channel, in this order.

@@ -72,6 +72,9 @@ bool on_ground(const MultirotorPlant& plant, const PlantVector& x, double t_s, c
 MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
     : plant_(scene.airframe, scene.world, run_elements(scene, options), scene.arm),
       reference_(scene.reference),
+      sensor_(scene.sensing.make_sensor ? scene.sensing.make_sensor() : std::make_unique<PerfectStateSensor>()),
+      estimator_(scene.sensing.make_estimator ? scene.sensing.make_estimator()
+                                              : std::make_unique<PassThroughEstimator>()),
       controller_(make_controller(scene.arm.present() ? controller_scene(scene) : scene)),
       integrator_(scene.simulation.integrator),
       grid_(step_grid(scene.simulation)),
@@ -97,7 +100,9 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
   data_.arm_reference = arm_reference_.at(0.0);
   State initial = measured_state(plant_.layout(), data_.x, 0.0);
   initial.on_ground = on_ground(plant_, data_.x, 0.0, data_.element_states);
-  controller_->reset(initial);
+  const State first_reading = sensor_->measure(initial);
+  estimator_->reset(first_reading);
+  controller_->reset(first_reading);
 }
 
 bool MultirotorRun::advance(SimulationResult& result) {
@@ -116,8 +121,9 @@ bool MultirotorRun::advance(SimulationResult& result) {
     if (control_tick) {
       s.on_ground = on_ground(plant_, data_.x, t_s, data_.element_states);
       data_.reference = reference_.at(t_s);
-      data_.control = controller_->update(s, data_.reference, static_cast<double>(grid_.control_every) * step_s_);
-      if (plant_.has_arm()) control_arm(s, static_cast<double>(grid_.control_every) * step_s_);
+      const double tick_s = static_cast<double>(grid_.control_every) * step_s_;
+      data_.control = controller_->update(estimator_->update(sensor_->measure(s), tick_s), data_.reference, tick_s);
+      if (plant_.has_arm()) control_arm(s, tick_s);
       const ForceElementList& elements = plant_.force_elements();
       if (elements.size() > 1) {  // element 0, the rotors, adjusts nothing: only the scene's elements can
         RotorVector asked = data_.control.rotor_speed_cmd_rad_s;
@@ -233,12 +239,14 @@ void MultirotorRun::log_elements(double t_s) {
 MultirotorRun::Snapshot MultirotorRun::snapshot() const {
   std::shared_ptr<const Controller> copy = controller_->clone();
   if (!copy) throw std::logic_error("this controller cannot be snapshotted: it does not implement Controller::clone");
-  return Snapshot{data_, std::move(copy)};
+  return Snapshot{data_, std::move(copy), sensor_->clone(), estimator_->clone()};
 }
 
 void MultirotorRun::restore(const Snapshot& snapshot) {
   data_ = snapshot.data;
   controller_ = snapshot.controller->clone();
+  sensor_ = snapshot.sensor->clone();
+  estimator_ = snapshot.estimator->clone();
 }
 
 }  // namespace rotorlab

@@ -13,6 +13,8 @@
 #include "sim/dynamics/arm_payload.h"
 #include "sim/reference/arm_reference.h"
 #include "sim/control/controller.h"
+#include "sim/estimators/state_estimator.h"
+#include "sim/sensors/state_sensor.h"
 #include "sim/run/multirotor_channels.h"
 #include "sim/dynamics/multirotor_plant.h"
 #include "sim/reference/reference.h"
@@ -20,7 +22,7 @@
 
 namespace rotorlab {
 
-// What the controller measures at a plant state (perfect state feedback), at time t_s.
+// The true state at a plant state, at time t_s (what the trajectory logs and the sensor measures).
 State measured_state(const StateLayout& layout, const PlantVector& x, double t_s);
 
 // The dynamic data of a run.
@@ -53,6 +55,8 @@ class MultirotorRun {
   struct Snapshot {
     RunData data;
     std::shared_ptr<const Controller> controller;  // a copy of the controller's own state
+    std::shared_ptr<const StateSensor> sensor;      // and of the sensor's and estimator's
+    std::shared_ptr<const StateEstimator> estimator;
   };
   // Throws std::logic_error if the controller cannot copy itself (Controller::clone returns nullptr).
   Snapshot snapshot() const;
@@ -72,6 +76,8 @@ class MultirotorRun {
 
   MultirotorPlant plant_;
   Reference reference_;
+  std::unique_ptr<StateSensor> sensor_;        // the true state -> a reading
+  std::unique_ptr<StateEstimator> estimator_;  // readings -> the state the controller flies on
   std::unique_ptr<Controller> controller_;
   IntegratorKind integrator_;
   StepGrid grid_;

@@ -2,6 +2,7 @@
 // Scene: everything a simulation run needs, read from a YAML scene file (sections airframe,
 // controller, reference, initial, simulation; the render and panels sections belong to render/ and plot/).
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@
 #include "sim/forces/wind.h"
 #include "sim/model/initial_state.h"
 #include "sim/model/world.h"
+#include "sim/sensors/state_sensor.h"
+#include "sim/estimators/state_estimator.h"
 
 namespace rotorlab {
 
@@ -32,12 +35,20 @@ struct SimulationConfig {
 // Which model the scene simulates: the full 6-DoF multirotor, or the planar 3-DoF (x, z, pitch) lab model.
 enum class ModelKind { kMultirotor, kPlanar };
 
+// What the controller is given of the state: a sensor (sim/sensors/) and an estimator (sim/estimators/),
+// each made fresh for every run. Empty makers: perfect state feedback.
+struct SensingSpec {
+  std::function<std::unique_ptr<StateSensor>()> make_sensor;
+  std::function<std::unique_ptr<StateEstimator>()> make_estimator;
+};
+
 struct SceneDocument;
 
 struct Scene {
   std::string file;                 // path the scene was read from (for messages)
   ModelKind model = ModelKind::kMultirotor;
   Airframe airframe;
+  SensingSpec sensing;              // perfect state unless a sensor and estimator are given
   ControllerSpec controller;        // read by the controller registry at load (controller_registry.h)
   PlanarSetup planar;               // the planar model's setup (ModelKind::kPlanar; sim/planar/planar_setup.h)
   ReferenceConfig reference;

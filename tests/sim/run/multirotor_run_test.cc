@@ -1,6 +1,9 @@
 #include "sim/run/multirotor_run.h"
+#include "sim/loader/controller_registry.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 #include <algorithm>
 #include <cmath>
@@ -58,15 +61,27 @@ TEST(MultirotorRun, ARestoredSnapshotReplaysTheSameFlightBitForBit) {
   for (size_t i = 0; i < first.rows(); i += 50) EXPECT_EQ(first.column("x")[i], whole.column("x")[offset + i]);
 }
 
-TEST(MultirotorRun, EveryShippedControllerCanBeSnapshotted) {
-  for (const std::string type : {"cascade_pid", "pd_hover", "open_loop"}) {
-    Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1)}, 0.1);
-    if (type != "cascade_pid") {
-      s.controller = test::controller_spec(type == "open_loop" ? "{type: open_loop, schedule: [{t: 0, thrust: 4.9}]}"
-                                                            : "{type: pd_hover}", s);
-    }
+// Every registered controller type, with the least section it loads from: a snapshot copies it, and the
+// restored run flies on exactly as the original.
+TEST(MultirotorRun, EveryRegisteredControllerCanBeSnapshotted) {
+  const std::map<std::string, std::string> sections = {
+      {"open_loop", "{type: open_loop, schedule: [{t: 0, thrust: 4.9}]}"}};
+  for (const std::string& type : controller_types()) {
+    Scene s = test::waypoint_scene("quad_x", {waypoint(0, 0, 0, 1), waypoint(0.05, 0.2, 0, 1)}, 0.1);
+    s.initial.position_m = Eigen::Vector3d(0, 0, 1);
+    const auto section = sections.find(type);
+    s.controller = test::controller_spec(section != sections.end() ? section->second : "{type: " + type + "}", s);
     MultirotorRun run(s, {});
-    EXPECT_NO_THROW(run.snapshot()) << type;
+    SimulationResult ignored;
+    ignored.trajectory = run.empty_trajectory();
+    for (int k = 0; k < 30; ++k) run.advance(ignored);
+    MultirotorRun::Snapshot snap;
+    ASSERT_NO_THROW(snap = run.snapshot()) << type;
+    for (int k = 0; k < 40; ++k) run.advance(ignored);
+    const PlantVector after = run.data().x;
+    run.restore(snap);
+    for (int k = 0; k < 40; ++k) run.advance(ignored);
+    EXPECT_EQ(run.data().x, after) << type;
   }
 }
 
