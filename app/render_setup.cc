@@ -18,8 +18,8 @@ RenderSettings settings_from_scene(const Scene& scene) {
       dir.empty() ? "." : dir);
   r.world = scene.world.obstacles;  // drawn from the model's world, the one the vehicle flies in
   r.ground_height_m = scene.world.ground.height_m;  // where the simulation's ground is
-  if (scene.contact.enabled) {
-    for (const ContactShape& c : scene.contact.shapes) {
+  if (const ContactConfig* contact = find_force_element<ContactConfig>(scene)) {
+    for (const ContactShape& c : contact->shapes) {
       r.forces.contact_shapes.push_back({c.name, 0.5 * (c.from_m + c.to_m)});
     }
   }

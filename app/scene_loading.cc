@@ -41,14 +41,14 @@ std::vector<std::string> floor_warnings(const Scene& scene) {
     for (size_t i : waypoints_below_floor(scene.reference, limits)) {
       const Waypoint& w = scene.reference.waypoints[i];
       out.push_back(scene.file + ":" + line_of(waypoints[i]) + ": reference waypoint " + std::to_string(i + 1) +
-                    " (t = " + format_number(w.t_s) + " s) is at z = " + format_number(w.position_m.z()) + " m" + floor_note(limits, scene.contact.enabled));
+                    " (t = " + format_number(w.t_s) + " s) is at z = " + format_number(w.position_m.z()) + " m" + floor_note(limits, find_force_element<ContactConfig>(scene) != nullptr));
     }
   }
   const double z0_m = scene.initial.position_m.z();
   if (z0_m < *limits.floor_z_m - limits.floor_tolerance_m) {
     const YAML::Node initial = doc["initial"] ? doc["initial"]["position"] : YAML::Node();
     out.push_back(scene.file + ":" + line_of(initial) + ": initial.position is at z = " + format_number(z0_m) + " m" +
-                  floor_note(limits, scene.contact.enabled));
+                  floor_note(limits, find_force_element<ContactConfig>(scene) != nullptr));
   }
   return out;
 }

@@ -47,7 +47,7 @@ rotorlab::Scene bench_scene(const std::string& preset) {
 // gust and Dryden turbulence.
 rotorlab::Scene aero_scene() {
   rotorlab::Scene s = bench_scene("quad_x");
-  rotorlab::AerodynamicsConfig& a = s.aerodynamics;
+  rotorlab::AerodynamicsConfig& a = rotorlab::set_force_element(s, rotorlab::AerodynamicsConfig{});
   a.enabled = true;
   a.c_Dx = a.c_Dy = 0.5e-2;
   a.c_Dz = 1e-2;
@@ -73,10 +73,11 @@ rotorlab::Scene aero_scene() {
 // (the first four are the feet); `standing`: the reference stays on the floor, every foot touches throughout.
 rotorlab::Scene contact_scene(size_t shapes, bool standing) {
   rotorlab::Scene s = bench_scene("quad_x");
-  s.contact.enabled = true;
-  s.contact.shapes = rotorlab::airframe_shapes(s.airframe, rotorlab::ContactShape{});
-  s.contact.shapes.resize(shapes);
-  const double floor_z = -s.contact.shapes[0].from_m.z() + s.contact.shapes[0].radius_m;
+  rotorlab::ContactConfig& contact = rotorlab::set_force_element(s, rotorlab::ContactConfig{});
+  contact.enabled = true;
+  contact.shapes = rotorlab::airframe_shapes(s.airframe, rotorlab::ContactShape{});
+  contact.shapes.resize(shapes);
+  const double floor_z = -contact.shapes[0].from_m.z() + contact.shapes[0].radius_m;
   s.initial.position_m.z() = floor_z;
   for (rotorlab::Waypoint& w : s.reference.waypoints) w.position_m.z() += floor_z;
   if (standing) s.reference.waypoints.resize(1);

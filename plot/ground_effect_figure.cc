@@ -16,6 +16,12 @@
 #include "sim/model/model.h"
 
 namespace rotorlab {
+
+// The scene's ground-effect config, or the default one (model none) when the scene has no ground effect.
+GroundEffectConfig ground_effect_of(const Scene& scene) {
+  const GroundEffectConfig* config = find_force_element<GroundEffectConfig>(scene);
+  return config ? *config : GroundEffectConfig{};
+}
 namespace {
 
 std::string fixed(double v, int decimals) { return format_number(v, ("%." + std::to_string(decimals) + "f").c_str()); }
@@ -61,7 +67,7 @@ std::vector<MeasuredRatio> measured_ground_effect(const Scene& scene, const Traj
   if (n_rotors == 0 || !has_columns(table, needed) || table.rows() < 3) return {};
 
   const Model model(scene.airframe, scene.world, scene.arm);
-  GroundEffectConfig probe = scene.ground_effect;  // only its distances are used
+  GroundEffectConfig probe = ground_effect_of(scene);  // only its distances are used
   const GroundEffect ge(probe, scene.world, model.rotors());
   const double mass_kg = total_mass_kg(model), g = model.gravity_m_s2(), radius_m = rotor_radius_m(scene);
   const std::vector<const std::vector<double>*> on = contact_flags(table);
@@ -112,18 +118,18 @@ std::vector<MeasuredRatio> measured_ground_effect(const Scene& scene, const Traj
 ScopeData ground_effect_model_curves(const Scene& scene) {
   const double radius_m = rotor_radius_m(scene);
   const GroundEffectGeometry geometry = ground_effect_geometry(scene.airframe.rotors);
-  const GroundEffect model(scene.ground_effect, scene.world, scene.airframe.rotors);
-  const double kb = scene.ground_effect.body_lift_coefficient;
+  const GroundEffect model(ground_effect_of(scene), scene.world, scene.airframe.rotors);
+  const double kb = ground_effect_of(scene).body_lift_coefficient;
   ScopeData d;
   d.name = "ground_effect_model";
   d.title = "Ground effect";  // short: the legend's note shares the title's line
   d.y_label = "T#dIGE#u / T#dOGE#u";
   d.x_label = "z / R (rotor hub height over the surface, in propeller radii; R = " + fixed(radius_m, 3) + " m)";
-  d.dashed_label = "as simulated (held below z/R = " + fixed(scene.ground_effect.min_height_over_radius, 2) +
+  d.dashed_label = "as simulated (held below z/R = " + fixed(ground_effect_of(scene).min_height_over_radius, 2) +
                    ");  ● measured from the run";
   d.series = {{"Cheeseman-Bennett", {}, 0, LineKind::kSolid},
               {"Sanchez-Cuevas (K#db#u = " + fixed(kb, 2) + ")", {}, 1, LineKind::kSolid},
-              {"", {}, scene.ground_effect.model == GroundEffectModel::kCheesemanBennett ? 0 : 1, LineKind::kDashed}};
+              {"", {}, ground_effect_of(scene).model == GroundEffectModel::kCheesemanBennett ? 0 : 1, LineKind::kDashed}};
   constexpr int kSamples = 400;
   constexpr double kFirst = 0.3, kMaxRatio = 2.5;
   for (int s = 0; s <= kSamples; ++s) {
@@ -146,7 +152,7 @@ ScopeData ground_effect_model_curves(const Scene& scene) {
 
 std::vector<std::string> write_ground_effect_figure(const Scene& scene, const TrajectoryTable& table,
                                                     const PlotOptions& options, const std::string& out_dir) {
-  if (scene.ground_effect.model == GroundEffectModel::kNone || scene.airframe.rotors.empty()) return {};
+  if (ground_effect_of(scene).model == GroundEffectModel::kNone || scene.airframe.rotors.empty()) return {};
   const ScopeData d = ground_effect_model_curves(scene);
   const std::vector<MeasuredRatio> points = measured_ground_effect(scene, table);
   std::filesystem::create_directories(out_dir);

@@ -15,6 +15,8 @@
 #include "sim/model/mixer.h"
 #include "sim/loader/scene_aero.h"
 #include "sim/loader/scene_arm.h"
+#include "sim/loader/force_element_readers.h"
+#include "sim/loader/scene_aero.h"
 #include "sim/loader/scene_contact.h"
 #include "sim/loader/scene_document.h"
 #include "sim/loader/scene_planar.h"
@@ -404,10 +406,9 @@ Scene load_scene(const std::string& path) {
   if (scene.model == ModelKind::kPlanar) scene.planar = read_planar(section_or_empty(root, "planar"), scene.airframe);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   scene.world = read_world(root, dir.empty() ? "." : dir);
-  scene.aerodynamics = read_aerodynamics(root);
-  scene.wind = read_wind(root, scene.aerodynamics);
-  scene.contact = read_contact(root, scene.airframe, scene.simulation);
-  scene.ground_effect = read_ground_effect(root, scene.airframe);
+  read_force_elements(root, scene);
+  const AerodynamicsConfig* aerodynamics = find_force_element<AerodynamicsConfig>(scene);
+  scene.wind = read_wind(root, aerodynamics ? *aerodynamics : AerodynamicsConfig{});
   scene.arm = read_arm(root, scene.airframe, scene.simulation, dir.empty() ? "." : dir);
   if (scene.model == ModelKind::kPlanar && scene.arm.present()) {
     root.fail("arm", "is only simulated with the multirotor model (this scene's model is planar)");
@@ -417,7 +418,7 @@ Scene load_scene(const std::string& path) {
                                                          : path + ":1: the default start [0, 0, 0] (no initial.position)";
   // With contact on, the shapes decide what may touch (a landed vehicle sits on the floor or a box);
   // without it, nothing may be within the vehicle's radius.
-  if (scene.contact.enabled) {
+  if (find_force_element<ContactConfig>(scene)) {
     check_contact_start(scene, initial_where);
   } else {
     check_clear_of_obstacles(scene.world, scene.initial.position_m, vehicle_radius_m(scene.airframe), initial_where);

@@ -88,16 +88,17 @@ ContactConfig read_contact(const YamlSection& root, const Airframe& airframe, co
 }
 
 void check_contact_start(const Scene& scene, const std::string& initial_where) {
-  if (!scene.contact.enabled) return;
+  const ContactConfig* contact = find_force_element<ContactConfig>(scene);
+  if (!contact) return;
   const Eigen::Matrix3d r = quaternion_from_roll_pitch_yaw(scene.initial.roll_pitch_yaw_rad).toRotationMatrix();
   const std::vector<Surface> surfaces = collision_surfaces(scene.world);
-  for (const ContactPoint& p : contact_points(scene.contact.shapes, scene.airframe.mass_kg)) {
+  for (const ContactPoint& p : contact_points(contact->shapes, scene.airframe.mass_kg)) {
     const Eigen::Vector3d centre = scene.initial.position_m + r * p.position_m;
     for (const Surface& s : surfaces) {
       Eigen::Vector3d n;
       const double depth = p.radius_m - s.closest(centre, n);
       if (depth <= kStartToleranceM) continue;
-      throw InputError(initial_where + ": contact shape '" + scene.contact.shapes[p.shape].name + "' starts " +
+      throw InputError(initial_where + ": contact shape '" + contact->shapes[p.shape].name + "' starts " +
                        format_number(depth) + " m inside " + s.name + "; a vehicle cannot start inside a surface "
                        "with contact on: move it " + format_number(depth) + " m along [" + format_number(n.x()) + ", " +
                        format_number(n.y()) + ", " + format_number(n.z()) + "] (the surface's normal)");

@@ -1,7 +1,7 @@
 #pragma once
-// The force elements a scene chooses (contact, ground effect, aerodynamics, wind, ...), after the rotors'
-// own element, which the plant always has. One line per element kind in scene_force_elements.cc: an
-// element reads its typed config from the Scene (parsed and validated at load by the scene layer).
+// The force elements of a run, after the rotors' own element, which the plant always has: the arm's
+// joint forces when the scene has an arm, then each of the scene's element specs
+// (sim/spec/force_element_spec.h) made for the run, in the order their forces are summed.
 #include "sim/forces/force_element.h"
 #include "sim/spec/scene.h"
 

@@ -2,17 +2,17 @@
 // Scene: everything a simulation run needs, read from a YAML scene file (sections airframe,
 // controller, reference, initial, simulation; the render and panels sections belong to render/ and plot/).
 #include <Eigen/Core>
+#include <algorithm>
+#include <any>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "sim/forces/aerodynamics_config.h"
 #include "sim/model/airframe.h"
 #include "sim/model/arm.h"
-#include "sim/forces/contact_config.h"
 #include "sim/spec/controller_spec.h"
-#include "sim/forces/ground_effect_config.h"
+#include "sim/spec/force_element_spec.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/planar/planar_setup.h"
 #include "sim/reference/reference.h"
@@ -59,10 +59,31 @@ struct Scene {
   // The parsed document, for the layers that own the other sections (render, panels; checked at load by
   // app/scene_loading.h). Only the scene layer looks inside: sim/loader/scene_document.h.
   std::shared_ptr<const SceneDocument> document;
-  AerodynamicsConfig aerodynamics;  // `aerodynamics:` (off when absent), sim/loader/scene_aero.h
-  WindConfig wind;                  // `wind:` (still air when absent)
-  ContactConfig contact;            // `contact:` (off without the section: shipped scenes fly as before)
-  GroundEffectConfig ground_effect;  // `ground_effect:` (model none by default)
+  WindConfig wind;                  // `wind:` (still air when absent): what the aerodynamics element flies in
+  // `ground_effect:`, `contact:`, `aerodynamics:`...: the force elements the scene turns on (none by
+  // default: shipped scenes without those sections fly as before), in the order their forces are summed.
+  std::vector<ForceElementSpec> force_elements;
 };
+
+// The config of the scene's element of that config type, or nullptr when the scene does not turn it on.
+template <class Config>
+const Config* find_force_element(const Scene& scene) {
+  for (const ForceElementSpec& e : scene.force_elements) {
+    if (const Config* c = std::any_cast<Config>(&e.config)) return c;
+  }
+  return nullptr;
+}
+
+// Turns the element of `config`'s type on (replacing one already there) in its place in the sum, and
+// returns its config as stored, for code that builds scenes.
+template <class Config>
+Config& set_force_element(Scene& scene, const Config& config) {
+  ForceElementSpec spec = force_element_spec(config);
+  std::vector<ForceElementSpec>& list = scene.force_elements;
+  list.erase(std::remove_if(list.begin(), list.end(), [&](const ForceElementSpec& e) { return e.kind == spec.kind; }),
+             list.end());
+  const auto at = std::find_if(list.begin(), list.end(), [&](const ForceElementSpec& e) { return e.order > spec.order; });
+  return *std::any_cast<Config>(&list.insert(at, std::move(spec))->config);
+}
 
 }  // namespace rotorlab

@@ -25,13 +25,13 @@ double sanchez_cuevas(double zr, double d, double b, double kb) {
 
 Scene ground_effect_scene(GroundEffectModel model) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 1.0)}, 1.0);
-  s.ground_effect.model = model;
+  test::force_element<GroundEffectConfig>(s).model = model;
   return s;
 }
 
 TEST(GroundEffectFigure, CurvesAreThePublishedFormulasAndTheModelIsHeldBelowTheFloor) {
   Scene s = ground_effect_scene(GroundEffectModel::kSanchezCuevas);
-  s.ground_effect.min_height_over_radius = 1.2;  // a floor inside the drawn range
+  test::force_element<GroundEffectConfig>(s).min_height_over_radius = 1.2;  // a floor inside the drawn range
   const double radius = s.airframe.rotors[0].propeller_radius_m;
   // quad_x: neighbours L sqrt(2) apart, hubs L from the centre; in radii.
   const double d = test::kArm * std::sqrt(2.0) / radius, b = test::kArm / radius, kb = 2.0;

@@ -2,7 +2,9 @@
 // Scenes built in C++ for the sim tests: RotorPy's Hummingbird-like airframe values
 // (m 0.5 kg, I diag(3.65e-3, 3.68e-3, 7.03e-3) kg m^2, L 0.17 m, C_T 5.57e-6 N/(rad/s)^2,
 // C_D 1.36e-7 N m/(rad/s)^2, w_max 1500 rad/s, tau_M 0.005 s).
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -82,6 +84,30 @@ inline YamlSection yaml_section(const std::string& text, const std::string& path
 // A controller section from inline YAML, read for `scene` as load_scene reads it.
 inline ControllerSpec controller_spec(const std::string& text, const Scene& scene) {
   return read_controller(yaml_section(text, "controller"), scene);
+}
+
+// The scene's force element of that config type: turned on with its defaults if it is not there yet.
+template <class Config>
+Config& force_element(Scene& scene) {
+  if (const Config* c = find_force_element<Config>(scene)) return const_cast<Config&>(*c);
+  return set_force_element(scene, Config{});
+}
+
+// The scene's force element of that config type, which it must have.
+template <class Config>
+const Config& force_element(const Scene& scene) {
+  const Config* c = find_force_element<Config>(scene);
+  if (!c) throw std::logic_error("the test scene has no such force element");
+  return *c;
+}
+
+// Turns the element of that config type off.
+template <class Config>
+void remove_force_element(Scene& scene) {
+  auto& list = scene.force_elements;
+  list.erase(std::remove_if(list.begin(), list.end(),
+                            [](const ForceElementSpec& e) { return std::any_cast<Config>(&e.config) != nullptr; }),
+             list.end());
 }
 
 }  // namespace rotorlab::test

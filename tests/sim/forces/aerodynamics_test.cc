@@ -173,7 +173,7 @@ TEST(Aerodynamics, FallingBodyReachesTerminalVelocity) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 0)}, 15.0);
   s.controller = test::controller_spec("{type: open_loop, schedule: [{t: 0, rotor_speeds: [0, 0, 0, 0]}]}", s);
   s.initial.rotor_speeds_rad_s = {0, 0, 0, 0};
-  s.aerodynamics = hummingbird_aero();
+  set_force_element(s, hummingbird_aero());
   const SimulationResult r = simulate(s);
   ASSERT_FALSE(r.diverged) << r.message;
   const double v_terminal = std::sqrt(test::kMass * test::kGravity / 1e-2);
@@ -212,10 +212,10 @@ void expect_hover_tilt(double yaw_rad, double c_h, const char* tilt_column) {
   s.initial.roll_pitch_yaw_rad = {0, 0, yaw_rad};
   // A faster velocity integral than the default (and room for the side wind's 2.6 m/s^2), to settle in 40 s.
   s.controller = test::controller_spec("{velocity: {ki: [1, 1, 0.3], integral_limit: [4, 4, 2]}}", s);
-  s.aerodynamics.enabled = true;
-  s.aerodynamics.c_Dx = 0.005;
-  s.aerodynamics.c_Dy = 0.02;
-  s.aerodynamics.c_Dz = 0.01;
+  test::force_element<AerodynamicsConfig>(s).enabled = true;
+  test::force_element<AerodynamicsConfig>(s).c_Dx = 0.005;
+  test::force_element<AerodynamicsConfig>(s).c_Dy = 0.02;
+  test::force_element<AerodynamicsConfig>(s).c_Dz = 0.01;
   s.wind.enabled = true;
   s.wind.constant_m_s = {wind, 0, 0};
   const SimulationResult r = simulate(s);

@@ -34,15 +34,15 @@ Scene landed_scene(double stiffness_N_m, double damping_s_m, double duration_s, 
   ContactShape defaults;
   defaults.stiffness_N_m = stiffness_N_m;
   defaults.damping_s_m = damping_s_m;
-  s.contact.enabled = true;
-  s.contact.shapes = airframe_shapes(s.airframe, defaults);
+  test::force_element<ContactConfig>(s).enabled = true;
+  test::force_element<ContactConfig>(s).shapes = airframe_shapes(s.airframe, defaults);
   motors_off(s);
   return s;
 }
 
 // Height of the CoG above a surface when every foot just touches it (body level).
 double touching_height_m(const Scene& s) {
-  const ContactShape& f = s.contact.shapes.front();
+  const ContactShape& f = test::force_element<ContactConfig>(s).shapes.front();
   return -f.from_m.z() + f.radius_m;
 }
 
@@ -169,7 +169,7 @@ TEST(Contact, TakesOffFromTheFloorWithMotorsAtRestAndLandsWithoutBouncing) {
   // The shipped scene: standing on its feet with the motors at rest, up to 1 m, 1 m forward, then down to a
   // waypoint at z = 0 over 4 s (minimum jerk: the reference arrives at rest).
   const Scene s = load_scene(std::string(ROTORLAB_SOURCE_DIR) + "/scenes/takeoff_landing.yaml");
-  const double rest_z = touching_height_m(s) - kMass * kGravity / (4.0 * s.contact.shapes[0].stiffness_N_m);
+  const double rest_z = touching_height_m(s) - kMass * kGravity / (4.0 * test::force_element<ContactConfig>(s).shapes[0].stiffness_N_m);
   EXPECT_NEAR(s.initial.position_m.z(), touching_height_m(s), 1e-4);
   const SimulationResult r = simulate(s);
   ASSERT_FALSE(r.diverged) << r.message;
@@ -214,7 +214,7 @@ TEST(Contact, TheLandedRuleKeepsTheMotorsAtRestOnTheFloorAndCutsThemAfterTheLand
   while (touchdown < t.rows() && (time[touchdown] < 5.0 || on1[touchdown] == 0.0)) ++touchdown;
   ASSERT_LT(touchdown, t.rows()) << "never landed";
   const double cut_s = time[touchdown] + 0.02 + 0.3 + 0.05;
-  const double rest_z = touching_height_m(s) - kMass * kGravity / (4.0 * s.contact.shapes[0].stiffness_N_m);
+  const double rest_z = touching_height_m(s) - kMass * kGravity / (4.0 * test::force_element<ContactConfig>(s).shapes[0].stiffness_N_m);
   for (size_t i = 0; i < t.rows(); ++i) {
     for (const char* w : {"w1", "w2", "w3", "w4"}) {
       // On the floor before take-off: the reference rests (t < 1 s) and then climbs its first centimetre.
@@ -251,8 +251,8 @@ TEST(Contact, FarFromEverySurfaceItAddsNothingAndTheRunIsUnchanged) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 1), test::waypoint(1, 1, 0, 1.5)}, 3.0);
   s.initial.position_m = {0, 0, 1};
   const SimulationResult without = simulate(s);
-  s.contact.enabled = true;
-  s.contact.shapes = airframe_shapes(s.airframe, ContactShape{});
+  test::force_element<ContactConfig>(s).enabled = true;
+  test::force_element<ContactConfig>(s).shapes = airframe_shapes(s.airframe, ContactShape{});
   const SimulationResult with = simulate(s);
   const size_t contract = without.trajectory.columns().size();
   ASSERT_EQ(with.trajectory.columns().size(), contract + 9 * 5 + 1);
@@ -312,10 +312,10 @@ TEST(Contact, TheLandedSwitchKeptInTheStateIsTheOneWorkedOutFromThePose) {
   wall.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, M_PI / 2, 0.0);  // local +z turned onto world +x
   world.obstacles = {wall};
   Scene s = landed_scene(5000.0, 50.0, 1.0, 0.001);
-  const Contact contact(s.contact, world, kMass);
+  const Contact contact(test::force_element<ContactConfig>(s), world, kMass);
   const Model model(s.airframe, world);
   const double touching_m = touching_height_m(s);
-  const ContactShape& foot = s.contact.shapes.front();
+  const ContactShape& foot = test::force_element<ContactConfig>(s).shapes.front();
   struct Case {
     const char* what;
     Eigen::Vector3d position_m, velocity_m_s;
@@ -353,7 +353,7 @@ TEST(Contact, TheLandedSwitchKeptInTheStateIsTheOneWorkedOutFromThePose) {
 // just touched.
 TEST(Contact, TheGroundGivesTheForcesOfTheGeneralFormulasOnABoxTop) {
   Scene s = landed_scene(5000.0, 50.0, 1.0, 0.001);
-  s.contact.shapes.resize(4);  // the feet
+  test::force_element<ContactConfig>(s).shapes.resize(4);  // the feet
   World ground_world;          // the ground at z = 0
   World box_world;             // a box whose top is at z = 0
   box_world.ground.enabled = false;
@@ -361,7 +361,7 @@ TEST(Contact, TheGroundGivesTheForcesOfTheGeneralFormulasOnABoxTop) {
   box.position_m = Eigen::Vector3d(0.0, 0.0, -0.5);
   box.size_m = Eigen::Vector3d(10.0, 10.0, 1.0);
   box_world.obstacles = {box};
-  const Contact on_ground(s.contact, ground_world, kMass), on_box(s.contact, box_world, kMass);
+  const Contact on_ground(test::force_element<ContactConfig>(s), ground_world, kMass), on_box(test::force_element<ContactConfig>(s), box_world, kMass);
   const Model model(s.airframe, ground_world);
   PlantVector x = PlantVector::Zero(model.layout().size());
   const Eigen::Quaterniond q = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *

@@ -111,8 +111,8 @@ SimulationResult hover_at_radius(bool compensate) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, r)}, 20.0);
   s.controller = test::controller_spec("type: cascade_pid\nvelocity: {ki: [0.1, 0.1, 3.0], integral_limit: [1, 1, 5]}\n", s);
   s.initial.position_m = {0, 0, r};
-  s.ground_effect.model = GroundEffectModel::kCheesemanBennett;
-  s.ground_effect.compensate = compensate;
+  test::force_element<GroundEffectConfig>(s).model = GroundEffectModel::kCheesemanBennett;
+  test::force_element<GroundEffectConfig>(s).compensate = compensate;
   return simulate(s);
 }
 

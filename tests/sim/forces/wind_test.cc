@@ -66,10 +66,10 @@ TEST(Wind, TurbulenceAxesFollowTheMeanWind) {
 Scene windy_scene(std::uint64_t seed) {
   Scene s = test::waypoint_scene("quad_x", {test::waypoint(0, 0, 0, 1)}, 3.0);
   s.initial.position_m = {0, 0, 1};
-  s.aerodynamics.enabled = true;
-  s.aerodynamics.c_Dx = s.aerodynamics.c_Dy = 0.005;
-  s.aerodynamics.c_Dz = 0.01;
-  s.aerodynamics.k_d = 1.19e-4;
+  test::force_element<AerodynamicsConfig>(s).enabled = true;
+  test::force_element<AerodynamicsConfig>(s).c_Dx = test::force_element<AerodynamicsConfig>(s).c_Dy = 0.005;
+  test::force_element<AerodynamicsConfig>(s).c_Dz = 0.01;
+  test::force_element<AerodynamicsConfig>(s).k_d = 1.19e-4;
   s.wind = gust_wind();
   s.wind.dryden.enabled = true;
   s.wind.dryden.sigma_m_s = {1, 1, 0.5};

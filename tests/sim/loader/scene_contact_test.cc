@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "tests/support/test_scenes.h"
 #include "tests/support/scene_text.h"
 
 namespace rotorlab {
@@ -25,28 +26,28 @@ constexpr const char* kOnTheFloor = "initial: {position: [0, 0, 0.0632]}\n";
 
 TEST(SceneContact, OffWithoutTheSectionAndTheGroundOnByDefault) {
   const Scene s = load_text("# defaults\n");
-  EXPECT_FALSE(s.contact.enabled);
-  EXPECT_EQ(s.ground_effect.model, GroundEffectModel::kNone);
+  EXPECT_EQ(find_force_element<ContactConfig>(s), nullptr);
+  EXPECT_EQ(find_force_element<GroundEffectConfig>(s), nullptr);
   EXPECT_TRUE(s.world.ground.enabled);
   EXPECT_EQ(s.world.ground.height_m, 0.0);
 }
 
 TEST(SceneContact, AnEmptySectionGivesTheAirframesShapesWithTheDefaults) {
   const Scene s = load_text(std::string("contact: {}\n") + kOnTheFloor);
-  EXPECT_TRUE(s.contact.enabled);
-  ASSERT_EQ(s.contact.shapes.size(), 9u);  // 4 feet, 4 motors, body
-  EXPECT_EQ(s.contact.shapes[0].stiffness_N_m, 5000.0);
-  EXPECT_EQ(s.contact.shapes[8].name, "body");
+  EXPECT_TRUE(test::force_element<ContactConfig>(s).enabled);
+  ASSERT_EQ(test::force_element<ContactConfig>(s).shapes.size(), 9u);  // 4 feet, 4 motors, body
+  EXPECT_EQ(test::force_element<ContactConfig>(s).shapes[0].stiffness_N_m, 5000.0);
+  EXPECT_EQ(test::force_element<ContactConfig>(s).shapes[8].name, "body");
 }
 
 TEST(SceneContact, ToolShapesAndTheirOwnStiffness) {
   const Scene s = load_text(std::string("contact:\n  airframe_shapes: false\n  shapes:\n") +
                             "    - {name: roller, shape: capsule, from_m: [0.3, -0.1, 0], to_m: [0.3, 0.1, 0], radius_m: 0.02, stiffness_N_m: 800}\n" +
                             "    - {name: tip, position_m: [0, 0, 0.2], radius_m: 0.01}\n" + "initial: {position: [0, 0, 1]}\n");
-  ASSERT_EQ(s.contact.shapes.size(), 2u);
-  EXPECT_EQ(s.contact.shapes[0].kind, ContactShape::Kind::kCapsule);
-  EXPECT_EQ(s.contact.shapes[0].stiffness_N_m, 800.0);
-  EXPECT_EQ(s.contact.shapes[1].kind, ContactShape::Kind::kSphere);
+  ASSERT_EQ(test::force_element<ContactConfig>(s).shapes.size(), 2u);
+  EXPECT_EQ(test::force_element<ContactConfig>(s).shapes[0].kind, ContactShape::Kind::kCapsule);
+  EXPECT_EQ(test::force_element<ContactConfig>(s).shapes[0].stiffness_N_m, 800.0);
+  EXPECT_EQ(test::force_element<ContactConfig>(s).shapes[1].kind, ContactShape::Kind::kSphere);
 }
 
 TEST(SceneContact, BadInputNamesTheLineTheFieldAndWhatIsAllowed) {

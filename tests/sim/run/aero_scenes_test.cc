@@ -9,6 +9,7 @@
 
 #include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
+#include "tests/support/test_scenes.h"
 
 namespace rotorlab {
 namespace {
@@ -78,7 +79,7 @@ double hand_tilt_rad(double v_m_s) {
 TEST(AeroScenes, DragForwardFlightTiltBalancesTheDragAtEachSpeed) {
   Scene s = shipped("drag_forward_flight.yaml");
   const SimulationResult with = simulate(s);
-  s.aerodynamics.enabled = false;
+  test::remove_force_element<AerodynamicsConfig>(s);
   const SimulationResult without = simulate(s);
   ASSERT_FALSE(with.diverged) << with.message;
   ASSERT_FALSE(without.diverged) << without.message;
