@@ -188,80 +188,125 @@ GroupResult arm_group(const std::string& name, const TrajectoryTable& table) {
   return r;
 }
 
+GroupResult position_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"position", "Position", "position [m]", {}, {}, {}, "reference"},
+                    triple({"x", "y", "z"}, {"x", "y", "z"}, true));
+}
+
+GroupResult attitude_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"attitude", "Attitude (ZYX Euler)", "angle [deg]", {}, {}, {}, "desired"},
+                    triple({"roll", "pitch", "yaw"}, {"roll", "pitch", "yaw"}, true));
+}
+
+GroupResult velocity_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"velocity", "Velocity (world)", "velocity [m/s]", {}, {}, {}, ""},
+                    triple({"vx", "vy", "vz"}, {"vx", "vy", "vz"}, false));
+}
+
+GroupResult rates_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"rates", "Body rates", "rate [deg/s]", {}, {}, {}, ""},
+                    triple({"p", "q", "r"}, {"p", "q", "r"}, false));
+}
+
+GroupResult rotors_group(const TrajectoryTable& table, const RotorLimits& limits) { return rotors(table, limits); }
+
+GroupResult thrust_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"thrust", "Total thrust", "thrust [N]", {}, {}, {}, ""},
+                    {{"thrust", "thrust", 0, LineKind::kSolid}});
+}
+
+GroupResult torques_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"torques", "Torques (body)", "torque [N\u00b7m]", {}, {}, {}, ""},
+                    triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false));
+}
+
+GroupResult planar_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"planar", "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
+                    triple({"theta"}, {"theta"}, true));
+}
+
+GroupResult wind_group(const TrajectoryTable& table, const RotorLimits&) {
+  return from_specs(table, {"wind", "Wind (world)", "wind [m/s]", {}, {}, {}, ""},
+                    triple({"wind_x", "wind_y", "wind_z"}, {"wind_x", "wind_y", "wind_z"}, false));
+}
+
+GroupResult position_error_group(const TrajectoryTable& table, const RotorLimits&) { return position_error(table); }
+
+// The normal force on each contact shape, and (dashed) a force controller's command where logged.
+// Shapes that never touched are left out (the airframe's nine would crowd out the tool's line).
+GroupResult contact_group(const TrajectoryTable& table, const RotorLimits&) {
+  std::vector<ColumnSpec> specs;
+  for (const ColumnSpec& c : matching(table, "c_", "_fn", false)) {
+    const std::vector<double>& v = table.column(c.column);
+    if (std::any_of(v.begin(), v.end(), [](double f) { return f != 0.0; })) specs.push_back(c);
+  }
+  for (size_t i = 0; i < specs.size(); ++i) specs[i].color = static_cast<int>(i);
+  if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", static_cast<int>(specs.size()), LineKind::kDashed});
+  GroupResult r = from_specs(table, {"contact", "Contact normal forces", "force [N]", {}, {}, {}, "commanded"}, specs);
+  if (specs.empty()) r.skipped_reason = "no contact force columns c_NAME_fn";
+  return r;
+}
+
+GroupResult ground_effect_group(const TrajectoryTable& table, const RotorLimits&) {
+  const std::vector<ColumnSpec> specs = matching(table, "ge", "", true);
+  GroupResult r = from_specs(table, {"ground_effect", "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, specs);
+  if (specs.empty()) r.skipped_reason = "no ground-effect columns ge1..geN";
+  return r;
+}
+
+GroupResult arm_joints_group(const TrajectoryTable& table, const RotorLimits&) { return arm_group("arm_joints", table); }
+GroupResult arm_torques_group(const TrajectoryTable& table, const RotorLimits&) { return arm_group("arm_torques", table); }
+
+// The scope groups, in the order figures and panels list them. A new group is its builder above and one
+// line here. Optional groups are logged only by some models (planar, arm, contact...): left out without
+// a "skipped" note when their columns are absent.
+struct GroupEntry {
+  const char* name;
+  bool optional;
+  GroupResult (*build)(const TrajectoryTable& table, const RotorLimits& limits);
+};
+constexpr GroupEntry kGroups[] = {
+    {"position", false, position_group},
+    {"attitude", false, attitude_group},
+    {"velocity", false, velocity_group},
+    {"rates", false, rates_group},
+    {"rotors", false, rotors_group},
+    {"thrust", false, thrust_group},
+    {"torques", false, torques_group},
+    {"planar", true, planar_group},
+    {"wind", true, wind_group},
+    {"position_error", true, position_error_group},
+    {"contact", true, contact_group},
+    {"ground_effect", true, ground_effect_group},
+    {"arm_joints", true, arm_joints_group},
+    {"arm_torques", true, arm_torques_group},
+};
+
+const GroupEntry* find_group(const std::string& name) {
+  for (const GroupEntry& g : kGroups) {
+    if (name == g.name) return &g;
+  }
+  return nullptr;
+}
+
+GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
+  const GroupEntry* g = find_group(name);
+  if (!g) throw std::invalid_argument("unknown scope group '" + name + "'");
+  return g->build(table, limits);
+}
+
 }  // namespace
 
 std::vector<std::string> scope_group_names() {
-  return {"position", "attitude", "velocity", "rates", "rotors", "thrust", "torques", "planar",
-          "wind", "position_error", "contact", "ground_effect", "arm_joints", "arm_torques"};
+  std::vector<std::string> names;
+  for (const GroupEntry& g : kGroups) names.emplace_back(g.name);
+  return names;
 }
 
 bool scope_group_is_optional(const std::string& name) {
-  return name == "planar" || name == "wind" || name == "position_error" || name == "contact" || name == "ground_effect" ||
-         name == "arm_joints" || name == "arm_torques";
+  const GroupEntry* g = find_group(name);
+  return g && g->optional;
 }
-
-namespace {
-
-GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
-  if (name == "position") {
-    return from_specs(table, {name, "Position", "position [m]", {}, {}, {}, "reference"},
-                      triple({"x", "y", "z"}, {"x", "y", "z"}, true));
-  }
-  if (name == "attitude") {
-    return from_specs(table, {name, "Attitude (ZYX Euler)", "angle [deg]", {}, {}, {}, "desired"},
-                      triple({"roll", "pitch", "yaw"}, {"roll", "pitch", "yaw"}, true));
-  }
-  if (name == "velocity") {
-    return from_specs(table, {name, "Velocity (world)", "velocity [m/s]", {}, {}, {}, ""},
-                      triple({"vx", "vy", "vz"}, {"vx", "vy", "vz"}, false));
-  }
-  if (name == "rates") {
-    return from_specs(table, {name, "Body rates", "rate [deg/s]", {}, {}, {}, ""},
-                      triple({"p", "q", "r"}, {"p", "q", "r"}, false));
-  }
-  if (name == "rotors") return rotors(table, limits);
-  if (name == "thrust") {
-    return from_specs(table, {name, "Total thrust", "thrust [N]", {}, {}, {}, ""},
-                      {{"thrust", "thrust", 0, LineKind::kSolid}});
-  }
-  if (name == "torques") {
-    return from_specs(table, {name, "Torques (body)", "torque [N\u00b7m]", {}, {}, {}, ""},
-                      triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false));
-  }
-  if (name == "planar") {
-    return from_specs(table, {name, "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
-                      triple({"theta"}, {"theta"}, true));
-  }
-  if (name == "wind") {
-    return from_specs(table, {name, "Wind (world)", "wind [m/s]", {}, {}, {}, ""},
-                      triple({"wind_x", "wind_y", "wind_z"}, {"wind_x", "wind_y", "wind_z"}, false));
-  }
-  if (name == "position_error") return position_error(table);
-  if (name == "contact") {
-    // The normal force on each contact shape, and (dashed) a force controller's command where logged.
-    // Shapes that never touched are left out (the airframe's nine would crowd out the tool's line).
-    std::vector<ColumnSpec> specs;
-    for (const ColumnSpec& c : matching(table, "c_", "_fn", false)) {
-      const std::vector<double>& v = table.column(c.column);
-      if (std::any_of(v.begin(), v.end(), [](double f) { return f != 0.0; })) specs.push_back(c);
-    }
-    for (size_t i = 0; i < specs.size(); ++i) specs[i].color = static_cast<int>(i);
-    if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", static_cast<int>(specs.size()), LineKind::kDashed});
-    GroupResult r = from_specs(table, {name, "Contact normal forces", "force [N]", {}, {}, {}, "commanded"}, specs);
-    if (specs.empty()) r.skipped_reason = "no contact force columns c_NAME_fn";
-    return r;
-  }
-  if (name == "ground_effect") {
-    const std::vector<ColumnSpec> specs = matching(table, "ge", "", true);
-    GroupResult r = from_specs(table, {name, "Ground effect T_IGE / T_OGE", "thrust ratio", {}, {}, {}, ""}, specs);
-    if (specs.empty()) r.skipped_reason = "no ground-effect columns ge1..geN";
-    return r;
-  }
-  if (name == "arm_joints" || name == "arm_torques") return arm_group(name, table);
-  throw std::invalid_argument("unknown scope group '" + name + "'");
-}
-
-}  // namespace
 
 GroupResult build_scope_group_base_units(const std::string& name, const TrajectoryTable& table,
                                          const RotorLimits& limits) {

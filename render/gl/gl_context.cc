@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/settings/render_overrides.h"
+#include "render/settings/setting_names.h"
 
 namespace rotorlab {
 
-std::string backend_name(GlBackendKind kind) { return gl_backend_names()[static_cast<size_t>(kind)]; }
+std::string backend_name(GlBackendKind kind) { return gl_backend_name(kind); }
 
 ScopedRasterThreads::ScopedRasterThreads(int threads)
     : set_(threads >= 0 && std::getenv("LP_NUM_THREADS") == nullptr) {

@@ -1,5 +1,7 @@
 #include "render/pipeline/render_pipeline.h"
 
+#include "render/settings/setting_names.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -351,8 +353,7 @@ int cpu_raster_threads(const RenderJob& job, unsigned cores) {
   if (cores > 2) return -1;
   for (const RunView& v : job_views(job)) {
     const RenderSettings& s = v.settings;
-    const CameraMode m = s.camera.mode;
-    const bool still = m == CameraMode::kAuto || m == CameraMode::kFixed || m == CameraMode::kTop || m == CameraMode::kSide;
+    const bool still = camera_mode_info(s.camera.mode).still;
     if (!still || !s.keep_still_frame || s.fxaa || s.msaa_whole_frame) return -1;  // whole frames each time
   }
   return 0;

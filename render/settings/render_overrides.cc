@@ -88,22 +88,6 @@ void add_speed_segment(RenderSettings& r, const std::string& flag, const std::st
 
 }  // namespace
 
-const std::vector<std::string>& x264_presets() {
-  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
-                                                   "medium",    "slow",      "slower",   "veryslow", "placebo"};
-  return presets;
-}
-
-const std::vector<std::string>& camera_mode_names() {
-  static const std::vector<std::string> names = {"auto", "fixed", "follow", "orbit", "chase", "top", "side"};
-  return names;
-}
-
-const std::vector<std::string>& gl_backend_names() {
-  static const std::vector<std::string> names = {"osmesa", "egl"};
-  return names;
-}
-
 bool is_valid_frame_side(int px) { return px >= 2 && px <= kMaxFrameSide_px && px % 2 == 0; }
 
 bool is_valid_msaa(int samples) {
@@ -228,11 +212,11 @@ void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& a
     if (flag == "--crf") r.crf = to_integer(flag, v);
     if (flag == "--crf" && (r.crf < 0 || r.crf > 51)) bad(flag, v, "expected an integer 0..51");
     if (flag == "--preset") r.x264_preset = x264_presets()[static_cast<size_t>(pick(flag, v, x264_presets()))];
-    if (flag == "--gl") r.backend = static_cast<GlBackendKind>(pick(flag, v, gl_backend_names()));
+    if (flag == "--gl") r.backend = kGlBackends[static_cast<size_t>(pick(flag, v, gl_backend_names()))].kind;
     if (flag == "--msaa") r.msaa_samples = to_integer(flag, v), r.fxaa = false, r.msaa_whole_frame = false;
     if (flag == "--msaa" && !is_valid_msaa(r.msaa_samples)) bad(flag, v, "allowed: 0, 1, 2, 4, 8");
     if (flag == "--aa") set_aa_mode(r, aa_mode_names()[static_cast<size_t>(pick(flag, v, aa_mode_names()))]);
-    if (flag == "--camera") r.camera.mode = static_cast<CameraMode>(pick(flag, v, camera_mode_names()));
+    if (flag == "--camera") r.camera.mode = kCameraModes[static_cast<size_t>(pick(flag, v, camera_mode_names()))].mode;
   }
   if (!std::isnan(r.start_s) && !std::isnan(r.end_s) && !(r.end_s > r.start_s)) {
     throw InputError("options --start/--end: the end time (" + std::to_string(r.end_s) +

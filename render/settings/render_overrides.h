@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "render/settings/render_settings.h"
+#include "render/settings/setting_names.h"
 
 namespace rotorlab {
 
@@ -28,9 +29,6 @@ std::string render_overrides_help();
 void apply_render_overrides(RenderSettings& settings, const std::vector<std::string>& args);
 
 // Allowed values (shared with parse_render_settings).
-const std::vector<std::string>& x264_presets();
-const std::vector<std::string>& camera_mode_names();  // in CameraMode order
-const std::vector<std::string>& gl_backend_names();   // in GlBackendKind order
 bool is_valid_msaa(int samples);                       // 0, 1, 2, 4 or 8
 
 // Anti-aliasing modes: multisampling and/or the FXAA post-process pass, by name ("fxaa", "msaa4", ...).

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "render/settings/render_overrides.h"
+#include "render/settings/setting_names.h"
 #include "core/input_error.h"
 #include "core/input_limits.h"
 #include "sim/loader/scene_world.h"
@@ -13,10 +14,6 @@
 namespace rotorlab {
 namespace {
 
-
-int index_of(const std::vector<std::string>& names, const std::string& name) {
-  return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-}
 
 int frame_side(const YamlSection& s, const std::string& key, int fallback) {
   const int px = s.integer(key, fallback);
@@ -31,7 +28,7 @@ CameraSettings parse_camera(const YamlSection& s) {
   s.check_keys({"mode", "position_m", "target_m", "fov_deg", "distance_m", "height_m", "orbit_period_s"});
   CameraSettings c;
   const std::string mode = s.choice("mode", camera_mode_names(), "auto");
-  c.mode = static_cast<CameraMode>(index_of(camera_mode_names(), mode));
+  c.mode = camera_mode_named(mode).mode;
   c.position_m = s.vec3("position_m", c.position_m);
   c.target_m = s.vec3("target_m", c.target_m);
   c.fov_deg = s.number("fov_deg", c.fov_deg);
@@ -181,7 +178,7 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.crf = s.integer("crf", r.crf);
   if (r.crf < 0 || r.crf > 51) s.fail("crf", "must be an integer 0..51 (0 lossless, 23 default, 51 worst)");
   r.x264_preset = s.choice("preset", x264_presets(), r.x264_preset);
-  r.backend = static_cast<GlBackendKind>(index_of(gl_backend_names(), s.choice("gl", gl_backend_names(), "osmesa")));
+  r.backend = gl_backend_named(s.choice("gl", gl_backend_names(), "osmesa"));
   r.msaa_samples = s.integer("msaa", r.msaa_samples);
   if (!is_valid_msaa(r.msaa_samples)) s.fail("msaa", "allowed: 0, 1, 2, 4, 8 (samples per pixel)");
   if (s.has("msaa")) r.fxaa = r.msaa_whole_frame = false;  // msaa: N is aa: msaaN, as --msaa N is

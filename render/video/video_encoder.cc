@@ -15,7 +15,7 @@ extern "C" {
 #include <stdexcept>
 #include <thread>
 
-#include "render/settings/render_overrides.h"
+#include "render/settings/setting_names.h"
 #include "render/video/rgba_to_yuv.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"

@@ -74,7 +74,7 @@ std::vector<std::string> DrawScene::mesh_files(const RenderSettings& settings) {
   for (const char* shipped : {"box.obj", "sphere.obj", "arrow.obj"}) out.push_back(part_mesh_path(shipped));
   for (const PartSettings& p : settings.parts) out.push_back(resolve_scene_path(p.mesh_file, settings.scene_dir));
   for (const Obstacle& w : settings.world) {
-    if (w.shape == Obstacle::Shape::kMesh) out.push_back(resolve_scene_path(w.mesh_file, settings.scene_dir));
+    if (w.shape == WorldShape::kMesh) out.push_back(resolve_scene_path(w.mesh_file, settings.scene_dir));
   }
   return out;
 }
@@ -134,7 +134,7 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
     a.world_from_part = world_from_parts(a.t_s, world_from_body_at(trajectory.at(a.t_s)))[i];
   }
   for (const Obstacle& w : settings.world) {
-    world_mesh_.push_back(w.shape == Obstacle::Shape::kMesh ? mesh_file(resolve_scene_path(w.mesh_file, settings.scene_dir)) : box_);
+    world_mesh_.push_back(w.shape == WorldShape::kMesh ? mesh_file(resolve_scene_path(w.mesh_file, settings.scene_dir)) : box_);
     bounds_.extend(w.position_m - 0.5 * w.size_m);
     bounds_.extend(w.position_m + 0.5 * w.size_m);
   }
@@ -391,7 +391,7 @@ void DrawScene::batches_at(double t_s, const Eigen::Vector3d& eye_m, FrameBatche
     m.translate(w.position_m);
     m.rotate(quaternion_from_roll_pitch_yaw(w.roll_pitch_yaw_rad).toRotationMatrix());
     // A plane is drawn as a slab of size_m whose top face is the plane (the solid lies behind it).
-    if (w.shape == Obstacle::Shape::kPlane) m.translate(Eigen::Vector3d(0, 0, -0.5 * w.size_m.z()));
+    if (w.shape == WorldShape::kPlane) m.translate(Eigen::Vector3d(0, 0, -0.5 * w.size_m.z()));
     m.scale(w.size_m);
     batch_for(out.opaque, world_mesh_[i], false).instances.push_back(instance(m, w.color_rgb.cast<float>()));
   }

@@ -123,7 +123,7 @@ Contact::Contact(ContactConfig config, const World& world, double mass_kg)
       surfaces_(collision_surfaces(world)) {
   for (const ContactPoint& p : points_) reach_m_ = std::max(reach_m_, p.position_m.norm() + p.radius_m);
   for (const Surface& s : surfaces_) {
-    level_.push_back(s.kind == Surface::Kind::kPlane && s.world_from_local.col(2) == Eigen::Vector3d::UnitZ());
+    level_.push_back(s.shape == WorldShape::kPlane && s.world_from_local.col(2) == Eigen::Vector3d::UnitZ());
   }
   for (const ContactShape& c : config_.shapes) {
     channel_base_.push_back(channel_count_);
@@ -163,7 +163,7 @@ bool Contact::touch(const Motion& m, size_t point, size_t surface, Touch& out, b
   if (out.level) {  // the common case (the ground): its height, without a call
     out.normal = Eigen::Vector3d::UnitZ();
     distance = centre_m.z() - s.position_m.z();
-  } else if (s.kind == Surface::Kind::kPlane) {
+  } else if (s.shape == WorldShape::kPlane) {
     out.normal = s.world_from_local.col(2);
     distance = out.normal.dot(centre_m - s.position_m);
   } else {
@@ -217,7 +217,7 @@ bool Contact::within_reach(const Motion& m, size_t surface) const {
   const Surface& s = surfaces_[surface];
   Eigen::Vector3d unused;
   const double distance_m = level_[surface]                  ? m.position_m.z() - s.position_m.z()
-                            : s.kind == Surface::Kind::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
+                            : s.shape == WorldShape::kPlane ? s.world_from_local.col(2).dot(m.position_m - s.position_m)
                                                               : s.closest(m.position_m, unused);
   return distance_m <= reach_m_ + kReachMargin_m;
 }

@@ -36,16 +36,19 @@ Eigen::Vector3d read_plane_rotation(const YamlSection& s) {
 Obstacle read_obstacle(const YamlSection& s, const std::string& scene_dir) {
   Obstacle o;
   o.where = s.where();
-  const std::string shape = s.choice("shape", {"box", "plane", "mesh"}, s.has("mesh") ? "mesh" : "box");
-  if (shape == "mesh") {
+  std::vector<std::string> names;
+  for (const WorldShapeName& n : kWorldShapes) names.emplace_back(n.name);
+  const std::string name = s.choice("shape", names, s.has("mesh") ? "mesh" : "box");
+  for (const WorldShapeName& n : kWorldShapes) {
+    if (name == n.name) o.shape = n.shape;
+  }
+  if (o.shape == WorldShape::kMesh) {
     s.check_keys({"shape", "mesh", "position_m", "roll_pitch_yaw", "roll_pitch_yaw_deg", "color"});
-    o.shape = Obstacle::Shape::kMesh;
     o.mesh_file = read_mesh_file(s, scene_dir);
     o.roll_pitch_yaw_rad = read_rotation(s);
-  } else if (shape == "plane") {
+  } else if (o.shape == WorldShape::kPlane) {
     s.check_keys({"shape", "position_m", "normal", "roll_pitch_yaw", "roll_pitch_yaw_deg", "size_m", "color",
                   "friction", "friction_static"});
-    o.shape = Obstacle::Shape::kPlane;
     o.size_m = s.vec3("size_m", Eigen::Vector3d(4.0, 4.0, 0.02));
     if (o.size_m.minCoeff() <= 0.0) s.fail("size_m", "the drawn slab's extents must all be > 0 metres");
     o.roll_pitch_yaw_rad = read_plane_rotation(s);
@@ -135,7 +138,7 @@ void check_clear_of_obstacles(const World& world, const Eigen::Vector3d& positio
     const double d = o.signed_distance_m(position_m);
     if (d >= radius_m) continue;
     char text[320];
-    const char* what = o.shape == Obstacle::Shape::kPlane ? "plane" : "box";
+    const char* what = o.shape == WorldShape::kPlane ? "plane" : "box";
     std::snprintf(text, sizeof text, "the %s overlaps the vehicle at its start: its centre [%g, %g, %g] is %.3g m "
                   "from the %s, less than the vehicle's radius %.3g m (",
                   what, position_m.x(), position_m.y(), position_m.z(), d, what, radius_m);

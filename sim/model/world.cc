@@ -33,16 +33,16 @@ double box_distance(const Eigen::Vector3d& local, const Eigen::Vector3d& h, Eige
 }  // namespace
 
 double Obstacle::signed_distance_m(const Eigen::Vector3d& point_world_m) const {
-  if (shape == Shape::kMesh) return kInfinity;
+  if (shape == WorldShape::kMesh) return kInfinity;
   const Eigen::Quaterniond q = quaternion_from_roll_pitch_yaw(roll_pitch_yaw_rad);
   const Eigen::Vector3d local = q.conjugate() * (point_world_m - position_m);
-  if (shape == Shape::kPlane) return local.z();
+  if (shape == WorldShape::kPlane) return local.z();
   Eigen::Vector3d unused;
   return box_distance(local, 0.5 * size_m, unused);
 }
 
 double Surface::closest(const Eigen::Vector3d& point_world_m, Eigen::Vector3d& normal_world) const {
-  if (kind == Kind::kPlane) {  // the height over the plane: only the local z is needed
+  if (shape == WorldShape::kPlane) {  // the height over the plane: only the local z is needed
     normal_world = world_from_local.col(2);
     return normal_world.dot(point_world_m - position_m);
   }
@@ -56,7 +56,7 @@ double Surface::closest(const Eigen::Vector3d& point_world_m, Eigen::Vector3d& n
 double Surface::ray_distance_m(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir) const {
   const Eigen::Vector3d o = world_from_local.transpose() * (origin_m - position_m);
   const Eigen::Vector3d d = world_from_local.transpose() * dir;
-  if (kind == Kind::kPlane) {
+  if (shape == WorldShape::kPlane) {
     if (o.z() <= 0.0 || d.z() >= 0.0) return kInfinity;  // behind the plane, or flying away from it
     return -o.z() / d.z();
   }
@@ -87,9 +87,9 @@ std::vector<Surface> collision_surfaces(const World& world) {
   }
   for (size_t i = 0; i < world.obstacles.size(); ++i) {
     const Obstacle& o = world.obstacles[i];
-    if (o.shape == Obstacle::Shape::kMesh) continue;
+    if (o.shape == WorldShape::kMesh) continue;
     Surface s;
-    s.kind = o.shape == Obstacle::Shape::kBox ? Surface::Kind::kBox : Surface::Kind::kPlane;
+    s.shape = o.shape;
     s.position_m = o.position_m;
     s.world_from_local = quaternion_from_roll_pitch_yaw(o.roll_pitch_yaw_rad).toRotationMatrix();
     s.half_size_m = 0.5 * o.size_m;

@@ -9,11 +9,22 @@
 
 namespace rotorlab {
 
+// The shapes of the world's objects, one list for the scene, the collision surfaces and the renderer:
+//   kBox   a solid box (size_m along its own axes);
+//   kPlane a wall or ceiling, the half-space behind the plane through position_m whose outward normal is
+//          the object's +z axis (roll_pitch_yaw turns it); size_m only sizes the drawn slab;
+//   kMesh  a mesh file, drawn only (it has no collision shape).
+enum class WorldShape { kBox, kPlane, kMesh };
+// Their names in scene files (`world.objects[i].shape`).
+struct WorldShapeName {
+  WorldShape shape;
+  const char* name;
+};
+inline constexpr WorldShapeName kWorldShapes[] = {
+    {WorldShape::kBox, "box"}, {WorldShape::kPlane, "plane"}, {WorldShape::kMesh, "mesh"}};
+
 struct Obstacle {
-  // kPlane: a wall or ceiling, the half-space behind the plane through position_m whose outward normal
-  // is the object's +z axis (roll_pitch_yaw turns it); size_m only sizes the drawn slab.
-  enum class Shape { kBox, kMesh, kPlane };
-  Shape shape = Shape::kBox;
+  WorldShape shape = WorldShape::kBox;
   std::string mesh_file;  // kMesh: absolute path; a mesh is drawn only (it has no collision shape)
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // box centre / mesh origin, world frame
   Eigen::Vector3d size_m{1.0, 1.0, 1.0};                 // box extents along its own axes
@@ -43,8 +54,7 @@ struct World {
 // A surface the vehicle can touch or blow on: the ground, a plane or a box, with its pose precomputed
 // so the hot path (contact, ground effect: every derivative call) turns no Euler angles.
 struct Surface {
-  enum class Kind { kPlane, kBox };
-  Kind kind = Kind::kPlane;
+  WorldShape shape = WorldShape::kPlane;  // kPlane or kBox (meshes have no surface)
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();     // a point of the plane / the box centre
   Eigen::Matrix3d world_from_local = Eigen::Matrix3d::Identity();  // plane: local +z is the outward normal
   Eigen::Vector3d half_size_m = Eigen::Vector3d::Zero();    // box only

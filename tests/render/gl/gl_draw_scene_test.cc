@@ -153,7 +153,7 @@ TEST(DrawScene, MeshFilesNamesEveryFileTheSceneReads) {
   Fixture f;
   RenderSettings settings = settings_with_rig();
   Obstacle mesh;
-  mesh.shape = Obstacle::Shape::kMesh;
+  mesh.shape = WorldShape::kMesh;
   mesh.mesh_file = ROTORLAB_SOURCE_DIR "/meshes/gear.obj";
   settings.world.push_back(mesh);
   std::vector<std::string> read;

@@ -75,10 +75,10 @@ TEST(RenderSettings, ReadsEveryKey) {
   EXPECT_EQ(r.camera.orbit_period_s, 12.0);
 
   ASSERT_EQ(r.world.size(), 2u);
-  EXPECT_EQ(r.world[0].shape, Obstacle::Shape::kBox);
+  EXPECT_EQ(r.world[0].shape, WorldShape::kBox);
   EXPECT_EQ(r.world[0].size_m, Eigen::Vector3d(0.1, 4, 2));
   EXPECT_NEAR(r.world[0].roll_pitch_yaw_rad.z(), kPi / 2, 1e-12);
-  EXPECT_EQ(r.world[1].shape, Obstacle::Shape::kMesh);  // implied by `mesh:`
+  EXPECT_EQ(r.world[1].shape, WorldShape::kMesh);  // implied by `mesh:`
   EXPECT_TRUE(std::filesystem::equivalent(r.world[1].mesh_file, kDataDir + "/cube.obj"));
   EXPECT_EQ(r.world[1].color_rgb, Eigen::Vector3d(0.2, 0.6, 0.2));
 

@@ -1,5 +1,7 @@
 #include "render/view/camera.h"
 
+#include "render/settings/setting_names.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -355,6 +357,25 @@ TEST(CameraRig, OrbitCirclesTheFlightCentreOncePerPeriod) {
               -(p0.eye_m - c).head<2>().norm(), 1e-9);  // opposite side after half a period
   EXPECT_NEAR((full.eye_m - p0.eye_m).norm(), 0.0, 1e-9);
   for (double t : {0.0, 1.0, 2.5, 5.0}) expect_inside(rig.at(t), traj.path_m(), 1.0);
+}
+
+// The table's `still` is what each mode does: over a small flight (shown whole at a readable size by
+// auto), the still modes keep one camera pose, the others move with the vehicle or the orbit.
+TEST(CameraModes, StillModesKeepOnePoseAndTheOthersMove) {
+  const TrajectorySampler flight = make_trajectory(10.0, [](double t) { return Eigen::Vector3d(0.1 * t, 0, 1); });
+  std::vector<std::string> names;
+  for (const CameraModeName& m : kCameraModes) {
+    names.emplace_back(m.name);
+    CameraSettings settings;
+    settings.mode = m.mode;
+    const CameraRig rig(settings, flight, 0.2);
+    const bool same = (rig.at(1.0).eye_m - rig.at(9.0).eye_m).norm() < 1e-9 &&
+                      (rig.at(1.0).target_m - rig.at(9.0).target_m).norm() < 1e-9;
+    EXPECT_EQ(same, m.still) << m.name;
+    EXPECT_EQ(&camera_mode_info(m.mode), &m) << m.name;
+    EXPECT_EQ(camera_mode_named(m.name).mode, m.mode) << m.name;
+  }
+  EXPECT_EQ(names, camera_mode_names());
 }
 
 }  // namespace

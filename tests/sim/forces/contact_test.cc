@@ -134,7 +134,7 @@ Scene slope_scene(double mu) {
   Scene s = landed_scene(k, 10.0, 11.0, 1e-3);
   s.world.ground.enabled = false;
   Obstacle slope;
-  slope.shape = Obstacle::Shape::kPlane;
+  slope.shape = WorldShape::kPlane;
   slope.roll_pitch_yaw_rad = {tilt, 0, 0};
   slope.friction = slope.friction_static = mu;
   s.world.obstacles.push_back(slope);
@@ -276,7 +276,7 @@ double push_at_the_edge_of_reach_N(double face_from_cog_m, bool box) {
   World world;
   world.ground.enabled = false;
   Obstacle o;
-  o.shape = box ? Obstacle::Shape::kBox : Obstacle::Shape::kPlane;
+  o.shape = box ? WorldShape::kBox : WorldShape::kPlane;
   // The box's +x face, or a plane facing +x, at x = -face_from_cog_m.
   o.position_m = Eigen::Vector3d(box ? -face_from_cog_m - 0.5 : -face_from_cog_m, 0.0, 0.0);
   o.size_m = Eigen::Vector3d(1.0, 1.0, 1.0);
@@ -307,7 +307,7 @@ TEST(Contact, ASphereAtTheEdgeOfTheReachStillTouchesAWallOrABox) {
 TEST(Contact, TheLandedSwitchKeptInTheStateIsTheOneWorkedOutFromThePose) {
   World world;  // the ground at z = 0, and a wall facing +x at x = -1 m
   Obstacle wall;
-  wall.shape = Obstacle::Shape::kPlane;
+  wall.shape = WorldShape::kPlane;
   wall.position_m = Eigen::Vector3d(-1.0, 0.0, 0.0);
   wall.roll_pitch_yaw_rad = Eigen::Vector3d(0.0, M_PI / 2, 0.0);  // local +z turned onto world +x
   world.obstacles = {wall};

@@ -103,7 +103,7 @@ TEST(SceneContact, PlanesAndAMovedGround) {
   EXPECT_EQ(s.world.ground.height_m, -1.0);
   EXPECT_EQ(s.world.ground.friction_static, 0.9);
   ASSERT_EQ(s.world.obstacles.size(), 1u);
-  EXPECT_EQ(s.world.obstacles[0].shape, Obstacle::Shape::kPlane);
+  EXPECT_EQ(s.world.obstacles[0].shape, WorldShape::kPlane);
   EXPECT_NEAR(s.world.obstacles[0].signed_distance_m({1.5, 0, 0}), 0.5, 1e-12);  // in front of the wall
   EXPECT_NEAR(s.world.obstacles[0].signed_distance_m({2.5, 0, 0}), -0.5, 1e-12);
   EXPECT_HAS(error_of("world:\n  objects:\n    - {shape: plane, position_m: [0.1, 0, 0], normal: [-1, 0, 0]}\n"),

@@ -363,11 +363,11 @@ TEST(SceneLoader, WorldObjectsBelongToTheScene) {
       "    - {mesh: box.obj, position_m: [-3, 0, 0]}\n");
   ASSERT_EQ(s.world.obstacles.size(), 2u);
   const Obstacle& wall = s.world.obstacles[0];
-  EXPECT_EQ(wall.shape, Obstacle::Shape::kBox);
+  EXPECT_EQ(wall.shape, WorldShape::kBox);
   EXPECT_EQ(wall.size_m, Eigen::Vector3d(0.1, 4, 2));
   EXPECT_NEAR(wall.roll_pitch_yaw_rad.z(), M_PI / 2, 1e-15);
   EXPECT_EQ(wall.friction, 0.3);
-  EXPECT_EQ(s.world.obstacles[1].shape, Obstacle::Shape::kMesh);  // implied by `mesh:`
+  EXPECT_EQ(s.world.obstacles[1].shape, WorldShape::kMesh);  // implied by `mesh:`
   EXPECT_TRUE(s.world.ground.enabled);
   EXPECT_EQ(s.world.ground.height_m, 0.0);
 }

@@ -29,7 +29,7 @@ TEST(Obstacle, ARotatedBoxMeasuresAlongItsOwnAxes) {
 
 TEST(Obstacle, MeshesHaveNoCollisionShape) {
   Obstacle mesh;
-  mesh.shape = Obstacle::Shape::kMesh;
+  mesh.shape = WorldShape::kMesh;
   EXPECT_EQ(mesh.signed_distance_m({0, 0, 0}), std::numeric_limits<double>::infinity());
 }
 
