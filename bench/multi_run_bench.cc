@@ -102,10 +102,10 @@ int main(int argc, char** argv) {
       RenderSettings settings;
       settings.backend = b;
       const CameraRig rig(settings.camera, main_run);
-      std::vector<Companion> companions;
+      std::vector<OverlayRun> companions;
       for (const auto& [run, color] : {std::pair{&left, Eigen::Vector3d(0.84, 0.37, 0.0)},
                                        std::pair{&right, Eigen::Vector3d(0.0, 0.62, 0.45)}}) {
-        Companion c{settings, airframe, run};
+        OverlayRun c{run, airframe, settings};
         c.settings.run_color_rgb = color;
         c.settings.world_axes = false;
         c.settings.reference_path = false;
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
       one_view.settings = settings;
       RunView three_view = one_view;
       three_view.settings = first;
-      for (const Companion& c : companions) three_view.companions.push_back({c.trajectory, c.airframe, c.settings});
+      for (const OverlayRun& c : companions) three_view.companions.push_back(c);
       std::vector<double> video_one, video_three;
       device.release();
       for (int r = 0; r < rounds; ++r) {

@@ -683,13 +683,13 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings, const Airframe& air
 }
 
 FrameRenderer::FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-                             const TrajectorySampler& trajectory, const std::vector<Companion>& companions)
+                             const TrajectorySampler& trajectory, const std::vector<OverlayRun>& companions)
     : impl_(std::make_unique<Impl>()) {
   init(device, settings, airframe, trajectory, companions);
 }
 
 void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-                         const TrajectorySampler& trajectory, const std::vector<Companion>& companions) {
+                         const TrajectorySampler& trajectory, const std::vector<OverlayRun>& companions) {
   Impl& m = *impl_;
   m.device = &device;
   device.make_current();
@@ -699,7 +699,7 @@ void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const
       settings, airframe, trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); },
       [&device](const std::string& path) { return device.mesh_file(path); });
   m.bounds = m.scene->bounds();
-  for (const Companion& c : companions) {
+  for (const OverlayRun& c : companions) {
     m.companions.push_back(std::make_unique<DrawScene>(
         c.settings, c.airframe, *c.trajectory, [&m](const MeshData& mesh) { return m.meshes->add(mesh); },
         [&device](const std::string& path) { return device.mesh_file(path); }));

@@ -8,6 +8,7 @@
 
 #include "render/view/camera.h"
 #include "render/gl/gl_device.h"
+#include "render/view/overlay_run.h"
 #include "render/image/image.h"
 #include "render/settings/render_settings.h"
 #include "trajectory/trajectory_sampler.h"
@@ -18,14 +19,6 @@ namespace rotorlab {
 // Unit vector from the ground towards the sun (world frame): shadows fall along its negative.
 Eigen::Vector3d sun_direction();
 
-// Another run drawn into the same view (the `overlay` layout of several runs): its own airframe, trajectory
-// and look (its run_color_rgb); the ground, sky and lighting are the view's.
-struct Companion {
-  RenderSettings settings;
-  Airframe airframe;
-  const TrajectorySampler* trajectory = nullptr;  // must outlive the renderer
-};
-
 class FrameRenderer {
  public:
   // Creates the GL context of settings.backend (OSMesa default, EGL second) on the calling thread — the pipeline
@@ -35,7 +28,7 @@ class FrameRenderer {
   FrameRenderer(const RenderSettings& settings, const Airframe& airframe, const TrajectorySampler& trajectory);
   // A view on a shared device (which must outlive it; settings.backend is the device's).
   FrameRenderer(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-                const TrajectorySampler& trajectory, const std::vector<Companion>& companions = {});
+                const TrajectorySampler& trajectory, const std::vector<OverlayRun>& companions = {});
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -49,7 +42,7 @@ class FrameRenderer {
 
  private:
   void init(GlDevice& device, const RenderSettings& settings, const Airframe& airframe,
-            const TrajectorySampler& trajectory, const std::vector<Companion>& companions);
+            const TrajectorySampler& trajectory, const std::vector<OverlayRun>& companions);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

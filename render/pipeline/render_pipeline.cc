@@ -113,16 +113,10 @@ void ViewSource::render_into(double t_s, const CameraPose& camera, const PixelRe
 namespace {
 
 // ---- The default views: OpenGL through FrameRenderer, every view on the job's one device.
-std::vector<Companion> companions_of(const RunView& view) {
-  std::vector<Companion> out;
-  for (const RunView::Companion& c : view.companions) out.push_back({c.settings, c.airframe, c.trajectory});
-  return out;
-}
-
 class GlView : public ViewSource {
  public:
   GlView(GlDevice& device, const RunView& view)
-      : release_{device}, renderer_(device, view.settings, view.airframe, *view.trajectory, companions_of(view)) {}
+      : release_{device}, renderer_(device, view.settings, view.airframe, *view.trajectory, view.companions) {}
   void render(double t_s, const CameraPose& camera, int w, int h, Image& out) override {
     renderer_.render(t_s, camera, w, h, out);
   }
@@ -438,7 +432,7 @@ RenderResult render_trajectory(const RenderJob& job) {
   std::vector<std::string> meshes;  // read on a thread of their own from the context on
   for (const RunView& v : job_views(job)) {
     for (const std::string& f : DrawScene::mesh_files(v.settings)) meshes.push_back(f);
-    for (const RunView::Companion& c : v.companions) {
+    for (const OverlayRun& c : v.companions) {
       for (const std::string& f : DrawScene::mesh_files(c.settings)) meshes.push_back(f);
     }
   }

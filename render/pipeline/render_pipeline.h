@@ -25,6 +25,7 @@
 
 #include "render/view/camera.h"
 #include "render/overlay/frame_overlay.h"
+#include "render/view/overlay_run.h"
 #include "render/image/image.h"
 #include "render/view/playback_timeline.h"
 #include "render/settings/render_settings.h"
@@ -57,12 +58,7 @@ struct RunView {
   std::optional<PixelRect> viewport_px;    // in the frame; default: the view's cell of the layout
   // Other runs drawn into this view, in the same world and seen by this view's camera (the `overlay` layout of
   // rotorlab render with several trajectories); each brings its own look (settings.run_color_rgb).
-  struct Companion {
-    const TrajectorySampler* trajectory = nullptr;  // must outlive the call
-    Airframe airframe;
-    RenderSettings settings;
-  };
-  std::vector<Companion> companions;
+  std::vector<OverlayRun> companions;
 };
 
 // How views without a viewport share the 3D area (the whole frame, or what the first overlay leaves).

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/tree_order.h"
+#include "core/named_tree.h"
 #include "sim/model/world.h"
 
 namespace rotorlab {
@@ -118,7 +118,7 @@ struct RenderSettings {
   std::string scene_dir;                        // for resolving relative mesh paths
 };
 
-// The part tree's one check (core/tree_order.h): fills `order` parents first, or returns the problem.
+// The part tree's one check (core/named_tree.h): fills `order` parents first, or returns the problem.
 TreeProblem order_parts(const std::vector<PartSettings>& parts, std::vector<size_t>& order);
 
 constexpr size_t kMaxSpeedSegments = 100;

@@ -3,6 +3,7 @@
 #include "core/yaml/yaml_fields.h"
 #include "sim/loader/scene_aero.h"
 #include "sim/loader/scene_contact.h"
+#include "sim/loader/scene_ground_effect.h"
 
 // The list of force elements a scene file can turn on: X(section name, reader). A new element is one
 // more line here; every line but the last ends in a backslash.

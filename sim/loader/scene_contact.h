@@ -1,10 +1,9 @@
 #pragma once
-// The scene layer's readers for the physical world's elements: `contact:` (shapes on the vehicle, their
-// stiffness checked against the dynamics step) and `ground_effect:`. Messages name FILE:LINE and field.
+// The `contact:` section's reader: shapes on the vehicle, their stiffness checked against the dynamics
+// step, and the start clear of every surface. Messages name FILE:LINE and field.
 #include <string>
 
 #include "sim/forces/contact.h"
-#include "sim/forces/ground_effect.h"
 #include "sim/spec/scene.h"
 #include "core/yaml/yaml_fields.h"
 
@@ -17,8 +16,5 @@ ContactConfig read_contact(const YamlSection& root, const Airframe& airframe, co
 // With contact on, a vehicle that starts with a contact shape inside a surface (deeper than 1 mm) is
 // refused, saying how far to move it; `initial_where` names the initial position's line.
 void check_contact_start(const Scene& scene, const std::string& initial_where);
-
-// `ground_effect: {model, min_height_over_radius, body_lift_coefficient, compensate}`; absent: none.
-GroundEffectConfig read_ground_effect(const YamlSection& root, const Airframe& airframe);
 
 }  // namespace rotorlab

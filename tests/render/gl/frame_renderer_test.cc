@@ -438,11 +438,11 @@ TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
     if (c.layer_rows > 0) s.msaa_layer_max_pixels = kDw * c.layer_rows;
     RenderSettings one_pass = s;
     one_pass.keep_still_frame = false;
-    std::vector<Companion> companions;
+    std::vector<OverlayRun> companions;
     if (c.companion) {
       RenderSettings cs = s;
       cs.run_color_rgb = Eigen::Vector3d(0.2, 0.4, 0.9);
-      companions.push_back({cs, demo_airframe("quad_x"), &beside});
+      companions.push_back({&beside, demo_airframe("quad_x"), cs});
     }
     GlDevice device(s.backend);
     FrameRenderer kept(device, s, demo_airframe("quad_x"), traj, companions);

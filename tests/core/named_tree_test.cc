@@ -1,4 +1,4 @@
-#include "core/tree_order.h"
+#include "core/named_tree.h"
 
 #include <gtest/gtest.h>
 
