@@ -46,7 +46,7 @@ void set_aa_mode(RenderSettings& settings, const std::string& name);  // name mu
 std::string aa_mode_name(const RenderSettings& settings);             // e.g. "msaa4"
 
 // --quality: one switch for the four settings that trade speed for looks. The other flags, in any order,
-// override the one they name. Measured speed: README "Render speed".
+// override the one they name. Measured speed: bench/render_bench.cc prints it per preset.
 struct QualityPreset {
   const char* name;
   const char* aa;

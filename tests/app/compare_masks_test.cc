@@ -74,7 +74,7 @@ TEST(CompareMasks, ViewOnlyLeavesOutThePanelsColumnAndTheHudBox) {
   EXPECT_EQ(m[0].y, 0);
   EXPECT_EQ(m[0].height, 360);
   EXPECT_NEAR(m[0].width, 0.3 * 640, 8);
-  // The HUD: top-left, 2.5 % of the height in (README "HUD"), inside the view.
+  // The HUD: top-left, 2.5 % of the height in (render/overlay/hud_overlay.h), inside the view.
   EXPECT_EQ(m[1].x, 9);
   EXPECT_EQ(m[1].y, 9);
   EXPECT_GT(m[1].width, 0);

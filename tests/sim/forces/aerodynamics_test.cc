@@ -1,4 +1,4 @@
-// Tests sim/aerodynamics.{h,cc}: each lumped term against a hand computation or an analytic solution.
+// Tests sim/forces/aerodynamics.{h,cc}: each lumped term against a hand computation or an analytic solution.
 #include "sim/forces/aerodynamics.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Tests sim/dryden.{h,cc}: the samples' variance and correlation against MIL-F-8785C's spectra, within
+// Tests sim/forces/dryden.{h,cc}: the samples' variance and correlation against MIL-F-8785C's spectra, within
 // the sampling error (estimated from independent batches of one long run), at a coarse and a fine step.
 #include "sim/forces/dryden.h"
 

@@ -1,4 +1,4 @@
-// Tests sim/wind.{h,cc}: the 1-cosine gust's shape, the turbulence's axes, and wind in a run: logged as
+// Tests sim/forces/wind.{h,cc}: the 1-cosine gust's shape, the turbulence's axes, and wind in a run: logged as
 // wind_x, wind_y, wind_z after the CSV contract's columns, reproducible from its seed, snapshotted.
 #include "sim/forces/wind.h"
 

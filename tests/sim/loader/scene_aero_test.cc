@@ -1,4 +1,4 @@
-// Tests sim/scene_aero.{h,cc}: the `aerodynamics:` and `wind:` sections, their defaults (RotorPy's
+// Tests sim/loader/scene_aero.{h,cc}: the `aerodynamics:` and `wind:` sections, their defaults (RotorPy's
 // Hummingbird, MIL-F-8785C's low-altitude turbulence) and every bad-input message.
 #include "sim/loader/scene_aero.h"
 
