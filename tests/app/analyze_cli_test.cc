@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
 
 #include <cmath>
 #include <filesystem>
@@ -23,8 +24,7 @@ CliRun run_cli(const std::string& arguments) { return run_rotorlab(arguments); }
 std::string current_test() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
 std::string step_csv() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli";
-  fs::create_directories(dir);
+  const fs::path dir = test::make_scratch_dir("analyze_cli_" + current_test());
   TrajectoryTable table({"t", "z", "z_ref"});
   for (int i = 0; i <= 3000; ++i) {
     const double t = 0.001 * i;
@@ -51,8 +51,7 @@ TEST(AnalyzeCli, TextTableHasOneRowPerStep) {
 
 TEST(AnalyzeCli, AngleStepsAreAlsoPrintedInDegrees) {
   // yaw 0 -> 0.7 rad at t = 0.5 s, first order with tau = 0.25 s: 0.7 rad is 40.107 deg.
-  const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli";
-  fs::create_directories(dir);
+  const fs::path dir = test::make_scratch_dir("analyze_cli_" + current_test());
   TrajectoryTable table({"t", "yaw", "yaw_ref"});
   for (int i = 0; i <= 3000; ++i) {
     const double t = 0.001 * i;
@@ -82,8 +81,7 @@ TEST(AnalyzeCli, CsvHasHeaderAndRow) {
 }
 
 TEST(AnalyzeCli, OutputFolderGetsReportFilesAndFigure) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli" / "report";
-  fs::remove_all(dir);
+  const fs::path dir = test::scratch_path("analyze_cli_report");
   const CliRun r = run_cli("analyze --trajectory " + step_csv() + " -o " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"step_response.txt", "step_response.csv", "step_response.json", "step_z.png"}) {

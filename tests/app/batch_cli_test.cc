@@ -61,8 +61,7 @@ size_t column(const std::vector<CsvRow>& rows, const std::string& name) {
 class BatchCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string t = ::testing::TempDir() + "batch_cli_XXXXXX";
-    dir_ = mkdtemp(t.data());
+    dir_ = test::make_scratch_dir("batch_cli");
     fs::create_directories(path("subs/ann"));
     fs::create_directories(path("subs/ben"));
     fs::create_directories(path("subs/cat"));  // no scene: a failed row, not a stopped batch

@@ -30,8 +30,7 @@ class BatchGallery_ : public ::testing::Test {
       if (std::getenv("ROTORLAB_SKIP_CHROMIUM") != nullptr) GTEST_SKIP() << "ROTORLAB_SKIP_CHROMIUM set";
       FAIL() << "chromium not found: install it (.ci/install-deps.sh) or set ROTORLAB_SKIP_CHROMIUM=1 to skip";
     }
-    std::string t = ::testing::TempDir() + "batch_gallery_XXXXXX";
-    dir_ = mkdtemp(t.data());
+    dir_ = test::make_scratch_dir("batch_gallery");
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);

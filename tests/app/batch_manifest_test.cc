@@ -3,6 +3,7 @@
 #include "app/batch/batch_manifest.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 #include <stdlib.h>
 
 #include <filesystem>
@@ -18,8 +19,7 @@ namespace fs = std::filesystem;
 class BatchManifest_ : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string t = ::testing::TempDir() + "batch_manifest_XXXXXX";
-    dir_ = mkdtemp(t.data());
+    dir_ = test::make_scratch_dir("batch_manifest");
     for (const char* who : {"ann", "ben", "cat"}) fs::create_directories(fs::path(dir_) / "subs" / who);
     touch("subs/ann/scene.yaml");
     touch("subs/ben/scene.yaml");  // cat has none

@@ -135,8 +135,7 @@ TEST(BatchSlurm, ArrayJobOutputsMatchALocalBatch) {
                                : "missing" + missing + ": install slurm-wlm and munge (.ci/install-deps.sh)")
            << "; set ROTORLAB_SKIP_SLURM=1 to skip";
   }
-  std::string t = ::testing::TempDir() + "batch_slurm_XXXXXX";
-  const std::string dir = mkdtemp(t.data());
+  const std::string dir = test::make_scratch_dir("batch_slurm");
   struct Cleanup {
     std::string dir;
     ~Cleanup() { fs::remove_all(dir); }

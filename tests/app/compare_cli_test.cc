@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
 
 #include <filesystem>
 #include <fstream>
@@ -23,8 +24,7 @@ class CompareCli : public ::testing::Test {
     return std::string(ROTORLAB_SOURCE_DIR) + "/tests/app/data/compare_" + name;
   }
   static std::string scratch(const std::string& name) {
-    fs::create_directories(fs::path(::testing::TempDir()) / "compare_cli");
-    return (fs::path(::testing::TempDir()) / "compare_cli" / name).string();
+    return test::scratch_path("compare_cli_" + name);
   }
 };
 

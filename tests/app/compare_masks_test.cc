@@ -3,6 +3,7 @@
 #include "app/compare_masks.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 #include <unistd.h>
 
 #include <string>
@@ -65,7 +66,7 @@ TEST(CompareMasks, MaskOptionIsCheckedAndRepeatable) {
 TEST(CompareMasks, ViewOnlyLeavesOutThePanelsColumnAndTheHudBox) {
   TrajectoryTable t({"t", "x", "y", "z", "qw", "qx", "qy", "qz", "w1", "w2", "w3", "w4"});
   for (int i = 0; i <= 100; ++i) t.append({0.01 * i, 0, 0, 1, 1, 0, 0, 0, 400, 400, 400, 400});
-  const std::string csv = ::testing::TempDir() + "compare_masks_" + std::to_string(getpid()) + ".csv";
+  const std::string csv = test::scratch_path("compare_masks.csv");
   t.write_csv(csv);
   const std::vector<PixelRect> m = compare_masks({"--view-only", "--trajectory", csv, "--panels", "right:rotors@0.3"}, 640, 360);
   ASSERT_EQ(m.size(), 2u);

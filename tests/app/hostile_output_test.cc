@@ -24,7 +24,7 @@ using testing::CliRun;
 using testing::run_rotorlab;
 
 // Per process (other build folders run these tests at the same time).
-std::string fresh_dir(const std::string& name) { return test::fresh_output_path("hostile_output_" + name); }
+std::string fresh_dir(const std::string& name) { return test::scratch_path("hostile_output_" + name); }
 
 // Runs with writes limited to `kib` KiB per file.
 CliRun run_with_file_limit(const std::string& arguments, int kib) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/cli_run.h"
+#include "tests/support/scratch_files.h"
 
 #include <cmath>
 #include <filesystem>
@@ -21,10 +22,7 @@ using testing::run_rotorlab;
 const std::string kSmall = " --width 96 --height 54 --fps 5 --msaa 0 --quiet";
 
 fs::path dir_for(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "multi_run_cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::make_scratch_dir("multi_run_cli_" + name);
 }
 
 // A first-order step of z from 1 to 2 m at t0 + 0.5 s with time constant tau, hovering level, as

@@ -14,6 +14,7 @@
 #include "core/input_error.h"
 #include "trajectory/trajectory_table.h"
 #include "tests/support/svg_text.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {
@@ -26,10 +27,7 @@ CliRun run_cli(const std::string& arguments) { return run_rotorlab(arguments); }
 
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "plot_cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::make_scratch_dir("plot_cli_" + name);
 }
 
 // Position and reference only: a first-order approach to x = 1.

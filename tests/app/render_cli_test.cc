@@ -23,7 +23,7 @@ using testing::CliRun;
 using testing::run_rotorlab;
 
 // Per process (other build folders run these tests at the same time).
-std::string fresh_dir(const std::string& name) { return test::fresh_output_path("render_cli_" + name); }
+std::string fresh_dir(const std::string& name) { return test::scratch_path("render_cli_" + name); }
 
 CliRun run(const std::string& arguments, const std::string& prefix = "") { return run_rotorlab(arguments, prefix); }
 

@@ -15,6 +15,7 @@
 #include "sim/loader/load_scene.h"
 #include "trajectory/trajectory_table.h"
 #include "tests/support/in_process.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {
@@ -28,9 +29,7 @@ using test::run_in_process;
 class SceneLoadingTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("scene_loading_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::make_scratch_dir("scene_loading");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) const {

@@ -5,6 +5,7 @@
 
 #include "tests/support/cli_run.h"
 #include "tests/support/output_state.h"
+#include "tests/support/scratch_files.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 
 // Per-process names: ctest -j runs these tests in parallel, and other build folders may run them too.
 std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "simulate_cli_" + std::to_string(getpid()) + "_" + name;
+  return test::scratch_path("simulate_cli_" + name);
 }
 
 testing::CliRun run_simulate(const std::string& arguments) { return testing::run_rotorlab("simulate " + arguments); }

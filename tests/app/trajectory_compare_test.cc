@@ -4,6 +4,7 @@
 #include "app/trajectory_compare.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -122,7 +123,7 @@ TEST(TrajectoryCompare, DisjointSpansAndRotorCountsAreInputErrors) {
 }
 
 std::string csv_file(const std::string& name, const TrajectoryTable& table) {
-  const std::string path = ::testing::TempDir() + "trajectory_compare_" + std::to_string(getpid()) + "_" + name;
+  const std::string path = test::scratch_path("trajectory_compare_" + name);
   table.write_csv(path);
   return path;
 }

@@ -22,7 +22,7 @@ using testing::CliRun;
 using testing::run_rotorlab;
 
 // Per process (other build folders run these tests at the same time).
-std::string fresh_dir(const std::string& name) { return test::fresh_output_path("tune_cli_" + name); }
+std::string fresh_dir(const std::string& name) { return test::scratch_path("tune_cli_" + name); }
 
 struct Step {
   std::string channel;

@@ -4,6 +4,7 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -22,10 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("atomic_file_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::make_scratch_dir("atomic_file_" + name);
 }
 
 size_t entries(const fs::path& dir) {

@@ -1,6 +1,7 @@
 #include "core/temporary_files.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,9 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("temporary_files_" + name);
-  fs::remove_all(p);
-  return p;
+  return test::scratch_path("temporary_files_" + name);
 }
 
 // A library that calls exit() mid-write (PLplot's plexit) runs no destructors: the registered temporaries

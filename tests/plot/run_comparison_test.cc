@@ -3,6 +3,7 @@
 #include "plot/run_comparison.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 
 #include <cmath>
 #include <filesystem>
@@ -59,8 +60,7 @@ TEST(RunComparison, WritesOneSheetPerGroup) {
   o.vector_format = "";
   o.figure_width_px = 400;
   o.figure_height_px = 240;
-  const std::string dir = (std::filesystem::path(::testing::TempDir()) / "run_comparison").string();
-  std::filesystem::remove_all(dir);
+  const std::string dir = test::scratch_path("run_comparison");
   const PlotReport r = write_comparison_plots({{"A", &a}, {"B", &b}}, o, dir);
   EXPECT_TRUE(std::filesystem::exists(dir + "/compare_position.png"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/compare_torques.png"));

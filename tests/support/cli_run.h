@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/scratch_files.h"
+
 namespace rotorlab::testing {
 
 struct CliRun {
@@ -27,7 +29,7 @@ struct CliRun {
 // A fresh log file name for one call: per process and per call.
 inline std::string cli_log_path() {
   static int calls = 0;
-  return ::testing::TempDir() + "rotorlab_cli_" + std::to_string(getpid()) + "_" + std::to_string(++calls) + ".txt";
+  return rotorlab::test::scratch_path("cli_" + std::to_string(++calls) + ".txt");
 }
 
 // The call's result: its exit code and the log's text (the log is removed).

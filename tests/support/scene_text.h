@@ -12,13 +12,14 @@
 #include "core/input_error.h"
 #include "sim/loader/load_scene.h"
 
+#include "tests/support/scratch_files.h"
+
 namespace rotorlab::test {
 
 // Writes `yaml` to a fresh file and returns its path.
 inline std::string write_scene(const std::string& yaml) {
   static int counter = 0;
-  const std::string path = ::testing::TempDir() + "scene_text_" + std::to_string(getpid()) + "_" +
-                           std::to_string(++counter) + ".yaml";
+  const std::string path = scratch_path("scene_text_" + std::to_string(++counter) + ".yaml");
   std::ofstream(path) << yaml;
   return path;
 }

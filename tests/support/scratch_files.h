@@ -1,6 +1,8 @@
 #pragma once
-// Per-process scratch folders and files for the in-process bad-input tests (several test binaries run in
-// parallel, so every name carries the process id).
+// The one place tests make scratch folders and files: TEMP/rotorlab_PID_NAME (NAME last, so a file keeps
+// its extension). ctest -j runs every test
+// case in a process of its own, and other build folders may run the same tests at the same time, so every
+// name carries the process id.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,20 +13,19 @@
 
 namespace rotorlab::test {
 
-// A fresh, empty folder TEMP/NAME_PID.
-inline std::string make_scratch_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + name + "_" + std::to_string(getpid());
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
-// A per-process path TEMP/NAME_PID that does not exist (removed if it did): an output folder or file
-// for the program under test to create, as a user's -o would be.
-inline std::string fresh_output_path(const std::string& name) {
-  const std::string path = ::testing::TempDir() + name + "_" + std::to_string(getpid());
+// A per-process path TEMP/rotorlab_PID_NAME that does not exist (removed if it did): a file to write, or
+// an output folder for the program under test to create, as a user's -o would be.
+inline std::string scratch_path(const std::string& name) {
+  const std::string path = ::testing::TempDir() + "rotorlab_" + std::to_string(getpid()) + "_" + name;
   std::filesystem::remove_all(path);
   return path;
+}
+
+// A fresh, empty folder TEMP/rotorlab_PID_NAME.
+inline std::string make_scratch_dir(const std::string& name) {
+  const std::string d = scratch_path(name);
+  std::filesystem::create_directories(d);
+  return d;
 }
 
 // Writes `text` (bytes as given) to DIR/NAME and returns the path.

@@ -3,6 +3,7 @@
 #include "trajectory/trajectory_table.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,7 +17,7 @@ namespace rotorlab {
 namespace {
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "trajectory_table_" + std::to_string(getpid()) + "_" + name;
+  const std::string path = test::scratch_path("trajectory_table_" + name);
   std::ofstream(path) << text;
   return path;
 }

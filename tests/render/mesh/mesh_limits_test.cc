@@ -1,6 +1,7 @@
 // load_mesh's bounds (README "Input limits"): the file's size before assimp reads it, vertices and faces
 // (counted per use of a mesh by the node tree) after, and the node tree's depth.
 #include <gtest/gtest.h>
+#include "tests/support/scratch_files.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string scratch_file(const std::string& name) {
-  return ::testing::TempDir() + "mesh_limits_" + std::to_string(getpid()) + "_" + name;
+  return test::scratch_path("mesh_limits_" + name);
 }
 
 std::string error_of(const std::string& path, long max_vertices, long max_faces) {
