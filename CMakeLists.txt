@@ -47,15 +47,24 @@ if(BUILD_TESTING)
 endif()
 include(GNUInstallDirs)
 
-# rotorlab_test(NAME SOURCES... LIBS ...) : one GoogleTest binary registered with CTest.
-function(rotorlab_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_compile_options(${name} PRIVATE ${ROTORLAB_WARNINGS})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
+# The options and definitions every test translation unit compiles with: the same for all, so that the test
+# binaries can share one precompiled header (tests/CMakeLists.txt).
+function(rotorlab_test_compile_settings target)
+  target_compile_options(${target} PRIVATE ${ROTORLAB_WARNINGS})
+  target_compile_definitions(${target} PRIVATE
     ROTORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROTORLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# rotorlab_test(NAME SOURCES... LIBS ... [LABEL L]) : one GoogleTest binary registered with CTest, each of its
+# test cases labelled L. One label: gtest_discover_tests splits a list value into separate properties, and
+# ctest -L takes a regular expression anyway (app-cli answers both -L app and -L cli).
+function(rotorlab_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  rotorlab_test_compile_settings(${name})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${T_LABEL}")
 endfunction()
 
 # The layers, bottom to top (docs/architecture.md has the rule table; tests/layering checks it): each

@@ -1,6 +1,6 @@
 // rotorlab analyze: step-response figures (rise, 63 % time constant, overshoot, 2 % settling, steady-state
 // error) of every reference channel in a trajectory CSV, as a text table (default), CSV or JSON; with -o DIR
-// also DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png.
+// also DIR/step_response.{txt,csv,json} and, where plot/ is built, DIR/step_<channel>.png.
 #include <algorithm>
 #include <cstdio>
 #include <optional>
@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "app/command.h"
-#include "app/multi_run.h"
 #include "app/output_folder.h"
+#include "app/run_label.h"
+#if ROTORLAB_WITH_PLOT
 #include "plot/step_figures.h"
+#endif
 #include "trajectory/step_metrics.h"
 #include "core/input_error.h"
 #include "trajectory/trajectory_table.h"
@@ -32,7 +34,12 @@ constexpr const char* kHelp =
     "                         name, out/geometric/trajectory.csv -> geometric, else its file stem)\n"
     "  --json                 print JSON instead of the text table (default: text)\n"
     "  --csv                  print CSV instead of the text table\n"
+#if ROTORLAB_WITH_PLOT
     "  -o DIR                 also write DIR/step_response.{txt,csv,json} and DIR/step_<channel>.png\n"
+#else
+    "  -o DIR                 also write DIR/step_response.{txt,csv,json} (this build has no plot/: no\n"
+    "                         figures)\n"
+#endif
     "                         (default: print only; DIR is created first, exit 1 if it cannot be)\n";
 
 void print_report(const std::vector<std::string>& args, const std::vector<StepMetrics>& steps,
@@ -92,7 +99,11 @@ int run_analyze(const std::vector<std::string>& args) {
   std::optional<OutputFolderLock> lock;
   if (!dir.empty()) lock.emplace(prepare_output_folder(dir));
   const std::vector<StepMetrics> steps = analyze_steps(table);
+#if ROTORLAB_WITH_PLOT
   if (!dir.empty()) write_step_report(table, steps, dir);
+#else
+  if (!dir.empty()) write_step_tables(steps, step_channels(table), dir);
+#endif
   print_report(args, steps, step_channels(table));
   return 0;
 }

@@ -1,7 +1,8 @@
 // rotorlab tune SCENE.yaml --target LOOP=TAU [--target ...] -o DIR: gains for the cascade PID or a planar
 // exercise that give each targeted loop its time constant (sim/tune/gain_tuner.h), written as DIR/tuned.yaml (the
 // scene's own text with the new gains, each commented), DIR/tune_report.{txt,json} and DIR/before|after/
-// (step figures and the experiments' CSVs). A target it cannot meet is bad input (exit 2) with the numbers.
+// (step figures and the experiments' CSVs; the figures only where plot/ is built, the numbers always). A
+// target it cannot meet is bad input (exit 2) with the numbers.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,11 +14,14 @@
 #include "app/interrupt_signals.h"
 #include "app/output_folder.h"
 #include "app/scene_loading.h"
-#include "sim/tune/gain_tuner.h"
-#include "plot/tune_report.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "sim/loader/scene_tuned_gains.h"
+#include "sim/tune/gain_tuner.h"
+#include "sim/tune/tune_report.h"
+#if ROTORLAB_WITH_PLOT
+#include "plot/tune_report.h"
+#endif
 
 namespace rotorlab {
 namespace {
@@ -32,7 +36,12 @@ constexpr const char* kHelp =
     "time constant and controller period), then a search with the simulator in the loop on a step of that loop\n"
     "alone, measured as `rotorlab analyze` measures it. Writes DIR/tuned.yaml (the scene with the new gains,\n"
     "each commented with its target and the measured tau and overshoot), DIR/tune_report.txt and .json, and\n"
+#if ROTORLAB_WITH_PLOT
     "DIR/before/ and DIR/after/ (step_<channel>.png and <loop>.csv of each loop's step experiment).\n"
+#else
+    "DIR/before/ and DIR/after/ (<loop>.csv of each loop's step experiment; this build has no plot/, so no\n"
+    "step figures).\n"
+#endif
     "A target it cannot meet exits 2 and says why, in numbers.\n"
     "  --target LOOP=TAU      loop and time constant in s, > 0 (required, repeatable). Loops of the 6-DoF\n"
     "                         cascade_pid: rate, attitude, velocity, position (roll/pitch, x/y), yaw_rate, yaw,\n"
@@ -109,7 +118,11 @@ int run_tune(const std::vector<std::string>& args) {
   const std::string report = tune_report_text(scenes[0], result, options);
   write_file_atomically((dir / "tune_report.txt").string(), report);
   write_file_atomically((dir / "tune_report.json").string(), tune_report_json(scenes[0], result, options));
+#if ROTORLAB_WITH_PLOT
   write_tune_steps(result, out_dir);
+#else
+  write_tune_experiments(result, out_dir);
+#endif
   std::fputs(report.c_str(), stdout);
   std::printf("\nwrote %s, tune_report.txt/.json, before/ and after/\n", (dir / "tuned.yaml").c_str());
   return kExitOk;

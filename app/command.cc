@@ -55,6 +55,26 @@ std::string program_usage() {
   return text;
 }
 
+// The commands that draw need render/ and plot/ (frames, figures, the scope panels, PNG and MP4 files): a
+// build without them leaves their sources out (app/CMakeLists.txt), and asking for one says why instead of
+// calling it unknown. Empty in a full build.
+const char* missing_support(const std::string& name) {
+#if ROTORLAB_WITH_RENDER && ROTORLAB_WITH_PLOT
+  (void)name;
+  return nullptr;
+#else
+  for (const char* drawing : {"batch", "compare", "plot", "render", "run"}) {
+    if (name != drawing) continue;
+#if ROTORLAB_WITH_RENDER
+    return "plot support (ROTORLAB_WITH_PLOT=OFF)";
+#else
+    return "render/plot support (ROTORLAB_WITH_RENDER=OFF, ROTORLAB_WITH_PLOT=OFF)";
+#endif
+  }
+  return nullptr;
+#endif
+}
+
 bool asks_for_help(const std::vector<std::string>& args) { return has_flag(args, "--help") || has_flag(args, "-h"); }
 
 // --no-limits, accepted by every command, lifts the work limits (core/work_limits.h) for this call only.
@@ -100,7 +120,7 @@ int run_checked(const Command& command, const std::vector<std::string>& all_args
 int run_command_line(const std::vector<std::string>& args) {
   if (args.empty()) {
     std::fputs(program_usage().c_str(), stderr);
-    return 2;
+    return kExitBadInput;
   }
   if (args[0] == "--help" || args[0] == "-h") {
     std::fputs(program_usage().c_str(), stdout);
@@ -111,8 +131,13 @@ int run_command_line(const std::vector<std::string>& args) {
     return 0;
   }
   if (const Command* c = find_command(args[0])) return run_checked(*c, {args.begin() + 1, args.end()});
+  if (const char* support = missing_support(args[0])) {
+    std::fprintf(stderr, "rotorlab: command '%s' is not in this build: rotorlab was built without %s\n%s",
+                 args[0].c_str(), support, program_usage().c_str());
+    return kExitBadInput;
+  }
   std::fprintf(stderr, "rotorlab: unknown command '%s'\n%s", args[0].c_str(), program_usage().c_str());
-  return 2;
+  return kExitBadInput;
 }
 
 std::string flag_value(const std::vector<std::string>& args, const std::string& flag,

@@ -1,7 +1,6 @@
 #include "app/multi_run.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <utility>
 
 #include "app/command.h"
@@ -20,8 +19,6 @@
 
 namespace rotorlab {
 namespace {
-
-namespace fs = std::filesystem;
 
 std::string span_text(const TrajectorySampler& t) {
   return "[" + format_number(t.start_s()) + ", " + format_number(t.end_s()) + "] s";
@@ -43,14 +40,6 @@ class FixedView : public FrameOverlay {
 std::string default_run_label(const std::string& csv, const std::string& scene_file, const RenderSettings& settings) {
   if (!settings.title.empty() || !scene_file.empty()) return hud_title(settings, scene_file, csv);
   return run_label_from_csv(csv);
-}
-
-std::string run_label_from_csv(const std::string& csv) {
-  const fs::path p(csv);
-  if (p.stem() == "trajectory" && p.has_parent_path() && !p.parent_path().filename().empty()) {
-    return p.parent_path().filename().string();
-  }
-  return p.stem().string();
 }
 
 std::vector<RunInput> load_runs(const std::vector<std::string>& args) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run_label.h"
 #include "render/overlay/frame_overlay.h"
 #include "render/pipeline/render_pipeline.h"
 #include "trajectory/trajectory_sampler.h"
@@ -38,8 +39,6 @@ struct RunInput {
 // the command-line render overrides.
 std::vector<RunInput> load_runs(const std::vector<std::string>& args);
 
-// A run's name from its CSV path alone: the folder name for .../NAME/trajectory.csv, else the file stem.
-std::string run_label_from_csv(const std::string& csv);
 // The label of a run without --label (see above).
 std::string default_run_label(const std::string& csv, const std::string& scene_file, const RenderSettings& settings);
 

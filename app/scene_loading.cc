@@ -2,8 +2,10 @@
 
 #include <cstdio>
 
+#if ROTORLAB_WITH_RENDER && ROTORLAB_WITH_PLOT
 #include "app/render_setup.h"
 #include "plot/scope_panels.h"
+#endif
 #include "sim/loader/load_scene.h"
 #include "sim/run/flight_checks.h"
 #include "sim/loader/scene_document.h"
@@ -25,9 +27,21 @@ std::string floor_note(const FlightLimits& limits, bool contact) {
 }  // namespace
 
 void check_scene_sections(const Scene& scene) {
-  settings_from_scene(scene);
   const YamlSection root = scene_root(scene);
+#if ROTORLAB_WITH_RENDER && ROTORLAB_WITH_PLOT
+  settings_from_scene(scene);
   if (root.has("panels")) read_panel_layout(root.child("panels"));
+#else
+  // Without render/ and plot/ nothing here reads these sections, and their fields are theirs to check. A
+  // scene is shared with full builds (every shipped scene has a render: section), so it must still simulate
+  // here: the sections are accepted unread, as long as each is a map (or empty), which any build refuses
+  // otherwise.
+  for (const char* section : {"render", "panels"}) {
+    if (root.has(section) && !root.child(section).node().IsMap() && !root.child(section).node().IsNull()) {
+      root.fail(section, "expected a map of settings");
+    }
+  }
+#endif
 }
 
 std::vector<std::string> floor_warnings(const Scene& scene) {

@@ -6,6 +6,8 @@
 // `render: {widht: 640}` and only `render` refused it):
 //   render      parse_render_settings (render/settings/render_settings.h);
 //   panels      read_panel_layout (plot/scope_panels.h).
+// A build without render/ or plot/ (ROTORLAB_WITH_RENDER / ROTORLAB_WITH_PLOT OFF) accepts those two
+// sections unread when each is a map: nothing in it draws, and the same scene must still simulate.
 // It also warns on stderr about reference waypoints (and an initial position) below the floor: the
 // ground is not physical without a contact section, so such a target is flown underground.
 #include <string>

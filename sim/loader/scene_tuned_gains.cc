@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
+#include "core/format_number.h"
 #include "core/input_error.h"
 #include "core/yaml/yaml_fields.h"
 #include "sim/loader/controller_readers.h"
@@ -168,6 +170,28 @@ std::string apply_gain_texts(const std::string& text, const std::string& file, c
   std::string t = text;
   for (const GainText& e : edits) t = apply_one(t, file, e);
   return t;
+}
+
+std::vector<GainText> tuned_gain_texts(const TuneResult& result, bool planar) {
+  std::vector<GainText> edits;
+  std::map<std::string, size_t> at;  // gain key -> its edit
+  for (const LoopTune& r : result.loops) {
+    const std::string met = r.loop + " tau " + format_number(*r.after.time_constant_s, "%.3f") + " s (target " +
+                            format_number(r.target_s, "%.4g") + " s), overshoot " +
+                            format_number(r.after.overshoot_percent, "%.2f") + " %";
+    for (const std::string& l : r.tuned) {
+      const LoopSpec& spec = *find_loop(planar, l);
+      const std::string why = (l == r.loop ? "tuned: " : "tuned (" + l + ", inner loop of " + r.loop + "): ") + met;
+      const auto found = at.find(spec.gain_key);
+      if (found == at.end()) {
+        at[spec.gain_key] = edits.size();
+        edits.push_back({spec.gain_key, gain_text(gain_key_values(result.after, l)), why});
+      } else {
+        edits[found->second].comment += "; " + why;
+      }
+    }
+  }
+  return edits;
 }
 
 }  // namespace rotorlab

@@ -9,6 +9,7 @@
 
 #include "sim/spec/scene.h"
 #include "sim/tune/gain_text.h"
+#include "sim/tune/gain_tuner.h"
 #include "sim/tune/tune_loops.h"
 
 namespace rotorlab {
@@ -29,5 +30,10 @@ struct GainText {
 // (its "TODO" dropped). Throws InputError "FILE:LINE: field 'KEY': ..." where a value is neither a number
 // nor a flow list [a, b, c] (a block list is not rewritten) or a section is not a map.
 std::string apply_gain_texts(const std::string& text, const std::string& file, const std::vector<GainText>& edits);
+
+// The edits that make tuned.yaml: one per gain key that a loop set (two loops on one key, as rate.kp for
+// rate and yaw_rate, share it), with the new value and "attitude tau 0.200 s (target 0.2 s), overshoot
+// 0.12 %" for each loop behind it.
+std::vector<GainText> tuned_gain_texts(const TuneResult& result, bool planar);
 
 }  // namespace rotorlab

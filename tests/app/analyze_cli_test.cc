@@ -3,6 +3,7 @@
 // tau ln 50, in text, CSV and JSON; exit 2 on bad input.
 #include <gtest/gtest.h>
 
+#include "rotorlab_test_build.h"  // ROTORLAB_WITH_RENDER, ROTORLAB_WITH_PLOT
 #include "tests/support/cli_run.h"
 
 #include <cmath>
@@ -81,14 +82,16 @@ TEST(AnalyzeCli, CsvHasHeaderAndRow) {
   EXPECT_NE(r.output.find("\nz,m,0.5,"), std::string::npos) << r.output;
 }
 
+// The figure comes from plot/: a build without it writes the same tables and no figure.
 TEST(AnalyzeCli, OutputFolderGetsReportFilesAndFigure) {
   const fs::path dir = fs::path(::testing::TempDir()) / "analyze_cli" / "report";
   fs::remove_all(dir);
   const CliRun r = run_cli("analyze --trajectory " + step_csv() + " -o " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"step_response.txt", "step_response.csv", "step_response.json", "step_z.png"}) {
+  for (const char* name : {"step_response.txt", "step_response.csv", "step_response.json"}) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   }
+  EXPECT_EQ(fs::exists(dir / "step_z.png"), ROTORLAB_WITH_PLOT == 1);
 }
 
 TEST(AnalyzeCli, BadInputExitsTwo) {

@@ -11,6 +11,7 @@
 
 #include "app/command.h"
 #include "core/input_error.h"
+#include "rotorlab_test_build.h"  // ROTORLAB_WITH_RENDER, ROTORLAB_WITH_PLOT
 #include "tests/support/cli_run.h"
 #include "tests/support/in_process.h"
 
@@ -37,10 +38,15 @@ std::set<std::string> listed_flags(const std::string& help) {
   return flags;
 }
 
+// The commands that draw need render/ and plot/ (app/CMakeLists.txt): without them, the other three.
 TEST(CommandHelp, EveryCommandIsThere) {
   std::set<std::string> names;
   for (const Command& c : commands()) names.insert(c.name);
+#if ROTORLAB_WITH_RENDER && ROTORLAB_WITH_PLOT
   EXPECT_EQ(names, (std::set<std::string>{"analyze", "batch", "compare", "plot", "render", "run", "simulate", "tune"}));
+#else
+  EXPECT_EQ(names, (std::set<std::string>{"analyze", "simulate", "tune"}));
+#endif
 }
 
 TEST(CommandHelp, HelpAndShortHelpExitZeroOnStdout) {
@@ -63,6 +69,7 @@ TEST(CommandHelp, HelpListsEveryAcceptedFlagAndNoOther) {
   }
 }
 
+#if ROTORLAB_WITH_RENDER && ROTORLAB_WITH_PLOT
 TEST(CommandHelp, RenderDoesNotListRunsOptions) {
   const Command* render = find_command("render");
   ASSERT_NE(render, nullptr);
@@ -70,6 +77,7 @@ TEST(CommandHelp, RenderDoesNotListRunsOptions) {
   EXPECT_EQ(command_help(*render).find("--duration"), std::string::npos);
   EXPECT_NE(command_help(*find_command("run")).find("--no-plots"), std::string::npos);
 }
+#endif
 
 // Each option's entry: its line plus the indented continuation lines under it.
 std::vector<std::string> option_entries(const std::string& help) {

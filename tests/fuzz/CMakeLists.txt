@@ -13,4 +13,6 @@ endfunction()
 
 rotorlab_fuzzer(fuzz_scene fuzz_scene.cc rotorlab_app)
 rotorlab_fuzzer(fuzz_trajectory_csv fuzz_trajectory_csv.cc rotorlab_trajectory)
-rotorlab_fuzzer(fuzz_png fuzz_png.cc rotorlab_image)
+if(TARGET rotorlab_image)  # render/image, absent with ROTORLAB_WITH_RENDER=OFF
+  rotorlab_fuzzer(fuzz_png fuzz_png.cc rotorlab_image)
+endif()

@@ -14,6 +14,7 @@
 #include "render/image/png_io.h"
 #include "render/pipeline/render_pipeline.h"
 #include "render/video/video_probe.h"
+#include "rotorlab_test_build.h"  // ROTORLAB_EXE
 
 namespace rotorlab {
 namespace {
