@@ -19,7 +19,9 @@ add_custom_command(
   COMMENT "Generating the OpenGL 3.3 core loader with glad")
 add_library(rotorlab_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(rotorlab_glad PUBLIC $<BUILD_INTERFACE:${GLAD_DIR}/include>)
-set_target_properties(rotorlab_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Exported and installed with the others (cmake/install.cmake): rotorlab::glad, its header under include/rotorlab.
+set_target_properties(rotorlab_glad PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME glad
+                                               ROTORLAB_GENERATED_HEADERS ${GLAD_DIR}/include)
 set_property(GLOBAL APPEND PROPERTY ROTORLAB_LIBRARIES rotorlab_glad)
 
 # rotorlab_image: images, PNG files and image comparison, which plots, `analyze` and `compare` need

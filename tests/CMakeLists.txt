@@ -111,3 +111,15 @@ else()
   message(STATUS "MuJoCo not found (libmujoco-dev): the multibody oracle test will skip")
 endif()
 
+# The installed library as a consumer uses it (tests/install/install_test.sh): cmake --install into a fresh
+# prefix, then a small project built against it with find_package(rotorlab) and with pkg-config, which
+# simulates the installed default scene and checks the flight. The consumer gets this build's sanitizer
+# flags: the installed static libraries call their runtime.
+list(JOIN ROTORLAB_SANITIZERS " " sanitizer_flags)
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -E env "CMAKE_COMMAND=${CMAKE_COMMAND}" "CXX=${CMAKE_CXX_COMPILER}"
+                 "BUILD_TYPE=$<CONFIG>" "LIBDIR=${CMAKE_INSTALL_LIBDIR}" "DATADIR=${CMAKE_INSTALL_DATADIR}"
+                 "VERSION=${PROJECT_VERSION}" "EXTRA_FLAGS=${sanitizer_flags}"
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 700)
