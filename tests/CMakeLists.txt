@@ -37,19 +37,25 @@ set(ROTORLAB_CLI_TESTS
   app/plot_cli_test.cc app/render_cli_test.cc app/simulate_cli_test.cc app/sim_only_cli_test.cc
   app/tune_cli_test.cc
   render/pipeline/render_output_test.cc)
-# The app tests of the commands that draw, or of what only they use (render/ and plot/, app/CMakeLists.txt):
-# left out of a build without them.
-set(ROTORLAB_DRAWING_APP_TESTS
+# The tests of the commands that draw, or of what only they use (render/ and plot/, app/CMakeLists.txt): left
+# out of a build without them.
+set(ROTORLAB_DRAWING_TESTS
   app/aa_quality_test.cc app/bad_input_suite_test.cc app/batch_cli_test.cc app/batch_gallery_cli_test.cc
   app/batch_manifest_test.cc app/batch_report_test.cc app/batch_slurm_cli_test.cc app/compare_cli_test.cc
   app/compare_masks_test.cc app/fuzz_corpus_test.cc app/hostile_input_test.cc app/hostile_output_test.cc
   app/multi_run_cli_test.cc app/plot_cli_test.cc app/render_cli_test.cc app/scene_loading_test.cc
-  app/trajectory_compare_test.cc)
+  app/trajectory_compare_test.cc
+  render/pipeline/render_output_test.cc)
 # The checks of a build without the drawing commands: what stays, and what a missing command says.
 set(ROTORLAB_SIM_ONLY_APP_TESTS app/sim_only_cli_test.cc)
-list(TRANSFORM ROTORLAB_CLI_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-list(TRANSFORM ROTORLAB_DRAWING_APP_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-list(TRANSFORM ROTORLAB_SIM_ONLY_APP_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+foreach(list ROTORLAB_CLI_TESTS ROTORLAB_DRAWING_TESTS ROTORLAB_SIM_ONLY_APP_TESTS)
+  list(TRANSFORM ${list} PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  foreach(file ${${list}})  # a renamed test would otherwise silently leave its list
+    if(NOT EXISTS ${file})
+      message(FATAL_ERROR "${list} in tests/CMakeLists.txt names ${file}, which does not exist")
+    endif()
+  endforeach()
+endforeach()
 
 # rotorlab_tests_in(NAME DIRS dir... LIBS ... [EXCLUDE files...]): the DIR/*_test.cc files become two
 # GoogleTest binaries, NAME_tests and NAME_cli_tests (the files of ROTORLAB_CLI_TESTS), rather than one binary
@@ -84,19 +90,20 @@ function(rotorlab_tests_in name)
   endif()
 endfunction()
 
+if(ROTORLAB_WITH_RENDER AND ROTORLAB_WITH_PLOT)
+  set(left_out ${ROTORLAB_SIM_ONLY_APP_TESTS})
+else()
+  set(left_out ${ROTORLAB_DRAWING_TESTS})
+endif()
 rotorlab_tests_in(sim DIRS core trajectory sim LIBS rotorlab_loader rotorlab_sim rotorlab_yaml)
 if(TARGET rotorlab_render)
   # Tests decode MP4s and read PNGs directly.
-  rotorlab_tests_in(render DIRS render LIBS rotorlab_render PkgConfig::LIBAV PNG::PNG)
+  rotorlab_tests_in(render DIRS render LIBS rotorlab_render PkgConfig::LIBAV PNG::PNG EXCLUDE ${left_out})
 endif()
 if(TARGET rotorlab_plot)
   rotorlab_tests_in(plot DIRS plot LIBS rotorlab_plot rotorlab_render PkgConfig::LIBAV)  # the golden checks render
 endif()
-if(ROTORLAB_WITH_RENDER AND ROTORLAB_WITH_PLOT)
-  rotorlab_tests_in(app DIRS app LIBS rotorlab_app EXCLUDE ${ROTORLAB_SIM_ONLY_APP_TESTS})
-else()
-  rotorlab_tests_in(app DIRS app LIBS rotorlab_app EXCLUDE ${ROTORLAB_DRAWING_APP_TESTS})
-endif()
+rotorlab_tests_in(app DIRS app LIBS rotorlab_app EXCLUDE ${left_out})
 
 # MuJoCo is the oracle of the coupled vehicle + arm dynamics (tests/sim/dynamics/multibody_mujoco_test.cc): an
 # optional, test-only dependency (Debian's libmujoco-dev, installed by .ci/install-deps.sh). Without it
