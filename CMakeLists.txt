@@ -37,6 +37,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # header-only: the trajectory schema file (trajectory/trajectory_schema_file.h)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -6,6 +6,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev            # linear algebra (sim/)
   libyaml-cpp-dev          # scene files
+  nlohmann-json3-dev       # the trajectory schema file beside each CSV (header-only JSON)
   libgtest-dev             # tests
   libassimp-dev            # mesh loading (render/)
   libosmesa6-dev           # off-screen OpenGL on the CPU (default backend)

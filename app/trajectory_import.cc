@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "trajectory/trajectory_contract.h"
 
 namespace rotorlab {
 namespace {
@@ -95,7 +96,7 @@ std::vector<double> row_of(const TrajectoryTable& table, size_t r) {
 
 TrajectoryTable ned_to_world(const TrajectoryTable& ned) {
   const NedRow rule(ned);
-  TrajectoryTable world(ned.columns());
+  TrajectoryTable world(ned.schema());
   for (size_t r = 0; r < ned.rows(); ++r) {
     std::vector<double> row = row_of(ned, r);
     rule.convert(row);
@@ -112,9 +113,9 @@ bool lacks_attitude(const TrajectoryTable& table) {
 }
 
 TrajectoryTable with_level_attitude(const TrajectoryTable& table) {
-  std::vector<std::string> columns = table.columns();
-  for (const char* c : {"qw", "qx", "qy", "qz"}) columns.push_back(c);
-  TrajectoryTable level(columns);
+  TrajectorySchema schema = table.schema();
+  for (const char* c : {"qw", "qx", "qy", "qz"}) schema.add(*contract_channel(c));
+  TrajectoryTable level(std::move(schema));
   for (size_t r = 0; r < table.rows(); ++r) {
     std::vector<double> row = row_of(table, r);
     row.insert(row.end(), {1.0, 0.0, 0.0, 0.0});

@@ -12,6 +12,7 @@ namespace rotorlab {
 
 struct InputLimits {
   static constexpr std::uintmax_t kMaxSceneFileBytes = 4u << 20;   // 4 MiB: ~100k waypoints
+  static constexpr std::uintmax_t kMaxSchemaFileBytes = 16u << 20; // 16 MiB: ~100k columns of a trajectory schema
   // Nodes visited with every alias expanded (yaml-cpp shares an aliased node, so a 1 kB document can
   // stand for 10^9 nodes to whoever walks it); counted, not built, by check_yaml_bounds.
   static constexpr long kMaxYamlNodes = 1'000'000;

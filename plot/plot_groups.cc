@@ -1,7 +1,7 @@
 #include "plot/plot_groups.h"
 
 #include "core/angles.h"
-#include "trajectory/trajectory_schema.h"
+#include "trajectory/trajectory_contract.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,25 +38,42 @@ std::vector<double> unwrapped_rad(const std::vector<double>& v) {
   return out;
 }
 
-// What a column holds comes from the trajectory schema, not from its name here: angles (wrapped, in rad)
-// are unwrapped and shown in degrees, angular rates in deg/s, everything else in its SI unit.
-std::vector<double> display_values(const std::string& column, const std::vector<double>& values) {
-  const ChannelKind kind = known_channel(column).kind;
-  if (kind == ChannelKind::kAngle) return scaled(unwrapped_rad(values), kDegPerRad);
-  if (kind == ChannelKind::kRate) return scaled(values, kDegPerRad);
+// What a column holds comes from the table's schema (what the writer declared, or the trajectory contract),
+// not from its name here: angles (wrapped, in rad) are unwrapped and shown in degrees, angular rates in
+// deg/s, everything else in its own unit.
+std::vector<double> display_values(const Channel& channel, const std::vector<double>& values) {
+  if (channel.kind == ChannelKind::kAngle) return scaled(unwrapped_rad(values), kDegPerRad);
+  if (channel.kind == ChannelKind::kRate) return scaled(values, kDegPerRad);
   return values;
 }
 
+std::string display_unit(const Channel& channel) {
+  if (channel.kind == ChannelKind::kAngle) return "deg";
+  if (channel.kind == ChannelKind::kRate) return "deg/s";
+  if (channel.unit == "N m") return "N\u00b7m";
+  return channel.unit;
+}
+
+// `data.y_label` is the quantity ("position"); the unit in brackets is the drawn columns' display unit when
+// they share one, so an axis never names a unit its values are not in (a column without a declared unit
+// gets none).
 GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::vector<ColumnSpec>& specs) {
   std::string wanted;
   bool any_state = false;
+  std::optional<std::string> unit;
   for (const ColumnSpec& c : specs) {
     if (c.kind == LineKind::kSolid) wanted += (wanted.empty() ? "" : ", ") + c.column;
-    if (!table.has(c.column)) continue;
-    if (c.kind == LineKind::kSolid) any_state = true;
-    const std::vector<double>& values = table.column(c.column);
-    data.series.push_back({c.label, display_values(c.column, values), c.color, c.kind});
+    const std::optional<size_t> index = table.index(c.column);
+    if (!index) continue;
+    const Channel& channel = table.channel(*index);
+    if (c.kind == LineKind::kSolid) {
+      any_state = true;
+      const std::string u = display_unit(channel);
+      unit = !unit || *unit == u ? u : std::string();
+    }
+    data.series.push_back({c.label, display_values(channel, table.column(*index)), c.color, c.kind});
   }
+  if (unit && !unit->empty()) data.y_label += " [" + *unit + "]";
   GroupResult r;
   if (!table.has("t")) {
     r.skipped_reason = "no column t";
@@ -110,7 +127,7 @@ GroupResult rotors(const TrajectoryTable& table, const RotorLimits& limits) {
     specs.push_back({c, c, i, LineKind::kSolid});
     specs.push_back({c + "_cmd", "", i, LineKind::kDashed});
   }
-  ScopeData d{"rotors", "Rotor speeds", "speed [rad/s]", {}, {}, {}, "commanded"};
+  ScopeData d{"rotors", "Rotor speeds", "speed", {}, {}, {}, "commanded"};
   GroupResult r = from_specs(table, d, specs);
   if (specs.empty()) r.skipped_reason = "no rotor speed columns w1..wN";
   if (r.data) add_reached_limits(limits, &*r.data);
@@ -145,7 +162,7 @@ GroupResult position_error(const TrajectoryTable& table) {
 }
 
 // Every column PREFIX<something>SUFFIX (something non-empty; digits only when `numbered`), solid, in table
-// order (plain string matching: no std::regex, see trajectory_schema.cc).
+// order (plain string matching: std::regex trips GCC 12's -Wmaybe-uninitialized under sanitizers).
 std::vector<ColumnSpec> matching(const TrajectoryTable& table, const std::string& prefix, const std::string& suffix,
                                  bool numbered) {
   std::vector<ColumnSpec> specs;
@@ -182,8 +199,8 @@ GroupResult arm_group(const std::string& name, const TrajectoryTable& table) {
       specs.push_back({"tau_" + joints[i], joints[i], color, LineKind::kSolid});
     }
   }
-  GroupResult r = angles ? from_specs(table, {name, "Arm joint angles", "angle [deg]", {}, {}, {}, "reference"}, specs)
-                         : from_specs(table, {name, "Arm joint torques", "torque [N\u00b7m]", {}, {}, {}, ""}, specs);
+  GroupResult r = angles ? from_specs(table, {name, "Arm joint angles", "angle", {}, {}, {}, "reference"}, specs)
+                         : from_specs(table, {name, "Arm joint torques", "torque", {}, {}, {}, ""}, specs);
   if (joints.empty()) r.skipped_reason = "no arm joint columns q_NAME, q_NAME_ref";
   return r;
 }
@@ -204,36 +221,36 @@ namespace {
 
 GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits) {
   if (name == "position") {
-    return from_specs(table, {name, "Position", "position [m]", {}, {}, {}, "reference"},
+    return from_specs(table, {name, "Position", "position", {}, {}, {}, "reference"},
                       triple({"x", "y", "z"}, {"x", "y", "z"}, true));
   }
   if (name == "attitude") {
-    return from_specs(table, {name, "Attitude (ZYX Euler)", "angle [deg]", {}, {}, {}, "desired"},
+    return from_specs(table, {name, "Attitude (ZYX Euler)", "angle", {}, {}, {}, "desired"},
                       triple({"roll", "pitch", "yaw"}, {"roll", "pitch", "yaw"}, true));
   }
   if (name == "velocity") {
-    return from_specs(table, {name, "Velocity (world)", "velocity [m/s]", {}, {}, {}, ""},
+    return from_specs(table, {name, "Velocity (world)", "velocity", {}, {}, {}, ""},
                       triple({"vx", "vy", "vz"}, {"vx", "vy", "vz"}, false));
   }
   if (name == "rates") {
-    return from_specs(table, {name, "Body rates", "rate [deg/s]", {}, {}, {}, ""},
+    return from_specs(table, {name, "Body rates", "rate", {}, {}, {}, ""},
                       triple({"p", "q", "r"}, {"p", "q", "r"}, false));
   }
   if (name == "rotors") return rotors(table, limits);
   if (name == "thrust") {
-    return from_specs(table, {name, "Total thrust", "thrust [N]", {}, {}, {}, ""},
+    return from_specs(table, {name, "Total thrust", "thrust", {}, {}, {}, ""},
                       {{"thrust", "thrust", 0, LineKind::kSolid}});
   }
   if (name == "torques") {
-    return from_specs(table, {name, "Torques (body)", "torque [N\u00b7m]", {}, {}, {}, ""},
+    return from_specs(table, {name, "Torques (body)", "torque", {}, {}, {}, ""},
                       triple({"tau_x", "tau_y", "tau_z"}, {"tau_x", "tau_y", "tau_z"}, false));
   }
   if (name == "planar") {
-    return from_specs(table, {name, "Planar pitch", "pitch [deg]", {}, {}, {}, "reference"},
+    return from_specs(table, {name, "Planar pitch", "pitch", {}, {}, {}, "reference"},
                       triple({"theta"}, {"theta"}, true));
   }
   if (name == "wind") {
-    return from_specs(table, {name, "Wind (world)", "wind [m/s]", {}, {}, {}, ""},
+    return from_specs(table, {name, "Wind (world)", "wind", {}, {}, {}, ""},
                       triple({"wind_x", "wind_y", "wind_z"}, {"wind_x", "wind_y", "wind_z"}, false));
   }
   if (name == "position_error") return position_error(table);
@@ -247,7 +264,7 @@ GroupResult group_in_base_units(const std::string& name, const TrajectoryTable& 
     }
     for (size_t i = 0; i < specs.size(); ++i) specs[i].color = static_cast<int>(i);
     if (table.has("press_force_cmd")) specs.push_back({"press_force_cmd", "", static_cast<int>(specs.size()), LineKind::kDashed});
-    GroupResult r = from_specs(table, {name, "Contact normal forces", "force [N]", {}, {}, {}, "commanded"}, specs);
+    GroupResult r = from_specs(table, {name, "Contact normal forces", "force", {}, {}, {}, "commanded"}, specs);
     if (specs.empty()) r.skipped_reason = "no contact force columns c_NAME_fn";
     return r;
   }

@@ -30,10 +30,11 @@ struct GroupResult {
   std::string skipped_reason;     // why, when skipped ("no columns vx, vy, vz")
 };
 
-// Builds one group from whatever of its columns `table` has (needs column t). Angles are shown in
-// degrees and angular rates in deg/s (the CSV holds rad, rad/s); rotor speeds stay in rad/s. An axis on
-// which PLplot would print an exponent is rescaled with a unit prefix (apply_axis_unit: torques of a few
-// mN·m in mN·m).
+// Builds one group from whatever of its columns `table` has (needs column t). What each column is comes
+// from the table's schema: columns of kind angle are shown in degrees and angular rates in deg/s (the CSV
+// holds rad, rad/s), the rest in their own unit (rotor speeds in rad/s), and the axis label gives the unit
+// its columns share (none when they declare none). An axis on which PLplot would print an exponent is
+// rescaled with a unit prefix (apply_axis_unit: torques of a few mN·m in mN·m).
 // Throws std::invalid_argument for a name not in scope_group_names().
 GroupResult build_scope_group(const std::string& name, const TrajectoryTable& table, const RotorLimits& limits);
 // The same before apply_axis_unit (the CSV's units converted to display units only): for combining runs whose

@@ -65,7 +65,8 @@ std::vector<std::string> write_step_figures(const TrajectoryTable& table, const 
     ScopeData d;
     d.name = "step_" + channel;
     d.title = "Step response: " + channel;
-    d.y_label = channel + (angle ? std::string(" [deg]") : " [" + mine.front()->unit + "]");
+    const std::string& unit = mine.front()->unit;  // the table schema's: "" for a column nobody gave a unit
+    d.y_label = channel + (angle ? std::string(" [deg]") : unit.empty() ? std::string() : " [" + unit + "]");
     d.dashed_label = "reference;  dotted: ±2 % band;  ● 63.2 %;  ▲ settled";
     d.t_s = table.column("t");
     for (const auto& [column, kind] : {std::pair{channel, LineKind::kSolid}, {channel + "_ref", LineKind::kDashed}}) {

@@ -34,7 +34,8 @@ function(rotorlab_tests_in dir)
   endif()
 endfunction()
 
-rotorlab_tests_in(sim DIRS core trajectory sim LIBS rotorlab_loader rotorlab_sim rotorlab_yaml)
+# nlohmann/json: the schema tests read trajectory.schema.json with the library, not through rotorlab's reader.
+rotorlab_tests_in(sim DIRS core trajectory sim LIBS rotorlab_loader rotorlab_sim rotorlab_yaml nlohmann_json::nlohmann_json)
 if(TARGET rotorlab_render)
   # Tests decode MP4s and read PNGs directly.
   rotorlab_tests_in(render DIRS render LIBS rotorlab_render PkgConfig::LIBAV PNG::PNG)
@@ -42,7 +43,7 @@ endif()
 if(TARGET rotorlab_plot)
   rotorlab_tests_in(plot DIRS plot LIBS rotorlab_plot rotorlab_render PkgConfig::LIBAV)  # the golden checks render
 endif()
-rotorlab_tests_in(app DIRS app LIBS rotorlab_app)
+rotorlab_tests_in(app DIRS app LIBS rotorlab_app nlohmann_json::nlohmann_json)
 
 # MuJoCo is the oracle of the coupled vehicle + arm dynamics (tests/sim/dynamics/multibody_mujoco_test.cc): an
 # optional, test-only dependency (Debian's libmujoco-dev, installed by .ci/install-deps.sh). Without it

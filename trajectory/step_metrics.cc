@@ -14,20 +14,6 @@
 namespace rotorlab {
 namespace {
 
-bool is_angle(const std::string& channel) {
-  for (const char* a : {"roll", "pitch", "yaw", "theta", "phi", "psi"}) {
-    if (channel.rfind(a, 0) == 0) return true;
-  }
-  return false;
-}
-
-// Non-angle channels: body rates and velocities (the tuner's step experiments log p_ref, vx_ref, ...), else m.
-std::string channel_unit(const std::string& channel) {
-  if (channel == "p" || channel == "q" || channel == "r") return "rad/s";
-  if (channel == "vx" || channel == "vy" || channel == "vz") return "m/s";
-  return "m";
-}
-
 // Indices where a step starts: the first sample holding a new reference value.
 std::vector<size_t> step_starts(const std::vector<double>& ref, const std::vector<double>& y, bool angle,
                                 const StepOptions& o) {
@@ -57,11 +43,11 @@ std::optional<double> first_crossing(const std::vector<double>& t, const std::ve
   return std::nullopt;
 }
 
-StepMetrics measure(const std::string& channel, const std::vector<double>& t, const std::vector<double>& ref,
+StepMetrics measure(const Channel& channel, const std::vector<double>& t, const std::vector<double>& ref,
                     const std::vector<double>& y_raw, size_t begin, size_t end, bool angle, const StepOptions& o) {
   StepMetrics m;
-  m.channel = channel;
-  m.unit = angle ? "rad" : channel_unit(channel);
+  m.channel = channel.name;
+  m.unit = channel.unit;
   const double r = ref[begin];
   // Angles: the state as seen from the new reference (short way round).
   std::vector<double> y(y_raw);
@@ -150,13 +136,16 @@ std::vector<StepMetrics> analyze_steps(const TrajectoryTable& table, const StepO
   for (const std::string& channel : step_channels(table)) {
     const std::vector<double>& ref = table.column(channel + "_ref");
     const std::vector<double>& y = table.column(channel);
-    const bool angle = is_angle(channel);
+    // The state's channel says whether it is a wrapped angle and what its unit is (the schema the run
+    // declared, or the contract's); nothing is inferred from the name.
+    const Channel& state = table.channel(*table.index(channel));
+    const bool angle = state.kind == ChannelKind::kAngle;
     const std::vector<size_t> starts = step_starts(ref, y, angle, options);
     for (size_t s = 0; s < starts.size(); ++s) {
       const size_t begin = starts[s], end = s + 1 < starts.size() ? starts[s + 1] : t.size();
       const double jump = angle ? wrap_angle_rad(ref[begin] - y[begin]) : ref[begin] - y[begin];
       if (end - begin < 2 || std::fabs(jump) < options.min_step_size) continue;  // already there
-      all.push_back(measure(channel, t, ref, y, begin, end, angle, options));
+      all.push_back(measure(state, t, ref, y, begin, end, angle, options));
     }
   }
   return all;

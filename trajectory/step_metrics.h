@@ -9,8 +9,9 @@
 //   ss error       reference minus state at the end of the window
 // A step is a jump of at least min_step_size between two samples after which the reference holds
 // (so a linear or minimum-jerk reference is not taken for a train of steps). A reference that differs
-// from the state at the first sample counts as a step at t = start. Angle channels (roll, pitch, yaw,
-// theta...) compare wrapped differences, so a yaw step across +-180 deg is measured the short way.
+// from the state at the first sample counts as a step at t = start. Channels of kind angle in the table's
+// schema (roll, pitch, yaw, and whatever else the writer declared an angle) compare wrapped differences, so
+// a yaw step across +-180 deg is measured the short way; the unit is the schema's too.
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ struct StepOptions {
 struct StepMetrics {
   std::string run;              // the run's label when several runs are compared ("" for one run)
   std::string channel;          // "x", "yaw", "theta"
-  std::string unit;             // "m" or "rad" (CSV units)
+  std::string unit;             // the state column's unit in the table's schema ("m", "rad", "rad/s", "" if none)
   double t_step_s = 0.0;        // first sample with the new reference
   double t_end_s = 0.0;         // last sample of the window
   double start_value = 0.0;     // state at the step

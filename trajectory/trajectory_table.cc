@@ -5,12 +5,15 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "trajectory/trajectory_contract.h"
+#include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {
 namespace {
@@ -94,8 +97,7 @@ std::string canonical_name(const std::string& name, const std::vector<std::strin
 }
 
 // Header names with aliases replaced; a column given twice (also as an alias) is refused.
-std::vector<std::string> header_columns(const std::string& line, char separator, const std::string& where) {
-  const std::vector<std::string> given = split_cells(line, separator, where);
+std::vector<std::string> header_columns(const std::vector<std::string>& given, const std::string& where) {
   std::vector<std::string> header = given;
   for (size_t c = 0; c < header.size(); ++c) {
     if (header[c].empty()) throw InputError(where + "header column " + std::to_string(c + 1) + " has no name");
@@ -119,8 +121,36 @@ bool parse_number(std::string cell, char separator, double& value) {
 
 }  // namespace
 
-TrajectoryTable::TrajectoryTable(std::vector<std::string> columns)
-    : columns_(std::move(columns)), data_(columns_.size()) {}
+TrajectoryTable::TrajectoryTable(std::vector<std::string> columns) : TrajectoryTable(contract_schema(columns)) {}
+
+TrajectoryTable::TrajectoryTable(TrajectorySchema schema)
+    : schema_(std::move(schema)), columns_(schema_.column_names()), data_(columns_.size()) {}
+
+namespace {
+
+// The schema of a CSV whose header cells are `given` (read as `header`, aliases replaced): its schema file's
+// when there is one, the channels renamed as the header was, else contract_schema.
+TrajectorySchema schema_of(const std::string& path, const std::vector<std::string>& given,
+                           const std::vector<std::string>& header) {
+  const std::string schema_path = schema_path_for(path);
+  std::error_code ec;
+  if (!std::filesystem::exists(schema_path, ec)) return contract_schema(header);
+  const TrajectorySchema listed = read_schema_file(schema_path, given, path);
+  TrajectorySchema schema;
+  for (size_t c = 0; c < header.size(); ++c) {
+    Channel channel = listed.channels()[c];
+    channel.name = header[c];
+    const std::string problem = channel_problem(channel);
+    if (!problem.empty()) {  // an alias (theta -> pitch) made it a contract column declared otherwise
+      throw InputError(schema_path + ": column '" + given[c] + "' (read as '" + header[c] +
+                       "', README \"Trajectory CSV\" aliases): " + problem);
+    }
+    schema.add(std::move(channel));
+  }
+  return schema;
+}
+
+}  // namespace
 
 std::optional<size_t> TrajectoryTable::index(const std::string& name) const {
   for (size_t i = 0; i < columns_.size(); ++i) {
@@ -150,8 +180,10 @@ TrajectoryTable TrajectoryTable::read_csv(const std::string& path) {
   }
   if (trim(line).empty()) throw InputError(path + ": empty file; expected a header row like t,x,y,z,...");
   const char separator = separator_of(line);
-  const std::vector<std::string> header = header_columns(line, separator, path + ":" + std::to_string(line_no) + ": ");
-  TrajectoryTable table(header);
+  const std::string header_where = path + ":" + std::to_string(line_no) + ": ";
+  const std::vector<std::string> given = split_cells(line, separator, header_where);
+  const std::vector<std::string> header = header_columns(given, header_where);
+  TrajectoryTable table(schema_of(path, given, header));
   const auto t_index = table.index("t");
   std::vector<double> row(header.size());
   while (std::getline(in, line)) {
@@ -178,6 +210,9 @@ TrajectoryTable TrajectoryTable::read_csv(const std::string& path) {
 }
 
 void TrajectoryTable::write_csv(const std::string& path) const {
+  AtomicFile schema_file(schema_path_for(path));
+  const std::string schema_text = schema_json(schema_);
+  std::fwrite(schema_text.data(), 1, schema_text.size(), schema_file.stream());
   AtomicFile file(path);
   std::FILE* f = file.stream();
   for (size_t c = 0; c < columns_.size(); ++c) std::fprintf(f, c ? ",%s" : "%s", columns_[c].c_str());
@@ -186,6 +221,10 @@ void TrajectoryTable::write_csv(const std::string& path) const {
     for (size_t c = 0; c < columns_.size(); ++c) std::fprintf(f, c ? ",%.10g" : "%.10g", data_[c][r]);
     std::fputc('\n', f);
   }
+  // The CSV's write errors (a full disk) surface through its commit() before the schema replaces an older
+  // one, so a failed write leaves the folder's pair as it was.
+  if (std::fflush(f) != 0 || std::ferror(f) != 0) file.commit();
+  schema_file.commit();
   file.commit();
 }
 

@@ -14,6 +14,7 @@
 #include "render/image/png_io.h"
 #include "render/video/video_probe.h"
 #include "core/atomic_file.h"
+#include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {
 namespace {
@@ -201,7 +202,12 @@ EntryResult run_batch_entry(const BatchEntry& entry, const std::string& out_dir,
   try {  // the command's outputs are whole; what the batch adds to them must not lose the entry's row
     if (r.exit_code == 0 || r.exit_code == 3) write_poster(work);
     r.metrics = read_metrics(work);
-    if (!entry.is_scene() && r.exit_code == 0) fs::copy_file(entry.trajectory, fs::path(work) / "trajectory.csv");
+    if (!entry.is_scene() && r.exit_code == 0) {
+      fs::copy_file(entry.trajectory, fs::path(work) / "trajectory.csv");
+      // Its schema file goes with it, so the entry's folder reads back with the units the commands used.
+      const std::string schema = schema_path_for(entry.trajectory);
+      if (fs::exists(schema)) fs::copy_file(schema, fs::path(work) / "trajectory.schema.json");
+    }
   } catch (const std::exception& e) {
     r.status = "failed";
     r.exit_code = 1;

@@ -51,8 +51,10 @@ class Controller {
   // are all values implements it in one line: return std::make_unique<MyController>(*this);
   virtual std::unique_ptr<Controller> clone() const { return nullptr; }
   // Extra trajectory columns this controller logs (its errors, desired angles, ...), after the contract's
-  // columns, at most kMaxLoggedSignals: name, SI unit, kind (trajectory/trajectory_schema.h). Each update() then
-  // fills ControlOutput::logged with one value per channel, in this order.
+  // columns, at most kMaxLoggedSignals: name, SI unit, kind, group and an optional description
+  // (trajectory/trajectory_schema.h; a kind fixes the unit, e.g. kAngle is rad: kind kOther for anything
+  // else). They go into trajectory.schema.json beside the CSV, which plots and analyze read them from. Each
+  // update() then fills ControlOutput::logged with one value per channel, in this order.
   virtual std::vector<Channel> extra_channels() const { return {}; }
 };
 

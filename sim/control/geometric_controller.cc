@@ -30,8 +30,8 @@ GeometricController::GeometricController(const Airframe& airframe, const Geometr
       inverse_mixer_(airframe.rotors) {}
 
 std::vector<Channel> GeometricController::extra_channels() const {
-  return {{"e_R_x", "", ChannelKind::kScalar, "controller"},     {"e_R_y", "", ChannelKind::kScalar, "controller"},
-          {"e_R_z", "", ChannelKind::kScalar, "controller"},     {"e_W_x", "rad/s", ChannelKind::kRate, "controller"},
+  return {{"e_R_x", "", ChannelKind::kOther, "controller"},     {"e_R_y", "", ChannelKind::kOther, "controller"},
+          {"e_R_z", "", ChannelKind::kOther, "controller"},     {"e_W_x", "rad/s", ChannelKind::kRate, "controller"},
           {"e_W_y", "rad/s", ChannelKind::kRate, "controller"}, {"e_W_z", "rad/s", ChannelKind::kRate, "controller"}};
 }
 

@@ -39,7 +39,9 @@ void Aerodynamics::update_discrete(const ForceInput& /*in*/, double h_s, Eigen::
 
 std::vector<Channel> Aerodynamics::channels() const {
   if (!wind_.config().enabled) return {};
-  return {known_channel("wind_x"), known_channel("wind_y"), known_channel("wind_z")};
+  return {{"wind_x", "m/s", ChannelKind::kVelocity, "wind", "wind velocity, world frame"},
+          {"wind_y", "m/s", ChannelKind::kVelocity, "wind", "wind velocity, world frame"},
+          {"wind_z", "m/s", ChannelKind::kVelocity, "wind", "wind velocity, world frame"}};
 }
 
 void Aerodynamics::log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const {

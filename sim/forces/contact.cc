@@ -366,13 +366,17 @@ double Contact::friction_speed_squared(const Touch& t) const {
 std::vector<Channel> Contact::channels() const {
   std::vector<Channel> channels;
   for (const ContactShape& s : config_.shapes) {
-    for (const char* axis : {"fx", "fy", "fz", "fn"}) {
-      channels.push_back({"c_" + s.name + "_" + axis, "N", ChannelKind::kForce, "contact"});
+    for (const char* axis : {"fx", "fy", "fz"}) {
+      channels.push_back({"c_" + s.name + "_" + axis, "N", ChannelKind::kForce, "contact",
+                          "contact force on the vehicle at " + s.name + ", world frame"});
     }
-    channels.push_back({"c_" + s.name + "_on", "", ChannelKind::kScalar, "contact"});
-    if (s.rolls) channels.push_back({"c_" + s.name + "_roll", "rad", ChannelKind::kScalar, "contact"});
+    channels.push_back({"c_" + s.name + "_fn", "N", ChannelKind::kForce, "contact", "normal force at " + s.name});
+    channels.push_back({"c_" + s.name + "_on", "", ChannelKind::kOther, "contact", "1 while " + s.name + " touches"});
+    // (turned through, not wrapped: an angle kind would be read as one in (-pi, pi])
+    if (s.rolls) channels.push_back({"c_" + s.name + "_roll", "rad", ChannelKind::kOther, "contact", "roller's turned angle"});
   }
-  channels.push_back({"touchdown_speed", "m/s", ChannelKind::kVelocity, "contact"});
+  channels.push_back({"touchdown_speed", "m/s", ChannelKind::kVelocity, "contact",
+                      "normal approach speed at the latest touchdown"});
   return channels;
 }
 

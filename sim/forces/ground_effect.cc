@@ -83,7 +83,10 @@ void GroundEffect::adjust_commands(const ForceInput& in, RotorVector& command_ra
 
 std::vector<Channel> GroundEffect::channels() const {
   std::vector<Channel> channels;
-  for (size_t i = 0; i < rotors_.size(); ++i) channels.push_back({"ge" + std::to_string(i + 1), "", ChannelKind::kScalar, "ground_effect"});
+  for (size_t i = 0; i < rotors_.size(); ++i) {
+    channels.push_back({"ge" + std::to_string(i + 1), "", ChannelKind::kOther, "ground_effect",
+                        "rotor " + std::to_string(i + 1) + " thrust ratio T_IGE / T_OGE"});
+  }
   return channels;
 }
 

@@ -11,15 +11,20 @@ ArmChannels::ArmChannels(TrajectorySchema& schema, const ArmConfig& arm) : joint
   if (!arm.present()) return;
   first_ = schema.channels().size();
   for (const ArmLink& l : arm.links) {
-    schema.add({"q_" + l.name, "rad", ChannelKind::kAngle, "arm"});
-    schema.add({"dq_" + l.name, "rad/s", ChannelKind::kRate, "arm"});
-    schema.add({"tau_" + l.name, "N m", ChannelKind::kTorque, "arm"});
-    schema.add({"q_" + l.name + "_ref", "rad", ChannelKind::kAngle, "arm"});
+    schema.add({"q_" + l.name, "rad", ChannelKind::kAngle, "arm", "joint angle"});
+    schema.add({"dq_" + l.name, "rad/s", ChannelKind::kRate, "arm", "joint rate"});
+    schema.add({"tau_" + l.name, "N m", ChannelKind::kTorque, "arm", "joint motor torque"});
+    schema.add({"q_" + l.name + "_ref", "rad", ChannelKind::kAngle, "arm", "joint angle reference"});
   }
-  end_effector_ = schema.add3({"ee_x", "ee_y", "ee_z"}, "m", ChannelKind::kPosition, "arm");
+  end_effector_ = schema.channels().size();
+  for (const char* axis : {"ee_x", "ee_y", "ee_z"}) {
+    schema.add({axis, "m", ChannelKind::kPosition, "arm", "end effector position, world frame"});
+  }
   tool_offset_m_ = arm.links.back().offset_m;
   payload_ = arm.payload.present();
-  if (payload_) payload_attached_ = schema.add({"payload_attached", "", ChannelKind::kScalar, "arm"});
+  if (payload_) {
+    payload_attached_ = schema.add({"payload_attached", "", ChannelKind::kOther, "arm", "1 from the pickup on, else 0"});
+  }
 }
 
 void ArmChannels::write(const Multibody& tree, const MultibodyState& s, const JointVector& torque_N_m,

@@ -1,29 +1,46 @@
 #include "sim/run/multirotor_channels.h"
 
+#include <initializer_list>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
+#include "trajectory/trajectory_contract.h"
+
 namespace rotorlab {
+namespace {
+
+// The contract's channels come from its one table (trajectory/trajectory_contract.h), so the units the
+// logger declares and the ones a CSV without a schema file gets cannot differ.
+TrajectorySchema::Handle add_contract(TrajectorySchema& schema, const std::string& name) {
+  const std::optional<Channel> channel = contract_channel(name);
+  if (!channel) throw std::logic_error("'" + name + "' is not a trajectory contract column");
+  return schema.add(*channel);
+}
+
+TrajectorySchema::Handle add_contract(TrajectorySchema& schema, std::initializer_list<const char*> names) {
+  const TrajectorySchema::Handle first = schema.channels().size();
+  for (const char* name : names) add_contract(schema, name);
+  return first;
+}
+
+}  // namespace
 
 MultirotorChannels::MultirotorChannels(TrajectorySchema& schema, Eigen::Index rotor_count) {
-  t_ = schema.add({"t", "s", ChannelKind::kTime, "time"});
-  position_ = schema.add3({"x", "y", "z"}, "m", ChannelKind::kPosition, "state");
-  velocity_ = schema.add3({"vx", "vy", "vz"}, "m/s", ChannelKind::kVelocity, "state");
-  qw_ = schema.add({"qw", "", ChannelKind::kQuaternion, "state"});
-  schema.add3({"qx", "qy", "qz"}, "", ChannelKind::kQuaternion, "state");
-  rpy_ = schema.add3({"roll", "pitch", "yaw"}, "rad", ChannelKind::kAngle, "state");
-  rates_ = schema.add3({"p", "q", "r"}, "rad/s", ChannelKind::kRate, "state");
+  t_ = add_contract(schema, "t");
+  position_ = add_contract(schema, {"x", "y", "z"});
+  velocity_ = add_contract(schema, {"vx", "vy", "vz"});
+  qw_ = add_contract(schema, {"qw", "qx", "qy", "qz"});
+  rpy_ = add_contract(schema, {"roll", "pitch", "yaw"});
+  rates_ = add_contract(schema, {"p", "q", "r"});
   speeds_ = schema.channels().size();
-  for (Eigen::Index i = 1; i <= rotor_count; ++i) {
-    schema.add({"w" + std::to_string(i), "rad/s", ChannelKind::kRotorSpeed, "rotors"});
-  }
+  for (Eigen::Index i = 1; i <= rotor_count; ++i) add_contract(schema, "w" + std::to_string(i));
   commands_ = schema.channels().size();
-  for (Eigen::Index i = 1; i <= rotor_count; ++i) {
-    schema.add({"w" + std::to_string(i) + "_cmd", "rad/s", ChannelKind::kRotorSpeed, "rotors"});
-  }
-  reference_ = schema.add3({"x_ref", "y_ref", "z_ref"}, "m", ChannelKind::kPosition, "reference");
-  yaw_ref_ = schema.add({"yaw_ref", "rad", ChannelKind::kAngle, "reference"});
-  thrust_ = schema.add({"thrust", "N", ChannelKind::kForce, "control"});
-  torque_ = schema.add3({"tau_x", "tau_y", "tau_z"}, "N m", ChannelKind::kTorque, "control");
+  for (Eigen::Index i = 1; i <= rotor_count; ++i) add_contract(schema, "w" + std::to_string(i) + "_cmd");
+  reference_ = add_contract(schema, {"x_ref", "y_ref", "z_ref"});
+  yaw_ref_ = add_contract(schema, "yaw_ref");
+  thrust_ = add_contract(schema, "thrust");
+  torque_ = add_contract(schema, {"tau_x", "tau_y", "tau_z"});
 }
 
 void MultirotorChannels::write(const State& s, const RotorVector& command_rad_s, const ReferenceSample& reference,

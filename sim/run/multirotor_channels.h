@@ -2,8 +2,8 @@
 // The channels every rotorlab run logs (the CSV contract, in this order):
 //   t, x, y, z, vx, vy, vz, qw, qx, qy, qz, roll, pitch, yaw, p, q, r, w1..wN, w1_cmd..wN_cmd,
 //   x_ref, y_ref, z_ref, yaw_ref, thrust, tau_x, tau_y, tau_z
-// registered in a schema, and one row of them written through the handles. The planar runner registers
-// the same channels first, then its own.
+// registered in a schema from the contract's table (trajectory/trajectory_contract.h), and one row of
+// them written through the handles. The planar runner registers the same channels first, then its own.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

@@ -46,7 +46,7 @@ class MultirotorRun {
 
   // The table rows are logged into: the CSV contract's columns, the force elements' channels, the
   // controller's extra channels.
-  TrajectoryTable empty_trajectory() const { return TrajectoryTable(schema_.column_names()); }
+  TrajectoryTable empty_trajectory() const { return TrajectoryTable(schema_); }
   // One step; false once the run is over (the last step logged, or diverged: then result says so).
   bool advance(SimulationResult& result);
 

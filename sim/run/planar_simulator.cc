@@ -40,12 +40,12 @@ PlanarInput input_at(const PlanarSetup& setup, double t_s) {
 struct PlanarChannels {
   TrajectorySchema::Handle x_p, z_p, theta, theta_ref, thrust, torque;
   explicit PlanarChannels(TrajectorySchema& s)
-      : x_p(s.add({"x_p", "m", ChannelKind::kPosition, "planar"})),
-        z_p(s.add({"z_p", "m", ChannelKind::kPosition, "planar"})),
-        theta(s.add({"theta", "rad", ChannelKind::kAngle, "planar"})),
-        theta_ref(s.add({"theta_ref", "rad", ChannelKind::kAngle, "planar"})),
-        thrust(s.add({"T", "N", ChannelKind::kForce, "planar"})),
-        torque(s.add({"tau", "N m", ChannelKind::kTorque, "planar"})) {}
+      : x_p(s.add({"x_p", "m", ChannelKind::kPosition, "planar", "planar model position, x"})),
+        z_p(s.add({"z_p", "m", ChannelKind::kPosition, "planar", "planar model position, z down (z = -z_p)"})),
+        theta(s.add({"theta", "rad", ChannelKind::kAngle, "planar", "planar model pitch"})),
+        theta_ref(s.add({"theta_ref", "rad", ChannelKind::kAngle, "planar", "planar model pitch reference"})),
+        thrust(s.add({"T", "N", ChannelKind::kForce, "planar", "planar model thrust"})),
+        torque(s.add({"tau", "N m", ChannelKind::kTorque, "planar", "planar model pitch torque"})) {}
 };
 
 // The planar state as the 6-DoF State the multirotor channels log: x, z up (z_p is down), pitch theta.
@@ -77,7 +77,7 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
   TrajectorySchema schema;
   const MultirotorChannels channels(schema, static_cast<Eigen::Index>(n));
   const PlanarChannels planar(schema);
-  result.trajectory = TrajectoryTable(schema.column_names());
+  result.trajectory = TrajectoryTable(schema);
   RowWriter row(schema);
   const SimulationConfig& cfg = scene.simulation;
   const double h = cfg.dynamics_step_s;

@@ -9,6 +9,7 @@
 #include "tests/support/cli_run.h"
 #include "tests/support/scratch_files.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -97,7 +98,8 @@ TEST(RenderCli, RunOfADivergingSceneRendersWhatThereIsAndExitsThree) {
   EXPECT_TRUE(fs::exists(fs::path(dir) / "video.mp4"));
 }
 
-// No row to draw: no crash, exit 3 with or without plots, the header-only CSV complete, nothing else.
+// No row to draw: no crash, exit 3 with or without plots, the header-only CSV and its schema complete,
+// nothing else.
 TEST(RenderCli, RunOfASceneDivergingAtTheStartExitsThreeAndWritesOnlyTheCsv) {
   for (const std::string plots : {"", " --no-plots"}) {
     const std::string dir = fresh_dir("diverged_at_start" + std::string(plots.empty() ? "" : "_no_plots"));
@@ -107,7 +109,8 @@ TEST(RenderCli, RunOfASceneDivergingAtTheStartExitsThreeAndWritesOnlyTheCsv) {
     EXPECT_NE(r.output.find("nothing to plot or render"), std::string::npos) << r.output;
     std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
-    EXPECT_EQ(files, std::vector<std::string>{"trajectory.csv"}) << r.output;
+    std::sort(files.begin(), files.end());
+    EXPECT_EQ(files, (std::vector<std::string>{"trajectory.csv", "trajectory.schema.json"})) << r.output;
     std::ifstream csv(fs::path(dir) / "trajectory.csv");
     std::string header, row;
     std::getline(csv, header);

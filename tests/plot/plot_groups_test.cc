@@ -6,9 +6,26 @@
 #include <cmath>
 
 #include "tests/support/test_trajectory.h"
+#include "trajectory/trajectory_contract.h"
 
 namespace rotorlab {
 namespace {
+
+// A table whose columns are the contract's where NAMES has a contract column and `declared` otherwise, as
+// a run's schema file gives them (the arm's and the wind's channels are declared by their loggers).
+TrajectoryTable declared_table(const std::vector<std::string>& names, const std::vector<Channel>& declared) {
+  TrajectorySchema schema;
+  for (const std::string& n : names) {
+    if (const std::optional<Channel> c = contract_channel(n)) {
+      schema.add(*c);
+      continue;
+    }
+    for (const Channel& d : declared) {
+      if (d.name == n) schema.add(d);
+    }
+  }
+  return TrajectoryTable(schema);
+}
 
 TEST(PlotGroups, FullTrajectoryGivesEveryMultirotorGroup) {
   const TrajectoryTable table = testing::analytic_trajectory();
@@ -44,10 +61,21 @@ TEST(PlotGroups, ContactDrawsTheShapesThatTouchedAndTheCommandDashed) {
 // The arm's columns (sim/run/arm_channels.h): each joint's angle solid against its reference dashed in the
 // same colour, in degrees; the torque figure has the joints' torques and not the vehicle's tau_x.
 TEST(PlotGroups, ArmJointAnglesAgainstTheirReferencesAndJointTorques) {
-  TrajectoryTable table({"t", "tau_x", "q_shoulder", "dq_shoulder", "tau_shoulder", "q_shoulder_ref", "q_elbow",
-                         "dq_elbow", "tau_elbow", "q_elbow_ref"});
-  table.append({0.0, 0.01, M_PI / 2, 0.0, 0.3, M_PI / 2, 0.0, 0.0, -0.1, M_PI / 6});
-  table.append({0.1, 0.02, M_PI / 4, 1.0, 0.2, M_PI / 3, -M_PI / 2, 1.0, -0.2, M_PI / 6});
+  const std::vector<std::string> names = {"t",       "tau_x",    "q_shoulder", "dq_shoulder", "tau_shoulder",
+                                         "q_shoulder_ref", "q_elbow", "dq_elbow", "tau_elbow", "q_elbow_ref"};
+  std::vector<Channel> arm;
+  for (const char* j : {"shoulder", "elbow"}) {
+    arm.push_back({"q_" + std::string(j), "rad", ChannelKind::kAngle, "arm"});
+    arm.push_back({"dq_" + std::string(j), "rad/s", ChannelKind::kRate, "arm"});
+    arm.push_back({"tau_" + std::string(j), "N m", ChannelKind::kTorque, "arm"});
+    arm.push_back({"q_" + std::string(j) + "_ref", "rad", ChannelKind::kAngle, "arm"});
+  }
+  TrajectoryTable table = declared_table(names, arm);
+  TrajectoryTable undeclared(names);  // the same CSV read without its schema file
+  for (TrajectoryTable* t : {&table, &undeclared}) {
+    t->append({0.0, 0.01, M_PI / 2, 0.0, 0.3, M_PI / 2, 0.0, 0.0, -0.1, M_PI / 6});
+    t->append({0.1, 0.02, M_PI / 4, 1.0, 0.2, M_PI / 3, -M_PI / 2, 1.0, -0.2, M_PI / 6});
+  }
   const GroupResult angles = build_scope_group("arm_joints", table, {});
   ASSERT_TRUE(angles.data) << angles.skipped_reason;
   ASSERT_EQ(angles.data->series.size(), 4u);
@@ -67,6 +95,13 @@ TEST(PlotGroups, ArmJointAnglesAgainstTheirReferencesAndJointTorques) {
   ASSERT_EQ(torques.data->series.size(), 2u);
   EXPECT_EQ(torques.data->series[0].y, (std::vector<double>{0.3, 0.2}));
   EXPECT_EQ(torques.data->series[1].y, (std::vector<double>{-0.1, -0.2}));
+  EXPECT_EQ(torques.data->y_label, "torque [N\u00b7m]");
+  // Without a schema nothing says q_shoulder is an angle: drawn as the numbers it holds, and the axis claims
+  // no unit rather than degrees its values are not in.
+  const GroupResult raw = build_scope_group("arm_joints", undeclared, {});
+  ASSERT_TRUE(raw.data) << raw.skipped_reason;
+  EXPECT_NEAR(raw.data->series[0].y[0], M_PI / 2, 1e-12);
+  EXPECT_EQ(raw.data->y_label, "angle");
   // A vehicle without an arm: both groups skipped, as optional ones.
   const GroupResult none = build_scope_group("arm_joints", testing::analytic_trajectory(), {});
   EXPECT_FALSE(none.data);
@@ -84,7 +119,10 @@ TEST(PlotGroups, PositionHasStatesAndDashedReferencesInTheSameColours) {
 }
 
 TEST(PlotGroups, WindRunsAlsoShowTheWindAndThePositionError) {
-  TrajectoryTable table({"t", "x", "y", "z", "x_ref", "y_ref", "z_ref", "wind_x", "wind_y", "wind_z"});
+  std::vector<Channel> logged;
+  for (const char* c : {"wind_x", "wind_y", "wind_z"}) logged.push_back({c, "m/s", ChannelKind::kVelocity, "wind"});
+  TrajectoryTable table =
+      declared_table({"t", "x", "y", "z", "x_ref", "y_ref", "z_ref", "wind_x", "wind_y", "wind_z"}, logged);
   table.append({0.0, 1.0, 2.0, 3.0, 0.5, 2.5, 3.0, 4.0, 0.0, -1.0});
   table.append({0.1, 1.5, 2.0, 3.0, 0.5, 2.5, 3.5, 5.0, 0.0, -1.0});
   const GroupResult wind = build_scope_group("wind", table, {});

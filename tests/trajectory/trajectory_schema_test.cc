@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <stdexcept>
+#include <utility>
+
+#include "trajectory/trajectory_contract.h"
 
 #include "sim/run/arm_channels.h"
 #include "sim/run/multirotor_channels.h"
@@ -33,21 +37,53 @@ TEST(TrajectorySchema, RegisteredChannelsCarryKindAndUnit) {
   EXPECT_EQ(s.channel("missing"), nullptr);
 }
 
-TEST(TrajectorySchema, KnownChannelsOfAnyCsvAgreeWithWhatTheLoggersRegister) {
-  // A CSV read back carries only names: the kinds it gets must be the ones the loggers registered.
+TEST(TrajectoryContract, TheContractsUnitsAreTheDocumentedSiUnits) {
+  // README "Trajectory CSV", written out by hand: what a CSV without a schema file gets for these names.
+  const std::vector<std::pair<std::string, std::string>> documented = {
+      {"t", "s"},       {"x", "m"},         {"z", "m"},        {"vy", "m/s"},    {"qw", ""},      {"qz", ""},
+      {"roll", "rad"},  {"yaw", "rad"},     {"p", "rad/s"},    {"r", "rad/s"},   {"w1", "rad/s"}, {"w12", "rad/s"},
+      {"w3_cmd", "rad/s"}, {"x_ref", "m"}, {"yaw_ref", "rad"}, {"thrust", "N"}, {"tau_y", "N m"}};
+  for (const auto& [name, unit] : documented) {
+    const std::optional<Channel> c = contract_channel(name);
+    ASSERT_TRUE(c) << name;
+    EXPECT_EQ(c->unit, unit) << name;
+  }
+  EXPECT_EQ(contract_channel("yaw")->kind, ChannelKind::kAngle);
+  EXPECT_EQ(contract_channel("q")->kind, ChannelKind::kRate);  // the pitch rate, not a quaternion part
+  EXPECT_EQ(contract_channel("tau_x")->group, "control");
+  // S_ref of a contract column is in S's unit (the tuner's step runs log p_ref and vx_ref).
+  EXPECT_EQ(contract_channel("p_ref")->unit, "rad/s");
+  EXPECT_EQ(contract_channel("vx_ref")->kind, ChannelKind::kVelocity);
+  EXPECT_EQ(contract_channel("pitch_ref")->kind, ChannelKind::kAngle);
+  EXPECT_FALSE(contract_channel("t_ref"));
+  EXPECT_FALSE(contract_channel("x_ref_ref"));
+}
+
+TEST(TrajectoryContract, NamesOutsideTheContractAreNotGuessed) {
+  // Columns other code declares (planar, arm, wind, joints) have units only through a schema file.
+  for (const char* name : {"theta", "theta_ref", "q_shoulder", "q_shoulder_ref", "dq_elbow", "tau_elbow", "joint2_q",
+                           "wind_x", "ee_x", "T", "tau", "brush_force", "theta_deg", "roll_d", "rolling"}) {
+    EXPECT_FALSE(contract_channel(name)) << name;
+  }
+  const TrajectorySchema s = contract_schema({"t", "theta", "x"});
+  EXPECT_EQ(s.channel("theta")->unit, "");
+  EXPECT_EQ(s.channel("theta")->kind, ChannelKind::kOther);
+  EXPECT_EQ(s.channel("theta")->group, "other");
+  EXPECT_EQ(s.channel("x")->unit, "m");
+}
+
+TEST(TrajectorySchema, TheLoggersContractChannelsAreTheContractTable) {
   TrajectorySchema logged;
   const MultirotorChannels channels(logged, 8);
   for (const Channel& c : logged.channels()) {
-    const Channel k = known_channel(c.name);
-    EXPECT_EQ(k.kind, c.kind) << c.name;
-    EXPECT_EQ(k.unit, c.unit) << c.name;
+    const std::optional<Channel> k = contract_channel(c.name);
+    ASSERT_TRUE(k) << c.name;
+    EXPECT_EQ(k->kind, c.kind) << c.name;
+    EXPECT_EQ(k->unit, c.unit) << c.name;
   }
-  EXPECT_EQ(known_channel("theta").kind, ChannelKind::kAngle);
-  EXPECT_EQ(known_channel("joint2_q").kind, ChannelKind::kAngle);
-  EXPECT_EQ(known_channel("brush_force").kind, ChannelKind::kScalar);
 }
 
-TEST(TrajectorySchema, ArmChannelsReadBackWithTheKindsTheyWereLoggedWith) {
+TEST(TrajectorySchema, ArmChannelsDeclareTheirOwnUnits) {
   ArmConfig arm;
   arm.links.resize(2);
   arm.links[0].name = "shoulder";
@@ -55,13 +91,30 @@ TEST(TrajectorySchema, ArmChannelsReadBackWithTheKindsTheyWereLoggedWith) {
   TrajectorySchema logged;
   const MultirotorChannels contract(logged, 4);
   const ArmChannels channels(logged, arm);
-  for (const Channel& c : logged.channels()) {
-    const Channel k = known_channel(c.name);
-    EXPECT_EQ(k.kind, c.kind) << c.name;
-    EXPECT_EQ(k.unit, c.unit) << c.name;
-    EXPECT_EQ(k.group, c.group) << c.name;
+  EXPECT_EQ(logged.channel("q_elbow_2")->unit, "rad");
+  EXPECT_EQ(logged.channel("q_elbow_2")->kind, ChannelKind::kAngle);
+  EXPECT_EQ(logged.channel("dq_shoulder")->unit, "rad/s");
+  EXPECT_EQ(logged.channel("tau_shoulder")->unit, "N m");
+  EXPECT_EQ(logged.channel("tau_shoulder")->group, "arm");
+  EXPECT_EQ(logged.channel("tau_x")->group, "control");  // the contract's torques stay the vehicle's
+  EXPECT_EQ(logged.channel("ee_z")->unit, "m");
+}
+
+TEST(TrajectorySchema, AKindFixesItsUnitAndTheContractItsColumns) {
+  TrajectorySchema s;
+  EXPECT_THROW(s.add({"theta_deg", "deg", ChannelKind::kAngle, "test"}), std::invalid_argument);
+  EXPECT_THROW(s.add({"x", "ft", ChannelKind::kOther, "test"}), std::invalid_argument);
+  EXPECT_THROW(s.add({"x", "m", ChannelKind::kOther, "test"}), std::invalid_argument);
+  EXPECT_NO_THROW(s.add({"theta_deg", "deg", ChannelKind::kOther, "test"}));
+  EXPECT_NO_THROW(s.add({"c_roll", "rad", ChannelKind::kOther, "test"}));  // a turned angle, not wrapped
+  EXPECT_EQ(kind_unit(ChannelKind::kOther), nullptr);
+  EXPECT_STREQ(kind_unit(ChannelKind::kTorque), "N m");
+  for (const char* name : {"time", "position", "velocity", "quaternion", "angle", "rate", "rotor_speed", "force",
+                           "torque", "other"}) {
+    ASSERT_TRUE(kind_named(name)) << name;
+    EXPECT_STREQ(kind_name(*kind_named(name)), name);
   }
-  EXPECT_EQ(known_channel("tau_x").group, "control");  // the contract's torques stay the vehicle's
+  EXPECT_FALSE(kind_named("scalar"));
 }
 
 TEST(TrajectorySchema, AChannelRegisteredTwiceIsALoggerBug) {
@@ -72,7 +125,7 @@ TEST(TrajectorySchema, AChannelRegisteredTwiceIsALoggerBug) {
 
 TEST(RowWriter, WritesThroughHandlesInAnyOrder) {
   TrajectorySchema s;
-  const auto a = s.add({"a", "", ChannelKind::kScalar, ""});
+  const auto a = s.add({"a", "", ChannelKind::kOther, ""});
   const auto xyz = s.add3({"x", "y", "z"}, "m", ChannelKind::kPosition, "state");
   RowWriter row(s);
   row.set_vector(xyz, Eigen::Vector3d(1, 2, 3));
@@ -80,19 +133,18 @@ TEST(RowWriter, WritesThroughHandlesInAnyOrder) {
   EXPECT_EQ(row.row(), (std::vector<double>{9, 1, 2, 3}));
 }
 
-TEST(TrajectorySchema, NumberedNamesNeedDigitsAndNothingElse) {
-  EXPECT_EQ(known_channel("w12").kind, ChannelKind::kRotorSpeed);
-  EXPECT_EQ(known_channel("w3_cmd").kind, ChannelKind::kRotorSpeed);
-  EXPECT_EQ(known_channel("w").kind, ChannelKind::kScalar);
-  EXPECT_EQ(known_channel("w3x").kind, ChannelKind::kScalar);
-  EXPECT_EQ(known_channel("wx_cmd").kind, ChannelKind::kScalar);
-  EXPECT_EQ(known_channel("y_ref").group, "reference");
-  EXPECT_EQ(known_channel("joint10_qd").kind, ChannelKind::kRate);
+TEST(TrajectoryContract, NumberedNamesNeedDigitsAndNothingElse) {
+  EXPECT_EQ(contract_channel("w12")->kind, ChannelKind::kRotorSpeed);
+  EXPECT_EQ(contract_channel("w3_cmd")->kind, ChannelKind::kRotorSpeed);
+  EXPECT_FALSE(contract_channel("w"));
+  EXPECT_FALSE(contract_channel("w3x"));
+  EXPECT_FALSE(contract_channel("wx_cmd"));
+  EXPECT_EQ(contract_channel("y_ref")->group, "reference");
   EXPECT_EQ(numbered_column("w12_cmd", "w", "_cmd"), 12);
   EXPECT_EQ(numbered_column("w12_cmd", "w", ""), std::nullopt);
   // A header with a number no int holds is a name like any other, not a crash (std::stoi threw here).
   EXPECT_EQ(numbered_column("w99999999999999999999", "w", ""), std::nullopt);
-  EXPECT_EQ(known_channel("w99999999999999999999").kind, ChannelKind::kRotorSpeed);
+  EXPECT_FALSE(contract_channel("w99999999999999999999"));
 }
 
 }  // namespace

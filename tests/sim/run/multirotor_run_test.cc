@@ -103,7 +103,7 @@ struct SteppedTime final : ForceElement {
   Eigen::Index discrete_state_size() const override { return 1; }
   void init_discrete(const ForceInput& in, Eigen::VectorXd& state) const override { state[0] = in.t_s; }
   void update_discrete(const ForceInput&, double h_s, Eigen::VectorXd& state) const override { state[0] += h_s; }
-  std::vector<Channel> channels() const override { return {Channel{"stepped_s", "s", ChannelKind::kScalar, "test"}}; }
+  std::vector<Channel> channels() const override { return {Channel{"stepped_s", "s", ChannelKind::kOther, "test"}}; }
   void log(const ForceInput& in, Eigen::Ref<Eigen::VectorXd> values) const override { values[0] = (*in.state)[0]; }
 };
 
