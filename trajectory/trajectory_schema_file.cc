@@ -14,7 +14,10 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string quoted(const std::string& s) { return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace); }
+// A value as JSON text for messages (bytes that are not UTF-8, as a CSV header may have, become U+FFFD
+// rather than an exception).
+std::string text_of(const Json& value) { return value.dump(-1, ' ', false, Json::error_handler_t::replace); }
+std::string quoted(const std::string& s) { return text_of(Json(s)); }
 
 // "LINE:COLUMN" of byte `byte` (1-based, as nlohmann counts) of `text`.
 std::string line_and_column(const std::string& text, size_t byte) {
@@ -55,7 +58,7 @@ std::string text_field(const Json& object, const char* key, const std::string& w
     if (fallback != nullptr) return fallback;
     throw InputError(where + "\"" + key + "\" is missing");
   }
-  if (!it->is_string()) throw InputError(where + "\"" + key + "\" must be a string, not " + it->dump());
+  if (!it->is_string()) throw InputError(where + "\"" + key + "\" must be a string, not " + text_of(*it));
   return it->get<std::string>();
 }
 
@@ -63,7 +66,7 @@ Channel column_entry(const Json& entry, size_t i, const std::string& path) {
   const std::string index = "columns[" + std::to_string(i) + "]";
   if (!entry.is_object()) {
     throw InputError(path + ": " + index + ": expected an object {\"name\": ..., \"unit\": ..., \"kind\": ...}, not " +
-                     entry.dump(-1, ' ', false, Json::error_handler_t::replace));
+                     text_of(entry));
   }
   Channel c;
   c.name = text_field(entry, "name", path + ": " + index + ": ");
@@ -136,7 +139,8 @@ std::string schema_json(const TrajectorySchema& schema) {
     entry["unit"] = c.unit;
     entry["kind"] = kind_name(c.kind);
     entry["group"] = c.group;
-    if (!c.description.empty()) entry["description"] = c.description;
+    entry["description"] = c.description;  // always, "" for none: entries with the same keys decode as one
+                                             // struct array in Octave and MATLAB (jsondecode)
     // (names come from CSV headers too: bytes that are not UTF-8 become U+FFFD rather than failing the write)
     out += (i ? ",\n    " : "\n    ") + entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   }
@@ -150,6 +154,8 @@ TrajectorySchema parse_schema_json(const std::string& text, const std::string& p
     doc = Json::parse(text);
   } catch (const Json::parse_error& e) {
     throw InputError(path + ":" + line_and_column(text, e.byte) + ": not valid JSON: " + parse_reason(e.what()));
+  } catch (const Json::exception& e) {  // e.g. out_of_range: a number too large for a double (1e400)
+    throw InputError(path + ": not valid JSON: " + std::string(e.what()));
   }
   if (!doc.is_object()) {
     throw InputError(path + ": expected a JSON object {\"format\": " + quoted(kSchemaFormat) +
@@ -163,10 +169,10 @@ TrajectorySchema parse_schema_json(const std::string& text, const std::string& p
   const auto version = doc.find("version");
   if (version == doc.end()) throw InputError(path + ": \"version\" is missing; this rotorlab reads version 1");
   if (!version->is_number_integer() || version->get<long long>() < 1) {
-    throw InputError(path + ": \"version\" must be a whole number, 1 for this rotorlab, not " + version->dump());
+    throw InputError(path + ": \"version\" must be a whole number, 1 for this rotorlab, not " + text_of(*version));
   }
   if (version->get<long long>() > kSchemaVersion) {
-    throw InputError(path + ": \"version\" " + version->dump() + " is newer than this rotorlab reads (" +
+    throw InputError(path + ": \"version\" " + text_of(*version) + " is newer than this rotorlab reads (" +
                      std::to_string(kSchemaVersion) + "); update rotorlab, or write the file as version 1");
   }
   const auto columns = doc.find("columns");

@@ -6,7 +6,7 @@
 //   {"format": "rotorlab trajectory schema", "version": 1,
 //    "columns": [{"name": "t", "unit": "s", "kind": "time", "group": "time", "description": "time"}, ...]}
 // one entry per CSV column, in the header's order; name, unit and kind required, group and description
-// optional. JSON through nlohmann/json, both ways.
+// optional when read (rotorlab always writes all five). JSON through nlohmann/json, both ways.
 #include <string>
 #include <vector>
 

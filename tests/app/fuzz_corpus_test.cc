@@ -12,6 +12,7 @@
 #include "app/scene_loading.h"
 #include "render/image/png_io.h"
 #include "core/input_error.h"
+#include "trajectory/trajectory_schema_file.h"
 #include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
@@ -52,6 +53,14 @@ TEST(FuzzCorpus, SceneInputsLoadOrNameTheirFile) {
 
 TEST(FuzzCorpus, TrajectoryCsvInputsReadOrNameTheirFile) {
   EXPECT_GE(read_all("trajectory_csv", [](const std::string& p) { TrajectoryTable::read_csv(p); }), 4);
+}
+
+TEST(FuzzCorpus, TrajectorySchemaInputsReadOrNameTheirFile) {
+  // As the harness reads them: the text against the header t, x, heading.
+  const int accepted = read_all("trajectory_schema", [](const std::string& p) {
+    read_schema_file(p, {"t", "x", "heading"}, "fuzz.csv");
+  });
+  EXPECT_GE(accepted, 2);  // valid.json, minimal_by_hand.json
 }
 
 TEST(FuzzCorpus, PngInputsReadOrNameTheirFile) {

@@ -13,4 +13,5 @@ endfunction()
 
 rotorlab_fuzzer(fuzz_scene fuzz_scene.cc rotorlab_app)
 rotorlab_fuzzer(fuzz_trajectory_csv fuzz_trajectory_csv.cc rotorlab_trajectory)
+rotorlab_fuzzer(fuzz_trajectory_schema fuzz_trajectory_schema.cc rotorlab_trajectory)
 rotorlab_fuzzer(fuzz_png fuzz_png.cc rotorlab_image)

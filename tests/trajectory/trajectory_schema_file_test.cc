@@ -86,7 +86,7 @@ TEST(TrajectorySchemaFile, TheTextIsTheDocumentedJson) {
   EXPECT_EQ(yaw.at("kind"), "angle");
   EXPECT_EQ(yaw.at("group"), "state");
   EXPECT_EQ(doc.at("columns").at(5).at("name"), "brush \"B\"\\1");
-  EXPECT_FALSE(doc.at("columns").at(5).contains("description"));  // written only when there is one
+  EXPECT_EQ(doc.at("columns").at(5).at("description"), "");  // every entry has every key
   EXPECT_EQ(schema_path_for("out/run1/trajectory.csv"), "out/run1/trajectory.schema.json");
   EXPECT_EQ(schema_path_for("log"), "log.schema.json");
 }
@@ -217,6 +217,8 @@ TEST(TrajectorySchemaFile, ABadSchemaSaysWhichFieldAndWhy) {
   auto has = [](const std::string& e, const std::string& part) { return e.find(part) != std::string::npos; };
   std::string e = error_of_parse("{\n  \"format\": \"rotorlab trajectory schema\",\n  \"version\": 1,\n  \"columns\": [\n", header);
   EXPECT_TRUE(has(e, "dir/run.schema.json:5:1: not valid JSON: syntax error")) << e;
+  e = error_of_parse(schema_text({kT, kX}, "1e400"), header);  // the library's out_of_range, not a crash
+  EXPECT_TRUE(has(e, "dir/run.schema.json: not valid JSON")) << e;
   e = error_of_parse("[]", header);
   EXPECT_TRUE(has(e, "dir/run.schema.json: expected a JSON object")) << e;
   e = error_of_parse(R"({"format": "csv", "version": 1, "columns": []})", header);
