@@ -7,6 +7,7 @@
 #include "plot/step_figures.h"
 #include "core/atomic_file.h"
 #include "core/format_number.h"
+#include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {
 namespace {
@@ -113,6 +114,7 @@ std::vector<std::string> write_tune_steps(const TuneResult& result, const std::s
       const std::string csv = r.loop + ".csv";
       table.write_csv((std::filesystem::path(folder.temporary_path()) / csv).string());
       written.push_back((std::filesystem::path(final_dir) / csv).string());
+      written.push_back(schema_path_for(written.back()));  // write_csv puts the CSV's schema beside it
       if (steps.empty()) continue;
       for (const std::string& f : write_step_figures(table, steps, folder.temporary_path())) {
         written.push_back((std::filesystem::path(final_dir) / std::filesystem::path(f).filename()).string());

@@ -18,7 +18,8 @@ std::string tune_report_json(const std::string& scene_file, const TuneResult& re
 std::vector<GainText> tuned_gain_texts(const TuneResult& result, bool planar);
 
 // DIR/before/ and DIR/after/ (each through an AtomicFolder): step_<channel>.png (plot/step_figures.h) and
-// <loop>.csv, the experiment that `rotorlab analyze --trajectory DIR/after/<loop>.csv` measures again.
+// <loop>.csv with its <loop>.schema.json, the experiment that `rotorlab analyze --trajectory
+// DIR/after/<loop>.csv` measures again.
 std::vector<std::string> write_tune_steps(const TuneResult& result, const std::string& dir);
 
 }  // namespace rotorlab

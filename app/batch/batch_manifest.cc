@@ -11,6 +11,7 @@
 #include "render/settings/render_settings.h"
 #include "core/input_error.h"
 #include "core/yaml/yaml_fields.h"
+#include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {
 namespace {
@@ -233,7 +234,10 @@ bool is_valid_batch_id(const std::string& id) {
 std::vector<std::string> BatchEntry::inputs() const {
   std::vector<std::string> files;
   if (!scene.empty()) files.push_back(scene);
-  if (!trajectory.empty()) files.push_back(trajectory);
+  if (!trajectory.empty()) {
+    files.push_back(trajectory);
+    files.push_back(schema_path_for(trajectory));  // read with it when present (an absent file is never newer)
+  }
   return files;
 }
 

@@ -24,7 +24,8 @@ struct BatchEntry {
   std::string where;       // "manifest.yaml:12", for messages
 
   bool is_scene() const { return trajectory.empty(); }
-  // The files the entry reads: outputs older than one of them are redone.
+  // The files the entry reads (a trajectory's schema file among them, whether or not it exists): outputs
+  // older than one of them are redone.
   std::vector<std::string> inputs() const;
 };
 
