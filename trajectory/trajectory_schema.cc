@@ -72,14 +72,6 @@ TrajectorySchema::Handle TrajectorySchema::add(Channel channel) {
   return channels_.size() - 1;
 }
 
-TrajectorySchema::Handle TrajectorySchema::add3(const char* const (&names)[3], const std::string& unit,
-                                                ChannelKind kind, const std::string& group) {
-  const Handle first = add({names[0], unit, kind, group});
-  add({names[1], unit, kind, group});
-  add({names[2], unit, kind, group});
-  return first;
-}
-
 std::optional<TrajectorySchema::Handle> TrajectorySchema::find(const std::string& name) const {
   for (size_t i = 0; i < channels_.size(); ++i) {
     if (channels_[i].name == name) return i;

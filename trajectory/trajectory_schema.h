@@ -59,8 +59,6 @@ class TrajectorySchema {
   // Throws std::invalid_argument for a name already registered or a channel_problem (a logger bug, not
   // bad input).
   Handle add(Channel channel);
-  // Three channels NAMEs[i] of one kind and unit (x y z, p q r, ...); returns the first handle.
-  Handle add3(const char* const (&names)[3], const std::string& unit, ChannelKind kind, const std::string& group);
 
   const std::vector<Channel>& channels() const { return channels_; }
   std::optional<Handle> find(const std::string& name) const;

@@ -126,7 +126,9 @@ TEST(TrajectorySchema, AChannelRegisteredTwiceIsALoggerBug) {
 TEST(RowWriter, WritesThroughHandlesInAnyOrder) {
   TrajectorySchema s;
   const auto a = s.add({"a", "", ChannelKind::kOther, ""});
-  const auto xyz = s.add3({"x", "y", "z"}, "m", ChannelKind::kPosition, "state");
+  const auto xyz = s.add({"x", "m", ChannelKind::kPosition, "state"});
+  s.add({"y", "m", ChannelKind::kPosition, "state"});
+  s.add({"z", "m", ChannelKind::kPosition, "state"});
   RowWriter row(s);
   row.set_vector(xyz, Eigen::Vector3d(1, 2, 3));
   row.set(a, 9);
