@@ -8,7 +8,8 @@
 
 namespace rotorlab {
 
-// DIR/before/ and DIR/after/ (each through an AtomicFolder): step_<channel>.png and <loop>.csv, the
+// DIR/before/ and DIR/after/ (each through an AtomicFolder): step_<channel>.png and <loop>.csv with its
+// <loop>.schema.json, the
 // experiment that `rotorlab analyze --trajectory DIR/after/<loop>.csv` measures again.
 std::vector<std::string> write_tune_steps(const TuneResult& result, const std::string& dir);
 

@@ -36,7 +36,7 @@ set(ROTORLAB_CLI_TESTS
   app/analyze_cli_test.cc app/batch_cli_test.cc app/batch_gallery_cli_test.cc app/batch_slurm_cli_test.cc
   app/command_help_test.cc app/compare_cli_test.cc app/hostile_output_test.cc app/multi_run_cli_test.cc
   app/plot_cli_test.cc app/render_cli_test.cc app/simulate_cli_test.cc app/sim_only_cli_test.cc
-  app/tune_cli_test.cc
+  app/trajectory_schema_cli_test.cc app/tune_cli_test.cc
   render/pipeline/render_output_test.cc)
 # The tests of the commands that draw, or of what only they use (render/ and plot/, app/CMakeLists.txt): left
 # out of a build without them.
@@ -45,7 +45,7 @@ set(ROTORLAB_DRAWING_TESTS
   app/batch_manifest_test.cc app/batch_report_test.cc app/batch_slurm_cli_test.cc app/compare_cli_test.cc
   app/compare_masks_test.cc app/fuzz_corpus_test.cc app/hostile_input_test.cc app/hostile_output_test.cc
   app/multi_run_cli_test.cc app/plot_cli_test.cc app/render_cli_test.cc app/scene_loading_test.cc
-  app/trajectory_compare_test.cc
+  app/trajectory_compare_test.cc app/trajectory_schema_cli_test.cc
   render/pipeline/render_output_test.cc)
 # The checks of a build without the drawing commands: what stays, and what a missing command says.
 set(ROTORLAB_SIM_ONLY_APP_TESTS app/sim_only_cli_test.cc)
@@ -99,7 +99,8 @@ if(ROTORLAB_WITH_RENDER AND ROTORLAB_WITH_PLOT)
 else()
   set(left_out ${ROTORLAB_DRAWING_TESTS})
 endif()
-rotorlab_tests_in(sim DIRS core trajectory sim LIBS rotorlab_loader rotorlab_sim rotorlab_yaml)
+# nlohmann/json: the schema tests read trajectory.schema.json with the library, not through rotorlab's reader.
+rotorlab_tests_in(sim DIRS core trajectory sim LIBS rotorlab_loader rotorlab_sim rotorlab_yaml nlohmann_json::nlohmann_json)
 if(TARGET rotorlab_render)
   # Tests decode MP4s and read PNGs directly.
   rotorlab_tests_in(render DIRS render LIBS rotorlab_render PkgConfig::LIBAV PNG::PNG EXCLUDE ${left_out})
@@ -107,7 +108,7 @@ endif()
 if(TARGET rotorlab_plot)
   rotorlab_tests_in(plot DIRS plot LIBS rotorlab_plot rotorlab_render PkgConfig::LIBAV)  # the golden checks render
 endif()
-rotorlab_tests_in(app DIRS app LIBS rotorlab_app EXCLUDE ${left_out})
+rotorlab_tests_in(app DIRS app LIBS rotorlab_app nlohmann_json::nlohmann_json EXCLUDE ${left_out})
 
 # MuJoCo is the oracle of the coupled vehicle + arm dynamics (tests/sim/dynamics/multibody_mujoco_test.cc): an
 # optional, test-only dependency (Debian's libmujoco-dev, installed by .ci/install-deps.sh). Without it

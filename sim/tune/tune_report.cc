@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/format_number.h"
+#include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {
 namespace {
@@ -90,6 +91,7 @@ std::vector<std::string> write_tune_experiments(const TuneResult& result, const 
       const std::string csv = r.loop + ".csv";
       table.write_csv((std::filesystem::path(folder.temporary_path()) / csv).string());
       written.push_back((std::filesystem::path(final_dir) / csv).string());
+      written.push_back(schema_path_for(written.back()));  // write_csv puts the CSV's schema beside it
       if (steps.empty() || !figures) continue;
       for (const std::string& f : figures(table, steps, folder.temporary_path())) {
         written.push_back((std::filesystem::path(final_dir) / std::filesystem::path(f).filename()).string());

@@ -50,7 +50,7 @@ TEST(SimOnlyCli, ACommandThatDrawsSaysItIsNotBuilt) {
 
 TEST(SimOnlyCli, ASceneWithRenderAndPanelsSectionsSimulates) {
   // scenes/default.yaml has both sections, as most shipped scenes do.
-  const std::string dir = test::fresh_output_path("sim_only_default");
+  const std::string dir = test::scratch_path("sim_only_default");
   const CliRun r = run_rotorlab("simulate scenes/default.yaml --duration 0.2 -o " + dir);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "trajectory.csv"));
@@ -71,7 +71,7 @@ TEST(SimOnlyCli, RenderAndPanelsSectionsMustBeMaps) {
 }
 
 TEST(SimOnlyCli, TuneWritesTheGainsAndNumbersWithoutFigures) {
-  const std::string dir = test::fresh_output_path("sim_only_tune");
+  const std::string dir = test::scratch_path("sim_only_tune");
   const CliRun r = run_rotorlab("tune scenes/exercises/planar_b_pitch.yaml --target pitch=0.2 -o " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"tuned.yaml", "tune_report.txt", "tune_report.json", "before/pitch.csv", "after/pitch.csv"}) {
