@@ -31,22 +31,21 @@ std::string shipped_mesh_path(const std::string& name) {
 }
 
 std::string find_mesh_file(const std::string& name, const std::string& scene_dir, std::vector<std::string>& tried) {
-  const fs::path given(name);
-  std::vector<fs::path> candidates;
-  if (given.is_absolute()) {
-    candidates.push_back(given);
-  } else {
-    candidates.push_back(fs::path(scene_dir.empty() ? "." : scene_dir) / given);
-    candidates.push_back(fs::path(data_dir()) / "meshes" / given);
-  }
   tried.clear();
-  for (const fs::path& p : candidates) {
+  // Absolute: DrawScene resolves relative paths against the scene's folder again.
+  auto found = [&tried](const fs::path& p) {
     std::error_code ec;
-    // Absolute: DrawScene resolves relative paths against the scene's folder again.
     if (fs::is_regular_file(p, ec)) return fs::absolute(p).lexically_normal().string();
     tried.push_back(p.lexically_normal().string());
-  }
-  return "";
+    return std::string();
+  };
+  const fs::path given(name);
+  if (given.is_absolute()) return found(given);
+  const std::string beside = found(fs::path(scene_dir.empty() ? "." : scene_dir) / given);
+  if (!beside.empty()) return beside;
+  // The shipped meshes only when the scene's folder has none: a program linking the library outside an
+  // installed prefix has no data folder, and a mesh beside its scene must not need one.
+  return found(fs::path(data_dir()) / "meshes" / given);
 }
 
 }  // namespace rotorlab
