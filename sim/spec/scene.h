@@ -60,8 +60,8 @@ struct Scene {
   // app/scene_loading.h). Only the scene layer looks inside: sim/loader/scene_document.h.
   std::shared_ptr<const SceneDocument> document;
   WindConfig wind;                  // `wind:` (still air when absent): what the aerodynamics element flies in
-  // `ground_effect:`, `contact:`, `aerodynamics:`...: the force elements the scene turns on (none by
-  // default: shipped scenes without those sections fly as before), in the order their forces are summed.
+  // `ground_effect:`, `contact:`, `aerodynamics:`...: the force elements the scene turns on, in the order
+  // their forces are summed (none by default: without those sections only the rotors push).
   std::vector<ForceElementSpec> force_elements;
 };
 

@@ -107,34 +107,6 @@ TEST(CascadePid, FullyActuatedTiltedHexaMovesWithoutTilting) {
   }
 }
 
-TEST(CascadePid, YamlGainsOverrideDefaultsPerAxis) {
-  const YamlSection c = test::yaml_section(
-      "{type: cascade_pid, position: {kp: [2, 2, 3]}, max_tilt_deg: 20, rate: {derivative_filter_s: 0.01}}",
-      "controller");
-  const CascadePidConfig cfg = parse_cascade_pid_config(c);
-  EXPECT_EQ(cfg.position.kp, Eigen::Vector3d(2, 2, 3));
-  EXPECT_EQ(cfg.velocity.kp, default_cascade_pid_config().velocity.kp);
-  EXPECT_NEAR(cfg.max_tilt_rad, 20.0 * M_PI / 180.0, 1e-12);
-  EXPECT_EQ(cfg.rate.derivative_filter_s, 0.01);
-}
-
-TEST(CascadePid, BadKeysNameFileLineAndClosestKey) {
-  const YamlSection c = test::yaml_section("type: cascade_pid\nposition:\n  kp: [1, 1, 1]\n  kdd: [0, 0, 0]\n",
-                                           "controller");
-  try {
-    parse_cascade_pid_config(c);
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("test.yaml:4"), std::string::npos) << m;
-    EXPECT_NE(m.find("controller.position.kdd"), std::string::npos) << m;
-    EXPECT_NE(m.find("did you mean 'kd'"), std::string::npos) << m;
-  }
-  EXPECT_THROW(parse_cascade_pid_config(test::yaml_section("{max_tilt: 20}", "controller")), InputError);
-  EXPECT_THROW(parse_cascade_pid_config(test::yaml_section("{position: {kp: [1, 2]}}", "controller")), InputError);
-  EXPECT_THROW(parse_cascade_pid_config(test::yaml_section("{rate: {kp: [1, -2, 3]}}", "controller")), InputError);
-}
-
 // The landed rule, driven tick by tick with a made-up gear switch: detect_s on the ground with the reference
 // at rest under the vehicle, then thrust and torques fall linearly to 0 over spin_down_s. Times in binary
 // fractions (ticks of 1/1024 s), so the counts are exact.

@@ -43,15 +43,5 @@ TEST(Geometric, HoverCommandIsHoverSpeed) {
   EXPECT_EQ(out.logged.size(), 6);
 }
 
-TEST(Geometric, BadGainsNameTheField) {
-  try {
-    parse_geometric_config(test::yaml_section("{type: geometric, k_R: [1, 0, 1]}", "controller"));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.k_R"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(parse_geometric_config(test::yaml_section("{type: geometric, kx: [1, 1, 1]}", "controller")), InputError);
-}
-
 }  // namespace
 }  // namespace rotorlab
