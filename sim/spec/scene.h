@@ -1,6 +1,7 @@
 #pragma once
-// Scene: everything a simulation run needs, read from a YAML scene file (sections airframe,
-// controller, reference, initial, simulation; the render and panels sections belong to render/ and plot/).
+// Scene: everything a simulation run needs, as typed configs: built in code, or read from a YAML scene
+// file by sim/loader/load_scene.h (sections airframe, controller, reference, initial, simulation, world,
+// arm and the force elements'; the render and panels sections belong to render/ and plot/).
 #include <Eigen/Core>
 #include <algorithm>
 #include <any>
@@ -9,18 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "sim/dynamics/integrator.h"
+#include "sim/estimators/state_estimator.h"
+#include "sim/forces/wind.h"
 #include "sim/model/airframe.h"
 #include "sim/model/arm.h"
-#include "sim/spec/controller_spec.h"
-#include "sim/spec/force_element_spec.h"
-#include "sim/dynamics/integrator.h"
-#include "sim/planar/planar_setup.h"
-#include "sim/reference/reference.h"
-#include "sim/forces/wind.h"
 #include "sim/model/initial_state.h"
 #include "sim/model/world.h"
+#include "sim/planar/planar_setup.h"
+#include "sim/reference/reference.h"
 #include "sim/sensors/state_sensor.h"
-#include "sim/estimators/state_estimator.h"
+#include "sim/spec/controller_spec.h"
+#include "sim/spec/force_element_spec.h"
 
 namespace rotorlab {
 
@@ -49,7 +50,7 @@ struct Scene {
   ModelKind model = ModelKind::kMultirotor;
   Airframe airframe;
   SensingSpec sensing;              // perfect state unless a sensor and estimator are given
-  ControllerSpec controller;        // read by the controller registry at load (controller_registry.h)
+  ControllerSpec controller;        // made by the controller registry's reader at load (sim/loader/controller_registry.h)
   PlanarSetup planar;               // the planar model's setup (ModelKind::kPlanar; sim/planar/planar_setup.h)
   ReferenceConfig reference;
   InitialState initial;
