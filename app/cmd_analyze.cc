@@ -13,8 +13,8 @@
 #if ROTORLAB_WITH_PLOT
 #include "plot/step_figures.h"
 #endif
-#include "trajectory/step_metrics.h"
 #include "core/input_error.h"
+#include "trajectory/step_metrics.h"
 #include "trajectory/trajectory_table.h"
 
 namespace rotorlab {

@@ -14,10 +14,10 @@
 #include "app/command.h"
 #include "app/compare_masks.h"
 #include "app/trajectory_compare.h"
-#include "render/image/image_compare.h"
-#include "render/image/png_io.h"
 #include "core/input_error.h"
 #include "core/stop_request.h"
+#include "render/image/image_compare.h"
+#include "render/image/png_io.h"
 
 namespace rotorlab {
 namespace {

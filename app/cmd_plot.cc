@@ -11,10 +11,10 @@
 #include "app/output_folder.h"
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
+#include "core/input_error.h"
 #include "plot/ground_effect_figure.h"
 #include "plot/run_comparison.h"
 #include "plot/state_plots.h"
-#include "core/input_error.h"
 #include "trajectory/trajectory_table.h"
 
 namespace rotorlab {

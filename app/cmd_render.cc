@@ -17,24 +17,24 @@
 #include <vector>
 
 #include "app/command.h"
-#include "app/interrupt_signals.h"
 #include "app/flight_report.h"
+#include "app/interrupt_signals.h"
 #include "app/multi_run.h"
 #include "app/output_folder.h"
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
 #include "app/simulation_overrides.h"
 #include "app/trajectory_import.h"
+#include "core/input_error.h"
 #include "plot/scope_panels.h"
 #include "plot/state_plots.h"
 #include "render/overlay/hud_overlay.h"
-#include "render/settings/render_overrides.h"
 #include "render/pipeline/render_pipeline.h"
+#include "render/settings/render_overrides.h"
 #include "render/settings/render_settings.h"
-#include "trajectory/trajectory_sampler.h"
-#include "core/input_error.h"
-#include "sim/spec/scene.h"
 #include "sim/run/simulator.h"
+#include "sim/spec/scene.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 namespace {

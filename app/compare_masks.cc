@@ -10,8 +10,8 @@
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
 #include "app/trajectory_import.h"
-#include "render/overlay/hud_overlay.h"
 #include "core/input_error.h"
+#include "render/overlay/hud_overlay.h"
 
 namespace rotorlab {
 namespace {

@@ -7,15 +7,15 @@
 #include "app/render_setup.h"
 #include "app/scene_loading.h"
 #include "app/trajectory_import.h"
-#include "render/view/airframe_model.h"
-#include "render/overlay/hud_overlay.h"
-#include "render/settings/render_overrides.h"
-#include "render/overlay/run_legend.h"
+#include "core/input_error.h"
+#include "core/yaml/yaml_fields.h"
 #include "plot/run_comparison.h"
 #include "plot/scope_panels.h"
-#include "core/input_error.h"
+#include "render/overlay/hud_overlay.h"
+#include "render/overlay/run_legend.h"
+#include "render/settings/render_overrides.h"
+#include "render/view/airframe_model.h"
 #include "sim/loader/scene_document.h"
-#include "core/yaml/yaml_fields.h"
 
 namespace rotorlab {
 namespace {

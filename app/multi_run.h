@@ -17,8 +17,8 @@
 #include "app/run_label.h"
 #include "render/overlay/frame_overlay.h"
 #include "render/pipeline/render_pipeline.h"
-#include "trajectory/trajectory_sampler.h"
 #include "sim/spec/scene.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 

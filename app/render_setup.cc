@@ -3,9 +3,9 @@
 #include <filesystem>
 
 #include "app/command.h"
-#include "render/view/arm_parts.h"
-#include "plot/scope_panels.h"
 #include "core/input_error.h"
+#include "plot/scope_panels.h"
+#include "render/view/arm_parts.h"
 #include "sim/loader/scene_document.h"
 
 namespace rotorlab {

@@ -7,8 +7,8 @@
 
 #include "render/overlay/frame_overlay.h"
 #include "render/settings/render_settings.h"
-#include "trajectory/trajectory_sampler.h"
 #include "sim/spec/scene.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 

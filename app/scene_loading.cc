@@ -7,8 +7,8 @@
 #include "plot/scope_panels.h"
 #endif
 #include "sim/loader/load_scene.h"
-#include "sim/run/flight_checks.h"
 #include "sim/loader/scene_document.h"
+#include "sim/run/flight_checks.h"
 
 namespace rotorlab {
 namespace {

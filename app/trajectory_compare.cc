@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "app/trajectory_import.h"
-#include "trajectory/trajectory_sampler.h"
 #include "core/angles.h"
 #include "core/input_error.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 namespace {

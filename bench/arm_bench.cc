@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "sim/dynamics/integrator.h"
+#include "sim/dynamics/multibody.h"
 #include "sim/loader/load_scene.h"
 #include "sim/model/model.h"
-#include "sim/dynamics/multibody.h"
 #include "sim/run/simulator.h"
 #include "tests/support/test_arm.h"
 

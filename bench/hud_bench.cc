@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "render/overlay/hud_overlay.h"
 #include "render/image/png_io.h"
+#include "render/overlay/hud_overlay.h"
 
 using namespace rotorlab;
 

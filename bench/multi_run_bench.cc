@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "render/view/camera.h"
-#include "render/view/demo_flight.h"
 #include "render/gl/frame_renderer.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_device.h"
 #include "render/pipeline/render_pipeline.h"
+#include "render/view/camera.h"
+#include "render/view/demo_flight.h"
 
 using namespace rotorlab;
 

@@ -11,10 +11,10 @@
 
 #include "plot/plot_groups.h"
 #include "plot/scope_panels.h"
-#include "render/view/camera.h"
-#include "render/view/demo_flight.h"
 #include "render/gl/frame_renderer.h"
 #include "render/image/png_io.h"
+#include "render/view/camera.h"
+#include "render/view/demo_flight.h"
 #include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
 

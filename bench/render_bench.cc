@@ -18,13 +18,13 @@
 #include <utility>
 #include <vector>
 
-#include "render/view/airframe_model.h"
-#include "render/view/camera.h"
 #include "render/gl/frame_renderer.h"
 #include "render/overlay/hud_overlay.h"
-#include "render/settings/render_overrides.h"
 #include "render/pipeline/render_pipeline.h"
+#include "render/settings/render_overrides.h"
 #include "render/video/video_encoder.h"
+#include "render/view/airframe_model.h"
+#include "render/view/camera.h"
 #include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
 

@@ -11,12 +11,12 @@
 #include <string>
 #include <utility>
 
-#include "render/view/camera.h"
-#include "render/view/demo_flight.h"
 #include "render/gl/frame_renderer.h"
 #include "render/gl/gl_context.h"
 #include "render/image/png_io.h"
 #include "render/settings/render_overrides.h"
+#include "render/view/camera.h"
+#include "render/view/demo_flight.h"
 
 using namespace rotorlab;
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/tune/gain_tuner.h"
 #include "sim/loader/load_scene.h"
 #include "sim/loader/scene_tuned_gains.h"
+#include "sim/tune/gain_tuner.h"
 
 namespace {
 

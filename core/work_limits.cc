@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/input_error.h"
 #include "core/format_number.h"
+#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

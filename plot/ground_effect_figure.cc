@@ -10,8 +10,8 @@
 #include <limits>
 #include <map>
 
-#include "plot/plplot_stream.h"
 #include "core/format_number.h"
+#include "plot/plplot_stream.h"
 #include "sim/forces/ground_effect.h"
 #include "sim/model/model.h"
 

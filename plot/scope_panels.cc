@@ -6,10 +6,10 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "plot/plot_groups.h"
-#include "plot/plplot_stream.h"
 #include "core/input_error.h"
 #include "core/yaml/yaml_fields.h"
+#include "plot/plot_groups.h"
+#include "plot/plplot_stream.h"
 
 namespace rotorlab {
 

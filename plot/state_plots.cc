@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/input_error.h"
 #include "plot/ground_effect_figure.h"
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
 #include "plot/step_figures.h"
 #include "trajectory/step_metrics.h"
-#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/stop_request.h"
 #include "plot/plot_groups.h"
 #include "sim/spec/scene.h"
-#include "core/stop_request.h"
 #include "trajectory/trajectory_table.h"
 
 namespace rotorlab {

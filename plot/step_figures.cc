@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/angles.h"
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
-#include "core/angles.h"
 
 namespace rotorlab {
 namespace {

@@ -11,9 +11,9 @@
 
 #include "app/batch/child_process.h"
 #include "app/batch/csv_rows.h"
+#include "core/atomic_file.h"
 #include "render/image/png_io.h"
 #include "render/video/video_probe.h"
-#include "core/atomic_file.h"
 #include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {

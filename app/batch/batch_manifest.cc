@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <map>
 
-#include "render/settings/render_overrides.h"
-#include "render/settings/render_settings.h"
 #include "core/input_error.h"
 #include "core/yaml/yaml_fields.h"
+#include "render/settings/render_overrides.h"
+#include "render/settings/render_settings.h"
 #include "trajectory/trajectory_schema_file.h"
 
 namespace rotorlab {

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "core/input_error.h"
 #include "core/format_number.h"
+#include "core/input_error.h"
 #include "core/input_limits.h"
 #include "core/yaml/yaml_bounds.h"
 

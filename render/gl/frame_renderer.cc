@@ -6,11 +6,11 @@
 #include <cmath>
 #include <optional>
 
-#include "render/view/draw_scene.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_targets.h"
 #include "render/gl/mesh_buffer.h"
 #include "render/gl/shader.h"
+#include "render/view/draw_scene.h"
 
 namespace rotorlab {
 namespace {

@@ -6,13 +6,13 @@
 #include <memory>
 #include <vector>
 
-#include "render/view/camera.h"
 #include "render/gl/gl_device.h"
-#include "render/view/overlay_run.h"
 #include "render/image/image.h"
 #include "render/settings/render_settings.h"
-#include "trajectory/trajectory_sampler.h"
+#include "render/view/camera.h"
+#include "render/view/overlay_run.h"
 #include "sim/model/airframe.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/image/image.h"
 #include "render/gl/shader.h"
+#include "render/image/image.h"
 
 namespace rotorlab {
 

@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "render/view/draw_batch.h"
 #include "render/mesh/mesh.h"
+#include "render/view/draw_batch.h"
 
 namespace rotorlab {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "render/overlay/frame_overlay.h"
-#include "render/settings/render_settings.h"
 #include "render/overlay/text_renderer.h"
+#include "render/settings/render_settings.h"
 #include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {

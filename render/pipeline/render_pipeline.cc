@@ -14,16 +14,16 @@
 #include <mutex>
 #include <thread>
 
-#include "render/view/airframe_model.h"
-#include "render/view/draw_scene.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
+#include "core/work_limits.h"
 #include "render/gl/frame_renderer.h"
 #include "render/gl/gl_device.h"
 #include "render/image/png_io.h"
 #include "render/pipeline/progress_bar.h"
-#include "core/atomic_file.h"
-#include "core/work_limits.h"
 #include "render/video/video_encoder.h"
-#include "core/input_error.h"
+#include "render/view/airframe_model.h"
+#include "render/view/draw_scene.h"
 
 namespace rotorlab {
 namespace {

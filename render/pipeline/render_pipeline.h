@@ -23,15 +23,15 @@
 #include <string>
 #include <vector>
 
-#include "render/view/camera.h"
-#include "render/overlay/frame_overlay.h"
-#include "render/view/overlay_run.h"
-#include "render/image/image.h"
-#include "render/view/playback_timeline.h"
-#include "render/settings/render_settings.h"
-#include "trajectory/trajectory_sampler.h"
-#include "sim/model/airframe.h"
 #include "core/stop_request.h"
+#include "render/image/image.h"
+#include "render/overlay/frame_overlay.h"
+#include "render/settings/render_settings.h"
+#include "render/view/camera.h"
+#include "render/view/overlay_run.h"
+#include "render/view/playback_timeline.h"
+#include "sim/model/airframe.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 

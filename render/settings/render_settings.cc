@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/settings/render_overrides.h"
-#include "render/settings/setting_names.h"
 #include "core/input_error.h"
 #include "core/input_limits.h"
-#include "sim/loader/scene_world.h"
 #include "core/yaml/yaml_fields.h"
+#include "render/settings/render_overrides.h"
+#include "render/settings/setting_names.h"
+#include "sim/loader/scene_world.h"
 
 namespace rotorlab {
 namespace {

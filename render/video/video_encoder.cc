@@ -15,10 +15,10 @@ extern "C" {
 #include <stdexcept>
 #include <thread>
 
-#include "render/settings/setting_names.h"
-#include "render/video/rgba_to_yuv.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "render/settings/setting_names.h"
+#include "render/video/rgba_to_yuv.h"
 
 namespace rotorlab {
 namespace {

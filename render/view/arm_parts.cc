@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "render/view/airframe_model.h"
 #include "core/data_dir.h"
 #include "core/rotations.h"
+#include "render/view/airframe_model.h"
 
 namespace rotorlab {
 namespace {

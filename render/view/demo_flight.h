@@ -3,8 +3,8 @@
 // circle of radius 2 m, banked into the turn, with rotor speeds and a step reference through waypoints.
 #include <string>
 
-#include "trajectory/trajectory_sampler.h"
 #include "sim/model/airframe.h"
+#include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {
 

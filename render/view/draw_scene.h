@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "render/view/airframe_model.h"
-#include "render/view/draw_batch.h"
 #include "render/mesh/mesh.h"
 #include "render/settings/render_settings.h"
+#include "render/view/airframe_model.h"
+#include "render/view/draw_batch.h"
 #include "trajectory/trajectory_sampler.h"
 
 namespace rotorlab {

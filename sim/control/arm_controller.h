@@ -7,9 +7,9 @@
 // It also predicts the wrench the arm puts on the base while it follows the reference (inverse dynamics
 // with the base held still at the reference's joint accelerations): compensate_arm feeds that forward to
 // the multirotor controller's output.
+#include "sim/dynamics/multibody.h"
 #include "sim/model/arm.h"
 #include "sim/reference/arm_reference.h"
-#include "sim/dynamics/multibody.h"
 
 namespace rotorlab {
 

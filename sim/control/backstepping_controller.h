@@ -18,8 +18,8 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "sim/model/airframe.h"
 #include "sim/control/controller.h"
+#include "sim/model/airframe.h"
 #include "sim/model/mixer.h"
 
 namespace rotorlab {

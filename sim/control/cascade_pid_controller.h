@@ -23,10 +23,10 @@
 // starts on the ground starts landed, its motors at rest until the reference takes it up.
 #include <memory>
 
-#include "sim/model/airframe.h"
 #include "sim/control/controller.h"
-#include "sim/model/mixer.h"
 #include "sim/control/pid.h"
+#include "sim/model/airframe.h"
+#include "sim/model/mixer.h"
 
 namespace rotorlab {
 

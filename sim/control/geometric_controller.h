@@ -20,10 +20,10 @@
 #include <memory>
 #include <vector>
 
-#include "sim/model/airframe.h"
 #include "sim/control/controller.h"
-#include "sim/reference/flat_reference.h"
+#include "sim/model/airframe.h"
 #include "sim/model/mixer.h"
+#include "sim/reference/flat_reference.h"
 
 namespace rotorlab {
 

@@ -15,8 +15,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/model/arm.h"
 #include "sim/dynamics/multibody.h"
+#include "sim/model/arm.h"
 
 namespace rotorlab {
 

@@ -10,12 +10,12 @@
 // is the run's discrete state (RunData::payload_attached), passed in.
 #include <Eigen/Core>
 
-#include "sim/forces/force_element.h"
-#include "sim/model/model.h"
 #include "sim/dynamics/motor.h"
 #include "sim/dynamics/multibody.h"
 #include "sim/dynamics/rigid_body.h"
+#include "sim/forces/force_element.h"
 #include "sim/model/initial_state.h"
+#include "sim/model/model.h"
 
 namespace rotorlab {
 

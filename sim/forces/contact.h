@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/model/airframe.h"
 #include "sim/forces/contact_config.h"
 #include "sim/forces/force_element.h"
+#include "sim/model/airframe.h"
 #include "sim/model/world.h"
 
 namespace rotorlab {

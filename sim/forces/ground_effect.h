@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/model/airframe.h"
 #include "sim/forces/force_element.h"
 #include "sim/forces/ground_effect_config.h"
+#include "sim/model/airframe.h"
 #include "sim/model/world.h"
 
 namespace rotorlab {

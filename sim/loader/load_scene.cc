@@ -10,19 +10,19 @@
 #include <vector>
 
 #include "core/angles.h"
-#include "sim/loader/controller_registry.h"
 #include "core/input_error.h"
-#include "sim/model/mixer.h"
-#include "sim/loader/scene_aero.h"
-#include "sim/loader/scene_arm.h"
+#include "core/work_limits.h"
+#include "sim/loader/controller_registry.h"
 #include "sim/loader/force_element_readers.h"
 #include "sim/loader/scene_aero.h"
+#include "sim/loader/scene_aero.h"
+#include "sim/loader/scene_arm.h"
 #include "sim/loader/scene_contact.h"
 #include "sim/loader/scene_document.h"
 #include "sim/loader/scene_planar.h"
 #include "sim/loader/scene_world.h"
+#include "sim/model/mixer.h"
 #include "sim/run/simulator.h"
-#include "core/work_limits.h"
 
 // Scene loader: every section is read through YamlSection so that each message names
 // "FILE:LINE: field 'a.b'" and what is allowed. Values are validated here, once, so the blocks

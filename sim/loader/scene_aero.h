@@ -1,8 +1,8 @@
 #pragma once
 // The scene layer's readers for the `aerodynamics:` and `wind:` sections (aerodynamics.h, wind.h).
+#include "core/yaml/yaml_fields.h"
 #include "sim/forces/aerodynamics_config.h"
 #include "sim/forces/wind.h"
-#include "core/yaml/yaml_fields.h"
 
 namespace rotorlab {
 

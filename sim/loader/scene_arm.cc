@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "sim/loader/scene_world.h"
 #include "sim/model/mixer.h"
 #include "sim/spec/scene.h"
-#include "sim/loader/scene_world.h"
 
 namespace rotorlab {
 namespace {

@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "core/yaml/yaml_fields.h"
 #include "sim/model/airframe.h"
 #include "sim/model/arm.h"
-#include "core/yaml/yaml_fields.h"
 
 namespace rotorlab {
 

@@ -3,9 +3,9 @@
 // step, and the start clear of every surface. Messages name FILE:LINE and field.
 #include <string>
 
+#include "core/yaml/yaml_fields.h"
 #include "sim/forces/contact.h"
 #include "sim/spec/scene.h"
-#include "core/yaml/yaml_fields.h"
 
 namespace rotorlab {
 

@@ -1,8 +1,8 @@
 #pragma once
 // The YAML document a Scene was read from, for the scene layers of render/ and plot/ (their sections,
 // with file:line for messages). Blocks never include this: they get typed configs.
-#include "sim/spec/scene.h"
 #include "core/yaml/yaml_fields.h"
+#include "sim/spec/scene.h"
 
 namespace rotorlab {
 

@@ -5,8 +5,8 @@
 // Missing keys keep the fallback's values; every gain and limit must be >= 0.
 #include <string>
 
-#include "sim/control/pid.h"
 #include "core/yaml/yaml_fields.h"
+#include "sim/control/pid.h"
 
 namespace rotorlab {
 

@@ -1,9 +1,9 @@
 #include "sim/loader/scene_planar.h"
 
-#include "sim/model/airframe.h"
 #include "core/angles.h"
-#include "sim/loader/scene_pid.h"
 #include "core/yaml/yaml_fields.h"
+#include "sim/loader/scene_pid.h"
+#include "sim/model/airframe.h"
 
 namespace rotorlab {
 namespace {

@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "sim/model/world.h"
 #include "core/yaml/yaml_fields.h"
+#include "sim/model/world.h"
 
 namespace rotorlab {
 

@@ -3,9 +3,9 @@
 //   q_<j> [rad], dq_<j> [rad/s], tau_<j> [N m] (the arm controller's motor torque), q_<j>_ref [rad],
 // then the end effector's world position ee_x, ee_y, ee_z [m], and with a payload (sim/dynamics/arm_payload.h)
 // payload_attached (0 before the pickup, 1 from it on). Nothing without an arm.
+#include "sim/dynamics/multibody.h"
 #include "sim/model/arm.h"
 #include "sim/reference/arm_reference.h"
-#include "sim/dynamics/multibody.h"
 #include "trajectory/trajectory_schema.h"
 
 namespace rotorlab {

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "sim/dynamics/arm_payload.h"
-#include "sim/spec/controller_spec.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/run/scene_force_elements.h"
+#include "sim/spec/controller_spec.h"
 
 namespace rotorlab {
 namespace {

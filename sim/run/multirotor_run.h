@@ -8,17 +8,17 @@
 // the last step it checks divergence, runs the controller and logs; then it integrates unless done.
 #include <memory>
 
-#include "sim/run/arm_channels.h"
 #include "sim/control/arm_controller.h"
-#include "sim/dynamics/arm_payload.h"
-#include "sim/reference/arm_reference.h"
 #include "sim/control/controller.h"
-#include "sim/estimators/state_estimator.h"
-#include "sim/sensors/state_sensor.h"
-#include "sim/run/multirotor_channels.h"
+#include "sim/dynamics/arm_payload.h"
 #include "sim/dynamics/multirotor_plant.h"
+#include "sim/estimators/state_estimator.h"
+#include "sim/reference/arm_reference.h"
 #include "sim/reference/reference.h"
+#include "sim/run/arm_channels.h"
+#include "sim/run/multirotor_channels.h"
 #include "sim/run/simulator.h"
+#include "sim/sensors/state_sensor.h"
 
 namespace rotorlab {
 

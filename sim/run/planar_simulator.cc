@@ -4,11 +4,11 @@
 #include <utility>
 
 #include "core/angles.h"
+#include "core/rotations.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/model/mixer.h"
-#include "sim/run/multirotor_channels.h"
 #include "sim/reference/reference.h"
-#include "core/rotations.h"
+#include "sim/run/multirotor_channels.h"
 
 namespace rotorlab {
 namespace {

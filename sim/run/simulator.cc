@@ -5,15 +5,15 @@
 #include <memory>
 #include <sstream>
 
-#include "sim/spec/controller_spec.h"
+#include "core/format_number.h"
 #include "core/input_error.h"
+#include "core/work_limits.h"
 #include "sim/dynamics/integrator.h"
+#include "sim/reference/reference.h"
 #include "sim/run/multirotor_channels.h"
 #include "sim/run/multirotor_run.h"
 #include "sim/run/planar_simulator.h"
-#include "sim/reference/reference.h"
-#include "core/work_limits.h"
-#include "core/format_number.h"
+#include "sim/spec/controller_spec.h"
 
 namespace rotorlab {
 namespace {

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/forces/force_element.h"
 #include "core/rotations.h"
-#include "sim/spec/scene.h"
 #include "core/stop_request.h"
+#include "sim/forces/force_element.h"
+#include "sim/spec/scene.h"
 #include "trajectory/trajectory_table.h"
 
 namespace rotorlab {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/input_error.h"
-#include "sim/tune/gain_text.h"
 #include "core/format_number.h"
+#include "core/input_error.h"
 #include "sim/run/simulator.h"
+#include "sim/tune/gain_text.h"
 #include "sim/tune/tune_experiment.h"
 #include "sim/tune/tune_loop_model.h"
 #include "sim/tune/tune_search.h"

@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "trajectory/step_metrics.h"
-#include "sim/spec/scene.h"
 #include "core/stop_request.h"
-#include "trajectory/trajectory_table.h"
+#include "sim/spec/scene.h"
 #include "sim/tune/tune_loops.h"
+#include "trajectory/step_metrics.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 

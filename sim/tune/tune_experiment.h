@@ -9,8 +9,8 @@
 // contact, world) stay: the loop is tuned on the vehicle as the scene flies it.
 #include <string>
 
-#include "sim/spec/scene.h"
 #include "sim/run/simulator.h"
+#include "sim/spec/scene.h"
 #include "sim/tune/tune_loops.h"
 
 namespace rotorlab {

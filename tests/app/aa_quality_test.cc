@@ -14,13 +14,13 @@
 #include <string>
 
 #include "app/render_setup.h"
-#include "render/view/airframe_model.h"
-#include "render/view/camera.h"
 #include "render/gl/frame_renderer.h"
 #include "render/gl/gl_device.h"
 #include "render/image/image_quality.h"
 #include "render/image/png_io.h"
 #include "render/settings/render_overrides.h"
+#include "render/view/airframe_model.h"
+#include "render/view/camera.h"
 #include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
 

@@ -15,8 +15,8 @@
 #include "render/image/png_io.h"
 #include "render/video/video_probe.h"
 #include "tests/support/cli_run.h"
-#include "tests/support/scratch_files.h"
 #include "tests/support/output_state.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {

@@ -20,8 +20,8 @@
 #include "app/batch/csv_rows.h"
 #include "render/video/video_probe.h"
 #include "tests/support/cli_run.h"
-#include "tests/support/scratch_files.h"
 #include "tests/support/output_state.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {

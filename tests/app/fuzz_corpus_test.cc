@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "app/scene_loading.h"
-#include "render/image/png_io.h"
 #include "core/input_error.h"
+#include "render/image/png_io.h"
 #include "trajectory/trajectory_schema_file.h"
 #include "trajectory/trajectory_table.h"
 

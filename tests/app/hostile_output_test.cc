@@ -13,8 +13,8 @@
 #include "render/image/image.h"
 #include "render/image/png_io.h"
 #include "tests/support/cli_run.h"
-#include "tests/support/scratch_files.h"
 #include "tests/support/output_state.h"
+#include "tests/support/scratch_files.h"
 
 namespace rotorlab {
 namespace {

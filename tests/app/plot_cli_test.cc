@@ -10,11 +10,11 @@
 #include <string>
 
 #include "app/command.h"
-#include "plot/state_plots.h"
 #include "core/input_error.h"
-#include "trajectory/trajectory_table.h"
-#include "tests/support/svg_text.h"
+#include "plot/state_plots.h"
 #include "tests/support/scratch_files.h"
+#include "tests/support/svg_text.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

@@ -13,9 +13,9 @@
 #include "app/scene_loading.h"
 #include "core/input_error.h"
 #include "sim/loader/load_scene.h"
-#include "trajectory/trajectory_table.h"
 #include "tests/support/in_process.h"
 #include "tests/support/scratch_files.h"
+#include "trajectory/trajectory_table.h"
 
 namespace rotorlab {
 namespace {

@@ -1,8 +1,8 @@
 // Fuzzes the PNG reader (golden images, compare inputs, --background images).
 #include <cstdint>
 
-#include "render/image/png_io.h"
 #include "core/input_error.h"
+#include "render/image/png_io.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

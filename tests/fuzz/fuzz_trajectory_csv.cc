@@ -2,8 +2,8 @@
 #include <cstdint>
 
 #include "core/input_error.h"
-#include "trajectory/trajectory_table.h"
 #include "tests/fuzz/fuzz_input.h"
+#include "trajectory/trajectory_table.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string& path = rotorlab::fuzz::write_input(data, size, ".csv");

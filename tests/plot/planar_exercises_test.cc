@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "plot/state_plots.h"
-#include "trajectory/step_metrics.h"
 #include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
+#include "trajectory/step_metrics.h"
 
 namespace rotorlab {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "core/input_error.h"
 #include "core/yaml/yaml_fields.h"
-#include "tests/support/test_trajectory.h"
 #include "tests/support/golden.h"
+#include "tests/support/test_trajectory.h"
 
 namespace rotorlab {
 namespace {

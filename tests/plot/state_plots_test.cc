@@ -11,9 +11,9 @@
 
 #include "render/image/png_io.h"
 #include "sim/loader/load_scene.h"
+#include "tests/support/golden.h"
 #include "tests/support/svg_text.h"
 #include "tests/support/test_trajectory.h"
-#include "tests/support/golden.h"
 
 namespace rotorlab {
 namespace {

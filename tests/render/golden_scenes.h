@@ -1,8 +1,8 @@
 #pragma once
 // The scenes of the 3D-view golden images, shared by golden_frames_test.cc (the baselines) and
 // golden_sensitivity_test.cc (perturbed variants that the check must reject).
-#include "render/view/demo_flight.h"
 #include "render/gl/frame_renderer.h"
+#include "render/view/demo_flight.h"
 
 namespace rotorlab {
 namespace testing {

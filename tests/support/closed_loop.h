@@ -7,8 +7,8 @@
 #include "sim/control/controller.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/dynamics/multirotor_plant.h"
-#include "sim/run/multirotor_run.h"
 #include "sim/dynamics/rigid_body.h"
+#include "sim/run/multirotor_run.h"
 
 namespace rotorlab::test {
 

@@ -4,8 +4,8 @@
 // joint axes, so that every term of the coupled dynamics is exercised.
 #include <Eigen/Core>
 
-#include "sim/model/arm.h"
 #include "sim/dynamics/multibody.h"
+#include "sim/model/arm.h"
 
 namespace rotorlab::test {
 

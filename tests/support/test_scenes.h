@@ -9,10 +9,10 @@
 
 #include <Eigen/Geometry>
 
-#include "sim/model/airframe.h"
-#include "sim/loader/controller_registry.h"
-#include "sim/spec/scene.h"
 #include "core/yaml/yaml_fields.h"
+#include "sim/loader/controller_registry.h"
+#include "sim/model/airframe.h"
+#include "sim/spec/scene.h"
 
 namespace rotorlab::test {
 

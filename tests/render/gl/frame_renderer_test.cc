@@ -7,11 +7,11 @@
 #include <cmath>
 #include <vector>
 
-#include "render/view/demo_flight.h"
+#include "core/input_error.h"
 #include "render/gl/gl_device.h"
 #include "render/image/image_compare.h"
 #include "render/settings/render_overrides.h"
-#include "core/input_error.h"
+#include "render/view/demo_flight.h"
 
 namespace rotorlab {
 namespace {

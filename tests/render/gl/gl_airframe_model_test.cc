@@ -3,9 +3,9 @@
 
 #include <cmath>
 
+#include "core/input_error.h"
 #include "render/view/airframe_model.h"
 #include "render/view/demo_flight.h"
-#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

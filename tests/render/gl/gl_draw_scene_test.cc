@@ -5,11 +5,11 @@
 #include <cmath>
 #include <vector>
 
+#include "core/input_error.h"
+#include "core/yaml/yaml_fields.h"
 #include "render/view/demo_flight.h"
 #include "render/view/draw_scene.h"
-#include "core/input_error.h"
 #include "sim/loader/scene_world.h"
-#include "core/yaml/yaml_fields.h"
 
 namespace rotorlab {
 namespace {

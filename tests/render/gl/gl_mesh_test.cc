@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/mesh/mesh.h"
 #include "core/input_error.h"
+#include "render/mesh/mesh.h"
 
 namespace rotorlab {
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "render/mesh/mesh.h"
 #include "core/input_error.h"
+#include "render/mesh/mesh.h"
 
 namespace rotorlab {
 namespace {

@@ -3,10 +3,10 @@
 // its own mesh parts on joints plus a world object. Regenerate with ROTORLAB_UPDATE_GOLDEN=1.
 #include <gtest/gtest.h>
 
-#include "render/view/demo_flight.h"
 #include "render/gl/frame_renderer.h"
-#include "tests/support/golden.h"
+#include "render/view/demo_flight.h"
 #include "tests/render/golden_scenes.h"
+#include "tests/support/golden.h"
 
 namespace rotorlab {
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "render/image/png_io.h"
-#include "tests/support/golden.h"
 #include "tests/render/golden_scenes.h"
+#include "tests/support/golden.h"
 
 namespace rotorlab {
 namespace {

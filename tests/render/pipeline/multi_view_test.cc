@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "render/view/airframe_model.h"
-#include "render/view/demo_flight.h"
 #include "render/gl/frame_renderer.h"
 #include "render/gl/gl_device.h"
 #include "render/image/png_io.h"
 #include "render/pipeline/render_pipeline.h"
+#include "render/view/airframe_model.h"
+#include "render/view/demo_flight.h"
 
 namespace rotorlab {
 namespace {

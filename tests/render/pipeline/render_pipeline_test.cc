@@ -10,10 +10,10 @@
 #include <mutex>
 #include <set>
 
+#include "core/input_error.h"
 #include "render/image/image_compare.h"
 #include "render/image/png_io.h"
 #include "render/video/video_probe.h"
-#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

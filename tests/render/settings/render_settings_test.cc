@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "render/settings/render_overrides.h"
 #include "core/input_error.h"
-#include "sim/loader/scene_world.h"
 #include "core/yaml/yaml_fields.h"
+#include "render/settings/render_overrides.h"
+#include "sim/loader/scene_world.h"
 
 namespace rotorlab {
 namespace {

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/input_error.h"
 #include "render/image/image_compare.h"
 #include "render/video/video_probe.h"
-#include "core/input_error.h"
 
 namespace rotorlab {
 namespace {

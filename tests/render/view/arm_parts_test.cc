@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "render/view/airframe_model.h"
-#include "sim/run/arm_channels.h"
 #include "sim/dynamics/multibody.h"
+#include "sim/run/arm_channels.h"
 #include "tests/support/test_arm.h"
 
 namespace rotorlab {

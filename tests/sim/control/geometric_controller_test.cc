@@ -1,5 +1,5 @@
-#include "sim/loader/controller_readers.h"
 #include "sim/control/geometric_controller.h"
+#include "sim/loader/controller_readers.h"
 
 #include <gtest/gtest.h>
 

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/forces/arm_joint_forces.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/dynamics/multirotor_plant.h"
+#include "sim/forces/arm_joint_forces.h"
 #include "sim/loader/load_scene.h"
 #include "sim/run/multirotor_run.h"
 #include "tests/support/scene_text.h"

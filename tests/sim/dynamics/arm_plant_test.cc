@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "sim/forces/arm_joint_forces.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/dynamics/multirotor_plant.h"
 #include "sim/dynamics/rigid_body.h"
+#include "sim/forces/arm_joint_forces.h"
 #include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
 #include "tests/support/test_arm.h"

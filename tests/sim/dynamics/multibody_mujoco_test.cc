@@ -15,8 +15,8 @@
 
 #include "sim/dynamics/arm_payload.h"
 #include "sim/dynamics/integrator.h"
-#include "sim/model/model.h"
 #include "sim/dynamics/multibody.h"
+#include "sim/model/model.h"
 #include "tests/support/test_arm.h"
 
 #ifdef ROTORLAB_HAVE_MUJOCO

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "sim/dynamics/integrator.h"
-#include "sim/model/model.h"
 #include "sim/dynamics/rigid_body.h"
+#include "sim/model/model.h"
 #include "tests/support/test_arm.h"
 
 namespace rotorlab {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "sim/control/cascade_pid_controller.h"
 #include "core/input_error.h"
+#include "sim/control/cascade_pid_controller.h"
 #include "sim/run/simulator.h"
 #include "tests/support/test_scenes.h"
 

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "core/input_error.h"
-#include "tests/support/test_scenes.h"
 #include "tests/support/scene_text.h"
+#include "tests/support/test_scenes.h"
 
 namespace rotorlab {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/model/model.h"
 #include "sim/dynamics/rigid_body.h"
+#include "sim/model/model.h"
 
 namespace rotorlab {
 namespace {

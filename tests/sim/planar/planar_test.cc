@@ -1,5 +1,5 @@
-#include "sim/run/planar_simulator.h"
 #include "sim/loader/scene_planar.h"
+#include "sim/run/planar_simulator.h"
 
 #include <gtest/gtest.h>
 

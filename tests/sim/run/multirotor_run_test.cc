@@ -1,5 +1,5 @@
-#include "sim/run/multirotor_run.h"
 #include "sim/loader/controller_registry.h"
+#include "sim/run/multirotor_run.h"
 
 #include <gtest/gtest.h>
 

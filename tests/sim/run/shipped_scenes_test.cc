@@ -7,8 +7,8 @@
 #include <string>
 #include <tuple>
 
-#include "sim/loader/scene_document.h"
 #include "sim/loader/load_scene.h"
+#include "sim/loader/scene_document.h"
 #include "sim/run/simulator.h"
 
 namespace rotorlab {
