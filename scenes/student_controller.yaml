@@ -1,8 +1,8 @@
-# A student's own controller: sim/control/pd_hover_controller.cc is a complete example (a small-angle PD
-# position controller + PD attitude controller in one file, registered with one line
-# X("pd_hover", make_pd_hover_controller) in sim/loader/controller_registry.cc). Copy it, rename it,
-# register it, and select it here with controller.type. Its keys (defaults shown) are read and checked
-# by its own factory.
+# A student's own controller: pd_hover is a complete example, a small-angle PD position controller + PD
+# attitude controller in sim/control/pd_hover_controller.{h,cc}, its reader read_pd_hover_controller in
+# sim/loader/pd_hover_reader.cc, registered with one line X("pd_hover", read_pd_hover_controller) in
+# sim/loader/controller_registry.cc. Copy them, rename them, register yours, and select it here with
+# controller.type. Its keys (defaults shown) are read and checked by its reader when the scene loads.
 airframe:
   preset: quad_x
 controller:

@@ -133,7 +133,7 @@ double YamlSection::number(const std::string& key, double fallback) const {
 
 double YamlSection::positive(const std::string& key, double fallback) const {
   const double value = number(key, fallback);
-  if (!(value > 0.0)) fail(key, "must be > 0, got " + std::to_string(value));
+  if (!(value > 0.0)) fail(key, "must be > 0, got " + format_number(value));
   return value;
 }
 

@@ -381,16 +381,24 @@ Eigen::Matrix3d read_inertia_tensor(const YamlSection& s, const std::string& key
   return inertia;
 }
 
+std::vector<std::string> scene_sections() {
+  std::vector<std::string> sections = {"model", "airframe", "controller", "reference", "initial", "simulation",
+                                       "planar", "world", "wind", "arm", "render", "panels"};
+  for (const std::string& s : force_element_sections()) sections.push_back(s);
+  return sections;
+}
+
 Scene load_scene(const std::string& path) {
   const YamlSection root = load_yaml_file(path);
   // A file with only comments is an empty map: every default (Hummingbird hovering at the origin).
+  const std::vector<std::string> sections = scene_sections();
   if (!root.node().IsMap() && !root.node().IsNull()) {
-    throw InputError(path + ":1: the scene must be a map of sections (model, airframe, controller, "
-                            "reference, initial, simulation, render, panels)");
+    std::string list;
+    for (const std::string& s : sections) list += (list.empty() ? "" : ", ") + s;
+    throw InputError(path + ":1: the scene must be a map of sections (" + list + ")");
   }
   check_no_duplicate_keys(root);
-  root.check_keys({"model", "airframe", "controller", "reference", "initial", "simulation", "planar",
-                   "world", "contact", "ground_effect", "render", "panels", "aerodynamics", "wind", "arm"});
+  root.check_keys(sections);
   Scene scene;
   scene.file = path;
   scene.document = std::make_shared<const SceneDocument>(SceneDocument{root});

@@ -2,6 +2,7 @@
 // The scene loader: a YAML scene file -> the typed Scene (sim/spec/scene.h), one reader per section
 // (sim/loader/scene_*.h) and per controller (controller_readers.h).
 #include <string>
+#include <vector>
 
 #include "sim/spec/scene.h"
 
@@ -11,5 +12,9 @@ namespace rotorlab {
 // unknown keys (with the closest valid name), wrong types, mass <= 0, inertia not positive definite,
 // max rotor speed below hover speed, waypoint times not increasing, ...
 Scene load_scene(const std::string& path);
+
+// The top-level sections a scene file may have: the loader's own, then every registered force element's
+// (sim/loader/force_element_readers.h).
+std::vector<std::string> scene_sections();
 
 }  // namespace rotorlab

@@ -7,9 +7,11 @@
 // Adding a force element:
 //   1. sim/forces/my_element.{h,cc}: a class deriving from ForceElement (force_element.h), and
 //      sim/forces/my_element_config.h: its plain config struct.
-//   2. One overload ForceElementSpec force_element_spec(const MyElementConfig&) in
-//      force_element_kinds.cc (declared below): its kind name, its place in the sum and its maker.
-//   3. Its reader and ONE line in sim/loader/force_element_readers.cc's list.
+//   2. One overload ForceElementSpec force_element_spec(const MyElementConfig&): declared below (with the
+//      #include of its config header), defined in force_element_kinds.cc: its kind name, its place in
+//      the sum and its maker.
+//   3. Its reader and ONE line in sim/loader/force_element_readers.cc's list; that line also makes its
+//      section a key the scene loader accepts.
 #include <any>
 #include <memory>
 #include <string>

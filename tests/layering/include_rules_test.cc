@@ -99,19 +99,33 @@ std::vector<std::string> violations(const fs::path& root, const Rules& rules) {
         ++n;
         std::smatch m;
         const std::string where = file + ":" + std::to_string(n) + ": ";
-        if (std::regex_search(line, m, quoted)) {
-          const std::string target = layer_of(rules, m[1]);
+        const bool is_quoted = std::regex_search(line, m, quoted);
+        if (is_quoted || std::regex_search(line, m, angled)) {
+          const std::string path = m[1];
+          const bool from_root = path.find("..") == std::string::npos && path.rfind("./", 0) != 0 &&
+                                 path.find('/') != std::string::npos;
+          // The tree's own headers: in quotes, by their path from the root, so the check below sees them.
+          if (is_quoted && !from_root) {
+            out.push_back(where + "includes \"" + path + "\": write a project header's path from the root " +
+                          "(e.g. \"sim/model/mixer.h\"; docs/architecture.md, Layers)");
+            continue;
+          }
+          if (!is_quoted && !layer_of(rules, path).empty()) {
+            out.push_back(where + "includes <" + path + ">: a project header goes in quotes (\"" + path + "\")");
+          }
+          if (!is_quoted) {
+            for (const auto& [prefix, owner] : rules.owner) {
+              if (path.rfind(prefix, 0) == 0 && owner != layer) {
+                out.push_back(where + "includes <" + path + ">, which only " + owner +
+                              " may include (docs/architecture.md, third-party headers)");
+              }
+            }
+          }
+          const std::string target = layer_of(rules, path);
           if (!target.empty() && target != layer && !rules.may_include.at(layer).count(target)) {
-            out.push_back(where + "includes " + m[1].str() + " (" + target + "), but " + layer +
+            out.push_back(where + "includes " + path + " (" + target + "), but " + layer +
                           " may include only: " + allowed_text(rules.may_include.at(layer)) +
                           " (docs/architecture.md, Layers)");
-          }
-        } else if (std::regex_search(line, m, angled)) {
-          for (const auto& [prefix, owner] : rules.owner) {
-            if (m[1].str().rfind(prefix, 0) == 0 && owner != layer) {
-              out.push_back(where + "includes <" + m[1].str() + ">, which only " + owner +
-                            " may include (docs/architecture.md, third-party headers)");
-            }
           }
         }
       }
@@ -141,7 +155,8 @@ TEST(IncludeRules, EveryIncludeOfTheTreeFollowsTheTable) {
   EXPECT_TRUE(report.empty()) << report;
 }
 
-// A planted back edge and a planted third-party include in a tree of two files must be found.
+// A planted back edge, a planted third-party include, and a back edge written as a relative path or in
+// angle brackets, in a tree of three files, must all be found.
 TEST(IncludeRules, APlantedBackEdgeIsNamedWithFileAndLine) {
   const fs::path root = fs::temp_directory_path() / ("rotorlab_layers_" + std::to_string(::getpid()));
   fs::remove_all(root);
@@ -149,14 +164,23 @@ TEST(IncludeRules, APlantedBackEdgeIsNamedWithFileAndLine) {
   fs::create_directories(root / "sim/model");
   std::ofstream(root / "core/low.h") << "#pragma once\n#include <cmath>\n#include \"sim/model/high.h\"\n";
   std::ofstream(root / "sim/model/high.h") << "#pragma once\n#include \"core/low.h\"\n#include <yaml-cpp/yaml.h>\n";
+  std::ofstream(root / "sim/model/sideways.h") << "#pragma once\n#include \"../run/simulator.h\"\n#include <sim/run/simulator.h>\n";
   const Rules rules = read_rules((kSource / "docs/architecture.md").string());
   const std::vector<std::string> found = violations(root, rules);
   fs::remove_all(root);
-  ASSERT_EQ(found.size(), 2u);
-  std::string all = found[0] + "\n" + found[1];
+  ASSERT_EQ(found.size(), 5u);
+  std::string all;
+  for (const std::string& f : found) all += f + "\n";
   EXPECT_NE(all.find("core/low.h:3: includes sim/model/high.h (sim/model), but core may include only: none"),
             std::string::npos) << all;
   EXPECT_NE(all.find("sim/model/high.h:3: includes <yaml-cpp/yaml.h>, which only core/yaml may include"),
+            std::string::npos) << all;
+  // A relative path or angle brackets cannot hide a project include from the check.
+  EXPECT_NE(all.find("sim/model/sideways.h:2: includes \"../run/simulator.h\": write a project header's path from the root"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("sim/model/sideways.h:3: includes <sim/run/simulator.h>: a project header goes in quotes"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("sim/model/sideways.h:3: includes sim/run/simulator.h (sim/run), but sim/model may include only"),
             std::string::npos) << all;
 }
 

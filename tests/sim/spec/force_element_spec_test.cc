@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "sim/loader/force_element_readers.h"
+#include "sim/loader/load_scene.h"
 #include "sim/run/simulator.h"
 #include "sim/spec/scene.h"
 #include "tests/support/scene_text.h"
@@ -39,7 +41,15 @@ TEST(ForceElementSpec, TheLoaderTurnsOnWhatTheSectionsSayAndNothingElse) {
   EXPECT_TRUE(test::load_text("# defaults\n").force_elements.empty());
   const Scene s = test::load_text("aerodynamics: {}\nground_effect: {model: sanchez_cuevas}\n");
   EXPECT_EQ(kinds(s), (std::vector<std::string>{"ground_effect", "aerodynamics"}));
-  EXPECT_EQ(force_element_sections(), (std::vector<std::string>{"aerodynamics", "contact", "ground_effect"}));
+  // The shipped kinds, in their reading order, and every registered section a scene key.
+  const std::vector<std::string> sections = force_element_sections();
+  ASSERT_GE(sections.size(), 3u);
+  EXPECT_EQ(std::vector<std::string>(sections.begin(), sections.begin() + 3),
+            (std::vector<std::string>{"aerodynamics", "contact", "ground_effect"}));
+  const std::vector<std::string> keys = scene_sections();
+  for (const std::string& section : sections) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), section), keys.end()) << section;
+  }
 }
 
 // A kind a student adds in code: a constant downward world force. At hover the cascade's integrators
