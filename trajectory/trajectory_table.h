@@ -48,7 +48,7 @@ class TrajectoryTable {
   static TrajectoryTable read_csv(const std::string& path);
   // Writes PATH and its schema file schema_path_for(PATH), each under a unique temporary renamed into place,
   // so a failed write never leaves a half file; the schema is renamed first, so a new CSV never appears
-  // beside an old schema. The CSV's bytes are the columns and numbers only, as they always were.
+  // beside an old schema. The CSV's bytes are the columns and numbers only: units live in the schema file.
   void write_csv(const std::string& path) const;
 
  private:
