@@ -212,11 +212,11 @@ void apply_render_overrides(RenderSettings& r, const std::vector<std::string>& a
     if (flag == "--crf") r.crf = to_integer(flag, v);
     if (flag == "--crf" && (r.crf < 0 || r.crf > 51)) bad(flag, v, "expected an integer 0..51");
     if (flag == "--preset") r.x264_preset = x264_presets()[static_cast<size_t>(pick(flag, v, x264_presets()))];
-    if (flag == "--gl") r.backend = kGlBackends[static_cast<size_t>(pick(flag, v, gl_backend_names()))].kind;
+    if (flag == "--gl") pick(flag, v, gl_backend_names()), r.backend = gl_backend_named(v);
     if (flag == "--msaa") r.msaa_samples = to_integer(flag, v), r.fxaa = false, r.msaa_whole_frame = false;
     if (flag == "--msaa" && !is_valid_msaa(r.msaa_samples)) bad(flag, v, "allowed: 0, 1, 2, 4, 8");
     if (flag == "--aa") set_aa_mode(r, aa_mode_names()[static_cast<size_t>(pick(flag, v, aa_mode_names()))]);
-    if (flag == "--camera") r.camera.mode = kCameraModes[static_cast<size_t>(pick(flag, v, camera_mode_names()))].mode;
+    if (flag == "--camera") pick(flag, v, camera_mode_names()), r.camera.mode = camera_mode_named(v).mode;
   }
   if (!std::isnan(r.start_s) && !std::isnan(r.end_s) && !(r.end_s > r.start_s)) {
     throw InputError("options --start/--end: the end time (" + std::to_string(r.end_s) +
