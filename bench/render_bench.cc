@@ -1,6 +1,6 @@
 // End-to-end recorder benchmark: a scene (default: the default scene) simulated, rendered with the scene's
 // own render section (the default scene: follow camera, lecture quality: MSAA 4x, shadows, HUD; 1280x720,
-// 30 fps, H.264 CRF 23 veryfast) and no scope panels, through the same render pipeline as `rotorlab run
+// 30 fps, H.264 CRF 22 superfast) and no scope panels, through the same render pipeline as `rotorlab run
 // --panels none`. Prints seconds, frames/s and peak memory (RSS), then each stage alone, one after the other
 // in one thread on the same frames, in CPU ms per frame: the shadow map, the 3D view, the AA resolve, the
 // read-back (FrameRenderer::measure_stages), the HUD, RGBA->YUV and x264; then x264 alone on synthetic frames.
@@ -239,8 +239,8 @@ void encoder_only(int width, int height, const std::string& out_dir) {
   for (int k = 0; k < kFrames; ++k) encoder.add_frame(frames[static_cast<size_t>(k % 30)]);
   encoder.finish();
   const double dt = now_s() - t0;
-  std::printf("  stage: x264 alone (swscale RGBA->yuv420p + libx264 CRF 23 veryfast, %dx%d, %d synthetic frames)\n",
-              width, height, kFrames);
+  std::printf("  stage: x264 alone (swscale RGBA->yuv420p + libx264 CRF %d %s, %dx%d, %d synthetic frames)\n",
+              o.crf, o.preset.c_str(), width, height, kFrames);
   std::printf("         %.3f s wall, %.3f s CPU (%.1f frames/s)\n", dt, cpu_s() - c0, kFrames / dt);
 }
 

@@ -133,7 +133,7 @@ std::string aa_mode_name(const RenderSettings& settings) {
 const std::vector<QualityPreset>& quality_presets() {
   static const std::vector<QualityPreset> presets = {
       {"draft", "none", false, "ultrafast", 28},    // a quick look while tuning
-      {"lecture", "msaa4", true, "veryfast", 23},   // the defaults
+      {"lecture", "msaa4", true, "superfast", 22},  // the defaults
       {"final", "msaa4", true, "medium", 18},       // the clip for the lecture: smaller steps, sharper
   };
   return presets;
@@ -169,15 +169,15 @@ std::string render_overrides_help() {
          "                         render.slow list (default: none)\n"
          "  --title TEXT           the HUD's title (default: the scene's render.title, else its file name)\n"
          "  --start S --end S      time span of the trajectory to render, seconds (default: all of it)\n"
-         "  --crf N                H.264 quality 0..51, lower is better (default 23)\n"
-         "  --preset P             x264 preset: " + join(x264_presets()) + " (default veryfast)\n"
+         "  --crf N                H.264 quality 0..51, lower is better (default 22)\n"
+         "  --preset P             x264 preset: " + join(x264_presets()) + " (default superfast)\n"
          "  --gl osmesa|egl        OpenGL backend (default osmesa)\n"
          "  --aa MODE              anti-aliasing: " + join(aa_mode_names()) + " (default " +
              aa_mode_name(RenderSettings{}) + ")\n"
          "  --msaa N               the same as --aa msaaN: 0, 1, 2, 4 or 8 samples (0 and 1: none; default: --aa's)\n"
          "  --quality Q            " + join(quality_names()) + ": sets --aa, shadows, --preset and --crf together\n"
          "                         (draft: --aa none, no shadows, ultrafast, CRF 28; lecture, the default:\n"
-         "                         msaa4, shadows, veryfast, CRF 23; final: msaa4, shadows, medium, CRF 18);\n"
+         "                         msaa4, shadows, superfast, CRF 22; final: msaa4, shadows, medium, CRF 18);\n"
          "                         --aa, --no-shadows, --preset and --crf given as well win\n"
          "  --camera MODE          " + join(camera_mode_names()) + " (default auto)\n"
          "  --no-shadows --no-hud --no-trail   leave out shadows, the HUD box, the flown trail (default: drawn)\n";

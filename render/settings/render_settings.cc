@@ -180,7 +180,7 @@ RenderSettings parse_render_settings(const YamlSection& s, const std::string& sc
   r.end_s = s.number("end_s", r.end_s);
   if (s.has("start_s") && s.has("end_s") && !(r.end_s > r.start_s)) s.fail("end_s", "must be after start_s");
   r.crf = s.integer("crf", r.crf);
-  if (r.crf < 0 || r.crf > 51) s.fail("crf", "must be an integer 0..51 (0 lossless, 23 default, 51 worst)");
+  if (r.crf < 0 || r.crf > 51) s.fail("crf", "must be an integer 0..51 (0 lossless, 22 default, 51 worst)");
   r.x264_preset = s.choice("preset", x264_presets(), r.x264_preset);
   r.backend = gl_backend_named(s.choice("gl", gl_backend_names(), "osmesa"));
   r.msaa_samples = s.integer("msaa", r.msaa_samples);

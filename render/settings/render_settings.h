@@ -81,8 +81,8 @@ struct RenderSettings {
   std::vector<SpeedSegment> speed_segments;     // sorted by from_s, disjoint (checked_speed_segments)
   double start_s = std::numeric_limits<double>::quiet_NaN();  // NaN: trajectory start
   double end_s = std::numeric_limits<double>::quiet_NaN();    // NaN: trajectory end
-  int crf = 23;
-  std::string x264_preset = "veryfast";
+  int crf = 22;
+  std::string x264_preset = "superfast";
   GlBackendKind backend = GlBackendKind::kOsmesa;
   // Look
   int msaa_samples = 4;                         // 0 or 1: none

@@ -66,7 +66,7 @@ void check_video_options(const VideoOptions& o) {
     throw InputError(std::string("fps ") + fps + ": must be > 0 and at most 1000");
   }
   if (o.crf < 0 || o.crf > 51) {
-    throw InputError("crf " + std::to_string(o.crf) + ": must be 0 (lossless) .. 51 (smallest); 23 is the default");
+    throw InputError("crf " + std::to_string(o.crf) + ": must be 0 (lossless) .. 51 (smallest); 22 is the default");
   }
   const std::vector<std::string>& presets = x264_presets();
   if (std::find(presets.begin(), presets.end(), o.preset) == presets.end()) {
@@ -138,8 +138,15 @@ void VideoEncoder::State::open_codec() {
   // Above 1280x720 also no B-pyramid: a B-frame used as a reference makes x264 keep 4 decoded frames instead of
   // 2 (12 MB each at 1080p: peak 316 -> 293 MB, bench_render_bench 1080p); measured on the default scene's
   // 1080p clip against a lossless encode: PSNR 44.34 -> 44.32 dB, the file 0.3 % smaller.
+  // The macroblock tree (which spends bits where later frames reuse them) stays on in superfast, which turns
+  // it off: the lecture preset's moving and still cameras alike then code at superfast's speed in a file
+  // 18-31 % larger than veryfast's at a higher PSNR (docs/rendering.md "Quality presets"). ultrafast keeps
+  // x264's choice (no B-frames: the tree there costs 2 dB at the same CRF).
   const bool large = int64_t(options.width_px) * options.height_px > 1280 * 720;
-  av_dict_set(&opts, "x264-params", large ? "sliced-threads=1:rc-lookahead=4:b-pyramid=none" : "sliced-threads=1:rc-lookahead=4", 0);
+  std::string params = "sliced-threads=1:rc-lookahead=4";
+  if (large) params += ":b-pyramid=none";
+  if (options.preset == "superfast") params += ":mbtree=1";
+  av_dict_set(&opts, "x264-params", params.c_str(), 0);
   const int rc = avcodec_open2(codec, h264, &opts);
   av_dict_free(&opts);
   check(rc, "cannot open the libx264 encoder");

@@ -21,8 +21,8 @@ struct VideoOptions {
   int width_px = 1280;
   int height_px = 720;
   double fps = 30.0;
-  int crf = 23;                        // x264 constant rate factor, 0 (lossless) .. 51 (worst)
-  std::string preset = "veryfast";     // x264 preset: ultrafast .. placebo
+  int crf = 22;                        // x264 constant rate factor, 0 (lossless) .. 51 (worst)
+  std::string preset = "superfast";    // x264 preset: ultrafast .. placebo
 };
 
 // Throws InputError if the options cannot make a valid H.264 MP4 (odd or non-positive size, fps <= 0,

@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kCsv = std::string(ROTORLAB_SOURCE_DIR) + "/tests/render/data/short_flight.csv";  // t = 3..5 s
-// 320x180, the golden size: at CRF 23 a 160x90 frame is mostly edges and x264 drops below 35 dB.
+// 320x180, the golden size: at CRF 22 a 160x90 frame is mostly edges and x264 drops below 35 dB.
 const std::string kSize = " --width 320 --height 180 --fps 10 --msaa 4 --quiet";
 
 int run(const std::string& arguments) {

@@ -40,8 +40,8 @@ TEST(RenderSettings, AbsentSectionGivesDefaults) {
   EXPECT_EQ(r.width_px, 1280);
   EXPECT_EQ(r.height_px, 720);
   EXPECT_EQ(r.fps, 30.0);
-  EXPECT_EQ(r.crf, 23);
-  EXPECT_EQ(r.x264_preset, "veryfast");
+  EXPECT_EQ(r.crf, 22);
+  EXPECT_EQ(r.x264_preset, "superfast");
   EXPECT_EQ(r.msaa_samples, 4);
   EXPECT_TRUE(r.shadows && r.hud && r.trail && r.reference_path);
   EXPECT_TRUE(std::isnan(r.start_s) && std::isnan(r.end_s));

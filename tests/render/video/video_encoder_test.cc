@@ -91,7 +91,7 @@ TEST(VideoEncoder, OtherFrameRateKeepsDurationFramesOverFps) {
 TEST(VideoEncoder, DecodedFramesMatchTheInput) {
   const fs::path path = scratch("fidelity.mp4");
   VideoOptions o = video_of(128, 96);
-  o.crf = 18;  // the synthetic square's hard edges cost more than smooth renders do at the default 23
+  o.crf = 18;  // the synthetic square's hard edges cost more than smooth renders do at the default 22
   encode(path, o, 12);
   for (int k : {0, 5, 11}) {
     const Image decoded = decode_video_frame(path.string(), k);
