@@ -244,6 +244,20 @@ std::vector<PixelRect> outside(const PixelRect& outer, const PixelRect& inner) {
 
 long area(const PixelRect& r) { return long(r.width) * long(r.height); }
 
+// `outer` less every rectangle of `holes`: disjoint rectangles (none when the holes cover it).
+std::vector<PixelRect> subtract(const PixelRect& outer, const std::vector<PixelRect>& holes) {
+  std::vector<PixelRect> pieces = {outer};
+  for (const PixelRect& hole : holes) {
+    std::vector<PixelRect> left;
+    for (const PixelRect& p : pieces) {
+      const std::vector<PixelRect> rest = outside(p, intersect(p, hole));
+      left.insert(left.end(), rest.begin(), rest.end());
+    }
+    pieces = std::move(left);
+  }
+  return pieces;
+}
+
 // Rectangles to redraw: each clipped to the frame, empty ones left out, and two joined where their union
 // costs little more than both (each redrawn rectangle costs a pass over every mesh's vertices besides its
 // pixels, about as much as 6000 pixels at 720p on llvmpipe; scaled with the frame, as a share of it).
@@ -276,15 +290,7 @@ std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px,
 std::vector<PixelRect> disjoint(const std::vector<PixelRect>& rects) {
   std::vector<PixelRect> out;
   for (const PixelRect& r : rects) {
-    std::vector<PixelRect> pieces = {r};
-    for (const PixelRect& e : out) {
-      std::vector<PixelRect> left;
-      for (const PixelRect& p : pieces) {
-        const std::vector<PixelRect> rest = outside(p, intersect(p, e));
-        left.insert(left.end(), rest.begin(), rest.end());
-      }
-      pieces = std::move(left);
-    }
+    const std::vector<PixelRect> pieces = subtract(r, out);
     out.insert(out.end(), pieces.begin(), pieces.end());
   }
   return out;
@@ -457,23 +463,26 @@ struct FrameRenderer::Impl {
     glEnable(GL_SCISSOR_TEST);
     std::vector<Eigen::Vector3f> casters = bound_corners(all_batches, 0, casters_end, *meshes);
     const Eigen::Vector4f box = light_box(casters, light);
-    PixelRect shadowed, patch;
+    PixelRect shadowed;
+    std::vector<PixelRect> patches;
     if (shadow_map && !casters.empty()) {
-      // The ground with the shadow lookup where shadows can fall on it (the screen rectangle of the casters'
+      // The ground with the shadow lookup where shadows can fall on it (the screen rectangles of each caster's
       // shadow on the ground plane), without it around: the same ground quad (the same interpolated
       // positions, so where no shadow falls the same pixels), each pixel shaded once. Neither part writes
       // depth: the meshes (clipped at the ground plane) come over them.
-      patch = intersect(region, screen_rect(shadow_patch(box, light, ground_z()), view_proj, width_px, height_px));
-      if (!empty(patch)) {
+      device->ground_program().use();
+      for (const PixelRect& whole_patch : ground_patches(casters_end, light, view_proj, width_px, height_px)) {
+        const PixelRect patch = intersect(region, whole_patch);
+        if (empty(patch)) continue;
+        patches.push_back(patch);
         glScissor(patch.x, patch.y, patch.width, patch.height);
-        device->ground_program().use();
         meshes->draw(l.ground, l.ground + 1);
       }
       shadowed = screen_rect(shadow_volume(box, near_depth(casters, light), light, ground_z()), view_proj, width_px,
                              height_px);
     }
     device->plain_ground_program().use();
-    for (const PixelRect& r : outside(region, patch)) {
+    for (const PixelRect& r : subtract(region, patches)) {
       glScissor(r.x, r.y, r.width, r.height);
       meshes->draw(l.ground, l.ground + 1);
     }
@@ -537,6 +546,29 @@ struct FrameRenderer::Impl {
     }
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_SCISSOR_TEST);
+  }
+
+  // Where the shadows of casters [0, casters_end) can fall on the ground, in disjoint rectangles of the whole
+  // frame (GL rows): each mesh instance's, and each run of a tube's segments (a tube's one rectangle would be
+  // much of the frame once a path runs across it), joined where that costs little. Found for the whole frame
+  // whatever the region drawn, so a pixel gets the same program in a region as in the whole frame.
+  std::vector<PixelRect> ground_patches(size_t casters_end, const Eigen::Matrix4f& light,
+                                        const Eigen::Matrix4f& view_proj, int width_px, int height_px) const {
+    std::vector<PixelRect> rects;
+    for (size_t b = 0; b < casters_end; ++b) {
+      const Batch& batch = all_batches[b];
+      std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
+      if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
+      for (const Instance& i : batch.instances) {
+        for (const Eigen::AlignedBox3f& box : boxes) {
+          std::vector<Eigen::Vector3f> corners = box_corners(box);
+          for (Eigen::Vector3f& c : corners) c = (i.model * c.homogeneous()).head<3>();
+          rects.push_back(screen_rect(shadow_patch(light_box(corners, light), light, ground_z()), view_proj,
+                                      width_px, height_px));
+        }
+      }
+    }
+    return disjoint(joined(rects, width_px, height_px));
   }
 
   // The static batches (in buffer order: static casters, then other runs' trails).
