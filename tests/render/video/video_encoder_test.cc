@@ -8,6 +8,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <utility>
 
 #include "core/input_error.h"
 #include "render/image/image_compare.h"
@@ -74,6 +78,29 @@ TEST(VideoEncoder, WritesH264Yuv420pWithExactFramesAndDuration) {
   EXPECT_NEAR(info.fps, 30.0, 1e-9);
   EXPECT_TRUE(info.index_at_front) << "+faststart: moov must precede mdat";
   EXPECT_NE(info.container.find("mp4"), std::string::npos);
+}
+
+// The encoder settings x264 itself wrote into the stream (its SEI user data: "x264 - core N - ... options: ...").
+std::string x264_options(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = bytes.find("options: ");
+  if (at == std::string::npos) return "";
+  return bytes.substr(at, bytes.find('\0', at) - at);
+}
+
+// superfast keeps the macroblock tree (x264's superfast preset turns it off), as veryfast has it; ultrafast
+// keeps x264's choice (off).
+TEST(VideoEncoder, SuperfastKeepsTheMacroblockTreeUltrafastDoesNot) {
+  for (const auto& [preset, mbtree] : {std::pair<std::string, std::string>{"superfast", " mbtree=1 "}, {"ultrafast", " mbtree=0 "},
+                                       {"veryfast", " mbtree=1 "}}) {
+    const fs::path path = scratch(preset + ".mp4");
+    VideoOptions o = video_of(64, 48);
+    o.preset = preset;
+    encode(path, o, 4);
+    const std::string options = x264_options(path);
+    EXPECT_NE(options.find(mbtree), std::string::npos) << preset << ": " << options;
+  }
 }
 
 TEST(VideoEncoder, OtherFrameRateKeepsDurationFramesOverFps) {
