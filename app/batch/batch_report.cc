@@ -7,6 +7,7 @@
 #include "app/batch/csv_rows.h"
 #include "core/atomic_file.h"
 #include "core/format_number.h"
+#include "core/html_escape.h"
 
 namespace rotorlab {
 namespace {
@@ -109,21 +110,6 @@ std::string card(const EntryResult& r, const std::vector<std::string>& metrics) 
 }
 
 }  // namespace
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string batch_summary_csv(const std::vector<EntryResult>& results) {
   const std::vector<std::string> metrics = metric_names(results);

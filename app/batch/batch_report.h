@@ -20,7 +20,4 @@ std::string batch_gallery_html(const std::string& title, const std::vector<Entry
 std::vector<std::string> write_batch_report(const std::string& out_dir, const std::string& title,
                                             const std::vector<EntryResult>& results);
 
-// "&lt;" etc. for &, <, >, " and '.
-std::string html_escape(const std::string& text);
-
 }  // namespace rotorlab

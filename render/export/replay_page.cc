@@ -3,29 +3,13 @@
 #include <filesystem>
 
 #include "core/data_dir.h"
+#include "core/html_escape.h"
 #include "core/input_file.h"
 
 namespace rotorlab {
 namespace {
 
 constexpr std::uintmax_t kMaxAssetBytes = 16u << 20;  // the bundled script is about 700 kB
-
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      case '{': out += "&#123;"; break;  // never a slot of the page
-      case '}': out += "&#125;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // A script inlined in <script> must not close it early.
 std::string script_safe(std::string script) {
@@ -56,7 +40,7 @@ bool load_replay_assets(ReplayAssets& assets, std::string& why) {
 
 std::string replay_page_html(const ReplayAssets& assets, const std::string& glb, const std::string& title) {
   std::string page = assets.page;
-  fill(page, "{{TITLE}}", html_escaped(title));
+  fill(page, "{{TITLE}}", html_escape(title));
   fill(page, "{{FLIGHT_GLB_BASE64}}", base64(glb));
   fill(page, "{{SCRIPT}}", script_safe(assets.script));  // last: the script's text is not searched for slots
   return page;
