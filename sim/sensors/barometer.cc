@@ -22,12 +22,9 @@ BarometerConfig ms5611_barometer() {
 bool Barometer::update(const State& truth) {
   if (samples_.due(truth.t_s)) {
     const std::uint64_t k = samples_.taken();
-    const GaussMarkovConfig drift{config_.drift_sigma_m, config_.drift_time_constant_s};
-    const double w_drift = counter_normal(config_.seed, k, kStream + 1);
-    drift_m_ = k == 0 ? drift.sigma * w_drift : gauss_markov_step(drift, drift_m_, truth.t_s - last_sample_s_, w_drift);
-    last_sample_s_ = truth.t_s;
+    const double drift_m = drift_.sample(truth.t_s, counter_normal(config_.seed, k, kStream + 1));
     const double white = config_.altitude_noise_m * counter_normal(config_.seed, k, kStream);
-    samples_.take({truth.t_s, truth.position_m.z() + drift_m_ + white});
+    samples_.take({truth.t_s, truth.position_m.z() + drift_m + white});
   }
   return samples_.deliver(truth.t_s);
 }

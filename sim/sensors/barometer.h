@@ -11,6 +11,7 @@
 
 #include "sim/control/controller.h"
 #include "sim/sensors/delayed_samples.h"
+#include "sim/sensors/gauss_markov.h"
 
 namespace rotorlab {
 
@@ -37,18 +38,20 @@ struct AltitudeSample {
 
 class Barometer {
  public:
-  explicit Barometer(const BarometerConfig& config) : config_(config), samples_(config.rate_hz, config.latency_s) {}
+  explicit Barometer(const BarometerConfig& config)
+      : config_(config),
+        samples_(config.rate_hz, config.latency_s),
+        drift_({config.drift_sigma_m, config.drift_time_constant_s}) {}
   // Takes a sample if one is due at truth.t_s; true if a sample not delivered before is now latest().
   bool update(const State& truth);
   const AltitudeSample& latest() const { return samples_.latest(); }
-  double drift_m() const { return drift_m_; }  // of the last sample taken
+  double drift_m() const { return drift_.value(); }  // of the last sample taken
   const BarometerConfig& config() const { return config_; }
 
  private:
   BarometerConfig config_;
   DelayedSamples<AltitudeSample> samples_;
-  double drift_m_ = 0.0;
-  double last_sample_s_ = 0.0;
+  GaussMarkovProcess drift_;
 };
 
 }  // namespace rotorlab

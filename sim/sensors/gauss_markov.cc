@@ -10,4 +10,11 @@ double gauss_markov_step(const GaussMarkovConfig& c, double b, double dt_s, doub
   return phi * b + c.sigma * std::sqrt(-std::expm1(-2.0 * dt_s / c.time_constant_s)) * w;
 }
 
+double GaussMarkovProcess::sample(double t_s, double w) {
+  b_ = started_ ? gauss_markov_step(config_, b_, t_s - last_s_, w) : config_.sigma * w;
+  started_ = true;
+  last_s_ = t_s;
+  return b_;
+}
+
 }  // namespace rotorlab

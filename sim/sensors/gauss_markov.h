@@ -16,4 +16,20 @@ struct GaussMarkovConfig {
 // b one step of dt_s >= 0 later, given the standard normal draw w.
 double gauss_markov_step(const GaussMarkovConfig& c, double b, double dt_s, double w);
 
+// The process sampled when a sensor takes a reading, at any times: the first sample is drawn from the steady
+// state, each later one is stepped over the time since the one before.
+class GaussMarkovProcess {
+ public:
+  explicit GaussMarkovProcess(const GaussMarkovConfig& config = {}) : config_(config) {}
+  // The value at t_s (not before the previous sample's time) given a fresh standard normal draw w.
+  double sample(double t_s, double w);
+  double value() const { return b_; }
+
+ private:
+  GaussMarkovConfig config_;
+  double b_ = 0.0;
+  double last_s_ = 0.0;
+  bool started_ = false;
+};
+
 }  // namespace rotorlab

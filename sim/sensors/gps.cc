@@ -30,14 +30,10 @@ bool Gps::update(const State& truth) {
     GpsFix fix{truth.t_s, truth.position_m, truth.velocity_m_s};
     for (int i = 0; i < 3; ++i) {
       const bool z = i == 2;
-      const GaussMarkovConfig drift{z ? config_.vertical_bias_sigma_m : config_.horizontal_bias_sigma_m,
-                                    config_.bias_time_constant_s};
-      // The first fix draws the bias from its steady state; each later one steps it over the time since.
-      bias_m_[i] = k == 0 ? drift.sigma * w[6 + i] : gauss_markov_step(drift, bias_m_[i], truth.t_s - last_fix_s_, w[6 + i]);
+      bias_m_[i] = bias_[i].sample(truth.t_s, w[6 + i]);
       fix.position_m[i] += bias_m_[i] + (z ? config_.vertical_noise_m : config_.horizontal_noise_m) * w[i];
       fix.velocity_m_s[i] += config_.velocity_noise_m_s * w[3 + i];
     }
-    last_fix_s_ = truth.t_s;
     fixes_.take(fix);
   }
   return fixes_.deliver(truth.t_s);

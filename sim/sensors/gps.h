@@ -13,6 +13,7 @@
 
 #include "sim/control/controller.h"
 #include "sim/sensors/delayed_samples.h"
+#include "sim/sensors/gauss_markov.h"
 
 namespace rotorlab {
 
@@ -42,7 +43,12 @@ struct GpsFix {
 
 class Gps {
  public:
-  explicit Gps(const GpsConfig& config) : config_(config), fixes_(config.rate_hz, config.latency_s) {}
+  explicit Gps(const GpsConfig& config)
+      : config_(config),
+        fixes_(config.rate_hz, config.latency_s),
+        bias_{GaussMarkovProcess({config.horizontal_bias_sigma_m, config.bias_time_constant_s}),
+              GaussMarkovProcess({config.horizontal_bias_sigma_m, config.bias_time_constant_s}),
+              GaussMarkovProcess({config.vertical_bias_sigma_m, config.bias_time_constant_s})} {}
   // Takes a fix if one is due at truth.t_s; true if a fix not delivered before is now latest().
   bool update(const State& truth);
   const GpsFix& latest() const { return fixes_.latest(); }
@@ -52,8 +58,8 @@ class Gps {
  private:
   GpsConfig config_;
   DelayedSamples<GpsFix> fixes_;
+  GaussMarkovProcess bias_[3];  // x, y, z
   Eigen::Vector3d bias_m_ = Eigen::Vector3d::Zero();
-  double last_fix_s_ = 0.0;
 };
 
 }  // namespace rotorlab

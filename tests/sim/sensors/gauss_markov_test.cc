@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "sim/forces/dryden.h"
@@ -42,6 +43,31 @@ TEST(GaussMarkov, ZeroNoiseDecaysByExpOfMinusDtOverTau) {
   EXPECT_NEAR(gauss_markov_step(c, 2.0, 1.0, 0.0), 2.0 * std::exp(-0.2), 1e-15);
   EXPECT_NEAR(gauss_markov_step(c, 0.0, 1.0, 1.0), std::sqrt(1.0 - std::exp(-0.4)), 1e-15);
   EXPECT_EQ(gauss_markov_step(c, 1.5, 0.0, 1.0), 1.5);
+}
+
+// The process as the sensors sample it, at uneven times and from a start long after t = 0: across many
+// independent processes its first sample already has the steady-state variance sigma^2 (the statistics do
+// not depend on when a run starts), and two samples 2 s apart correlate by exp(-2 s / tau) whatever the
+// steps between them. Standard errors: sigma^2 sqrt(2 / n) for a variance, (1 - rho^2) / sqrt(n) for a
+// correlation of n normal pairs; four of each.
+TEST(GaussMarkovProcess, SampledUnevenlyItIsStationaryFromItsFirstSample) {
+  const GaussMarkovConfig c{1.5, 4.0};
+  const int n = 100000;
+  const double times_s[] = {37.0, 37.5, 39.0};  // steps of 0.5 s and 1.5 s: 2 s from the first to the last
+  double sum_first2 = 0.0, sum_last2 = 0.0, sum_cross = 0.0;
+  for (int run = 0; run < n; ++run) {
+    GaussMarkovProcess p(c);
+    double b[3];
+    for (int k = 0; k < 3; ++k) b[k] = p.sample(times_s[k], counter_normal(static_cast<std::uint64_t>(run) + 1, k, 0));
+    EXPECT_EQ(p.value(), b[2]);
+    sum_first2 += b[0] * b[0];
+    sum_last2 += b[2] * b[2];
+    sum_cross += b[0] * b[2];
+  }
+  const double var = c.sigma * c.sigma, rho = std::exp(-2.0 / c.time_constant_s);
+  EXPECT_NEAR(sum_first2 / n, var, 4.0 * var * std::sqrt(2.0 / n));
+  EXPECT_NEAR(sum_last2 / n, var, 4.0 * var * std::sqrt(2.0 / n));
+  EXPECT_NEAR(sum_cross / std::sqrt(sum_first2 * sum_last2), rho, 4.0 * (1.0 - rho * rho) / std::sqrt(n));
 }
 
 }  // namespace
