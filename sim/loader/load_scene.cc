@@ -409,6 +409,8 @@ Scene load_scene_document(const YamlSection& root, const std::string& path) {
   scene.sensing = read_sensing(root, scene.simulation, scene.airframe.gravity_m_s2);
   // Last: a controller's reader may check the section against the airframe (rank of H, rotor count).
   scene.controller = read_controller(section_or_empty(root, "controller"), scene);
+  // A planar scene flies its own controller (no controller section is allowed): say which.
+  if (scene.model == ModelKind::kPlanar) scene.controller.type = planar_controller_type(scene.planar.mode);
   check_attitude_setpoints(section_or_empty(root, "reference"), scene);
   // Every key above was asked for by its reader; one that none asked for changes nothing and is refused.
   // render: and panels: belong to render/ and plot/, which check theirs when they read them.

@@ -1,5 +1,8 @@
 #include "sim/loader/scene_planar.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "core/angles.h"
 #include "core/yaml/yaml_fields.h"
 #include "sim/loader/scene_pid.h"
@@ -29,17 +32,17 @@ PlanarGains parse_gains(const YamlSection& planar) {
   return g;
 }
 
+// The mode names in PlanarMode's order.
+const std::vector<std::string> kModeNames = {"open_loop", "pitch", "position", "height", "full"};
+
 PlanarMode parse_mode(const YamlSection& planar) {
-  const std::string m =
-      planar.choice("mode", {"open_loop", "pitch", "position", "height", "full"}, "open_loop");
-  if (m == "pitch") return PlanarMode::kPitch;
-  if (m == "position") return PlanarMode::kPosition;
-  if (m == "height") return PlanarMode::kHeight;
-  if (m == "full") return PlanarMode::kFull;
-  return PlanarMode::kOpenLoop;
+  const std::string m = planar.choice("mode", kModeNames, "open_loop");
+  return static_cast<PlanarMode>(std::find(kModeNames.begin(), kModeNames.end(), m) - kModeNames.begin());
 }
 
 }  // namespace
+
+std::string planar_controller_type(PlanarMode mode) { return "planar_" + kModeNames.at(static_cast<size_t>(mode)); }
 
 PlanarSetup read_planar(const YamlSection& p, const Airframe& a) {
   p.check_keys({"mass_kg", "inertia_yy_kg_m2", "gravity_m_s2", "mode", "inputs", "pitch_reference",

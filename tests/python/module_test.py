@@ -35,6 +35,10 @@ class LoadScene(unittest.TestCase):
         self.assertEqual(scene.controller_type, "pd_hover")
         self.assertEqual(scene.rotor_count, 4)
 
+    def test_a_planar_scene_names_the_planar_controller_it_flies(self):
+        scene = rotorlab.load_scene("scenes/planar_b_pitch.yaml")
+        self.assertEqual(scene.controller_type, "planar_pitch")
+
     def test_bad_text_names_line_and_field(self):
         with self.assertRaises(rotorlab.SceneError) as caught:
             rotorlab.load_scene(AIRFRAME + "  max_speed: 900\n")

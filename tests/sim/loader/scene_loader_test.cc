@@ -157,6 +157,15 @@ TEST(SceneLoader, PlanarModelNeedsNoAirframe) {
   EXPECT_EQ(s.airframe.rotors.size(), 4u);  // default airframe, drawn by the renderer
 }
 
+// A planar scene flies the planar controller of its mode (or, open loop, none), never the cascade that a
+// multirotor scene without a controller section gets: its controller type says so.
+TEST(SceneLoader, APlanarSceneReportsThePlanarControllerOfItsMode) {
+  EXPECT_EQ(load_text("model: planar\nplanar:\n  inputs: [{t: 0, thrust: 4.9}]\n").controller.type, "planar_open_loop");
+  EXPECT_EQ(load_text("model: planar\nplanar:\n  mode: pitch\n").controller.type, "planar_pitch");
+  EXPECT_EQ(load_text("model: planar\nplanar:\n  mode: full\n").controller.type, "planar_full");
+  EXPECT_EQ(load_text("model: multirotor\n").controller.type, "cascade_pid");
+}
+
 // ---- bad input: each message names file:line, the field and what is allowed ----
 
 TEST(SceneLoaderErrors, UnknownTopLevelKeySuggestsClosest) {
