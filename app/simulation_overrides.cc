@@ -22,7 +22,8 @@ void apply_simulation_overrides(const std::vector<std::string>& args, Scene& sce
     scene.simulation.duration_s = *duration;
   }
   if (has_flag(args, "--log-rate") || has_flag(args, "--duration")) {
-    step_grid(scene.simulation, "options --duration/--log-rate");  // the work they ask for, checked first
+    scene.simulation.log_rows_where = scene.file + ": options --duration/--log-rate";
+    step_grid(scene.simulation, scene.simulation.log_rows_where);  // the work they ask for, checked first
   }
 }
 

@@ -92,6 +92,7 @@ void apply_overrides(Scene& scene, const py::object& duration_s, const py::objec
     if (!(std::isfinite(r) && r > 0.0)) throw InputError("log_rate: " + std::to_string(r) + " Hz; allowed: a finite rate > 0 Hz");
     scene.simulation.log_period_s = 1.0 / r;
   }
+  if (!duration_s.is_none() || !log_rate_hz.is_none()) scene.simulation.log_rows_where = scene.file + ": simulate(duration_s, log_rate_hz)";
 }
 
 py::dict table_dict(const TrajectoryTable& table) {

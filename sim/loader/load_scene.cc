@@ -286,7 +286,8 @@ SimulationConfig read_simulation(const YamlSection& s) {
   check_work(s.where("dynamics_step_s"), c.duration_s / c.dynamics_step_s, work_limits().max_dynamics_steps,
              "dynamics steps (duration_s / dynamics_step_s)");
   const char* log_key = s.has("log_rate_hz") ? "log_rate_hz" : s.has("log_period_s") ? "log_period_s" : "duration_s";
-  step_grid(c, s.where(log_key));
+  c.log_rows_where = s.where(log_key);
+  step_grid(c, c.log_rows_where);
   return c;
 }
 

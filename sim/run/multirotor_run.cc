@@ -105,7 +105,7 @@ MultirotorRun::MultirotorRun(const Scene& scene, const SimulateOptions& options)
   const SensorReading first_reading = sensor_->measure(initial);
   estimator_->reset(first_reading);
   controller_->reset(first_reading.state);
-  if (log_) check_log_memory(grid_, schema_.channels().size());
+  if (log_) check_log_memory(scene.simulation, grid_, schema_.channels().size());
 }
 
 bool MultirotorRun::advance(SimulationResult& result) {

@@ -93,7 +93,7 @@ SimulationResult simulate_planar(const Scene& scene, const SimulateOptions& opti
   const SimulationConfig& cfg = scene.simulation;
   const double h = cfg.dynamics_step_s;
   const StepGrid grid = step_grid(cfg);
-  if (options.log) check_log_memory(grid, schema.channels().size());
+  if (options.log) check_log_memory(cfg, grid, schema.channels().size());
 
   PlanarState x;
   const InitialState& init = scene.initial;

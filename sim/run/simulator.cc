@@ -81,9 +81,10 @@ StepGrid step_grid(const SimulationConfig& config, const std::string& where) {
   return grid;
 }
 
-void check_log_memory(const StepGrid& grid, size_t columns) {
+void check_log_memory(const SimulationConfig& config, const StepGrid& grid, size_t columns) {
   const double rows = static_cast<double>(grid.total_steps / grid.log_every) + 1.0;
-  check_table_memory("simulation", rows, static_cast<double>(columns), "the trajectory log");
+  check_table_memory(config.log_rows_where.empty() ? "simulation" : config.log_rows_where, rows,
+                     static_cast<double>(columns), "the trajectory log (duration_s / log period + 1 rows)");
 }
 
 std::vector<std::string> trajectory_columns(size_t rotor_count) {

@@ -63,7 +63,8 @@ struct StepGrid {
 };
 StepGrid step_grid(const SimulationConfig& config, const std::string& where = "simulation");
 // Throws InputError when the log's rows x `columns` doubles exceed the memory budget (core/work_limits.h),
-// before the first step: a log within the row limit but too wide for memory is refused with the number.
-void check_log_memory(const StepGrid& grid, size_t columns);
+// before the first step: a log within the row limit but too wide for memory is refused with the number,
+// starting with config.log_rows_where (the scene file, line and key that set the rows).
+void check_log_memory(const SimulationConfig& config, const StepGrid& grid, size_t columns);
 
 }  // namespace rotorlab

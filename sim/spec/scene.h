@@ -31,6 +31,9 @@ struct SimulationConfig {
   double controller_period_s = 0.001;  // controller output is held between its ticks
   double log_period_s = 0.01;          // 0: log every dynamics step
   IntegratorKind integrator = IntegratorKind::kRk4;
+  // What sets the number of logged rows, for messages: "FILE:LINE: field 'simulation.log_rate_hz'" (or the
+  // option that overrode it); empty for a config built in code.
+  std::string log_rows_where;
 };
 
 // Which model the scene simulates: the full 6-DoF multirotor, or the planar 3-DoF (x, z, pitch) lab model.

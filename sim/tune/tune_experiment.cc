@@ -92,6 +92,7 @@ Scene experiment_scene(const Scene& scene, const TunableGains& gains, const Step
   s.initial.rotor_speeds_rad_s.clear();
   s.simulation.duration_s = e.duration_s;
   s.simulation.log_period_s = e.log_period_s;
+  s.simulation.log_rows_where = scene.file + ": tune's " + e.loop + " step experiment";
   if (gains.planar) {
     s.planar.gains = gains.planar_gains;
     planar_experiment(s, e.loop, e.size);

@@ -184,8 +184,13 @@ TEST(HostileFiles, InputsSizedToExhaustMemoryAreRefusedBeforeTheyAre) {
   long_log.replace(long_log.find("duration_s: 3"), 13, "duration_s: 9999");
   long_log.replace(long_log.find("log_rate_hz: 50"), 15, "log_rate_hz: 1000");
   const std::string long_scene = write_file("long_log.yaml", long_log);
+  // Named by the scene file, the line and the key that set the rows (or the options that overrode them).
   cases.push_back({"log_memory", {"simulate", long_scene, "-o", "OUT"}, 2,
-                   {"the trajectory log needs about", "9999001 rows x", "more than the memory budget of 2048 MiB", "--no-limits"}});
+                   {long_scene + ":23: field 'simulation.log_rate_hz': the trajectory log (duration_s / log period + 1 rows) "
+                    "needs about", "9999001 rows x", "more than the memory budget of 2048 MiB", "--no-limits"}});
+  const std::string hover = write_file("hover.yaml", kScene);
+  cases.push_back({"log_memory_options", {"simulate", hover, "--duration", "9999", "--log-rate", "1000", "-o", "OUT"}, 2,
+                   {hover + ": options --duration/--log-rate: the trajectory log", "9999001 rows x", "2048 MiB"}});
   // CSVs: one line of 20 MiB (sparse, no disk), 100001 columns, more lines than the row limit.
   const std::string one_line = write_file("one_line.csv", "t,x,y,z\n0,");
   fs::resize_file(one_line, 20u << 20);
