@@ -60,7 +60,8 @@ int plot_several(const std::vector<std::string>& args, const std::vector<std::st
   if (options.title.empty()) {
     for (const std::string& l : labels) options.title += (options.title.empty() ? "" : " vs ") + l;
   }
-  const OutputFolderLock lock = prepare_output_folder(out);
+  const OutputFolderLock lock = prepare_output_folder(out, {"plots"});
+  options.stop = &InterruptSignals::stop();
   const std::string dir = (std::filesystem::path(out) / "plots").string();
   const PlotReport report = write_comparison_plots(runs, options, dir);
   for (const SkippedGroup& s : report.skipped) std::printf("skipped %s: %s\n", s.group.c_str(), s.reason.c_str());
@@ -99,7 +100,7 @@ int run_plot(const std::vector<std::string>& args) {
   if (table.rows() == 0) {
     throw InputError(csv + ": the trajectory has a header but no data rows; plot needs at least one row of numbers");
   }
-  const OutputFolderLock lock = prepare_output_folder(out);  // DIR/plots/ itself only once there is something to plot
+  const OutputFolderLock lock = prepare_output_folder(out, {"plots"});  // DIR/plots/ only once there is something to plot
   options.stop = &InterruptSignals::stop();
   const std::string dir = (std::filesystem::path(out) / "plots").string();
   PlotReport report = write_state_plots(table, options, dir);

@@ -113,24 +113,31 @@ OutputFolderLock::OutputFolderLock(std::string dir, int dir_fd, int fd, std::vec
       fd_(fd),
       created_(std::move(created)),
       root_(std::make_unique<OutputRoot>(dir, dir_fd)),
-      exit_cleanup_(std::make_unique<TemporaryPath>((fs::path(dir) / kOutputLockName).string())) {}
+      exit_cleanup_(std::make_unique<TemporaryPath>((fs::path(dir) / kOutputLockName).string())),
+      created_cleanup_(std::make_unique<CreatedFolders>(created_)) {}
 
 OutputFolderLock::~OutputFolderLock() {
   if (fd_ < 0) return;
   root_.reset();
   exit_cleanup_.reset();
+  created_cleanup_.reset();
   unlinkat(dir_fd_, kOutputLockName, 0);  // while still held, so no other run can hold the removed file
   close(fd_);
   close(dir_fd_);
   // rmdir(2) removes only an empty folder: whatever the command (or anyone else) wrote stays.
   for (const std::string& dir : created_) {
-    if (rmdir(dir.c_str()) != 0) break;
+    if (rmdir(dir.c_str()) != 0 && errno != ENOENT) break;  // a subfolder the command never made: go on
   }
 }
 
-OutputFolderLock prepare_output_folder(const std::string& dir) {
+OutputFolderLock prepare_output_folder(const std::string& dir, const std::vector<std::string>& subfolders) {
   const std::string name = "output folder '" + dir + "'";
   std::vector<std::string> created = missing_folders(dir);
+  const size_t outer = created.size();  // each subfolder's missing list ends with these
+  for (const std::string& sub : subfolders) {
+    const std::vector<std::string> below = missing_folders((fs::path(dir) / sub).string());
+    if (below.size() > outer) created.insert(created.begin(), below.begin(), below.end() - static_cast<long>(outer));
+  }
   std::error_code error;
   fs::create_directories(dir, error);
   if (!error && !fs::is_directory(dir, error) && !error) error = std::make_error_code(std::errc::not_a_directory);

@@ -5,7 +5,8 @@
 // MODE "parent" sends it to the parent process instead (a batch's child signalling its batch), "hang"
 // raises it and then blocks for up to 60 s as a stuck library call would (the 1 s deadline must still
 // hold). Stages: locked (the output folder is locked), steps (a simulation is under way), frames (the first
-// frame is rendered), channels (analyzing), experiments (tuning).
+// frame is rendered), figures (the figures are about to be drawn: plot, run), channels (analyzing),
+// experiments (tuning).
 // Unset — always, outside tests — it costs one getenv per process.
 namespace rotorlab {
 

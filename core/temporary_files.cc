@@ -2,12 +2,15 @@
 
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <set>
+#include <vector>
 
 namespace rotorlab {
 namespace {
@@ -15,6 +18,7 @@ namespace {
 struct Registry {
   std::mutex mutex;
   std::multiset<std::string> paths;
+  std::multiset<std::string> folders;  // created by the command: removed only if empty
 };
 
 void remove_registered();
@@ -38,6 +42,11 @@ void remove_registered() {
     std::filesystem::remove_all(p, ignored);
   }
   r.paths.clear();
+  // Innermost first: a folder's path is longer than its parent's.
+  std::vector<std::string> folders(r.folders.begin(), r.folders.end());
+  std::sort(folders.begin(), folders.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  for (const std::string& f : folders) ::rmdir(f.c_str());
+  r.folders.clear();
 }
 
 }  // namespace
@@ -53,6 +62,21 @@ TemporaryPath::~TemporaryPath() {
   std::lock_guard<std::mutex> lock(r.mutex);
   const auto it = r.paths.find(path_);
   if (it != r.paths.end()) r.paths.erase(it);
+}
+
+CreatedFolders::CreatedFolders(std::vector<std::string> folders) : folders_(std::move(folders)) {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.folders.insert(folders_.begin(), folders_.end());
+}
+
+CreatedFolders::~CreatedFolders() {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  for (const std::string& f : folders_) {
+    const auto it = r.folders.find(f);
+    if (it != r.folders.end()) r.folders.erase(it);
+  }
 }
 
 void remove_registered_temporary_paths() { remove_registered(); }

@@ -4,6 +4,7 @@
 // library that calls exit() from inside a render (PLplot's plexit does, on a plotting error), where no
 // destructor runs, so that nothing half-written is left behind on any exit path but a crash or SIGKILL.
 #include <string>
+#include <vector>
 
 namespace rotorlab {
 
@@ -19,8 +20,23 @@ class TemporaryPath {
   std::string path_;
 };
 
-// Removes every registered path now (what exit() does; for a process that must end at once, app/'s
-// signal watchdog). The lock file of an output folder is registered too.
+// Registers folders a command created (an output folder and the parents it had to make) for the lifetime
+// of the object: should the process end at once, each is removed after the temporaries if it is then empty
+// (rmdir(2): a folder with anything in it stays, and a folder the user had is never registered).
+class CreatedFolders {
+ public:
+  explicit CreatedFolders(std::vector<std::string> folders);
+  ~CreatedFolders();
+  CreatedFolders(const CreatedFolders&) = delete;
+  CreatedFolders& operator=(const CreatedFolders&) = delete;
+
+ private:
+  std::vector<std::string> folders_;
+};
+
+// Removes every registered path now, then every registered folder left empty, innermost first (what exit()
+// does; for a process that must end at once, app/'s signal watchdog). The lock file of an output folder is
+// registered too.
 void remove_registered_temporary_paths();
 
 // Child processes (a batch entry's commands) that must not outlive this one: registered while they run,

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/input_error.h"
+#include "core/stage_hook.h"
 #include "plot/plot_text.h"
 
 namespace rotorlab {
@@ -109,6 +110,7 @@ PlotReport write_comparison_plots(const std::vector<ComparedRun>& runs, const Pl
   }
   PlotReport report;
   std::filesystem::create_directories(out_dir);
+  reached_stage("figures");
   for (const std::string& group : scope_figure_group_names()) {
     const std::vector<ScopeData> cells = compare_group(group, runs, options.rotor_limits);
     if (cells.empty()) {
@@ -119,6 +121,7 @@ PlotReport write_comparison_plots(const std::vector<ComparedRun>& runs, const Pl
     sheet.title = options.title + " — " + group;
     report.groups.push_back(group);
     const std::string stem = (std::filesystem::path(out_dir) / ("compare_" + group)).string();
+    throw_if_stopped(options.stop);  // between sheets: every sheet already written is whole
     for (std::string& f : write_scope_sheet(cells, sheet, stem)) report.files.push_back(std::move(f));
   }
   return report;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/stage_hook.h"
 #include "plot/ground_effect_figure.h"
 #include "plot/plplot_stream.h"
 #include "plot/scope_axes.h"
@@ -89,6 +90,7 @@ PlotReport write_state_plots(const TrajectoryTable& table, const PlotOptions& op
   }
   if (drawn.empty()) return report;
   std::filesystem::create_directories(out_dir);
+  reached_stage("figures");
   for (const FigureOutput& out : outs) {
     for (const ScopeData& d : drawn) {
       const std::string path = (std::filesystem::path(out_dir) / (d.name + out.extension)).string();

@@ -1,6 +1,7 @@
 // Every stop signal at a stage reached by the program's own hook (core/stage_hook.h), never after a delay:
 // the command stops, removes its temporaries and its lock, and exits 128 + the signal; a stage that does
-// not poll (a hang inside a library call, made by the hook) is ended by the watchdog all the same; the
+// not poll (a hang inside a library call, made by the hook) is ended by the watchdog all the same, and the
+// folders the command made go too if it left them empty; the
 // next run into a folder a killed run left removes what it left, with a note.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -82,11 +83,52 @@ TEST(SignalStages, AStageThatDoesNotPollIsEndedByTheWatchdog) {
   const CliRun r = testing::run_rotorlab_signalled("simulate " + long_scene() + " -o " + dir, "simulate/locked:TERM:hang");
   expect_stopped(r, 143, dir);
   EXPECT_NE(r.output.find("stopping now"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir));  // made by the command and left empty
   const std::string video = scratch() + "/hang_render";
   const CliRun v = testing::run_rotorlab_signalled(
       "render --trajectory tests/render/data/rpy_short.csv -o " + video + " --width 160 --height 96 --fps 30 --msaa 0 --quiet",
       "render/frames:INT:hang");
   expect_stopped(v, 130, video);
+}
+
+// plot polls before each figure (one run) and each sheet (several runs on the same axes); a figure call that
+// does not poll is ended by the watchdog. Either way nothing is left, not even the folders it made.
+TEST(SignalStages, PlotStopsBeforeItsFigures) {
+  const std::string csv = "tests/render/data/rpy_short.csv";
+  const std::string one = scratch() + "/plot_one";
+  expect_stopped(testing::run_rotorlab_signalled("plot --trajectory " + csv + " -o " + one, "plot/figures:INT"), 130, one);
+  EXPECT_FALSE(fs::exists(one));
+  const std::string two = scratch() + "/plot_two";
+  expect_stopped(testing::run_rotorlab_signalled("plot --trajectory " + csv + " --trajectory " + csv + " -o " + two,
+                                                 "plot/figures:TERM"),
+                 143, two);
+  EXPECT_FALSE(fs::exists(two));
+  const std::string hang = scratch() + "/plot_hang";
+  const CliRun r = testing::run_rotorlab_signalled("plot --trajectory " + csv + " -o " + hang, "plot/figures:TERM:hang");
+  expect_stopped(r, 143, hang);
+  EXPECT_NE(r.output.find("stopping now"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(hang));
+}
+
+// The watchdog removes an output folder the command made and left empty, with the parents it made; a
+// folder the user had stays, empty or not.
+TEST(SignalStages, TheWatchdogRemovesOnlyTheFoldersTheCommandMade) {
+  const std::string made = scratch() + "/made_parent/made";
+  expect_stopped(testing::run_rotorlab_signalled("simulate " + long_scene() + " -o " + made, "simulate/locked:TERM:hang"),
+                 143, made);
+  EXPECT_FALSE(fs::exists(scratch() + "/made_parent"));
+  const std::string had = scratch() + "/had";
+  fs::create_directories(had);
+  expect_stopped(testing::run_rotorlab_signalled("simulate " + long_scene() + " -o " + had, "simulate/locked:INT:hang"),
+                 130, had);
+  EXPECT_TRUE(fs::is_directory(had));
+  const std::string kept = scratch() + "/had_parent";
+  fs::create_directories(kept);
+  std::ofstream(kept + "/notes.txt") << "the user's";
+  expect_stopped(testing::run_rotorlab_signalled("simulate " + long_scene() + " -o " + kept + "/new", "simulate/locked:TERM:hang"),
+                 143, kept + "/new");
+  EXPECT_FALSE(fs::exists(kept + "/new"));
+  EXPECT_TRUE(fs::is_regular_file(kept + "/notes.txt"));
 }
 
 pid_t ended_process() {

@@ -35,6 +35,27 @@ TEST(TemporaryPath, ExitRemovesWhatIsStillRegistered) {
   EXPECT_FALSE(fs::exists(folder));
 }
 
+// A process ended at once removes the folders it created once its temporaries are gone, innermost first,
+// but only those left empty: one holding anything, and every folder it did not register, stays.
+TEST(CreatedFolders, OnlyEmptyRegisteredFoldersGoInnermostFirst) {
+  const fs::path outer = fresh("made"), inner = outer / "plots", full = fresh("made_full"), had = fresh("had");
+  fs::create_directories(inner);
+  fs::create_directories(full);
+  fs::create_directories(had);
+  std::ofstream(full / "trajectory.csv") << "t\n0\n";
+  std::ofstream(inner / "position.tmp.png") << "half a figure";
+  EXPECT_EXIT(
+      {
+        new CreatedFolders({outer.string(), inner.string(), full.string()});  // any order
+        new TemporaryPath((inner / "position.tmp.png").string());
+        std::exit(1);
+      },
+      ::testing::ExitedWithCode(1), "");
+  EXPECT_FALSE(fs::exists(outer));
+  EXPECT_TRUE(fs::is_regular_file(full / "trajectory.csv"));
+  EXPECT_TRUE(fs::is_directory(had));
+}
+
 TEST(TemporaryPath, UnregisteredPathsAreLeftAlone) {
   const fs::path kept = fresh("video.mp4");
   EXPECT_EXIT(
