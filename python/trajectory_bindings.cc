@@ -45,15 +45,11 @@ py::dict step_dict(const StepMetrics& s) {
   if (!s.run.empty()) d["run"] = s.run;
   d["channel"] = s.channel;
   d["unit"] = s.unit;
-  d["t_step_s"] = s.t_step_s;
-  d["t_end_s"] = s.t_end_s;
-  d["start_value"] = s.start_value;
-  d["reference"] = s.reference;
-  d["rise_time_s"] = optional_number(s.rise_time_s);
-  d["time_constant_s"] = optional_number(s.time_constant_s);
-  d["overshoot_percent"] = s.overshoot_percent;
-  d["settling_time_s"] = optional_number(s.settling_time_s);
-  d["steady_state_error"] = s.steady_state_error;
+  for (const StepFigure& f : step_figures(s)) {
+    // The package's names for the step's two ends: start_value and reference (the files' from and to).
+    const std::string name = f.name;
+    d[py::str(name == "from" ? "start_value" : name == "to" ? "reference" : name)] = optional_number(f.value);
+  }
   return d;
 }
 

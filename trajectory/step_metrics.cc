@@ -238,17 +238,28 @@ std::string step_report_text(const std::vector<StepMetrics>& steps, const std::v
   return out + kWindowNote;
 }
 
+std::vector<StepFigure> step_figures(const StepMetrics& m) {
+  return {{"t_step_s", m.t_step_s},
+          {"t_end_s", m.t_end_s},
+          {"from", m.start_value},
+          {"to", m.reference},
+          {"rise_time_s", m.rise_time_s},
+          {"time_constant_s", m.time_constant_s},
+          {"overshoot_percent", m.overshoot_percent},
+          {"settling_time_s", m.settling_time_s},
+          {"steady_state_error", m.steady_state_error}};
+}
+
 std::string step_report_csv(const std::vector<StepMetrics>& steps) {
   const bool runs = std::any_of(steps.begin(), steps.end(), [](const StepMetrics& m) { return !m.run.empty(); });
-  std::string out = std::string(runs ? "run," : "") +
-      "channel,unit,t_step_s,t_end_s,from,to,rise_time_s,time_constant_s,overshoot_percent,settling_time_s,"
-      "steady_state_error\n";
+  std::string out = std::string(runs ? "run," : "") + "channel,unit";
+  for (const StepFigure& f : step_figures(StepMetrics{})) out += std::string(",") + f.name;
+  out += "\n";
   const auto cell = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? number(v, "%.9g") : ""; };
   for (const StepMetrics& m : steps) {
-    out += (runs ? csv_text(m.run) + "," : std::string()) + csv_text(m.channel) + "," + csv_text(m.unit) + "," +
-           cell(m.t_step_s) + "," + cell(m.t_end_s) + "," + cell(m.start_value) + "," + cell(m.reference) + "," +
-           cell(m.rise_time_s) + "," + cell(m.time_constant_s) + "," + cell(m.overshoot_percent) + "," +
-           cell(m.settling_time_s) + "," + cell(m.steady_state_error) + "\n";
+    out += (runs ? csv_text(m.run) + "," : std::string()) + csv_text(m.channel) + "," + csv_text(m.unit);
+    for (const StepFigure& f : step_figures(m)) out += "," + cell(f.value);
+    out += "\n";
   }
   return out;
 }
@@ -266,15 +277,7 @@ std::string step_report_json(const std::vector<StepMetrics>& steps) {
     if (!m.run.empty()) j["run"] = m.run;
     j["channel"] = m.channel;
     j["unit"] = m.unit;
-    j["t_step_s"] = m.t_step_s;
-    j["t_end_s"] = m.t_end_s;
-    j["from"] = m.start_value;
-    j["to"] = m.reference;
-    j["rise_time_s"] = value(m.rise_time_s);
-    j["time_constant_s"] = value(m.time_constant_s);
-    j["overshoot_percent"] = m.overshoot_percent;
-    j["settling_time_s"] = value(m.settling_time_s);
-    j["steady_state_error"] = m.steady_state_error;
+    for (const StepFigure& f : step_figures(m)) j[f.name] = value(f.value);
     out += std::string(i ? ",\n " : "\n ") + one_line(j);
   }
   return out + (steps.empty() ? "]\n" : "\n]\n");

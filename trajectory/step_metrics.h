@@ -55,6 +55,15 @@ std::vector<std::string> step_channels(const TrajectoryTable& table);
 // Every step of every channel, in channel order then time order. Needs column t (InputError otherwise).
 std::vector<StepMetrics> analyze_steps(const TrajectoryTable& table, const StepOptions& options = {});
 
+// The numbers of a step under the names of step_response.csv's columns and .json's keys, in their order
+// (t_step_s, t_end_s, from, to, rise_time_s, time_constant_s, overshoot_percent, settling_time_s,
+// steady_state_error): the one list that the CSV, the JSON and the Python bindings write. Empty: never reached.
+struct StepFigure {
+  const char* name;
+  std::optional<double> value;
+};
+std::vector<StepFigure> step_figures(const StepMetrics& step);
+
 // Plain text table, CSV (header + one row per step, empty cells for missing values) and JSON array. When
 // any step has a run label, each gains a first column / key "run".
 std::string step_report_text(const std::vector<StepMetrics>& steps, const std::vector<std::string>& channels);

@@ -42,6 +42,9 @@ class AnalyzeKnownResponses(unittest.TestCase):
         tau = 0.4
         (step,) = rotorlab.analyze(step_table(lambda s: 1.0 - np.exp(-s / tau)))
         self.assertEqual((step["channel"], step["unit"], step["t_step_s"], step["reference"]), ("z", "m", 1.0, 1.0))
+        self.assertEqual(list(step), ["channel", "unit", "t_step_s", "t_end_s", "start_value", "reference", "rise_time_s",
+                                      "time_constant_s", "overshoot_percent", "settling_time_s", "steady_state_error"])
+        self.assertEqual(step["start_value"], 0.0)
         self.assertAlmostEqual(step["time_constant_s"], tau, delta=1e-5)
         self.assertAlmostEqual(step["rise_time_s"], tau * math.log(9.0), delta=1e-5)   # 10 % -> 90 %
         self.assertAlmostEqual(step["settling_time_s"], tau * math.log(50.0), delta=1e-3)  # last exit of the 2 % band

@@ -12,6 +12,10 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/input_error.h"
 
@@ -187,6 +191,45 @@ TEST(StepResponse, ReportsInTextCsvJsonWithMissingValuesMarked) {
   for (const char* ext : {".txt", ".csv", ".json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("step_response") + ext))) << ext;
     EXPECT_TRUE(testing::temporaries_in(dir.string()).empty()) << ext;
+  }
+}
+
+// The CSV's columns, the JSON's keys and the Python dict come from one list of a step's figures: the same
+// names in the same order, and a first-order step's analytic values (from 0 to A, tau, rise tau ln 9, no
+// overshoot) in each.
+TEST(StepResponse, TheCsvAndTheJsonWriteTheFiguresListUnderItsNames) {
+  const double tau = 0.2, amplitude = 2.0;
+  const auto steps = analyze_steps(make_table(
+      "x", 4.0, [&](double t) { return t >= 1.0 ? amplitude : 0.0; },
+      [&](double t) { return t >= 1.0 ? amplitude * (1 - std::exp(-(t - 1.0) / tau)) : 0.0; }));
+  ASSERT_EQ(steps.size(), 1u);
+  const std::vector<StepFigure> figures = step_figures(steps[0]);
+  const std::map<std::string, double> expected = {{"from", 0.0}, {"to", amplitude}, {"time_constant_s", tau},
+                                                  {"rise_time_s", tau * std::log(9.0)}, {"overshoot_percent", 0.0}};
+  std::istringstream csv(step_report_csv(steps));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  const nlohmann::ordered_json json = nlohmann::ordered_json::parse(step_report_json(steps)).at(0);
+  std::string names = "channel,unit";
+  for (const StepFigure& f : figures) names += std::string(",") + f.name;
+  EXPECT_EQ(header, names);
+  std::vector<std::string> keys;
+  for (const auto& item : json.items()) keys.push_back(item.key());
+  ASSERT_EQ(keys.size(), figures.size() + 2);
+  std::istringstream cells(row);
+  std::string cell;
+  std::getline(cells, cell, ',');
+  std::getline(cells, cell, ',');
+  for (size_t i = 0; i < figures.size(); ++i) {
+    EXPECT_EQ(keys[i + 2], figures[i].name);
+    ASSERT_TRUE(figures[i].value) << figures[i].name;
+    std::getline(cells, cell, ',');
+    EXPECT_NEAR(std::stod(cell), *figures[i].value, 1e-8 * (1.0 + std::fabs(*figures[i].value))) << figures[i].name;
+    EXPECT_EQ(json.at(figures[i].name).get<double>(), *figures[i].value) << figures[i].name;
+    if (expected.count(figures[i].name)) {
+      EXPECT_NEAR(*figures[i].value, expected.at(figures[i].name), 0.01 * tau) << figures[i].name;
+    }
   }
 }
 
