@@ -60,8 +60,6 @@ std::string required_dir(const std::vector<std::string>& args) {
   return dir;
 }
 
-std::string gallery_title(const BatchManifest& m) { return "rotorlab batch: " + fs::path(m.file).filename().string(); }
-
 std::vector<EntryResult> collected(const BatchManifest& m, const std::string& dir) {
   std::vector<EntryResult> results;
   for (const BatchEntry& e : m.entries) {
@@ -72,7 +70,7 @@ std::vector<EntryResult> collected(const BatchManifest& m, const std::string& di
 }
 
 int write_report(const BatchManifest& m, const std::string& dir, const std::vector<EntryResult>& results, bool quiet) {
-  const std::vector<std::string> files = write_batch_report(dir, gallery_title(m), results);
+  const std::vector<std::string> files = write_batch_report(dir, batch_gallery_title(m), results);
   if (!quiet) {
     for (const auto& f : files) std::printf("wrote %s\n", f.c_str());
   }

@@ -83,6 +83,35 @@ int legend_columns(const std::vector<LegendEntry>& entries, double area_px, doub
   return std::min(fit, static_cast<int>(entries.size()));
 }
 
+// Panels' legend: every entry as a short sample line and its text, packed left to right in as few rows as
+// fit the plot width (pllegend gives each column the widest entry's width: "x", "y", "z", "reference" took
+// four rows, half a 640x360 frame's panel). Widths in pixels, text about 0.65 character heights a character
+// (measured on the cairo output).
+struct PackedEntry {
+  double x_px = 0.0;
+  int row = 0;
+};
+constexpr double kSampleCh = 2.0, kSampleGapCh = 0.4, kEntryGapCh = 1.2, kLegendRowCh = 1.6, kTextCh = 0.65;
+double entry_width_px(const LegendEntry& e, double text_ch_px) {
+  return text_ch_px * (kSampleCh + kSampleGapCh + kTextCh * static_cast<double>(e.text.size()));
+}
+std::vector<PackedEntry> pack_legend(const std::vector<LegendEntry>& entries, double area_px, double text_ch_px) {
+  std::vector<PackedEntry> packed;
+  double x = 0.0;
+  int row = 0;
+  for (const LegendEntry& e : entries) {
+    const double w = entry_width_px(e, text_ch_px);
+    if (x > 0.0 && x + w > area_px) {
+      x = 0.0;
+      ++row;
+    }
+    packed.push_back({x, row});
+    x += w + kEntryGapCh * text_ch_px;
+  }
+  return packed;
+}
+int packed_rows(const std::vector<PackedEntry>& packed) { return packed.empty() ? 0 : packed.back().row + 1; }
+
 // Dashed lines are this share of the solid width, so the solid line shows on both sides of them.
 constexpr double kDashedWidthShare = 0.6;
 constexpr int kDashedPointSpacingPx = 4;
@@ -122,6 +151,29 @@ void draw_legend(const std::vector<LegendEntry>& entries, int columns, double li
            0.05, kColorBackground, kColorInk, 1, rows, columns, n, opts.data(), 0.7, text_scale, 1.6, 0.0,
            text_colors.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, line_colors.data(),
            line_styles.data(), line_widths.data(), nullptr, nullptr, nullptr, nullptr);
+}
+
+// The packed legend in the strip of `rows` rows just above `area` (pixels, top-left origin).
+void draw_packed_legend(const PlplotStream& stream, const std::vector<LegendEntry>& entries,
+                        const std::vector<PackedEntry>& packed, const PixelRect& area, double text_ch_px,
+                        double text_scale, double line_width) {
+  const double W = stream.width_px(), H = stream.height_px();
+  const double row_px = kLegendRowCh * text_ch_px, strip_px = row_px * packed_rows(packed);
+  plvpor(area.x / W, (area.x + area.width) / W, 1.0 - area.y / H, 1.0 - (area.y - strip_px) / H);
+  plwind(0.0, area.width, strip_px, 0.0);  // pixels, y down from the strip's top
+  plschr(0.0, text_scale);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const double y = (packed[i].row + 0.5) * row_px, x = packed[i].x_px;
+    plcol0(entries[i].color);
+    set_line(entries[i].line_style, 1.0);  // the dashes of a thin line: two or three fit in the short sample
+    plwidth(line_width);
+    PLFLT xs[2] = {x, x + kSampleCh * text_ch_px}, ys[2] = {y, y};
+    plline(2, xs, ys);
+    pllsty(1);
+    plcol0(kColorInk);
+    plptex(x + (kSampleCh + kSampleGapCh) * text_ch_px, y, 1.0, 0.0, 0.0, plplot_literal(entries[i].text).c_str());
+  }
+  plschr(0.0, 1.0);
 }
 
 void draw_series(const std::vector<double>& t_s, const Series& s, const PlotStyle& style, int area_width_px) {
@@ -285,11 +337,14 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
   const double text_scale = style.compact ? 0.85 : 0.9;
   const double left = (style.compact ? 6.0 : 7.6) * ch, right = (style.compact ? 1.2 : 2.2) * ch;
   const int columns = legend_columns(entries, frame.width - left - right, ch * text_scale);
-  const int rows = entries.empty() ? 0 : (static_cast<int>(entries.size()) + columns - 1) / columns;
+  const std::vector<PackedEntry> packed = pack_legend(entries, frame.width - left - right, ch * text_scale);
+  const int rows = style.compact ? packed_rows(packed)
+                                 : entries.empty() ? 0 : (static_cast<int>(entries.size()) + columns - 1) / columns;
 
   // Margins in pixels: tick labels and the y label on the left, title and legend rows on top.
   const double bottom = (style.compact ? 2.9 : 4.1) * ch;
-  const double top = (style.compact ? 0.9 : 2.6) * ch + 1.75 * ch * text_scale * rows;
+  const double top = style.compact ? 0.6 * ch + kLegendRowCh * ch * text_scale * rows
+                                   : 2.6 * ch + 1.75 * ch * text_scale * rows;
   PixelRect area;
   area.x = frame.x + static_cast<int>(std::lround(left));
   area.y = frame.y + static_cast<int>(std::lround(top));
@@ -345,7 +400,11 @@ PixelRect draw_scope(const PlplotStream& stream, const ScopeData& data, const Pi
     // left of the time axis's first label, on the same line.
     plmtex("b", kTickLabelDisp, -kPanelTimeLabelGap * ch / area.width, 1.0, "t [s]");
   }
-  if (!entries.empty()) draw_legend(entries, columns, style.line_width, text_scale);
+  if (!entries.empty() && style.compact) {
+    draw_packed_legend(stream, entries, packed, area, ch * text_scale, text_scale, style.line_width);
+  } else if (!entries.empty()) {
+    draw_legend(entries, columns, style.line_width, text_scale);
+  }
   // Back to the data coordinates (the legend may move the viewport), for callers' annotations.
   set_plot_window(stream, area, t0_s, t1_s, y_min, y_max);
   return area;

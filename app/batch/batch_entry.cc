@@ -236,8 +236,8 @@ EntryResult run_batch_entry(const BatchEntry& entry, const std::string& out_dir,
     if (c.exit_code != 0) break;
   }
   r.status = status_of_exit(r.exit_code);
-  // A command that finished but warned (a flight check: under the floor, out of the flight volume) is not
-  // "ok": its own row and badge, while the exit code stays the command's.
+  // A command that finished but warned (a flight check: under the floor, out of the flight volume, rotors
+  // saturated) is not "ok": its own row and badge, while the exit code stays the command's.
   if (r.exit_code == 0 && read_text(errors).find(": warning: ") != std::string::npos) r.status = "warning";
   if (r.status == "interrupted" || (stop != nullptr && stop->requested())) {
     r.status = "interrupted";

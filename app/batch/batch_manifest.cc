@@ -243,12 +243,20 @@ std::vector<std::string> BatchEntry::inputs() const {
   return files;
 }
 
+std::string batch_gallery_title(const BatchManifest& manifest) {
+  if (!manifest.title.empty()) return manifest.title;
+  const fs::path folder = fs::absolute(fs::path(manifest.file)).lexically_normal().parent_path();
+  const std::string name = folder.filename().string();
+  return name.empty() ? fs::path(manifest.file).filename().string() : name;
+}
+
 BatchManifest load_batch_manifest(const std::string& file) {
   BatchManifest manifest;
   manifest.file = file;
   const YamlSection root = load_yaml_file(file, "batch manifest");
   if (!root.node().IsMap()) root.fail("", "a batch manifest is a map with entries: (and optional options:)");
-  root.check_keys({"options", "entries"});
+  root.check_keys({"title", "options", "entries"});
+  if (root.has("title")) manifest.title = root.text("title");
   EntryReader reader{manifest, fs::path(file).parent_path().string(), {}};
   if (reader.base.empty()) reader.base = ".";
   if (root.has("options")) reader.shared = read_options(root.child("options"));

@@ -2,6 +2,7 @@
 // The manifest of `rotorlab batch` (docs/guides/teaching-assistant.md "Batch a class"): a YAML file listing entries,
 // each a scene (simulated, plotted and rendered as `rotorlab run` does) or a trajectory CSV with an optional
 // scene (rendered and plotted as `render`, `plot` and `analyze` do), with an id, and options shared by all.
+//   title: "Exercise 3: PD hover"             # the gallery's heading (default: the manifest's folder name)
 //   options: {width: 640, height: 360, duration: 10, camera: chase, panels: right}
 //   entries:
 //     - {id: alice, scene: submissions/alice/scene.yaml}
@@ -31,8 +32,13 @@ struct BatchEntry {
 
 struct BatchManifest {
   std::string file;
+  std::string title;  // `title:`, "" when the manifest has none
   std::vector<BatchEntry> entries;
 };
+
+// The gallery page's heading: the manifest's title, else the name of the folder it lies in ("class" for
+// scenes/class/manifest.yaml), else the file's name.
+std::string batch_gallery_title(const BatchManifest& manifest);
 
 // Throws InputError "FILE:LINE: ..." as described above.
 BatchManifest load_batch_manifest(const std::string& file);

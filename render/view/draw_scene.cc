@@ -91,6 +91,14 @@ Eigen::Vector3d beside_the_flight(const RenderSettings& settings, const std::vec
 
 }  // namespace
 
+double default_trail_radius_m(double extent_m, double airframe_radius_m) {
+  // A line, not a pole: thicker over a larger flight (seen from farther), but never more than a fortieth of
+  // the airframe's radius (7 mm beside a 0.27 m quadrotor's 0.54 m span), and at least 4 mm (a pixel or two
+  // in a 640x360 frame of a few metres).
+  const double widest_m = std::max(0.004, 0.025 * airframe_radius_m);
+  return std::min(std::clamp(0.004 * extent_m, 0.004, 0.10), widest_m);
+}
+
 std::string resolve_scene_path(const std::string& path, const std::string& scene_dir) {
   const std::filesystem::path p(path);
   if (p.is_absolute() || scene_dir.empty()) return p.string();
@@ -181,7 +189,7 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   const double extent_m = bounds_.diagonal().norm();
   bounds_.extend(bounds_.min() - Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
   bounds_.extend(bounds_.max() + Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
-  trail_radius_m_ = settings.trail_radius_m.value_or(std::clamp(0.004 * extent_m, 0.012, 0.10));
+  trail_radius_m_ = settings.trail_radius_m.value_or(default_trail_radius_m(extent_m, model_.radius_m));
   times_s_ = trajectory.table().column("t");
   // Points every few radii: smooth at any viewing distance, and few triangles (each costs on a CPU rasteriser).
   const double spacing_m = 3.0 * trail_radius_m_;
@@ -215,6 +223,13 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
       rotor_angle_.push_back(std::move(angle));
     }
   }
+}
+
+size_t DrawScene::trail_points_drawn(double t_s, const Eigen::Vector3d& airframe_m) const {
+  size_t kept = static_cast<size_t>(std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin());
+  const double clear_m = kTrailClearance * model_.radius_m + trail_radius_m_;
+  while (kept > 0 && (trail_points_[kept - 1].cast<double>() - airframe_m).norm() < clear_m) --kept;
+  return kept;
 }
 
 Eigen::AlignedBox3f DrawScene::trail_bounds(int from_index_count, int to_index_count) const {
@@ -344,7 +359,7 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
     arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitZ(), length_m), blue));
   }
   if (settings_.trail && trail_ >= 0) {
-    const auto kept = std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin();
+    const size_t kept = trail_points_drawn(t_s, world_from_body.translation());
     if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * kIndicesPerSegment, {instance(origin, settings_.run_color_rgb ? settings_.run_color_rgb->cast<float>() : Eigen::Vector3f(kTrailColor.head<3>()))}});
   }
   if (settings_.reference_path) {

@@ -57,6 +57,12 @@ class DrawScene {
   std::vector<Eigen::AlignedBox3f> tube_boxes(int mesh, int index_count, int segments) const;
 
   static constexpr double kDiscThreshold_rad = 0.6;
+  // The trail stops this many airframe radii (centre to propeller tip) short of the airframe: the last
+  // stretch flown, under it at a take-off and over it in a landing, would otherwise run into the body.
+  static constexpr double kTrailClearance = 1.2;
+  // How many of the trail's centre-line points are drawn at t_s (the flown ones, less the last stretch
+  // within the clearance of the airframe at airframe_m).
+  size_t trail_points_drawn(double t_s, const Eigen::Vector3d& airframe_m) const;
 
  private:
   // Indices of one tube segment (make_tube: two triangles per side).
@@ -104,6 +110,10 @@ class DrawScene {
   double trail_radius_m_ = 0.02;
   Eigen::AlignedBox3d bounds_;
 };
+
+// The trail tube's radius when the scene gives none: from the flight's size (its bounding box diagonal)
+// and the airframe's radius, so it reads as a line beside the airframe.
+double default_trail_radius_m(double extent_m, double airframe_radius_m);
 
 // Resolves a mesh path of the scene: absolute as is, else relative to the scene directory.
 std::string resolve_scene_path(const std::string& path, const std::string& scene_dir);

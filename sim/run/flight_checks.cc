@@ -42,6 +42,46 @@ std::optional<FlightViolation> first_crash(const TrajectoryTable& trajectory, co
   return std::nullopt;
 }
 
+// The row where some rotor's command first reached its maximum and stayed there for the longest stretch
+// of consecutive rows, and that stretch's length.
+struct Stretch {
+  size_t first = 0;
+  double length_s = 0.0;
+};
+Stretch longest_at_limit(const TrajectoryTable& trajectory, const std::vector<double>& max_rad_s) {
+  const auto& t = trajectory.column("t");
+  std::vector<const std::vector<double>*> commands;
+  for (size_t i = 0; i < max_rad_s.size(); ++i) commands.push_back(&trajectory.column("w" + std::to_string(i + 1) + "_cmd"));
+  Stretch best;
+  constexpr size_t kNone = static_cast<size_t>(-1);
+  size_t start = kNone;  // first row of the stretch at the limit that row k is in
+  for (size_t k = 0; k < trajectory.rows(); ++k) {
+    bool pinned = false;  // the saturated command equals the limit; a relative 1e-9 covers its printing
+    for (size_t i = 0; i < commands.size() && !pinned; ++i) pinned = (*commands[i])[k] >= max_rad_s[i] * (1.0 - 1e-9);
+    if (!pinned) {
+      start = kNone;
+      continue;
+    }
+    if (start == kNone) start = k;
+    if (t[k] - t[start] > best.length_s) best = {start, t[k] - t[start]};
+  }
+  return best;
+}
+
+std::optional<FlightViolation> saturation(const TrajectoryTable& trajectory, const FlightLimits& limits) {
+  if (limits.max_rotor_speed_rad_s.empty()) return std::nullopt;
+  for (size_t i = 0; i < limits.max_rotor_speed_rad_s.size(); ++i) {
+    if (!(limits.max_rotor_speed_rad_s[i] > 0.0) || !trajectory.has("w" + std::to_string(i + 1) + "_cmd")) return std::nullopt;
+  }
+  const Stretch s = longest_at_limit(trajectory, limits.max_rotor_speed_rad_s);
+  if (s.length_s < limits.saturation_time_s) return std::nullopt;
+  const double t0 = trajectory.column("t")[s.first];
+  return FlightViolation{FlightFinding::kSaturated, t0, s.length_s,
+                         "rotors saturated from t = " + format_number(t0) + " s for " + format_number(s.length_s) +
+                             " s (a rotor's command at its max_speed for " + format_number(limits.saturation_time_s) +
+                             " s or more: the controller asks for more than the rotors give)"};
+}
+
 }  // namespace
 
 FlightLimits flight_limits_for(const Scene& scene) {
@@ -53,6 +93,7 @@ FlightLimits flight_limits_for(const Scene& scene) {
   }
   limits.anchors_m.push_back(scene.initial.position_m);
   for (const Waypoint& w : scene.reference.waypoints) limits.anchors_m.push_back(w.position_m);
+  for (const Rotor& r : scene.airframe.rotors) limits.max_rotor_speed_rad_s.push_back(r.max_speed_rad_s);
   return limits;
 }
 
@@ -82,6 +123,7 @@ std::vector<FlightViolation> check_flight(const TrajectoryTable& trajectory, con
   if (floor) out.push_back(*floor);
   if (volume) out.push_back(*volume);
   if (const std::optional<FlightViolation> crash = first_crash(trajectory, limits)) out.push_back(*crash);
+  if (const std::optional<FlightViolation> pinned = saturation(trajectory, limits)) out.push_back(*pinned);
   return out;
 }
 

@@ -76,6 +76,16 @@ TEST_F(BatchManifest_, EntriesGlobsAndOptions) {
   EXPECT_EQ(m.entries[4].where, (fs::path(dir_) / "m.yaml").string() + ":5");
 }
 
+// The gallery's heading: the manifest's own title, else its folder's name (never "manifest.yaml").
+TEST_F(BatchManifest_, GalleryTitleIsTheManifestsTitleElseItsFolder) {
+  const std::string with = write("title: 'Exercise 3: PD hover'\nentries:\n  - {id: a, scene: quad.yaml}\n");
+  EXPECT_EQ(batch_gallery_title(load_batch_manifest(with)), "Exercise 3: PD hover");
+  const std::string without = write("entries:\n  - {id: a, scene: quad.yaml}\n");
+  EXPECT_EQ(batch_gallery_title(load_batch_manifest(without)), fs::path(dir_).filename().string());
+  EXPECT_EQ(batch_gallery_title(load_batch_manifest("scenes/class/manifest.yaml")), "class");
+  EXPECT_NE(error_of("title: [a]\nentries:\n  - {id: a, scene: quad.yaml}\n").find("M:1: field 'title'"), std::string::npos);
+}
+
 TEST_F(BatchManifest_, FileGlobNamesEntriesByStem) {
   touch("subs/ann/a1.csv");
   touch("subs/ann/a2.csv");

@@ -110,9 +110,10 @@ TEST(ScopePanels, CurvesGrowWithTimeAndLeaveTheViewAlone) {
   panels.draw(0.0, early);
   panels.draw(2.5, late);
   panels.draw(5.0, end);
-  // At t = 0 only the legend's line sample is blue; by 2.5 s part of the x curve is drawn, at the end all.
+  // At t = 0 only the legend's line sample is blue (two character heights long, about 27 x 3 px here); by
+  // 2.5 s part of the x curve is drawn, at the end all.
   const long b0 = blue_pixels(early, view_w, 640), b1 = blue_pixels(late, view_w, 640), b2 = blue_pixels(end, view_w, 640);
-  EXPECT_LT(b0, 60);
+  EXPECT_LT(b0, 110);
   EXPECT_GT(b1, b0 + 100);
   // After 2.5 s x sits on x_ref, whose darker dashes cover the middle of the blue line: less growth.
   EXPECT_GT(b2, b1 + 50);

@@ -251,6 +251,41 @@ TEST(DrawScene, TrailGrowsWithTimeAndHidingTheAirframeLeavesOnlyParts) {
   }
 }
 
+// The trail reads as a path beside the airframe, not a pole through it: every vertex of the trail's drawn
+// triangles lies outside the airframe's reach (centre to propeller tip) at take-off (a vertical climb, the
+// trail straight under the body) and in the first lap of the circle, and the tube is a line beside the
+// airframe (radius under 3 % of the airframe's), not a broomstick. (Later laps pass over the take-off's
+// column, which is drawn: only the stretch just flown is left out.)
+TEST(DrawScene, TheTrailStopsShortOfTheAirframeAndIsThinBesideIt) {
+  Fixture f;
+  RenderSettings settings;
+  const TrajectorySampler traj(demo_flight_table({}), "demo");
+  const DrawScene scene(settings, demo_airframe("quad_x"), traj, f.add());
+  const double reach_m = scene.airframe_model().radius_m;
+  ASSERT_NEAR(reach_m, 0.25 + 0.12, 1e-6);  // arm plus propeller
+  EXPECT_LT(scene.trail_radius_m(), 0.03 * reach_m);
+  ASSERT_GE(scene.trail_mesh(), 0);
+  const MeshData& tube = f.meshes[size_t(scene.trail_mesh())];
+  for (double t_s : {0.6, 1.0, 1.5, 3.0, 5.0}) {
+    FrameBatches batches;
+    scene.batches_at(t_s, {-5, -5, 3}, batches);
+    const Eigen::Vector3f at = batches.airframe_position_m.cast<float>();
+    int drawn = 0;
+    for (const Batch& b : batches.opaque) {
+      if (b.mesh != scene.trail_mesh()) continue;
+      for (int i = 0; i < b.index_count; ++i) {
+        const uint32_t v = tube.indices[size_t(i)];
+        const Eigen::Vector3f p(tube.vertices[6 * v], tube.vertices[6 * v + 1], tube.vertices[6 * v + 2]);
+        ASSERT_GT((p - at).norm(), reach_m) << "t = " << t_s << " s: trail vertex " << p.transpose();
+        ++drawn;
+      }
+    }
+    if (t_s > 0.9) {
+      EXPECT_GT(drawn, 0) << "t = " << t_s << " s: the trail behind the airframe is drawn";
+    }
+  }
+}
+
 TEST(DrawScene, JointColumnMissingFromTheTrajectoryIsAnInputError) {
   Fixture f;
   RenderSettings settings;

@@ -97,6 +97,50 @@ TEST(FlightChecks, AFastTouchdownIsACrash) {
   EXPECT_TRUE(check_flight(table({{0.0, 0, 0, 1.0}}), limits).empty());  // no column: no crash rule
 }
 
+// Rows {t, z, w1_cmd, w2_cmd} every 0.1 s at z = 1 m, rotor limits 800 and 1000 rad/s.
+TrajectoryTable commands(const std::vector<std::vector<double>>& w) {
+  TrajectoryTable t({"t", "x", "y", "z", "w1_cmd", "w2_cmd"});
+  for (size_t k = 0; k < w.size(); ++k) t.append({0.1 * static_cast<double>(k), 0, 0, 1.0, w[k][0], w[k][1]});
+  return t;
+}
+FlightLimits two_rotors() {
+  FlightLimits limits;
+  limits.max_rotor_speed_rad_s = {800.0, 1000.0};
+  return limits;
+}
+
+TEST(FlightChecks, ARotorPinnedAtItsMaximumForHalfASecondIsSaturation) {
+  // Rotor 2 sits at 1000 rad/s from t = 0.2 s to t = 0.8 s (0.6 s); rotor 1 comes within 1 rad/s of its 800.
+  const auto found = check_flight(commands({{700, 900}, {799, 900}, {700, 1000}, {700, 1000}, {600, 1000}, {600, 1000},
+                                            {600, 1000}, {600, 1000}, {600, 1000}, {700, 990}, {700, 900}}),
+                                  two_rotors());
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].kind, FlightFinding::kSaturated);
+  EXPECT_NEAR(found[0].t_s, 0.2, 1e-12);
+  EXPECT_NEAR(found[0].value_m, 0.6, 1e-12);
+  EXPECT_NE(found[0].message.find("rotors saturated from t = 0.2 s for 0.6 s"), std::string::npos) << found[0].message;
+}
+
+TEST(FlightChecks, AShortPinOrOneBelowTheLimitIsNoSaturation) {
+  // 0.4 s at rotor 1's limit (t = 0.1..0.5), then a dip, then 0.3 s more: neither stretch reaches 0.5 s.
+  // Rotor 2 at 999.9 rad/s the whole time is just under its limit.
+  EXPECT_TRUE(check_flight(commands({{700, 999.9}, {800, 999.9}, {800, 999.9}, {800, 999.9}, {800, 999.9}, {800, 999.9},
+                                     {790, 999.9}, {800, 999.9}, {800, 999.9}, {800, 999.9}, {800, 999.9}}),
+                           two_rotors())
+                  .empty());
+  // Either rotor at its limit counts: rotor 1 then rotor 2 take over without a gap, 0.5 s in all.
+  const auto found = check_flight(commands({{700, 900}, {800, 900}, {800, 900}, {800, 1000}, {700, 1000}, {700, 1000},
+                                            {700, 1000}, {700, 900}}),
+                                  two_rotors());
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].value_m, 0.5, 1e-12);
+  FlightLimits none;  // no rotor limits (or no command columns): no saturation rule
+  EXPECT_TRUE(check_flight(commands({{800, 1000}, {800, 1000}, {800, 1000}, {800, 1000}, {800, 1000}, {800, 1000},
+                                     {800, 1000}}),
+                           none)
+                  .empty());
+}
+
 TEST(FlightChecks, SceneLimitsAnchorTheStartAndEveryWaypoint) {
   Scene scene;
   scene.initial.position_m = Eigen::Vector3d(1, 2, 3);
@@ -113,6 +157,11 @@ TEST(FlightChecks, SceneLimitsAnchorTheStartAndEveryWaypoint) {
   EXPECT_EQ(*limits.floor_z_m, 0.0);
   EXPECT_DOUBLE_EQ(limits.max_distance_m, 100.0);
   EXPECT_EQ(waypoints_below_floor(scene.reference, limits), std::vector<size_t>{1});
+  EXPECT_TRUE(limits.max_rotor_speed_rad_s.empty());  // an airframe without rotors
+  Rotor r;
+  r.max_speed_rad_s = 838.0;
+  scene.airframe.rotors = {r, r};
+  EXPECT_EQ(flight_limits_for(scene).max_rotor_speed_rad_s, (std::vector<double>{838.0, 838.0}));
 }
 
 }  // namespace
