@@ -197,6 +197,23 @@ TEST(SimulateCli, FreeFallDivergesAtTheRunawayLimitAndKeepsTheRows) {
   EXPECT_NEAR(t.column("x").back(), 0.0, 1e-9);
 }
 
+// Saturation is a flight check: rotors that top out 7 % above hover speed, told to climb 5 m at t = 1 s, sit
+// at their limit from the step on (a warning, exit 0; --strict exit 3); quad_x's shipped steps (the preset's
+// headroom) and a hover do not warn.
+TEST(SimulateCli, RotorsPinnedAtTheirLimitWarnAsSaturation) {
+  const ScratchDir scratch("saturation");
+  const testing::CliRun pinned = run_simulate("tests/data/scenes/saturating_climb.yaml -o " + scratch.path());
+  EXPECT_EQ(pinned.exit_code, 0) << pinned.output;
+  EXPECT_NE(pinned.output.find("warning: rotors saturated from t = 1 s for "), std::string::npos) << pinned.output;
+  const testing::CliRun strict = run_simulate("tests/data/scenes/saturating_climb.yaml --strict -o " + scratch.path());
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
+  for (const char* calm : {"tests/data/scenes/hover_quad_x.yaml", "scenes/quad_x.yaml"}) {
+    const testing::CliRun run = run_simulate(std::string(calm) + " -o " + scratch.path());
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_EQ(run.output.find("saturated"), std::string::npos) << calm << "\n" << run.output;
+  }
+}
+
 TEST(SimulateCli, EveryShippedSceneLoadsAndRuns) {
   const std::vector<std::string> scenes = yaml_files_in("scenes");
   ASSERT_GE(scenes.size(), 7u);
