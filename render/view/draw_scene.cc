@@ -92,10 +92,11 @@ Eigen::Vector3d beside_the_flight(const RenderSettings& settings, const std::vec
 }  // namespace
 
 double default_trail_radius_m(double extent_m, double airframe_radius_m) {
-  // A line, not a pole: thicker over a larger flight (seen from farther), but never more than a fortieth of
-  // the airframe's radius (7 mm beside a 0.27 m quadrotor's 0.54 m span), and at least 4 mm (a pixel or two
-  // in a 640x360 frame of a few metres).
-  const double widest_m = std::max(0.004, 0.025 * airframe_radius_m);
+  // A line, not a pole: thicker over a larger flight (seen from farther), but over a flight of up to 8 m
+  // never more than a fortieth of the airframe's radius (7 mm beside a 0.27 m quadrotor's 0.54 m span), and
+  // at least 4 mm (a pixel or two in a 640x360 frame of a few metres). Beyond 8 m the camera stands farther
+  // off and that bound grows with the flight, or the trail would vanish.
+  const double widest_m = std::max(0.004, 0.025 * airframe_radius_m) * std::max(1.0, extent_m / 8.0);
   return std::min(std::clamp(0.004 * extent_m, 0.004, 0.10), widest_m);
 }
 
