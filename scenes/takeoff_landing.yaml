@@ -30,3 +30,7 @@ render:
   title: "take-off and landing"
   camera: {mode: follow, distance_m: 1.4, height_m: 0.5}
   forces: {contact: true, rotors: true, scale_m_per_N: 0.1}   # arrows: 0.1 m per newton
+  reference_path: false  # the reference climbs and descends through the airframe; the panel shows it
+panels:                  # the feet's forces handing the weight over to the rotors, and back
+  layout: right
+  groups: [contact, position, rotors]

@@ -31,3 +31,10 @@ simulation:
   dynamics_step_s: 0.001
   log_rate_hz: 100
 # render: the renderer's section goes here (docs/rendering.md; every key: docs/reference/scene.md "render").
+
+render:
+  title: "tilted hexarotor (20 deg rotor tilt)"
+  camera: {mode: follow, distance_m: 1.6, height_m: 0.4}   # close and low: the tilted discs read
+panels:                  # level attitude and yaw while it flies the steps
+  layout: right
+  groups: [position, attitude]
