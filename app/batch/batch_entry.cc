@@ -232,7 +232,9 @@ EntryResult run_batch_entry(const BatchEntry& entry, const std::string& out_dir,
     const ChildResult c = run_child(argv, (fs::path(work) / kLogFile).string(), errors, stop);
     r.duration_s += c.wall_s;
     r.exit_code = c.exit_code;
-    r.message = message_from(read_text(errors).substr(before.size()), c);
+    // A later command's silence keeps an earlier one's warning (the flight checks print during `run`).
+    const std::string message = message_from(read_text(errors).substr(before.size()), c);
+    if (c.exit_code != 0 || !message.empty()) r.message = message;
     if (c.exit_code != 0) break;
   }
   r.status = status_of_exit(r.exit_code);

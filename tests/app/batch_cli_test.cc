@@ -142,6 +142,23 @@ TEST_F(BatchCli, RunsEveryEntryKeepsGoingAndSummarises) {
   EXPECT_NE(r.output.find("[5/5]"), std::string::npos) << r.output;  // progress as entries finish
 }
 
+// A run whose rotors sat at their limit (tests/data/scenes/saturating_climb.yaml) is a "warning" row whose
+// message is the flight check's line (not the last command's silence), while exit codes stay 0; a calm hover
+// beside it is "ok".
+TEST_F(BatchCli, SaturatedRotorsMakeAWarningRowWithTheFlightChecksMessage) {
+  fs::copy_file(ROTORLAB_SOURCE_DIR "/tests/data/scenes/saturating_climb.yaml", path("subs/cat/scene.yaml"));
+  manifest("  - {id: pinned, scene: subs/cat/scene.yaml}\n  - {id: calm, scene: subs/ben/scene.yaml}\n");
+  const CliRun run = batch();
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto rows = rows_by_id(parse_csv(read_text(path("out/summary.csv"))));
+  ASSERT_EQ(rows.count("pinned"), 1u);
+  EXPECT_EQ(rows.at("pinned")[1], "warning");
+  EXPECT_EQ(rows.at("pinned")[2], "0");
+  EXPECT_NE(rows.at("pinned")[3].find("warning: rotors saturated from t = 1 s for "), std::string::npos) << rows.at("pinned")[3];
+  EXPECT_EQ(rows.at("calm")[1], "ok");
+  EXPECT_NE(read_text(path("out/index.html")).find("1 with warnings"), std::string::npos);
+}
+
 TEST_F(BatchCli, RerunSkipsUpToDateEntriesUnlessForced) {
   manifest("  - {id: ann, scene: subs/ann/scene.yaml}\n  - {id: ben, scene: subs/ben/scene.yaml}\n",
            "{width: 64, height: 36, fps: 5, duration: 0.5, quality: draft}");
