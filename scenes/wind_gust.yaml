@@ -24,7 +24,9 @@ simulation:
   log_rate_hz: 100
 render:
   title: "1-cosine gust, 6 m/s"
-  camera: {mode: follow, distance_m: 2.5, height_m: 1.0}
+  # Still, from the side and close: the 0.6 m push downwind and the way back read against the grid (a
+  # following camera would move with the airframe and hide it).
+  camera: {mode: fixed, position_m: [0.3, -1.9, 1.75], target_m: [0.3, 0.0, 1.4]}
   msaa: 4
   shadows: true
 panels:
