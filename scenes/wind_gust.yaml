@@ -26,7 +26,7 @@ render:
   title: "1-cosine gust, 6 m/s"
   # Still, from the side and close: the 0.6 m push downwind and the way back read against the grid (a
   # following camera would move with the airframe and hide it).
-  camera: {mode: fixed, position_m: [0.3, -1.9, 1.75], target_m: [0.3, 0.0, 1.4]}
+  camera: {mode: fixed, position_m: [0.3, -2.2, 1.8], target_m: [0.3, 0.0, 1.1]}
   msaa: 4
   shadows: true
 panels:

@@ -147,12 +147,16 @@ class FlightWriter {
     FrameBatches batches;
     draw_->batches_at(keys_.back(), Eigen::Vector3d::Zero(), batches);
     int n = 0;
+    bool trail_added = false;  // the whole trail once: the video's gaps near the airframe are not the replay's
     for (const Batch& batch : batches.opaque) {
       if (batch.moving) continue;
-      const std::string name = batch.mesh == draw_->trail_mesh() ? "trail" : library_.names[size_t(batch.mesh)];
+      const bool trail = batch.mesh == draw_->trail_mesh();
+      if (trail && trail_added) continue;
+      trail_added = trail_added || trail;
+      const std::string name = trail ? "trail" : library_.names[size_t(batch.mesh)];
       for (const Instance& instance : batch.instances) {
         const Eigen::Vector3f rgb = instance.color_rgba.head<3>();
-        const int node = mesh_node(name + "_" + std::to_string(++n), world_, mesh_for(batch.mesh, batch.index_count, rgb));
+        const int node = mesh_node(name + "_" + std::to_string(++n), world_, mesh_for(batch.mesh, trail ? -1 : batch.index_count, rgb));
         gltf_.set_transform(node, Eigen::Affine3d(instance.model.cast<double>()));
       }
     }

@@ -560,7 +560,7 @@ struct FrameRenderer::Impl {
     std::vector<Growth> grown;
     for (size_t i = 0; i < now.size(); ++i) {
       const Batch &a = then[i], &b = now[i];
-      if (a.mesh != b.mesh || a.instances.size() != b.instances.size()) return std::nullopt;
+      if (a.mesh != b.mesh || a.first_index != b.first_index || a.instances.size() != b.instances.size()) return std::nullopt;
       for (size_t k = 0; k < a.instances.size(); ++k) {
         if (a.instances[k].model != b.instances[k].model || a.instances[k].color_rgba != b.instances[k].color_rgba) {
           return std::nullopt;

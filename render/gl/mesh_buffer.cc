@@ -66,7 +66,7 @@ void MeshBuffer::set_batches(const std::vector<Batch>& batches) {
   drawn_.clear();
   size_t count = 0;
   for (const Batch& b : batches) {
-    drawn_.push_back({b.mesh, b.index_count, count, b.instances.size()});
+    drawn_.push_back({b.mesh, b.index_count, b.first_index, count, b.instances.size()});
     count += b.instances.size();
   }
   staging_.resize(count * 20);
@@ -101,7 +101,9 @@ void MeshBuffer::draw(size_t begin, size_t end) const {
   for (size_t b = begin; b < end && b < drawn_.size(); ++b) {
     const Drawn& batch = drawn_[b];
     const Entry& e = entries_[static_cast<size_t>(batch.mesh)];
-    const int count = batch.index_count < 0 ? e.index_count : std::min(batch.index_count, e.index_count);
+    const int last = batch.index_count < 0 ? e.index_count : std::min(batch.index_count, e.index_count);
+    const int first = std::clamp(batch.first_index, 0, last);
+    const int count = last - first;
     if (batch.instance_count == 0 || count <= 0) continue;
     // GL 3.3 has no base instance: point the instance attributes at this batch's first instance.
     const size_t offset = batch.first_instance * kInstanceStride;
@@ -110,7 +112,7 @@ void MeshBuffer::draw(size_t begin, size_t end) const {
                             reinterpret_cast<void*>(offset + c * 4 * sizeof(float)));
     }
     glDrawElementsInstancedBaseVertex(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                                      reinterpret_cast<void*>(e.first_index * sizeof(uint32_t)),
+                                      reinterpret_cast<void*>((e.first_index + size_t(first)) * sizeof(uint32_t)),
                                       static_cast<GLsizei>(batch.instance_count), e.base_vertex);
   }
 }

@@ -48,6 +48,7 @@ class MeshBuffer {
   struct Drawn {  // one batch of the last set_batches, its instances at first_instance in the buffer
     int mesh = 0;
     int index_count = -1;
+    int first_index = 0;
     size_t first_instance = 0;
     size_t instance_count = 0;
   };

@@ -18,6 +18,9 @@ struct Batch {
   // Moves with the airframe (its parts, arrows at it): redrawn every frame. The rest (world objects, axes,
   // waypoints, the reference, the trail, which only grows) a still camera keeps between frames.
   bool moving = false;
+  // Indices skipped at the start: draws [first_index, index_count) (a stretch of the trail between two
+  // parts left out); 0 for every other batch.
+  int first_index = 0;
 };
 
 }  // namespace rotorlab

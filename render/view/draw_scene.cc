@@ -226,11 +226,24 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   }
 }
 
-size_t DrawScene::trail_points_drawn(double t_s, const Eigen::Vector3d& airframe_m) const {
-  size_t kept = static_cast<size_t>(std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin());
+std::vector<std::pair<size_t, size_t>> DrawScene::trail_runs(double t_s, const Eigen::Vector3d& airframe_m) const {
+  const auto kept = static_cast<size_t>(std::upper_bound(trail_times_s_.begin(), trail_times_s_.end(), t_s) - trail_times_s_.begin());
   const double clear_m = kTrailClearance * model_.radius_m + trail_radius_m_;
-  while (kept > 0 && (trail_points_[kept - 1].cast<double>() - airframe_m).norm() < clear_m) --kept;
-  return kept;
+  const auto clear = [&](size_t i) { return (trail_points_[i].cast<double>() - airframe_m).norm() >= clear_m; };
+  std::vector<std::pair<size_t, size_t>> runs;  // segment i joins points i and i + 1
+  bool was_clear = kept > 0 && clear(0);
+  for (size_t i = 0; i + 1 < kept; ++i) {
+    const bool next_clear = clear(i + 1);
+    if (was_clear && next_clear) {
+      if (!runs.empty() && runs.back().second == i) {
+        ++runs.back().second;
+      } else {
+        runs.emplace_back(i, i + 1);
+      }
+    }
+    was_clear = next_clear;
+  }
+  return runs;
 }
 
 Eigen::AlignedBox3f DrawScene::trail_bounds(int from_index_count, int to_index_count) const {
@@ -360,8 +373,12 @@ void DrawScene::add_markers(double t_s, const Eigen::Affine3d& world_from_body, 
     arrows.instances.push_back(instance(arrow_along(world_from_body, Eigen::Vector3d::UnitZ(), length_m), blue));
   }
   if (settings_.trail && trail_ >= 0) {
-    const size_t kept = trail_points_drawn(t_s, world_from_body.translation());
-    if (kept >= 2) out.opaque.push_back({trail_, int(kept - 1) * kIndicesPerSegment, {instance(origin, settings_.run_color_rgb ? settings_.run_color_rgb->cast<float>() : Eigen::Vector3f(kTrailColor.head<3>()))}});
+    const Instance trail = instance(origin, settings_.run_color_rgb ? settings_.run_color_rgb->cast<float>() : Eigen::Vector3f(kTrailColor.head<3>()));
+    for (const auto& [first, end] : trail_runs(t_s, world_from_body.translation())) {
+      Batch b{trail_, int(end) * kIndicesPerSegment, {trail}};
+      b.first_index = int(first) * kIndicesPerSegment;
+      out.opaque.push_back(b);
+    }
   }
   if (settings_.reference_path) {
     if (reference_ >= 0) out.opaque.push_back({reference_, -1, {instance(origin, kReferenceColor.head<3>())}});

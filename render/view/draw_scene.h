@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/mesh/mesh.h"
@@ -57,12 +58,14 @@ class DrawScene {
   std::vector<Eigen::AlignedBox3f> tube_boxes(int mesh, int index_count, int segments) const;
 
   static constexpr double kDiscThreshold_rad = 0.6;
-  // The trail stops this many airframe radii (centre to propeller tip) short of the airframe: the last
-  // stretch flown, under it at a take-off and over it in a landing, would otherwise run into the body.
+  // The trail is left out within this many airframe radii (centre to propeller tip) of the airframe: the
+  // stretch just flown (under it at a take-off, over it in a landing) and an older one it comes back to
+  // would otherwise run into the body.
   static constexpr double kTrailClearance = 1.2;
-  // How many of the trail's centre-line points are drawn at t_s (the flown ones, less the last stretch
-  // within the clearance of the airframe at airframe_m).
-  size_t trail_points_drawn(double t_s, const Eigen::Vector3d& airframe_m) const;
+  // The trail's segments drawn at t_s, as runs [first, end) of segment numbers: the flown ones, less every
+  // one with an end within the clearance of the airframe at airframe_m (the stretch just flown, and an older
+  // one it hovers or lands on again).
+  std::vector<std::pair<size_t, size_t>> trail_runs(double t_s, const Eigen::Vector3d& airframe_m) const;
 
  private:
   // Indices of one tube segment (make_tube: two triangles per side).

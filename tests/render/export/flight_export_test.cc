@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -95,6 +96,32 @@ TEST(SpinScale, SlowsTheFastestRotorToAnEighthTurnPerKey) {
   // 600 rad/s over 1/30 s is 20 rad per key: shown at (pi/4) / 20 = 0.0392699 of its speed.
   EXPECT_NEAR(spin_scale(600.0, 1.0 / 30.0), 0.0392699, 1e-6);
   EXPECT_DOUBLE_EQ(spin_scale(5.0, 1.0 / 30.0), 1.0);  // 0.17 rad per key: shown as flown
+}
+
+// The replay holds the whole trail, up to where the flight ends: the video leaves the stretch near the
+// airframe out (it would run into the body), the replay, turned around freely, does not.
+TEST(FlightExport, TheTrailReachesTheEndOfTheFlight) {
+  const Glb glb(export_circle().bytes);
+  int trail = -1;
+  for (size_t i = 0; i < glb.doc["nodes"].size(); ++i) {
+    if (glb.doc["nodes"][i].value("name", "").rfind("trail", 0) == 0) {
+      EXPECT_LT(trail, 0) << "one trail node";
+      trail = int(i);
+    }
+  }
+  ASSERT_GE(trail, 0);
+  const json& primitive = glb.doc["meshes"][glb.doc["nodes"][size_t(trail)]["mesh"].get<size_t>()]["primitives"][0];
+  const std::vector<float> p = glb.floats(primitive["attributes"]["POSITION"]);
+  const json& a = glb.doc["accessors"][primitive["indices"].get<size_t>()];
+  ASSERT_EQ(a["componentType"], 5123);  // unsigned short
+  const json& v = glb.doc["bufferViews"][a["bufferView"].get<size_t>()];
+  std::vector<uint16_t> indices(a["count"].get<size_t>());
+  std::memcpy(indices.data(), glb.bin.data() + v.value("byteOffset", size_t(0)) + a.value("byteOffset", size_t(0)), indices.size() * 2);
+  // The last logged point, t = 4 s: (2 cos 2, 2 sin 2, 1.9) m, in the mesh's own z-up frame.
+  const Eigen::Vector3f end(float(2 * std::cos(2.0)), float(2 * std::sin(2.0)), 1.9f);
+  float nearest = 1e9f;
+  for (uint16_t i : indices) nearest = std::min(nearest, (Eigen::Vector3f(p[3 * i], p[3 * i + 1], p[3 * i + 2]) - end).norm());
+  EXPECT_LT(nearest, 0.05f);
 }
 
 TEST(FlightExport, BodyFollowsTheCircleAtEveryKey) {

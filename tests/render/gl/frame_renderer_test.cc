@@ -473,6 +473,8 @@ TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
   frames.push_back({7.0, &still});  // a second on: many new segments at once, their shadow far behind
   frames.push_back({8.0, &still});
   frames.push_back({6.5, &still});  // back in time: a shorter trail (drawn afresh: its shadow is in the kept map)
+  // The lap over the take-off's column: that old stretch left out near the airframe, the trail in two runs.
+  for (int k = 0; k < 6; ++k) frames.push_back({9.75 + k / 30.0, &still});
   Obstacle box;
   box.position_m = {-3.2, 0.35, 0.3};
   box.size_m = {1.2, 1.2, 0.6};
@@ -517,7 +519,7 @@ TEST(FrameRendererDamage, StillCameraFramesEqualOnePassFrames) {
                                                  << c.companion << ", t = " << frames[k].first;
       ++compared;
     }
-    EXPECT_EQ(compared, 36);
+    EXPECT_EQ(compared, 42);
   }
 }
 

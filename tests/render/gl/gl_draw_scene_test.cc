@@ -253,9 +253,9 @@ TEST(DrawScene, TrailGrowsWithTimeAndHidingTheAirframeLeavesOnlyParts) {
 
 // The trail reads as a path beside the airframe, not a pole through it: every vertex of the trail's drawn
 // triangles lies outside the airframe's reach (centre to propeller tip) at take-off (a vertical climb, the
-// trail straight under the body) and in the first lap of the circle, and the tube is a line beside the
-// airframe (radius under 3 % of the airframe's), not a broomstick. (Later laps pass over the take-off's
-// column, which is drawn: only the stretch just flown is left out.)
+// trail straight under the body), in the circle, and where a later lap passes over the take-off's column
+// (t = 9.9 s: that old stretch is left out while the airframe is at it, the rest of the path drawn on both
+// sides), and the tube is a line beside the airframe (radius under 3 % of the airframe's), not a broomstick.
 TEST(DrawScene, TheTrailStopsShortOfTheAirframeAndIsThinBesideIt) {
   Fixture f;
   RenderSettings settings;
@@ -266,14 +266,15 @@ TEST(DrawScene, TheTrailStopsShortOfTheAirframeAndIsThinBesideIt) {
   EXPECT_LT(scene.trail_radius_m(), 0.03 * reach_m);
   ASSERT_GE(scene.trail_mesh(), 0);
   const MeshData& tube = f.meshes[size_t(scene.trail_mesh())];
-  for (double t_s : {0.6, 1.0, 1.5, 3.0, 5.0}) {
+  for (double t_s : {0.6, 1.0, 1.5, 3.0, 5.0, 9.9}) {
     FrameBatches batches;
     scene.batches_at(t_s, {-5, -5, 3}, batches);
     const Eigen::Vector3f at = batches.airframe_position_m.cast<float>();
-    int drawn = 0;
+    int drawn = 0, runs = 0;
     for (const Batch& b : batches.opaque) {
       if (b.mesh != scene.trail_mesh()) continue;
-      for (int i = 0; i < b.index_count; ++i) {
+      ++runs;
+      for (int i = b.first_index; i < b.index_count; ++i) {
         const uint32_t v = tube.indices[size_t(i)];
         const Eigen::Vector3f p(tube.vertices[6 * v], tube.vertices[6 * v + 1], tube.vertices[6 * v + 2]);
         ASSERT_GT((p - at).norm(), reach_m) << "t = " << t_s << " s: trail vertex " << p.transpose();
@@ -282,6 +283,9 @@ TEST(DrawScene, TheTrailStopsShortOfTheAirframeAndIsThinBesideIt) {
     }
     if (t_s > 0.9) {
       EXPECT_GT(drawn, 0) << "t = " << t_s << " s: the trail behind the airframe is drawn";
+    }
+    if (t_s == 9.9) {
+      EXPECT_EQ(runs, 2) << "the climb's column left out where the lap crosses it: the path before and after";
     }
   }
 }
