@@ -232,12 +232,14 @@ EntryResult run_batch_entry(const BatchEntry& entry, const std::string& out_dir,
     const ChildResult c = run_child(argv, (fs::path(work) / kLogFile).string(), errors, stop);
     r.duration_s += c.wall_s;
     r.exit_code = c.exit_code;
-    r.message = message_from(read_text(errors).substr(before.size()), c);
+    // A later command's silence keeps an earlier one's warning (the flight checks print during `run`).
+    const std::string message = message_from(read_text(errors).substr(before.size()), c);
+    if (c.exit_code != 0 || !message.empty()) r.message = message;
     if (c.exit_code != 0) break;
   }
   r.status = status_of_exit(r.exit_code);
-  // A command that finished but warned (a flight check: under the floor, out of the flight volume) is not
-  // "ok": its own row and badge, while the exit code stays the command's.
+  // A command that finished but warned (a flight check: under the floor, out of the flight volume, rotors
+  // saturated) is not "ok": its own row and badge, while the exit code stays the command's.
   if (r.exit_code == 0 && read_text(errors).find(": warning: ") != std::string::npos) r.status = "warning";
   if (r.status == "interrupted" || (stop != nullptr && stop->requested())) {
     r.status = "interrupted";

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/mesh/mesh.h"
@@ -57,6 +58,14 @@ class DrawScene {
   std::vector<Eigen::AlignedBox3f> tube_boxes(int mesh, int index_count, int segments) const;
 
   static constexpr double kDiscThreshold_rad = 0.6;
+  // The trail is left out within this many airframe radii (centre to propeller tip) of the airframe: the
+  // stretch just flown (under it at a take-off, over it in a landing) and an older one it comes back to
+  // would otherwise run into the body.
+  static constexpr double kTrailClearance = 1.2;
+  // The trail's segments drawn at t_s, as runs [first, end) of segment numbers: the flown ones, less every
+  // one with an end within the clearance of the airframe at airframe_m (the stretch just flown, and an older
+  // one it hovers or lands on again).
+  std::vector<std::pair<size_t, size_t>> trail_runs(double t_s, const Eigen::Vector3d& airframe_m) const;
 
  private:
   // Indices of one tube segment (make_tube: two triangles per side).
@@ -104,6 +113,10 @@ class DrawScene {
   double trail_radius_m_ = 0.02;
   Eigen::AlignedBox3d bounds_;
 };
+
+// The trail tube's radius when the scene gives none: from the flight's size (its bounding box diagonal)
+// and the airframe's radius, so it reads as a line beside the airframe.
+double default_trail_radius_m(double extent_m, double airframe_radius_m);
 
 // Resolves a mesh path of the scene: absolute as is, else relative to the scene directory.
 std::string resolve_scene_path(const std::string& path, const std::string& scene_dir);
