@@ -25,6 +25,8 @@ const uint8_t* restore_rows(uint8_t* plane, int stride, int width, int first, in
 
 }  // namespace
 
+int RgbaToYuv420::sws_flags() { return SWS_AREA | SWS_FULL_CHR_H_INP; }
+
 RgbaToYuv420::RgbaToYuv420(int width_px, int height_px) : width_px_(width_px), height_px_(height_px) {
   if (width_px <= 0 || height_px <= 0 || width_px % 2 != 0 || height_px % 2 != 0) {
     throw std::invalid_argument("RgbaToYuv420: yuv420p needs a positive, even size, not " + std::to_string(width_px) +
@@ -49,7 +51,7 @@ SwsContext* RgbaToYuv420::context(int height_px) {
     contexts_.erase(oldest);
   }
   SwsContext* c = sws_getContext(width_px_, height_px, AV_PIX_FMT_RGBA, width_px_, height_px, AV_PIX_FMT_YUV420P,
-                                 SWS_BILINEAR, nullptr, nullptr, nullptr);
+                                 sws_flags(), nullptr, nullptr, nullptr);
   if (!c) throw std::runtime_error("cannot create the RGBA to YUV420p converter");
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   // Source full-range RGB (1), destination limited-range YUV (0); brightness 0, contrast and saturation 1.0.

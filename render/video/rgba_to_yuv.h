@@ -35,6 +35,10 @@ class RgbaToYuv420 {
   static constexpr int kMarginRows = 4;  // the reach and the two more rows that filter reads
   static constexpr int kRunQuantumRows = 64;
   static constexpr size_t kMaxContexts = 8;
+  // swscale's flags: each chroma sample the mean of its 2x2 pixels (SWS_AREA from full-width chroma,
+  // SWS_FULL_CHR_H_INP, which swscale computes with SIMD). Twice as fast as SWS_BILINEAR's half-width chroma
+  // input (plain C), the same luma, and closer to the picture round trip (RGBA -> yuv420p -> RGBA).
+  static int sws_flags();
 
   RgbaToYuv420(int width_px, int height_px);
   ~RgbaToYuv420();

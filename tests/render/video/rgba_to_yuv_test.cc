@@ -6,7 +6,10 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <Eigen/Core>
+
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace rotorlab {
@@ -40,12 +43,12 @@ struct Planes {
   }
 };
 
-// The reference: swscale converting the whole frame in one call, with the encoder's settings (bilinear,
+// The reference: swscale converting the whole frame in one call, with the encoder's settings (its flags,
 // BT.709, full-range RGB to limited-range YUV).
 Planes whole_frame(const Image& image) {
   Planes out(image.width, image.height);
   SwsContext* c = sws_getContext(image.width, image.height, AV_PIX_FMT_RGBA, image.width, image.height,
-                                 AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+                                 AV_PIX_FMT_YUV420P, RgbaToYuv420::sws_flags(), nullptr, nullptr, nullptr);
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   sws_setColorspaceDetails(c, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
   const uint8_t* src[1] = {image.rgba.data()};
@@ -94,6 +97,46 @@ TEST(RgbaToYuv420, ChangedRowsOnlyGiveTheWholeFramesConversion) {
   expect_equal_to_whole_frames(320, 180);  // 180 rows: the last tile is 4 rows
   expect_equal_to_whole_frames(1280, 720);
   expect_equal_to_whole_frames(64, 6);  // shorter than a tile and its margins
+}
+
+// BT.709 (ITU-R BT.709-6 table 4) from full-range RGB to limited-range Y'CbCr, 8 bits: Y' 16..235, Cb/Cr 16..240.
+Eigen::Vector3d bt709_limited(double r, double g, double b) {
+  const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  return {16.0 + 219.0 * y / 255.0, 128.0 + 224.0 * (b - y) / (1.8556 * 255.0), 128.0 + 224.0 * (r - y) / (1.5748 * 255.0)};
+}
+
+// Each luma sample is its pixel's Y', each chroma sample the mean of its 2x2 pixels' (the formula is linear:
+// the chroma of their mean colour), within a level of rounding, on noise where any other filter is levels off.
+TEST(RgbaToYuv420, LumaPerPixelAndChromaTheMeanOfEach2x2Block) {
+  const int w = 64, h = 32;
+  std::mt19937 rng(7);
+  Image image(w, h);
+  scribble(image, 0, h, rng);
+  RgbaToYuv420 converter(w, h);
+  Planes planes(w, h);
+  planes.convert_with(converter, image);
+  const std::vector<uint8_t> luma = planes.pixels(0), cb = planes.pixels(1), cr = planes.pixels(2);
+  const auto rgb = [&](int x, int y) {
+    const uint8_t* p = &image.rgba[(size_t(y) * size_t(w) + size_t(x)) * 4];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  double worst_luma = 0.0, worst_chroma = 0.0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector3d c = rgb(x, y);
+      worst_luma = std::max(worst_luma, std::abs(luma[size_t(y * w + x)] - bt709_limited(c.x(), c.y(), c.z()).x()));
+    }
+  }
+  for (int y = 0; y < h / 2; ++y) {
+    for (int x = 0; x < w / 2; ++x) {
+      const Eigen::Vector3d mean = (rgb(2 * x, 2 * y) + rgb(2 * x + 1, 2 * y) + rgb(2 * x, 2 * y + 1) + rgb(2 * x + 1, 2 * y + 1)) / 4.0;
+      const Eigen::Vector3d expected = bt709_limited(mean.x(), mean.y(), mean.z());
+      const size_t i = size_t(y * (w / 2) + x);
+      worst_chroma = std::max({worst_chroma, std::abs(cb[i] - expected.y()), std::abs(cr[i] - expected.z())});
+    }
+  }
+  EXPECT_LE(worst_luma, 1.0);
+  EXPECT_LE(worst_chroma, 1.0);
 }
 
 TEST(RgbaToYuv420, ConvertsTheChangedTilesOnly) {
