@@ -1,6 +1,7 @@
 #include "plot/plot_groups.h"
 
 #include "core/angles.h"
+#include "plot/axis_min_span.h"
 #include "plot/plot_text.h"
 #include "trajectory/trajectory_contract.h"
 
@@ -72,7 +73,7 @@ bool repeats_its_state(const Series& dashed, const std::vector<Series>& drawn) {
 
 // `data.y_label` is the quantity ("position"); the unit in brackets is the drawn columns' display unit when
 // they share one, so an axis never names a unit its values are not in (a column without a declared unit
-// gets none).
+// gets none). The axis spans at least the unit's min_axis_span, so a quantity that stays put is drawn flat.
 GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::vector<ColumnSpec>& specs) {
   std::string wanted;
   bool any_state = false;
@@ -86,6 +87,7 @@ GroupResult from_specs(const TrajectoryTable& table, ScopeData data, const std::
       any_state = true;
       const std::string u = plplot_literal(display_unit(channel));
       unit = !unit || *unit == u ? u : std::string();
+      data.flat_span = std::max(data.flat_span, min_axis_span(display_unit(channel), data.flat_span));
     }
     Series series{plplot_literal(c.label), display_values(channel, table.column(*index)), c.color, c.kind};
     if (c.kind == LineKind::kDashed && repeats_its_state(series, data.series)) continue;
@@ -230,14 +232,9 @@ GroupResult position_group(const TrajectoryTable& table, const RotorLimits&) {
 
 // Roll and pitch without yaw: a heading that turns through 250 deg would flatten a few degrees of tilt
 // into lines on a shared axis. Yaw has its own group.
-// The axis spans at least kLevelSpan_deg: a body held level to a thousandth of a degree (a fully actuated
-// vehicle translating) is drawn flat at zero, as it is, not blown up into a wiggle in 10^-3 deg.
-constexpr double kLevelSpan_deg = 10.0;
-
 GroupResult attitude_group(const TrajectoryTable& table, const RotorLimits&) {
-  ScopeData d{"attitude", "Attitude: roll, pitch (ZYX Euler)", "tilt", {}, {}, {}, "desired"};
-  d.flat_span = kLevelSpan_deg;
-  return from_specs(table, d, triple({"roll", "pitch"}, {"roll", "pitch"}, true));
+  return from_specs(table, {"attitude", "Attitude: roll, pitch (ZYX Euler)", "tilt", {}, {}, {}, "desired"},
+                    triple({"roll", "pitch"}, {"roll", "pitch"}, true));
 }
 
 GroupResult yaw_group(const TrajectoryTable& table, const RotorLimits&) {

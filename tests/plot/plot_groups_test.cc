@@ -349,3 +349,49 @@ TEST(PlotGroups, HeightIsAPanelGroupOnly) {
 
 }  // namespace
 }  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+double axis_span(const std::string& group, const TrajectoryTable& table, double* centre) {
+  const GroupResult r = build_scope_group(group, table, {});
+  EXPECT_TRUE(r.data) << group << ": " << r.skipped_reason;
+  if (!r.data) return 0.0;
+  double lo = 0, hi = 0;
+  scope_y_range(*r.data, &lo, &hi);
+  *centre = 0.5 * (lo + hi);
+  return hi - lo;
+}
+
+TEST(PlotGroups, AConstantSignalIsDrawnFlatInARangeSetByItsUnit) {
+  // A planar pitch held at 3 deg with 10^-6 rad of noise (what the open-loop exercise logs between its torque
+  // pulses), a hover at 0.3 m, a rotor at trim and the hover thrust of 0.5 kg: each a flat line in the middle
+  // of an axis no smaller than its unit's span, not a 10^-6-deg wiggle filling the panel.
+  TrajectoryTable table = declared_table({"t", "theta", "z", "w1", "thrust"},
+                                         {{"theta", "rad", ChannelKind::kAngle, "planar", ""}});
+  const double theta_rad = 3.0 * M_PI / 180.0;
+  for (int i = 0; i <= 100; ++i) {
+    table.append({0.01 * i, theta_rad + 1e-6 * std::sin(i), 0.3 + 1e-7 * std::cos(i), 450.0, 0.5 * 9.81});
+  }
+  double centre = 0;
+  EXPECT_NEAR(axis_span("planar", table, &centre), 10.0, 1e-3);
+  EXPECT_NEAR(centre, 3.0, 1e-3);
+  EXPECT_NEAR(axis_span("height", table, &centre), 0.1, 1e-5);  // 5 cm either side
+  EXPECT_NEAR(centre, 0.3, 1e-5);
+  EXPECT_NEAR(axis_span("rotors", table, &centre), 50.0, 1e-9);  // above 10 % of 450 rad/s
+  EXPECT_NEAR(centre, 450.0, 1e-9);
+  EXPECT_NEAR(axis_span("thrust", table, &centre), 1.0, 1e-9);  // above 10 % of 4.9 N
+}
+
+TEST(PlotGroups, ARealSwingKeepsItsOwnRange) {
+  // theta swings from -10 to +10 deg: the axis is the swing padded 6 % each side, 22.4 deg, not the 10 deg
+  // minimum.
+  TrajectoryTable table = declared_table({"t", "theta"}, {{"theta", "rad", ChannelKind::kAngle, "planar", ""}});
+  for (int i = 0; i <= 100; ++i) table.append({0.01 * i, (-10.0 + 0.2 * i) * M_PI / 180.0});
+  double centre = 0;
+  EXPECT_NEAR(axis_span("planar", table, &centre), 20.0 * 1.12, 1e-9);
+  EXPECT_NEAR(centre, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace rotorlab
