@@ -31,10 +31,10 @@ simulation:
 render:
   title: "forward flight with drag: 5 and 8 m/s"
   # From the side (-y) the tilt reads directly; following, low enough that the ground grid streams past.
-  camera: {mode: follow, azimuth_deg: -90, distance_m: 2.4, height_m: 0.7}
+  camera: {mode: follow, azimuth_deg: -90, distance_m: 1.8, height_m: 0.5}
   trail: false           # along the legs, the trail and reference tubes would cover the airframe
   reference_path: false
-  body_axes: true        # the red body x arrow shows the nose-down tilt
+  body_axes: false       # the arrows outgrew the airframe; the red front arms and the pitch panel show the tilt
   msaa: 4
   shadows: true
 panels:

@@ -21,4 +21,10 @@ simulation:
   dynamics_step_s: 0.001
   controller_period_s: 0.001
   log_rate_hz: 100
-# render: the renderer's section goes here (docs/rendering.md; every key: docs/reference/scene.md "render").
+# Video: the auto camera (3/4 view, the airframe kept large) and the steps' lesson in the panels: the
+# position against its reference, the four rotor speeds that make each step (the layout's lesson), the tilt.
+render:
+  title: "quad_plus: step waypoints"
+panels:
+  layout: right
+  groups: [position, rotors, attitude]

@@ -37,3 +37,6 @@ simulation:
 render:
   title: "cascade_pid"
   camera: {mode: auto}
+panels:
+  layout: right
+  groups: [position, attitude, rotors]   # tracking against the reference, the tilt it takes, the effort

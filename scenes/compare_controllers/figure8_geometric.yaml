@@ -33,3 +33,6 @@ simulation:
 render:
   title: "figure-8: geometric"
   camera: {mode: auto}
+panels:
+  layout: right
+  groups: [position, attitude, rotors]   # tracking against the reference, the tilt it takes, the effort
