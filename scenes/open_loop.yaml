@@ -21,11 +21,11 @@ simulation:
   dynamics_step_s: 0.001
   log_rate_hz: 100
 
-# Video: following from the side, the inputs and what they do: the rotor speeds the schedule sets, the
+# Video: from the side, the inputs and what they do: the rotor speeds the schedule sets, the
 # roll it starts and stops, and the height (climb, then the fall with the motors off).
 render:
   title: "open loop: fixed inputs"
-  camera: {mode: follow, azimuth_deg: -90, distance_m: 1.6, height_m: 0.4}
+  camera: {mode: auto, azimuth_deg: -90}   # from -y: the roll it starts and stops reads as a tilt
 panels:
   layout: right
   groups: [rotors, attitude, position]
