@@ -111,7 +111,7 @@ int render_with(RenderJob job, const std::vector<std::string>& args, const std::
   const std::unique_ptr<FrameOverlay> panels = panels_for(scene, *job.trajectory, args, job.settings);
   if (panels) job.overlays.push_back(panels.get());
   const std::unique_ptr<FrameOverlay> hud =
-      make_hud_overlay(job.settings, *job.trajectory, title, panels.get());
+      make_hud_overlay(job.settings, *job.trajectory, title, panels.get(), {}, hud_warnings(scene, job.trajectory->table()));
   job.overlays.push_back(hud.get());
   job.stop = &InterruptSignals::stop();  // installed for every command (app/command.cc): exits 130
   print_summary(job, render_trajectory(job));

@@ -149,7 +149,9 @@ MultiRunJob multi_run_job(const std::vector<RunInput>& runs, const std::string& 
   const std::vector<PixelRect> panes = view_viewports(job.views, job.layout, area);
   for (size_t i = 0; i < runs.size(); ++i) {
     auto pane = std::make_unique<FixedView>(panes[i]);
-    job.overlays.push_back(make_hud_overlay(runs[i].settings, *runs[i].trajectory, runs[i].label, pane.get()));
+    const Scene* scene = runs[i].scene ? &*runs[i].scene : nullptr;
+    job.overlays.push_back(make_hud_overlay(runs[i].settings, *runs[i].trajectory, runs[i].label, pane.get(), {},
+                                            hud_warnings(scene, runs[i].trajectory->table())));
     job.overlays.push_back(std::move(pane));
   }
   return job;  // each pane's HUD title is its label; its trail has the run's colour

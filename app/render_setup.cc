@@ -11,6 +11,7 @@
 #include "render/mesh/mesh.h"
 #include "render/view/arm_parts.h"
 #include "render/view/draw_scene.h"
+#include "sim/run/flight_checks.h"
 #include "sim/loader/scene_document.h"
 
 namespace rotorlab {
@@ -147,6 +148,23 @@ Airframe airframe_by_rotor_columns(const TrajectorySampler& trajectory) {
 std::string hud_title(const RenderSettings& settings, const std::string& scene_file, const std::string& csv) {
   if (!settings.title.empty()) return settings.title;
   return std::filesystem::path(scene_file.empty() ? csv : scene_file).stem().string();
+}
+
+std::vector<HudWarning> hud_warnings(const Scene* scene, const TrajectoryTable& trajectory) {
+  std::vector<HudWarning> rows;
+  if (!scene) return rows;
+  for (const FlightViolation& v : check_flight(trajectory, flight_limits_for(*scene))) {
+    char value[32];
+    const char* label = "";
+    switch (v.kind) {
+      case FlightFinding::kBelowFloor: label = "below floor"; std::snprintf(value, sizeof value, "%.2f m", v.value_m); break;
+      case FlightFinding::kOutsideVolume: label = "far away"; std::snprintf(value, sizeof value, "%.0f m", v.value_m); break;
+      case FlightFinding::kCrashed: label = "crashed"; std::snprintf(value, sizeof value, "%.1f m/s", v.value_m); break;
+      case FlightFinding::kSaturated: label = "saturated"; std::snprintf(value, sizeof value, "%.1f s", v.value_m); break;
+    }
+    rows.push_back({v.t_s, label, value});
+  }
+  return rows;
 }
 
 }  // namespace rotorlab

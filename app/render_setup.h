@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/overlay/frame_overlay.h"
+#include "render/overlay/hud_overlay.h"
 #include "render/settings/render_settings.h"
 #include "sim/spec/scene.h"
 #include "trajectory/trajectory_sampler.h"
@@ -19,6 +20,10 @@ RenderSettings settings_from_scene(const Scene& scene);
 // size has no readable room for (plot/scope_panels.h readable_layout).
 std::unique_ptr<FrameOverlay> panels_for(const Scene* scene, const TrajectorySampler& trajectory,
                                          const std::vector<std::string>& args, const RenderSettings& settings);
+// The run's flight checks (sim/run/flight_checks.h, what `simulate` and `run` warn about on stderr) as HUD rows,
+// so the video shows them from the moment they happen: "crashed 10.2 m/s", "below floor -0.12 m". Empty
+// without a scene (no floor or waypoints to check against).
+std::vector<HudWarning> hud_warnings(const Scene* scene, const TrajectoryTable& trajectory);
 // Throws InputError (naming --panels or the scene's panels: line) when the frame is too small for the panels
 // and the 3D view beside them (plot/scope_panels.h kMinPanelSide_px): checked before simulating or rendering.
 void check_panels_fit(const Scene* scene, const RenderSettings& settings, const std::vector<std::string>& args);

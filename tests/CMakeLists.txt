@@ -45,7 +45,7 @@ set(ROTORLAB_DRAWING_TESTS
   app/batch_manifest_test.cc app/batch_report_test.cc app/batch_slurm_cli_test.cc app/compare_cli_test.cc app/export_cli_test.cc
   app/compare_masks_test.cc app/fuzz_corpus_test.cc app/hostile_files_test.cc app/hostile_input_test.cc
   app/hostile_names_test.cc app/hostile_output_test.cc app/signal_stages_test.cc
-  app/multi_run_cli_test.cc app/plot_cli_test.cc app/render_cli_test.cc
+  app/multi_run_cli_test.cc app/plot_cli_test.cc app/render_cli_test.cc app/render_setup_test.cc
   app/scene_checks_suite_test.cc app/scene_loading_test.cc app/shipped_scene_framing_test.cc
   app/trajectory_compare_test.cc app/trajectory_schema_cli_test.cc
   render/pipeline/render_output_test.cc)

@@ -16,6 +16,7 @@ const Rgba kPanel{10, 14, 22, 150};      // dark, ~60% opaque: white text reads 
 const Rgba kLabel{170, 190, 215, 255};
 const Rgba kValue{255, 255, 255, 255};
 const Rgba kSlowMotion{255, 200, 60, 255};  // amber: the playback marker must catch the eye
+const Rgba kWarning{255, 110, 90, 255};     // red: a flight check failed (crash, floor, volume, saturation)
 
 std::string fixed2(double value, const char* unit) {
   char text[64];
@@ -163,7 +164,21 @@ struct HudOverlay::Layout {
   int label_x = 0, value_right = 0;
   std::vector<int> row_baseline;  // time, altitude, speed; or time, then one per run
   int marker_baseline = 0;  // the playback row, when the render has speed segments
+  int warning_baseline = 0;  // the warning row, when the run has flight-check findings
 };
+
+namespace {
+
+// The latest finding at or before t_s, or none.
+const HudWarning* warning_at(const std::vector<HudWarning>& warnings, double t_s) {
+  const HudWarning* found = nullptr;
+  for (const HudWarning& w : warnings) {
+    if (w.t_s <= t_s && (!found || w.t_s >= found->t_s)) found = &w;
+  }
+  return found;
+}
+
+}  // namespace
 
 std::string playback_marker(const std::vector<SpeedSegment>& segments, double t_s) {
   const SpeedSegment* g = speed_segment_at(segments, t_s);
@@ -174,9 +189,10 @@ std::string playback_marker(const std::vector<SpeedSegment>& segments, double t_
 }
 
 HudOverlay::HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view,
-                       std::vector<SpeedSegment> speed_segments, std::vector<HudRun> runs)
+                       std::vector<SpeedSegment> speed_segments, std::vector<HudRun> runs,
+                       std::vector<HudWarning> warnings)
     : trajectory_(trajectory), title_(std::move(title)), view_(view), speed_segments_(std::move(speed_segments)),
-      runs_(std::move(runs)) {
+      runs_(std::move(runs)), warnings_(std::move(warnings)) {
   // Widest values the flight reaches (DejaVu digits all have one width, so digits count, not values).
   double z_lo = 0.0, z_hi = 0.0, speed = 0.0;
   for (const auto& p : trajectory.path_m()) {
@@ -190,6 +206,7 @@ HudOverlay::HudOverlay(const TrajectorySampler& trajectory, std::string title, c
   widest_altitude_ = longer(fixed2(z_lo, "m"), fixed2(z_hi, "m"));
   widest_speed_ = fixed2(speed, "m/s");
   for (const SpeedSegment& g : speed_segments_) widest_marker_ = longer(widest_marker_, playback_marker({g}, g.from_s));
+  for (const HudWarning& w : warnings_) widest_marker_ = longer(widest_marker_, w.value);
   for (const HudRun& r : runs_) {  // the same digits rule: the largest magnitudes each run reaches
     double lo = 0.0, hi = 0.0, fastest = 0.0;
     for (const auto& p : r.trajectory->path_m()) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
@@ -221,6 +238,7 @@ std::shared_ptr<const HudOverlay::Layout> HudOverlay::layout(int frame_w, int fr
   int label_w = std::max({t.advance_px("time"), t.advance_px("altitude"), t.advance_px("speed"),
                           t.advance_px(kPlaybackLabel)});
   for (const HudRun& r : runs_) label_w = std::max(label_w, t.advance_px(r.label));
+  for (const HudWarning& w : warnings_) label_w = std::max(label_w, t.advance_px(w.label));
   // One spare digit: a frame between sampled instants may reach one more.
   const int value_w = std::max({t.advance_px(widest_time_), t.advance_px(widest_altitude_), t.advance_px(widest_speed_),
                                 t.advance_px(widest_marker_), t.advance_px(widest_run_value_)}) +
@@ -248,6 +266,10 @@ std::shared_ptr<const HudOverlay::Layout> HudOverlay::layout(int frame_w, int fr
   }
   if (!speed_segments_.empty()) {  // reserved for the whole video, so the box keeps its size
     l->marker_baseline = y + t.ascender_px();
+    y += t.line_height_px();
+  }
+  if (!warnings_.empty()) {  // reserved too: the box does not grow when the crash happens
+    l->warning_baseline = y + t.ascender_px();
     y += t.line_height_px();
   }
   l->rect.height = y - top + pad / 2;
@@ -297,6 +319,10 @@ void HudOverlay::draw(double t_s, Image& frame) const {
     l.text->draw(frame, l.label_x, l.marker_baseline, kPlaybackLabel, kSlowMotion);
     l.text->draw(frame, l.value_right - l.text->advance_px(marker), l.marker_baseline, marker, kSlowMotion);
   }
+  if (const HudWarning* w = warning_at(warnings_, t_s)) {
+    l.text->draw(frame, l.label_x, l.warning_baseline, w->label, kWarning);
+    l.text->draw(frame, l.value_right - l.text->advance_px(w->value), l.warning_baseline, w->value, kWarning);
+  }
 }
 
 namespace {
@@ -310,9 +336,10 @@ class NoOverlay : public FrameOverlay {
 
 std::unique_ptr<FrameOverlay> make_hud_overlay(const RenderSettings& settings, const TrajectorySampler& trajectory,
                                                const std::string& title, const FrameOverlay* view,
-                                               std::vector<HudRun> runs) {
+                                               std::vector<HudRun> runs, std::vector<HudWarning> warnings) {
   if (!settings.hud) return std::make_unique<NoOverlay>();
-  return std::make_unique<HudOverlay>(trajectory, title, view, settings.speed_segments, std::move(runs));
+  return std::make_unique<HudOverlay>(trajectory, title, view, settings.speed_segments, std::move(runs),
+                                      std::move(warnings));
 }
 
 }  // namespace rotorlab

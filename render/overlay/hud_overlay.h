@@ -35,6 +35,15 @@ HudTitle fit_hud_title(const std::string& title, int value_font_px, int max_widt
 // "0.5×" while a segment holds t_s (from <= t < to), else "": the HUD's slow-motion marker.
 std::string playback_marker(const std::vector<SpeedSegment>& segments, double t_s);
 
+// A flight-check finding shown in the HUD from the time it happens: `label` in red on the left ("crashed"),
+// `value` on the right ("10.2 m/s"). The row is reserved for the whole video, so the box keeps its size; from
+// the first finding's time on it shows the latest finding reached.
+struct HudWarning {
+  double t_s = 0.0;
+  std::string label;
+  std::string value;
+};
+
 // One run of several in one view (the overlay layout): the HUD gives it a row of its own.
 struct HudRun {
   std::string label;
@@ -48,9 +57,10 @@ class HudOverlay : public FrameOverlay {
   // whole frame) is the overlay that places the 3D view, e.g. the scope panels; the HUD goes in its corner.
   // `speed_segments` (render.slow) add the playback row.
   // With `runs` (several runs in one view) the rows are the time, then one per run: its label in its
-  // colour, its altitude and speed.
+  // colour, its altitude and speed. `warnings` (the run's flight checks) add the warning row.
   HudOverlay(const TrajectorySampler& trajectory, std::string title, const FrameOverlay* view = nullptr,
-             std::vector<SpeedSegment> speed_segments = {}, std::vector<HudRun> runs = {});
+             std::vector<SpeedSegment> speed_segments = {}, std::vector<HudRun> runs = {},
+             std::vector<HudWarning> warnings = {});
   void draw(double t_s, Image& frame) const override;
   // The only pixels draw() changes in a frame of that size.
   PixelRect panel_rect(int frame_w, int frame_h) const;
@@ -66,6 +76,7 @@ class HudOverlay : public FrameOverlay {
   const FrameOverlay* view_ = nullptr;
   std::vector<SpeedSegment> speed_segments_;
   std::vector<HudRun> runs_;
+  std::vector<HudWarning> warnings_;
   std::string widest_run_value_;
   std::string widest_time_, widest_altitude_, widest_speed_, widest_marker_;  // for the fixed panel width
   mutable std::mutex mutex_;
@@ -75,6 +86,6 @@ class HudOverlay : public FrameOverlay {
 // The HUD for a render: draws nothing when settings.hud is false (so callers need no special case).
 std::unique_ptr<FrameOverlay> make_hud_overlay(const RenderSettings& settings, const TrajectorySampler& trajectory,
                                                const std::string& title, const FrameOverlay* view = nullptr,
-                                               std::vector<HudRun> runs = {});
+                                               std::vector<HudRun> runs = {}, std::vector<HudWarning> warnings = {});
 
 }  // namespace rotorlab

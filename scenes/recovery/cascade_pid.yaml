@@ -1,8 +1,9 @@
 # Recovery from upside down (docs/rendering.md "Several runs in one video"): released at rest at 170 degrees of roll, 6 m up,
 # asked to hover where it is (2.5 s). The geometric controller (Lee et al. 2010) rights itself in about 1.4 s and
 # loses about 2 m; the cascade PID cannot: its thrust F_d . z_B is 0 while z_B points down, so the mixer
-# has nothing to make torque from, and it falls until it crashes into the floor upside down at ~10 m/s
-# (logged touchdown_speed; the impact throws it over and its thrust then carries it up).
+# has nothing to make torque from, and it falls (up to 11 m/s) until it crashes into the floor upside down
+# (logged touchdown_speed 7.1 m/s at 1.11 s, shown in the HUD; the impact throws it over and its thrust then
+# carries it up).
 # Ends off its last waypoint: the cascade cannot recover from 170 degrees, which is the lesson.
 #   for c in geometric cascade_pid; do ./build/rotorlab simulate scenes/recovery/$c.yaml -o out/recovery/$c; done
 #   ./build/rotorlab render --layout split -o out/recovery/video --scene scenes/recovery/geometric.yaml \

@@ -126,6 +126,37 @@ TEST(HudOverlay, SlowMotionMarkerShowsOnlyWhileASegmentApplies) {
   EXPECT_EQ(amber[7.0], 0);
 }
 
+// Pixels of the warning red (255, 110, 90) as drawn: red high, green and blue low and close.
+int red_pixels(const Image& image, const PixelRect& r) {
+  int n = 0;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      const uint8_t* p = image.pixel(x, y);
+      n += p[0] > 200 && p[1] < 150 && p[2] < 140 && p[1] > 60;
+    }
+  }
+  return n;
+}
+
+TEST(HudOverlay, AFlightCheckWarningShowsFromTheMomentItHappens) {
+  // A crash at 4 s (the flight checks' first row that breaks the rule): no warning before, "crashed 7.1 m/s"
+  // in red from then on, in a row kept for the whole video.
+  const TrajectorySampler traj = climb();
+  const HudOverlay plain(traj, "Hover"), warned(traj, "Hover", nullptr, {}, {}, {{4.0, "crashed", "7.1 m/s"}});
+  const PixelRect r = warned.panel_rect(1280, 720);
+  EXPECT_GT(r.height, plain.panel_rect(1280, 720).height) << "a row is kept for the warning";
+  std::map<double, int> red;
+  for (double t : {0.0, 3.99, 4.0, 9.0}) {
+    Image frame = sky(1280, 720);
+    warned.draw(t, frame);
+    red[t] = red_pixels(frame, r);
+  }
+  EXPECT_EQ(red[0.0], 0);
+  EXPECT_EQ(red[3.99], 0);
+  EXPECT_GT(red[4.0], 200) << "a 29-px \"crashed 7.1 m/s\" is hundreds of pixels";
+  EXPECT_EQ(red[9.0], red[4.0]) << "it stays: the crash happened";
+}
+
 TEST(HudOverlay, ScalesWithFrameHeight) {
   // Text at ~4% of the frame height (>= 29 px at 720p), never below 10 px.
   EXPECT_GE(hud_font_px(720), 28);
