@@ -20,3 +20,12 @@ simulation:
   duration_s: 5
   dynamics_step_s: 0.001
   log_rate_hz: 100
+
+# Video: from the side, the inputs and what they do: the rotor speeds the schedule sets, the
+# roll it starts and stops, and the height (climb, then the fall with the motors off).
+render:
+  title: "open loop: fixed inputs"
+  camera: {mode: auto, azimuth_deg: -90}   # from -y: the roll it starts and stops reads as a tilt
+panels:
+  layout: right
+  groups: [rotors, attitude, position]
