@@ -556,16 +556,9 @@ struct FrameRenderer::Impl {
                                         const Eigen::Matrix4f& view_proj, int width_px, int height_px) const {
     std::vector<PixelRect> rects;
     for (size_t b = 0; b < casters_end; ++b) {
-      const Batch& batch = all_batches[b];
-      std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
-      if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
-      for (const Instance& i : batch.instances) {
-        for (const Eigen::AlignedBox3f& box : boxes) {
-          std::vector<Eigen::Vector3f> corners = box_corners(box);
-          for (Eigen::Vector3f& c : corners) c = (i.model * c.homogeneous()).head<3>();
-          rects.push_back(screen_rect(shadow_patch(light_box(corners, light), light, ground_z()), view_proj,
-                                      width_px, height_px));
-        }
+      for (const std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b])) {
+        rects.push_back(screen_rect(shadow_patch(light_box(corners, light), light, ground_z()), view_proj,
+                                    width_px, height_px));
       }
     }
     return disjoint(joined(rects, width_px, height_px));
@@ -679,15 +672,22 @@ struct FrameRenderer::Impl {
     for (size_t b = 0; b < layout.ground; ++b) {
       if (b == layout.static_end) b = layout.casters_end;
       if (b >= layout.ground) break;
-      const Batch& batch = all_batches[b];
-      std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
-      if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
-      for (const Instance& i : batch.instances) {
-        for (const Eigen::AlignedBox3f& box : boxes) {
-          std::vector<Eigen::Vector3f> corners = box_corners(box);
-          for (Eigen::Vector3f& c : corners) c = (i.model * c.homogeneous()).head<3>();
-          out.push_back(std::move(corners));
-        }
+      for (std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b])) out.push_back(std::move(corners));
+    }
+    return out;
+  }
+
+  // Corners (world) of boxes around a batch: one per instance of its mesh, or of each run of a tube's
+  // segments.
+  std::vector<std::vector<Eigen::Vector3f>> world_boxes(const Batch& batch) const {
+    std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
+    if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
+    std::vector<std::vector<Eigen::Vector3f>> out;
+    for (const Instance& i : batch.instances) {
+      for (const Eigen::AlignedBox3f& box : boxes) {
+        std::vector<Eigen::Vector3f> corners = box_corners(box);
+        for (Eigen::Vector3f& c : corners) c = (i.model * c.homogeneous()).head<3>();
+        out.push_back(std::move(corners));
       }
     }
     return out;
@@ -703,16 +703,9 @@ struct FrameRenderer::Impl {
     std::vector<std::pair<size_t, PixelRect>> seen;  // batch, one of its rectangles
     for (const auto& [begin, end] : ranges) {
       for (size_t b = begin; b < end; ++b) {
-        const Batch& batch = all_batches[b];
-        std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
-        if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
-        for (const Instance& i : batch.instances) {
-          for (const Eigen::AlignedBox3f& box : boxes) {
-            std::vector<Eigen::Vector3f> corners = box_corners(box);
-            for (Eigen::Vector3f& c : corners) c = (i.model * c.homogeneous()).head<3>();
-            const PixelRect r = intersect(region, box_screen_rect(corners, view_proj, width_px, height_px));
-            if (!empty(r)) seen.emplace_back(b, r);
-          }
+        for (const std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b])) {
+          const PixelRect r = intersect(region, box_screen_rect(corners, view_proj, width_px, height_px));
+          if (!empty(r)) seen.emplace_back(b, r);
         }
       }
     }
