@@ -261,8 +261,9 @@ std::vector<PixelRect> subtract(const PixelRect& outer, const std::vector<PixelR
 // Rectangles to redraw: each clipped to the frame, empty ones left out, and two joined where their union
 // costs little more than both (each redrawn rectangle costs a pass over every mesh's vertices besides its
 // pixels, about as much as 6000 pixels at 720p on llvmpipe; scaled with the frame, as a share of it).
-std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px) {
-  const long slack_px = long(width_px) * long(height_px) / 150;
+std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px,
+                              long slack_share = 150) {
+  const long slack_px = long(width_px) * long(height_px) / slack_share;
   std::vector<PixelRect> out;
   for (const PixelRect& r : rects) {
     const PixelRect c = intersect(r, {0, 0, width_px, height_px});
@@ -315,6 +316,7 @@ struct FrameRenderer::Impl {
   std::optional<ShadowMap> static_shadows;  // the static casters' part of the shadow map (a still camera's)
   FrameBatches frame;
   std::vector<Batch> all_batches;
+  std::vector<bool> tube_batch;  // per batch of all_batches: a path tube's
   // The kept frame (FrameTargets' background): everything static, drawn from this camera at this size with
   // this light, showing these static batches (trails as long as they were then).
   std::optional<CameraPose> background_camera;
@@ -346,6 +348,11 @@ struct FrameRenderer::Impl {
     PixelRect rect;
     std::vector<bool> batches;
   };
+  // The multisampled rectangles follow a path tube in runs of this many segments, and two are joined when
+  // their union costs less than this share of the frame more than both: each costs a copy and a resolve
+  // call, not a pass of the meshes (they are all drawn at once).
+  static constexpr int kLayerSegments = 8;
+  static constexpr long kLayerSlackShare = 150;
 
   // Measured stages (measure_stages): the stage being charged and since when (process CPU seconds).
   RenderStageTimes* stage_times = nullptr;
@@ -492,17 +499,25 @@ struct FrameRenderer::Impl {
     std::vector<std::pair<size_t, size_t>> drawn = {{0, opaque_end}, {l.casters_end, l.ground}};
     if (moving) drawn.emplace_back(l.opaque_end, l.casters_end);  // the discs
     const PixelRect whole{0, 0, width_px, height_px};
-    for (const MeshLayer& layer : mesh_layers(drawn, view_proj, intersect(whole, region), width_px, height_px)) {
-      const int bands = targets->begin_layer(layer.rect);  // one, unless a large frame's layer is taller than the buffer
-      for (int b = 0; b < bands; ++b) {
-        switch_stage(&RenderStageTimes::resolve_s);
-        targets->begin_band(b);
-        switch_stage(&RenderStageTimes::view_s);
-        mesh_pass(opaque_end, moving ? l.casters_end : l.opaque_end, layer, intersect(layer.rect, shadowed));
-        switch_stage(&RenderStageTimes::resolve_s);
-        targets->end_band();
-        switch_stage(&RenderStageTimes::view_s);
-      }
+    // Every layer's rectangle multisampled at once: one pass of the meshes over all of them (a mesh draws
+    // only inside its own rectangles), rather than one per rectangle.
+    const std::vector<MeshLayer> layers = mesh_layers(drawn, view_proj, intersect(whole, region), width_px, height_px);
+    MeshLayer all{{0, 0, 0, 0}, std::vector<bool>(all_batches.size(), false)};
+    std::vector<PixelRect> rects;
+    for (const MeshLayer& layer : layers) {
+      rects.push_back(layer.rect);
+      all.rect = unite(all.rect, layer.rect);
+      for (size_t b = 0; b < all.batches.size(); ++b) all.batches[b] = all.batches[b] || layer.batches[b];
+    }
+    const int bands = rects.empty() ? 0 : targets->begin_layer(rects);  // one, unless a large frame's layer is taller than the buffer
+    for (int b = 0; b < bands; ++b) {
+      switch_stage(&RenderStageTimes::resolve_s);
+      targets->begin_band(b);
+      switch_stage(&RenderStageTimes::view_s);
+      mesh_pass(opaque_end, moving ? l.casters_end : l.opaque_end, all, intersect(all.rect, shadowed));
+      switch_stage(&RenderStageTimes::resolve_s);
+      targets->end_band();
+      switch_stage(&RenderStageTimes::view_s);
     }
     targets->bind_for_drawing();
   }
@@ -656,11 +671,10 @@ struct FrameRenderer::Impl {
   }
 
   // The tube meshes' runs of segments (DrawScene::tube_boxes), of this view's runs.
-  std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b) const {
-    constexpr int kSegmentsPerBox = 8;
-    std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
+  std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b, int segments_per_box) const {
+    std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, segments_per_box);
     for (size_t c = 0; c < companions.size() && boxes.empty(); ++c) {
-      boxes = companions[c]->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
+      boxes = companions[c]->tube_boxes(b.mesh, b.index_count, segments_per_box);
     }
     return boxes;
   }
@@ -679,8 +693,8 @@ struct FrameRenderer::Impl {
 
   // Corners (world) of boxes around a batch: one per instance of its mesh, or of each run of a tube's
   // segments.
-  std::vector<std::vector<Eigen::Vector3f>> world_boxes(const Batch& batch) const {
-    std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
+  std::vector<std::vector<Eigen::Vector3f>> world_boxes(const Batch& batch, int segments_per_box = 8) const {
+    std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch, segments_per_box);
     if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
     std::vector<std::vector<Eigen::Vector3f>> out;
     for (const Instance& i : batch.instances) {
@@ -703,7 +717,7 @@ struct FrameRenderer::Impl {
     std::vector<std::pair<size_t, PixelRect>> seen;  // batch, one of its rectangles
     for (const auto& [begin, end] : ranges) {
       for (size_t b = begin; b < end; ++b) {
-        for (const std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b])) {
+        for (const std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b], kLayerSegments)) {
           const PixelRect r = intersect(region, box_screen_rect(corners, view_proj, width_px, height_px));
           if (!empty(r)) seen.emplace_back(b, r);
         }
@@ -712,7 +726,7 @@ struct FrameRenderer::Impl {
     std::vector<PixelRect> rects;
     for (const auto& e : seen) rects.push_back(e.second);
     std::vector<MeshLayer> out;
-    for (const PixelRect& r : disjoint(joined(rects, width_px, height_px))) {
+    for (const PixelRect& r : disjoint(joined(rects, width_px, height_px, kLayerSlackShare))) {
       MeshLayer layer{r, std::vector<bool>(all_batches.size(), false)};
       for (const auto& [b, box] : seen) {
         if (!empty(intersect(r, box))) layer.batches[b] = true;
@@ -723,6 +737,8 @@ struct FrameRenderer::Impl {
   }
 
   // Batches [begin, end) that `mask` holds, in order (runs of them in one call).
+  // The path tubes with their back faces culled: hidden behind their front faces but for a sliver at their
+  // open ends, and half a tube's many small triangles, each rasterised with every sample.
   void draw_masked(size_t begin, size_t end, const std::vector<bool>& mask) const {
     for (size_t b = begin; b < end;) {
       if (!mask[b]) {
@@ -730,10 +746,20 @@ struct FrameRenderer::Impl {
         continue;
       }
       size_t e = b;
-      while (e < end && mask[e]) ++e;
+      while (e < end && mask[e] && tube_batch[e] == tube_batch[b]) ++e;
+      if (tube_batch[b]) glEnable(GL_CULL_FACE);
       meshes->draw(b, e);
+      glDisable(GL_CULL_FACE);
       b = e;
     }
+  }
+
+  bool batch_is_tube(const Batch& b) const {
+    if (scene->is_tube(b.mesh)) return true;
+    for (const auto& c : companions) {
+      if (c->is_tube(b.mesh)) return true;
+    }
+    return false;
   }
 
   // Where the shadow of casters (their bounds' corners in the world) can fall on screen: the ground under
@@ -963,10 +989,13 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
   m.layout.ground = m.all_batches.size();
   m.all_batches.push_back(m.frame.ground);
   m.meshes->set_batches(m.all_batches);
+  m.tube_batch.clear();
+  for (const Batch& b : m.all_batches) m.tube_batch.push_back(m.batch_is_tube(b));
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // thin blades and discs are seen from both sides
+  glCullFace(GL_BACK);      // but a path tube's back faces are hidden (draw_masked)
   const Eigen::Matrix4f light = m.light_view_proj(m.frame.airframe_position_m);
   // The image is drawn upside down (projection flipped in y) so that GL's bottom-up read-back is already in
   // top-row-first order; the flip mirrors the winding, hence GL_CW front faces.

@@ -172,13 +172,27 @@ PixelRect FrameTargets::clamp_rect(const PixelRect& r) const {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-int FrameTargets::begin_layer(const PixelRect& rect) {
+int FrameTargets::begin_layer(const PixelRect& rect) { return begin_layer(std::vector<PixelRect>{rect}); }
+
+int FrameTargets::begin_layer(const std::vector<PixelRect>& rects) {
   if (!layered_) {
     layer_ = band_ = {0, 0, width_, height_};
+    layer_rects_ = {layer_};
     return 1;
   }
-  layer_ = clamp_rect(rect);
-  if (layer_.width == 0 || layer_.height == 0) return 0;
+  layer_rects_.clear();
+  int x0 = width_, y0 = height_, x1 = 0, y1 = 0;
+  for (const PixelRect& r : rects) {
+    const PixelRect c = clamp_rect(r);
+    if (c.width == 0 || c.height == 0) continue;
+    layer_rects_.push_back(c);
+    x0 = std::min(x0, c.x);
+    y0 = std::min(y0, c.y);
+    x1 = std::max(x1, c.x + c.width);
+    y1 = std::max(y1, c.y + c.height);
+  }
+  if (layer_rects_.empty()) return 0;
+  layer_ = {x0, y0, x1 - x0, y1 - y0};
   // Bands on a fixed grid of the frame's rows (band k: rows [k R, (k + 1) R)), whatever the layer: each
   // row is always drawn with the same viewport shift, so a part of the frame drawn again (a still camera's
   // moving rectangle) gets the same pixels as the whole frame drawn at once.
@@ -193,15 +207,31 @@ void FrameTargets::begin_band(int index) {
   band_ = {layer_.x, y0, layer_.width, y1 - y0};
   // A buffer as tall as the frame is drawn unshifted (the same pixels as before the bands existed).
   band_offset_y_ = band_rows_ < height_ ? grid_y : 0;
-  const int x1 = band_.x + band_.width, dy = band_offset_y_;
+  const int dy = band_offset_y_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fbo_);
-  glBlitFramebuffer(band_.x, band_.y, x1, y1, band_.x, band_.y - dy, x1, y1 - dy, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  for (const PixelRect& r : band_rects()) {
+    const int rx1 = r.x + r.width, ry1 = r.y + r.height;
+    glBlitFramebuffer(r.x, r.y, rx1, ry1, r.x, r.y - dy, rx1, ry1 - dy, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, -dy, width_, height_);
   glEnable(GL_SCISSOR_TEST);  // nothing outside the band is copied back
+  for (const PixelRect& r : band_rects()) {
+    scissor(r);
+    glClear(GL_DEPTH_BUFFER_BIT);
+  }
   scissor(band_);
-  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+std::vector<PixelRect> FrameTargets::band_rects() const {
+  std::vector<PixelRect> out;
+  for (const PixelRect& r : layer_rects_) {
+    const int x0 = std::max(r.x, band_.x), y0 = std::max(r.y, band_.y);
+    const int x1 = std::min(r.x + r.width, band_.x + band_.width), y1 = std::min(r.y + r.height, band_.y + band_.height);
+    if (x1 > x0 && y1 > y0) out.push_back({x0, y0, x1 - x0, y1 - y0});
+  }
+  return out;
 }
 
 bool FrameTargets::scissor(const PixelRect& rect) const {
@@ -216,10 +246,13 @@ bool FrameTargets::scissor(const PixelRect& rect) const {
 void FrameTargets::end_band() const {
   if (!layered_) return;
   glDisable(GL_SCISSOR_TEST);
-  const int x1 = band_.x + band_.width, y1 = band_.y + band_.height, dy = band_offset_y_;
+  const int dy = band_offset_y_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  glBlitFramebuffer(band_.x, band_.y - dy, x1, y1 - dy, band_.x, band_.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  for (const PixelRect& r : band_rects()) {
+    const int x1 = r.x + r.width, y1 = r.y + r.height;
+    glBlitFramebuffer(r.x, r.y - dy, x1, y1 - dy, r.x, r.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
 }
 
 void FrameTargets::read(Image& out, int x_px, int y_px) const {

@@ -32,6 +32,10 @@ class FrameTargets {
   // the meshes are on screen (the copy and the resolve cost a CPU rasteriser most of what MSAA costs), and
   // returns in how many bands it is drawn (0 when empty). Not layered: the whole frame, one band.
   int begin_layer(const PixelRect& rect);
+  // Layered: the same for several disjoint rectangles at once, multisampled together: each band copies and
+  // resolves only their pixels, so one pass of the meshes draws them all (drawn pixels must lie inside
+  // them; the rest of their bounding rectangle in the multisampled buffer is left as it was).
+  int begin_layer(const std::vector<PixelRect>& rects);
   // Layered: copies band `index` of the layer from the base into the multisampled buffer (every sample) and
   // binds it with a cleared depth, the viewport placed so that frame pixel rows land on the band's rows
   // (bands lie on a fixed grid of rows: a row is drawn with the same shift whatever the layer);
@@ -62,7 +66,9 @@ class FrameTargets {
   void run_fxaa() const;
   void copy_rects(GLuint from, GLuint to, const std::vector<PixelRect>& rects) const;
   PixelRect clamp_rect(const PixelRect& r) const;
-  PixelRect layer_, band_;   // the layer; the band being drawn (frame pixels)
+  PixelRect layer_, band_;   // the layer (its rectangles' bounds); the band being drawn (frame pixels)
+  std::vector<PixelRect> layer_rects_;  // the layer's rectangles (clamped), copied and resolved
+  std::vector<PixelRect> band_rects() const;  // the layer's rectangles within the band being drawn
   int band_offset_y_ = 0;    // frame row of the multisampled buffer's row 0 (0 when it spans the frame)
   int first_band_ = 0;       // the layer's first band on the grid of band_rows_ rows
   int width_ = 0, height_ = 0, samples_ = -1, band_rows_ = 0;

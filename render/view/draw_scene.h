@@ -56,6 +56,8 @@ class DrawScene {
   // reference path), over its first `index_count` indices (-1: all): where a shadow can fall on the tube,
   // far tighter than the whole tube's bounds. Empty when `mesh` is not one of them.
   std::vector<Eigen::AlignedBox3f> tube_boxes(int mesh, int index_count, int segments) const;
+  // Whether `mesh` is this scene's trail or reference tube (closed but for its ends: its back faces are hidden).
+  bool is_tube(int mesh) const { return mesh >= 0 && (mesh == trail_ || mesh == reference_); }
 
   static constexpr double kDiscThreshold_rad = 0.6;
   // The trail is left out within this many airframe radii (centre to propeller tip) of the airframe: the
