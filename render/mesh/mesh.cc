@@ -162,19 +162,49 @@ MeshData make_tube(const std::vector<Eigen::Vector3f>& points, float radius_m, i
   return out;
 }
 
+namespace {
+
+// Whether every point of path (first, last) lies within tolerance_m of the chord from first to last.
+bool chord_fits(const std::vector<Eigen::Vector3d>& path, size_t first, size_t last, double tolerance_m) {
+  const Eigen::Vector3d a = path[first], ab = path[last] - a;
+  const double length2 = ab.squaredNorm();
+  for (size_t k = first + 1; k < last; ++k) {
+    const double f = length2 > 0.0 ? std::clamp((path[k] - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    if ((path[k] - (a + f * ab)).norm() > tolerance_m) return false;
+  }
+  return true;
+}
+
+// The point decimate_path keeps after `from`.
+size_t next_kept(const std::vector<Eigen::Vector3d>& path, size_t from, double min_spacing_m, double max_spacing_m,
+                 double tolerance_m) {
+  const size_t last = path.size() - 1;
+  size_t best = last;
+  bool found = false;
+  for (size_t j = from + 1; j <= last; ++j) {
+    const double d = (path[j] - path[from]).norm();
+    if (d < min_spacing_m && j < last) continue;
+    if (found && (d > max_spacing_m || !chord_fits(path, from, j, tolerance_m))) break;
+    best = j;
+    found = true;
+    if (max_spacing_m <= min_spacing_m) break;
+  }
+  return best;
+}
+
+}  // namespace
+
 void decimate_path(const std::vector<Eigen::Vector3d>& path, const std::vector<double>& times_s,
                    double min_spacing_m, std::vector<Eigen::Vector3f>& kept_points,
-                   std::vector<double>& kept_times_s) {
+                   std::vector<double>& kept_times_s, double max_spacing_m, double tolerance_m) {
   kept_points.clear();
   kept_times_s.clear();
-  for (size_t i = 0; i < path.size(); ++i) {
-    const bool last = i + 1 == path.size();
-    if (!kept_points.empty() && !last &&
-        (path[i].cast<float>() - kept_points.back()).norm() < static_cast<float>(min_spacing_m)) {
-      continue;
-    }
+  if (path.empty()) return;
+  for (size_t i = 0;;) {
     kept_points.push_back(path[i].cast<float>());
     kept_times_s.push_back(times_s[i]);
+    if (i + 1 >= path.size()) break;
+    i = next_kept(path, i, min_spacing_m, max_spacing_m, tolerance_m);
   }
 }
 

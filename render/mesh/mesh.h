@@ -35,9 +35,12 @@ MeshData make_tube(const std::vector<Eigen::Vector3f>& points, float radius_m, i
 constexpr int kTubeSides = 6;
 
 // Keeps the points of `path` (and their `times_s`) that are at least `min_spacing_m` from the previously
-// kept one, plus the last point: the trail geometry stays small however fine the logging.
+// kept one, plus the last point: the trail geometry stays small however fine the logging. With
+// `max_spacing_m` above the minimum, a kept point is the farthest one on (up to that far) whose chord from
+// the previous kept point passes within `tolerance_m` of every point it skips: straight stretches in few
+// segments, curves in as many as they need.
 void decimate_path(const std::vector<Eigen::Vector3d>& path, const std::vector<double>& times_s,
                    double min_spacing_m, std::vector<Eigen::Vector3f>& kept_points,
-                   std::vector<double>& kept_times_s);
+                   std::vector<double>& kept_times_s, double max_spacing_m = 0.0, double tolerance_m = 0.0);
 
 }  // namespace rotorlab

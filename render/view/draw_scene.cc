@@ -192,16 +192,18 @@ DrawScene::DrawScene(const RenderSettings& settings, const Airframe& airframe, c
   bounds_.extend(bounds_.max() + Eigen::Vector3d::Constant(model_.radius_m + (settings.parts.empty() ? 0.0 : 1.0)));
   trail_radius_m_ = settings.trail_radius_m.value_or(default_trail_radius_m(extent_m, model_.radius_m));
   times_s_ = trajectory.table().column("t");
-  // Points every few radii: smooth at any viewing distance, and few triangles (each costs on a CPU rasteriser).
-  const double spacing_m = 3.0 * trail_radius_m_;
-  decimate_path(path, times_s_, spacing_m, trail_points_, trail_times_s_);
+  // Points every few radii, more apart where the path runs straight: within a fifth of the radius of it
+  // (smooth at any viewing distance) in few triangles (each costs, multisampled, on a CPU rasteriser).
+  const double spacing_m = 3.0 * trail_radius_m_, max_spacing_m = 12.0 * trail_radius_m_;
+  const double tolerance_m = 0.2 * trail_radius_m_;
+  decimate_path(path, times_s_, spacing_m, trail_points_, trail_times_s_, max_spacing_m, tolerance_m);
   if (trail_points_.size() >= 2) {
     trail_ = add_mesh_(make_tube(trail_points_, static_cast<float>(trail_radius_m_), kTubeSides));
   }
   if (reference.size() >= 2) {
     std::vector<double> ref_times;
     decimate_path(reference, std::vector<double>(times_s_.begin(), times_s_.begin() + long(reference.size())),
-                  spacing_m, reference_points_, ref_times);
+                  spacing_m, reference_points_, ref_times, max_spacing_m, tolerance_m);
     if (reference_points_.size() >= 2) {
       reference_ = add_mesh_(make_tube(reference_points_, static_cast<float>(0.5 * trail_radius_m_), kTubeSides));
     }
