@@ -1,6 +1,7 @@
 // Mesh loading (assimp) and the trail tube geometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,43 @@ TEST(DecimatePath, KeepsPointsAtLeastTheSpacingApartAndTheLast) {
   ASSERT_EQ(kept.size(), 11u);  // 0, 0.1, ..., 1.0: the first points at least 9.5 cm on, the last always
   EXPECT_NEAR(kept_t.back(), 10.0, 1e-12);
   EXPECT_NEAR(kept[1].x(), 0.10f, 1e-6f);
+}
+
+// With a tolerance, a straight stretch is kept in chords as long as allowed, and a curve in chords that pass
+// within the tolerance of every point they skip (checked here point by point, against the circle itself).
+TEST(DecimatePath, StraightStretchesInLongChordsCurvesWithinTheTolerance) {
+  std::vector<Eigen::Vector3d> path;
+  std::vector<double> t;
+  for (int i = 0; i <= 100; ++i) {  // 1 cm steps along x over 1 m, then a quarter circle of radius 0.2 m
+    path.emplace_back(0.01 * i, 0, 0);
+    t.push_back(0.01 * i);
+  }
+  const double radius_m = 0.2, pi = 3.14159265358979323846;
+  for (int i = 1; i <= 200; ++i) {
+    const double a = 0.5 * pi * i / 200.0;
+    path.emplace_back(1.0 + radius_m * std::sin(a), radius_m * (1.0 - std::cos(a)), 0);
+    t.push_back(1.0 + 0.01 * i);
+  }
+  const double min_m = 0.02, max_m = 0.12, tolerance_m = 0.001;
+  std::vector<Eigen::Vector3f> kept;
+  std::vector<double> kept_t;
+  decimate_path(path, t, min_m, kept, kept_t, max_m, tolerance_m);
+  // The straight metre: chords of 12 cm (the longest allowed), 9 of them before the curve begins.
+  ASSERT_GE(kept.size(), 10u);
+  for (size_t k = 1; k < 9; ++k) EXPECT_NEAR(kept[k].x() - kept[k - 1].x(), 0.12f, 1e-5f) << k;
+  // On the curve a chord of length c lies c^2 / (8 R) from the arc at most: 1 mm allows c = 4 cm.
+  size_t j = 0;
+  for (size_t k = 1; k < kept.size(); ++k) {
+    const Eigen::Vector3d a = kept[k - 1].cast<double>(), b = kept[k].cast<double>();
+    EXPECT_LE((b - a).norm(), max_m + 1e-6);
+    for (; j < path.size() && t[j] < kept_t[k]; ++j) {
+      const double f = std::clamp((path[j] - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      EXPECT_LE((path[j] - (a + f * (b - a))).norm(), tolerance_m + 1e-6) << "point " << j;
+    }
+  }
+  const double longest_arc_chord_m = std::sqrt(8.0 * radius_m * tolerance_m);
+  EXPECT_LE(kept.size(), 9u + size_t(std::ceil(0.5 * pi * radius_m / (0.9 * longest_arc_chord_m))) + 2u);
+  EXPECT_EQ(kept_t.back(), t.back());
 }
 
 }  // namespace
