@@ -258,12 +258,12 @@ std::vector<PixelRect> subtract(const PixelRect& outer, const std::vector<PixelR
   return pieces;
 }
 
-// Rectangles to redraw: each clipped to the frame, empty ones left out, and two joined where their union
-// costs little more than both (each redrawn rectangle costs a pass over every mesh's vertices besides its
-// pixels, about as much as 6000 pixels at 720p on llvmpipe; scaled with the frame, as a share of it).
-std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px,
-                              long slack_share = 150) {
-  const long slack_px = long(width_px) * long(height_px) / slack_share;
+// Rectangles to redraw or multisample: each clipped to the frame, empty ones left out, and two joined where
+// their union costs little more than both (each redrawn rectangle costs a pass over every mesh's vertices
+// besides its pixels, each multisampled one a copy, a depth clear and a resolve: about as much as 6000 pixels
+// at 720p on llvmpipe; scaled with the frame, as a share of it).
+std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px) {
+  const long slack_px = long(width_px) * long(height_px) / 150;
   std::vector<PixelRect> out;
   for (const PixelRect& r : rects) {
     const PixelRect c = intersect(r, {0, 0, width_px, height_px});
@@ -343,16 +343,13 @@ struct FrameRenderer::Impl {
   };
   Layout layout;
 
-  // A multisampled layer: its pixels and the batches seen in it (by index in all_batches).
+  // The multisampled layer: its disjoint rectangles, their bounds and the batches seen in them (by index in
+  // all_batches).
   struct MeshLayer {
-    PixelRect rect;
+    std::vector<PixelRect> rects;
+    PixelRect bounds;
     std::vector<bool> batches;
   };
-  // The multisampled rectangles follow a path tube in runs of this many segments, and two are joined when
-  // their union costs less than this share of the frame more than both: each costs a copy and a resolve
-  // call, not a pass of the meshes (they are all drawn at once).
-  static constexpr int kLayerSegments = 8;
-  static constexpr long kLayerSlackShare = 150;
 
   // Measured stages (measure_stages): the stage being charged and since when (process CPU seconds).
   RenderStageTimes* stage_times = nullptr;
@@ -499,22 +496,13 @@ struct FrameRenderer::Impl {
     std::vector<std::pair<size_t, size_t>> drawn = {{0, opaque_end}, {l.casters_end, l.ground}};
     if (moving) drawn.emplace_back(l.opaque_end, l.casters_end);  // the discs
     const PixelRect whole{0, 0, width_px, height_px};
-    // Every layer's rectangle multisampled at once: one pass of the meshes over all of them (a mesh draws
-    // only inside its own rectangles), rather than one per rectangle.
-    const std::vector<MeshLayer> layers = mesh_layers(drawn, view_proj, intersect(whole, region), width_px, height_px);
-    MeshLayer all{{0, 0, 0, 0}, std::vector<bool>(all_batches.size(), false)};
-    std::vector<PixelRect> rects;
-    for (const MeshLayer& layer : layers) {
-      rects.push_back(layer.rect);
-      all.rect = unite(all.rect, layer.rect);
-      for (size_t b = 0; b < all.batches.size(); ++b) all.batches[b] = all.batches[b] || layer.batches[b];
-    }
-    const int bands = rects.empty() ? 0 : targets->begin_layer(rects);  // one, unless a large frame's layer is taller than the buffer
+    const MeshLayer layer = mesh_layer(drawn, view_proj, intersect(whole, region), width_px, height_px);
+    const int bands = layer.rects.empty() ? 0 : targets->begin_layer(layer.rects);  // one, unless a large frame's layer is taller than the buffer
     for (int b = 0; b < bands; ++b) {
       switch_stage(&RenderStageTimes::resolve_s);
       targets->begin_band(b);
       switch_stage(&RenderStageTimes::view_s);
-      mesh_pass(opaque_end, moving ? l.casters_end : l.opaque_end, all, intersect(all.rect, shadowed));
+      mesh_pass(opaque_end, moving ? l.casters_end : l.opaque_end, layer, intersect(layer.bounds, shadowed));
       switch_stage(&RenderStageTimes::resolve_s);
       targets->end_band();
       switch_stage(&RenderStageTimes::view_s);
@@ -543,12 +531,12 @@ struct FrameRenderer::Impl {
     plain_mesh_program->use();
     plain_mesh_program->set("u_clip_at_ground", 1);
     plain_mesh_program->set("u_disc", 0);
-    for (const PixelRect& r : outside(layer.rect, shadowed)) {
+    for (const PixelRect& r : outside(layer.bounds, shadowed)) {
       if (!targets->scissor(r)) continue;
       draw_masked(0, opaque_end, layer.batches);
       draw_masked(casters_end, ground, layer.batches);
     }
-    if (layout.opaque_end < discs_end && targets->scissor(layer.rect)) {
+    if (layout.opaque_end < discs_end && targets->scissor(layer.bounds)) {
       mesh_program->use();
       mesh_program->set("u_clip_at_ground", 1);
       glDepthMask(GL_FALSE);
@@ -671,10 +659,11 @@ struct FrameRenderer::Impl {
   }
 
   // The tube meshes' runs of segments (DrawScene::tube_boxes), of this view's runs.
-  std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b, int segments_per_box) const {
-    std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, segments_per_box);
+  std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b) const {
+    constexpr int kSegmentsPerBox = 8;
+    std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
     for (size_t c = 0; c < companions.size() && boxes.empty(); ++c) {
-      boxes = companions[c]->tube_boxes(b.mesh, b.index_count, segments_per_box);
+      boxes = companions[c]->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
     }
     return boxes;
   }
@@ -693,8 +682,8 @@ struct FrameRenderer::Impl {
 
   // Corners (world) of boxes around a batch: one per instance of its mesh, or of each run of a tube's
   // segments.
-  std::vector<std::vector<Eigen::Vector3f>> world_boxes(const Batch& batch, int segments_per_box = 8) const {
-    std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch, segments_per_box);
+  std::vector<std::vector<Eigen::Vector3f>> world_boxes(const Batch& batch) const {
+    std::vector<Eigen::AlignedBox3f> boxes = tube_boxes(batch);
     if (boxes.empty()) boxes = {meshes->bounds(batch.mesh)};
     std::vector<std::vector<Eigen::Vector3f>> out;
     for (const Instance& i : batch.instances) {
@@ -707,38 +696,33 @@ struct FrameRenderer::Impl {
     return out;
   }
 
-  // Where batches of `ranges` can be on screen: a rectangle per instance of each mesh, a tube's per run of
-  // its segments (its whole box would be much of the frame), joined where that costs little and made
-  // disjoint, so that only those pixels are multisampled (one rectangle around everything drawn is most of
-  // the frame once the path tubes run across it); each drawing only the batches it shows.
-  std::vector<MeshLayer> mesh_layers(const std::vector<std::pair<size_t, size_t>>& ranges,
-                                     const Eigen::Matrix4f& view_proj, const PixelRect& region, int width_px,
-                                     int height_px) const {
-    std::vector<std::pair<size_t, PixelRect>> seen;  // batch, one of its rectangles
+  // Where batches of `ranges` can be on screen within `region`: a rectangle per instance of each mesh, a
+  // tube's per run of its segments (its whole box would be much of the frame), joined where that costs
+  // little and made disjoint, so that only those pixels are multisampled (one rectangle around everything
+  // drawn is most of the frame once the path tubes run across it); the batches seen there are drawn once
+  // over all of them (a mesh draws only inside its own rectangles), not once per rectangle.
+  MeshLayer mesh_layer(const std::vector<std::pair<size_t, size_t>>& ranges, const Eigen::Matrix4f& view_proj,
+                       const PixelRect& region, int width_px, int height_px) const {
+    MeshLayer layer{{}, {0, 0, 0, 0}, std::vector<bool>(all_batches.size(), false)};
+    std::vector<PixelRect> seen;
     for (const auto& [begin, end] : ranges) {
       for (size_t b = begin; b < end; ++b) {
-        for (const std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b], kLayerSegments)) {
+        for (const std::vector<Eigen::Vector3f>& corners : world_boxes(all_batches[b])) {
           const PixelRect r = intersect(region, box_screen_rect(corners, view_proj, width_px, height_px));
-          if (!empty(r)) seen.emplace_back(b, r);
+          if (empty(r)) continue;
+          seen.push_back(r);
+          layer.batches[b] = true;
         }
       }
     }
-    std::vector<PixelRect> rects;
-    for (const auto& e : seen) rects.push_back(e.second);
-    std::vector<MeshLayer> out;
-    for (const PixelRect& r : disjoint(joined(rects, width_px, height_px, kLayerSlackShare))) {
-      MeshLayer layer{r, std::vector<bool>(all_batches.size(), false)};
-      for (const auto& [b, box] : seen) {
-        if (!empty(intersect(r, box))) layer.batches[b] = true;
-      }
-      out.push_back(std::move(layer));
-    }
-    return out;
+    layer.rects = disjoint(joined(seen, width_px, height_px));
+    for (const PixelRect& r : layer.rects) layer.bounds = unite(layer.bounds, r);
+    return layer;
   }
 
-  // Batches [begin, end) that `mask` holds, in order (runs of them in one call).
-  // The path tubes with their back faces culled: hidden behind their front faces but for a sliver at their
-  // open ends, and half a tube's many small triangles, each rasterised with every sample.
+  // Batches [begin, end) that `mask` holds, in order (runs of them in one call). The path tubes with their
+  // back faces culled: hidden behind their front faces but for a sliver at their open ends, and half a
+  // tube's many small triangles, each rasterised with every sample.
   void draw_masked(size_t begin, size_t end, const std::vector<bool>& mask) const {
     for (size_t b = begin; b < end;) {
       if (!mask[b]) {

@@ -172,8 +172,6 @@ PixelRect FrameTargets::clamp_rect(const PixelRect& r) const {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-int FrameTargets::begin_layer(const PixelRect& rect) { return begin_layer(std::vector<PixelRect>{rect}); }
-
 int FrameTargets::begin_layer(const std::vector<PixelRect>& rects) {
   if (!layered_) {
     layer_ = band_ = {0, 0, width_, height_};

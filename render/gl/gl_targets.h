@@ -28,13 +28,11 @@ class FrameTargets {
               int max_layer_pixels = 1 << 30);
   // The framebuffer drawn into first: the single-sample base when layered, else the only one.
   void bind_for_drawing() const;
-  // Layered: sets the rectangle that is multisampled (GL pixel rows, bottom-up; clamped to the frame): where
-  // the meshes are on screen (the copy and the resolve cost a CPU rasteriser most of what MSAA costs), and
-  // returns in how many bands it is drawn (0 when empty). Not layered: the whole frame, one band.
-  int begin_layer(const PixelRect& rect);
-  // Layered: the same for several disjoint rectangles at once, multisampled together: each band copies and
-  // resolves only their pixels, so one pass of the meshes draws them all (drawn pixels must lie inside
-  // them; the rest of their bounding rectangle in the multisampled buffer is left as it was).
+  // Layered: sets the disjoint rectangles that are multisampled together (GL pixel rows, bottom-up; clamped
+  // to the frame): where the meshes are on screen. Each band copies and resolves only their pixels, so one
+  // pass of the meshes draws them all (drawn pixels must lie inside them; the rest of their bounding
+  // rectangle in the multisampled buffer is left as it was). Returns in how many bands they are drawn (0 when
+  // none). Not layered: the whole frame, one band.
   int begin_layer(const std::vector<PixelRect>& rects);
   // Layered: copies band `index` of the layer from the base into the multisampled buffer (every sample) and
   // binds it with a cleared depth, the viewport placed so that frame pixel rows land on the band's rows
