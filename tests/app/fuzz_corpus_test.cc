@@ -124,10 +124,10 @@ TEST(FuzzCorpus, MeshInputsLoadOrNameTheirFile) {
     }
   }
   EXPECT_EQ(accepted, 4);  // triangle_reused.gltf, triangle.glb, quad.obj, triangle.stl
-  EXPECT_EQ(refused, 9);   // the 2^26-instance DAG, the cycle, a DAG without vertex data, a malformed STL,
+  EXPECT_EQ(refused, 10);  // the 2^26-instance DAG, the cycle, a DAG without vertex data, a malformed STL,
                            // a .gltf holding another format's header, a .gltf holding OBJ lines, a 2^26 DAG
-                           // with invalid UTF-8, two .glb
-                           // whose chunk runs past the file (one stating a length of 0)
+                           // with invalid UTF-8, two .glb whose chunk runs past the file (one stating a
+                           // length of 0), an OBJ whose only line is a long line statement without vertices
 }
 
 // The PNG seeds were written (by a Python script, zlib) with these pixels: each colour type must decode
