@@ -7,6 +7,7 @@
 #include <ctime>
 #include <optional>
 
+#include "render/gl/fog_reach.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_targets.h"
 #include "render/gl/mesh_buffer.h"
@@ -309,8 +310,8 @@ struct FrameRenderer::Impl {
   Eigen::AlignedBox3d bounds;                           // of all of them
   FrameBatches companion_frame;
   std::vector<Batch> uncast;  // companions' trails: drawn, but cast no shadow (their cost, not their picture)
-  ShaderProgram* mesh_program = nullptr;        // with the shadow lookup when the view has shadows
-  ShaderProgram* plain_mesh_program = nullptr;  // without it
+  Eigen::Vector2f fog_m = Eigen::Vector2f::Zero();  // where the fog starts and where it is the horizon (set_lighting)
+  bool meshes_fogged = true;  // whether any mesh of this frame reaches into the fog (all_before_fog)
   ShadowMap* shadow_map = nullptr;  // the device's, when this view has shadows
   std::optional<FrameTargets> targets;
   std::optional<ShadowMap> static_shadows;  // the static casters' part of the shadow map (a still camera's)
@@ -417,15 +418,36 @@ struct FrameRenderer::Impl {
     switch_stage(&RenderStageTimes::view_s);
   }
 
+  // The lit meshes' program with the shadow lookup (`shadowed`, when the view has shadows) or without it,
+  // and with the fog when a mesh reaches into it.
+  ShaderProgram& mesh_program(bool shadowed) const {
+    return device->mesh_program(shadowed && settings.shadows, meshes_fogged);
+  }
+
+  // The lit programs this view uses: the meshes' and the ground's, with and without the fog and the shadow
+  // lookup (the ground's only with a shadow map).
+  std::vector<ShaderProgram*> lit_programs() const {
+    std::vector<ShaderProgram*> out;
+    for (bool fog : {false, true}) {
+      for (bool shadows : {false, true}) {
+        if (!shadows || settings.shadows) out.push_back(&device->mesh_program(shadows, fog));
+        if (!shadows || shadow_map) out.push_back(&device->ground_program(shadows, fog));
+      }
+    }
+    return out;
+  }
+
   void set_lighting(const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light, const Eigen::Vector3f& eye_m,
                     double distance_m) {
     // Fog from well behind the subject to the horizon colour, long before the ground plane ends.
     const auto fog_start_m = static_cast<float>(std::max(30.0, 3.0 * distance_m));
     const Eigen::Vector2f fog(fog_start_m, std::min(1800.0f, 6.0f * fog_start_m));
+    fog_m = fog;
+    meshes_fogged = !all_before_fog(bound_corners(all_batches, 0, layout.ground, *meshes), eye_m, fog_start_m);
     const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
     if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
-    for (ShaderProgram* p :
-         {mesh_program, plain_mesh_program, &device->ground_program(), &device->plain_ground_program()}) {
+    const std::vector<ShaderProgram*> lit = lit_programs();
+    for (ShaderProgram* p : lit) {
       p->use();
       p->set("u_view_proj", view_proj);
       p->set("u_light_view_proj", light);
@@ -439,7 +461,7 @@ struct FrameRenderer::Impl {
     // The ground's lighting in linear light (as shade() in the mesh shader, with the normal +z).
     const Eigen::Vector3f ambient(0.36f, 0.40f, 0.48f);
     const Eigen::Vector3f sun = Eigen::Vector3f(1.0f, 0.96f, 0.90f) * (0.85f * kTowardsSun.z());
-    for (ShaderProgram* p : {&device->ground_program(), &device->plain_ground_program()}) {
+    for (ShaderProgram* p : lit) {
       p->use();
       p->set("u_ground_ambient", ambient);
       p->set("u_ground_sun", sun);
@@ -467,6 +489,7 @@ struct FrameRenderer::Impl {
     glEnable(GL_SCISSOR_TEST);
     std::vector<Eigen::Vector3f> casters = bound_corners(all_batches, 0, casters_end, *meshes);
     const Eigen::Vector4f box = light_box(casters, light);
+    const PixelRect clear_rows = rows_before_fog(view_proj, ground_z(), fog_m.x(), width_px, height_px);
     PixelRect shadowed;
     std::vector<PixelRect> patches;
     if (shadow_map && !casters.empty()) {
@@ -474,22 +497,16 @@ struct FrameRenderer::Impl {
       // shadow on the ground plane), without it around: the same ground quad (the same interpolated
       // positions, so where no shadow falls the same pixels), each pixel shaded once. Neither part writes
       // depth: the meshes (clipped at the ground plane) come over them.
-      device->ground_program().use();
       for (const PixelRect& whole_patch : ground_patches(casters_end, light, view_proj, width_px, height_px)) {
         const PixelRect patch = intersect(region, whole_patch);
         if (empty(patch)) continue;
         patches.push_back(patch);
-        glScissor(patch.x, patch.y, patch.width, patch.height);
-        meshes->draw(l.ground, l.ground + 1);
+        draw_ground(patch, true, clear_rows);
       }
       shadowed = screen_rect(shadow_volume(box, near_depth(casters, light), light, ground_z()), view_proj, width_px,
                              height_px);
     }
-    device->plain_ground_program().use();
-    for (const PixelRect& r : subtract(region, patches)) {
-      glScissor(r.x, r.y, r.width, r.height);
-      meshes->draw(l.ground, l.ground + 1);
-    }
+    for (const PixelRect& r : subtract(region, patches)) draw_ground(r, false, clear_rows);
     glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
@@ -510,6 +527,22 @@ struct FrameRenderer::Impl {
     targets->bind_for_drawing();
   }
 
+  // The ground quad inside `r` (scissor on), with the shadow lookup or without it, and without the fog in
+  // `clear_rows` (rows_before_fog), where it would add nothing.
+  void draw_ground(const PixelRect& r, bool shadows, const PixelRect& clear_rows) const {
+    const PixelRect clear = intersect(r, clear_rows);
+    std::vector<PixelRect> fogged = subtract(r, {clear});
+    for (const PixelRect& part : fogged) {
+      device->ground_program(shadows, true).use();
+      glScissor(part.x, part.y, part.width, part.height);
+      meshes->draw(layout.ground, layout.ground + 1);
+    }
+    if (empty(clear)) return;
+    device->ground_program(shadows, false).use();
+    glScissor(clear.x, clear.y, clear.width, clear.height);
+    meshes->draw(layout.ground, layout.ground + 1);
+  }
+
   // Opaque meshes [0, opaque_end) and [casters_end, ground) (other runs' trails, which cast no shadow),
   // then the translucent discs [layout.opaque_end, discs_end) over everything opaque, without writing depth;
   // all inside `layer` and the band being drawn (targets->scissor). The shadow lookup runs only inside `shadowed` (where the
@@ -521,28 +554,30 @@ struct FrameRenderer::Impl {
     const size_t casters_end = layout.casters_end, ground = layout.ground;
     glEnable(GL_CLIP_DISTANCE0);  // at the ground plane (kMeshVertex)
     glEnable(GL_SCISSOR_TEST);
-    mesh_program->use();
-    mesh_program->set("u_clip_at_ground", 1);
-    mesh_program->set("u_disc", 0);
+    ShaderProgram& lit = mesh_program(true);
+    ShaderProgram& plain = mesh_program(false);
+    lit.use();
+    lit.set("u_clip_at_ground", 1);
+    lit.set("u_disc", 0);
     if (!empty(shadowed) && targets->scissor(shadowed)) {
       draw_masked(0, opaque_end, layer.batches);
       draw_masked(casters_end, ground, layer.batches);
     }
-    plain_mesh_program->use();
-    plain_mesh_program->set("u_clip_at_ground", 1);
-    plain_mesh_program->set("u_disc", 0);
+    plain.use();
+    plain.set("u_clip_at_ground", 1);
+    plain.set("u_disc", 0);
     for (const PixelRect& r : outside(layer.bounds, shadowed)) {
       if (!targets->scissor(r)) continue;
       draw_masked(0, opaque_end, layer.batches);
       draw_masked(casters_end, ground, layer.batches);
     }
     if (layout.opaque_end < discs_end && targets->scissor(layer.bounds)) {
-      mesh_program->use();
-      mesh_program->set("u_clip_at_ground", 1);
+      lit.use();
+      lit.set("u_clip_at_ground", 1);
       glDepthMask(GL_FALSE);
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      mesh_program->set("u_disc", 1);
+      lit.set("u_disc", 1);
       draw_masked(layout.opaque_end, discs_end, layer.batches);
       glDepthMask(GL_TRUE);
       glDisable(GL_BLEND);
@@ -915,8 +950,6 @@ void FrameRenderer::init(GlDevice& device, const RenderSettings& settings, const
     m.bounds.extend(m.companions.back()->bounds());
   }
   m.meshes->upload();
-  m.mesh_program = &device.mesh_program(settings.shadows);
-  m.plain_mesh_program = &device.mesh_program(false);
   if (settings.shadows) m.shadow_map = &device.shadow_map();
   m.targets.emplace();
   if (m.scene->trail_mesh() >= 0) m.trail_scenes.emplace_back(m.scene->trail_mesh(), &*m.scene);

@@ -15,27 +15,34 @@ void bind_shadow_sampler(ShaderProgram& p) {
   p.set("u_shadow_map", 0);
 }
 
+std::string lighting(bool shadows, bool fog) {
+  return std::string("#version 330 core\n#define ROTORLAB_SHADOWS ") + (shadows ? "1" : "0") +
+         "\n#define ROTORLAB_FOG " + (fog ? "1" : "0") + "\n" + shaders::kLighting;
+}
+
+// A lit program of kMeshVertex and `fragment` (appended to the lighting), made on first use.
+ShaderProgram& lit_program(std::unique_ptr<ShaderProgram>& p, bool shadows, bool fog, const char* fragment,
+                           const char* name) {
+  if (!p) {
+    p = std::make_unique<ShaderProgram>(shaders::kMeshVertex, lighting(shadows, fog) + fragment, name);
+    bind_shadow_sampler(*p);
+  }
+  return *p;
+}
+
 }  // namespace
 
 GlDevice::GlDevice(GlBackendKind backend, int cpu_raster_threads, const std::vector<std::string>& mesh_files)
     : context_(create_gl_context(backend, cpu_raster_threads)), mesh_files_(mesh_files), backend_(backend) {
   t_current = this;
-  const std::string plain_lighting = std::string(shaders::kShadowsOff) + shaders::kLighting;
-  ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex,
-                          std::string(shaders::kShadowsOn) + shaders::kLighting + shaders::kGroundFragment,
-                          "ground");
-  plain_ground_program_ = std::make_unique<ShaderProgram>(shaders::kMeshVertex, plain_lighting + shaders::kGroundFragment, "ground");
   sky_program_ = std::make_unique<ShaderProgram>(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
   depth_program_ = std::make_unique<ShaderProgram>(shaders::kDepthVertex, shaders::kDepthFragment, "depth");
-  bind_shadow_sampler(*ground_program_);
-  bind_shadow_sampler(*plain_ground_program_);
 }
 
 GlDevice::~GlDevice() {
   make_current();
   for (auto& p : mesh_program_) p.reset();
-  ground_program_.reset();
-  plain_ground_program_.reset();
+  for (auto& p : ground_program_) p.reset();
   sky_program_.reset();
   depth_program_.reset();
   fxaa_program_.reset();
@@ -60,17 +67,16 @@ std::string GlDevice::description() {
   return context_->name();
 }
 
-ShaderProgram& GlDevice::mesh_program(bool shadows) {
-  std::unique_ptr<ShaderProgram>& p = mesh_program_[shadows ? 1 : 0];
-  if (!p) {
-    make_current();
-    // Every receiver gets the soft kernel (walls were stair-stepped with a single 2x2 PCF tap); it runs only
-    // where a shadow can fall (FrameRenderer's shadowed rectangle).
-    const std::string lighting = std::string(shadows ? shaders::kShadowsOn : shaders::kShadowsOff) + shaders::kLighting;
-    p = std::make_unique<ShaderProgram>(shaders::kMeshVertex, lighting + shaders::kMeshFragment, "mesh");
-    bind_shadow_sampler(*p);
-  }
-  return *p;
+// Every receiver gets the soft kernel (walls were stair-stepped with a single 2x2 PCF tap); it runs only
+// where a shadow can fall (FrameRenderer's shadowed rectangles).
+ShaderProgram& GlDevice::mesh_program(bool shadows, bool fog) {
+  make_current();
+  return lit_program(mesh_program_[2 * int(shadows) + int(fog)], shadows, fog, shaders::kMeshFragment, "mesh");
+}
+
+ShaderProgram& GlDevice::ground_program(bool shadows, bool fog) {
+  make_current();
+  return lit_program(ground_program_[2 * int(shadows) + int(fog)], shadows, fog, shaders::kGroundFragment, "ground");
 }
 
 ShaderProgram& GlDevice::fxaa_program() {

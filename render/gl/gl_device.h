@@ -36,9 +36,9 @@ class GlDevice {
   GlBackendKind backend() const { return backend_; }
   std::string description();  // "osmesa (llvmpipe ...)"
 
-  ShaderProgram& mesh_program(bool shadows);  // lit meshes, with or without the shadow lookup
-  ShaderProgram& ground_program() { return *ground_program_; }  // soft shadows on the ground patch
-  ShaderProgram& plain_ground_program() { return *plain_ground_program_; }
+  // Lit meshes and the ground plane, with or without the shadow lookup and the fog; made on first use.
+  ShaderProgram& mesh_program(bool shadows, bool fog);
+  ShaderProgram& ground_program(bool shadows, bool fog);
   ShaderProgram& sky_program() { return *sky_program_; }
   ShaderProgram& depth_program() { return *depth_program_; }
   ShaderProgram& fxaa_program();  // the post-process anti-aliasing pass; compiled on first use
@@ -54,8 +54,7 @@ class GlDevice {
   // may run while the environment changes.
   MeshFileCache mesh_files_;
   GlBackendKind backend_;
-  std::unique_ptr<ShaderProgram> mesh_program_[2], ground_program_, plain_ground_program_, sky_program_,
-      depth_program_, fxaa_program_;
+  std::unique_ptr<ShaderProgram> mesh_program_[4], ground_program_[4], sky_program_, depth_program_, fxaa_program_;
   std::unique_ptr<ShadowMap> shadow_map_;
 };
 

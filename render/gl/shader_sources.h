@@ -36,10 +36,10 @@ void main() {
 )";
 
 // Shared lighting: sun with PCF shadow, sky/ground hemisphere ambient, a little specular, distance fog.
-// Prefixed by kShadowsOn or kShadowsOff: a CPU rasteriser runs both sides of a branch, so the shadow
-// lookup is compiled in or out rather than switched by a uniform.
-inline constexpr const char* kShadowsOn = "#version 330 core\n#define ROTORLAB_SHADOWS 1\n";
-inline constexpr const char* kShadowsOff = "#version 330 core\n#define ROTORLAB_SHADOWS 0\n";
+// Prefixed by "#version 330 core" and the defines ROTORLAB_SHADOWS and ROTORLAB_FOG (0 or 1; GlDevice):
+// a CPU rasteriser runs both sides of a branch, so the shadow lookup and the fog are compiled in or out
+// rather than switched by a uniform. Without fog a pixel is what the fogged program gives it nearer
+// than the fog's start (smoothstep is exactly 0 there, and mix with 0 the colour itself).
 inline constexpr const char* kLighting = R"(
 uniform sampler2DShadow u_shadow_map;
 uniform vec3 u_light_dir;
@@ -80,8 +80,10 @@ vec3 shade(vec3 srgb, vec3 n, float specular) {
   vec3 ambient = mix(vec3(0.16, 0.15, 0.14), vec3(0.36, 0.40, 0.48), 0.5 + 0.5 * n.z);
   vec3 lin = base * (ambient + vec3(1.0, 0.96, 0.90) * (0.85 * ndl * sun)) + vec3(spec);
   vec3 c = sqrt(lin);
-  float fog = smoothstep(u_fog_m.x, u_fog_m.y, distance(u_eye, v_world));
-  return mix(c, u_horizon, fog);
+#if ROTORLAB_FOG
+  c = mix(c, u_horizon, smoothstep(u_fog_m.x, u_fog_m.y, distance(u_eye, v_world)));
+#endif
+  return c;
 }
 )";
 
@@ -131,8 +133,10 @@ void main() {
 #else
   color *= u_ground_lit;
 #endif
-  float fog = smoothstep(u_fog_m.x, u_fog_m.y, 1.0 / gl_FragCoord.w);  // view depth: free, unlike distance()
-  frag_color = vec4(mix(color, u_horizon, fog), 1.0);
+#if ROTORLAB_FOG
+  color = mix(color, u_horizon, smoothstep(u_fog_m.x, u_fog_m.y, 1.0 / gl_FragCoord.w));  // view depth: free, unlike distance()
+#endif
+  frag_color = vec4(color, 1.0);
 }
 )";
 
