@@ -695,7 +695,7 @@ struct FrameRenderer::Impl {
 
   // The tube meshes' runs of segments (DrawScene::tube_boxes), of this view's runs.
   std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b) const {
-    constexpr int kSegmentsPerBox = 8;
+    constexpr int kSegmentsPerBox = 4;
     std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
     for (size_t c = 0; c < companions.size() && boxes.empty(); ++c) {
       boxes = companions[c]->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
