@@ -424,14 +424,14 @@ struct FrameRenderer::Impl {
     return device->mesh_program(shadowed && settings.shadows, meshes_fogged);
   }
 
-  // The lit programs this view uses: the meshes' and the ground's, with and without the fog and the shadow
+  // The lit programs this view uses, the ground's or the meshes', with and without the fog and the shadow
   // lookup (the ground's only with a shadow map).
-  std::vector<ShaderProgram*> lit_programs() const {
+  std::vector<ShaderProgram*> lit_programs(bool ground) const {
     std::vector<ShaderProgram*> out;
     for (bool fog : {false, true}) {
       for (bool shadows : {false, true}) {
-        if (!shadows || settings.shadows) out.push_back(&device->mesh_program(shadows, fog));
-        if (!shadows || shadow_map) out.push_back(&device->ground_program(shadows, fog));
+        if (ground && (!shadows || shadow_map)) out.push_back(&device->ground_program(shadows, fog));
+        if (!ground && (!shadows || settings.shadows)) out.push_back(&device->mesh_program(shadows, fog));
       }
     }
     return out;
@@ -446,7 +446,9 @@ struct FrameRenderer::Impl {
     meshes_fogged = !all_before_fog(bound_corners(all_batches, 0, layout.ground, *meshes), eye_m, fog_start_m);
     const float bias = shadow_map ? 1.0f / float(shadow_map->size()) : 0.0f;
     if (shadow_map) shadow_map->bind_texture(GL_TEXTURE0);
-    const std::vector<ShaderProgram*> lit = lit_programs();
+    const std::vector<ShaderProgram*> ground = lit_programs(true);
+    std::vector<ShaderProgram*> lit = lit_programs(false);
+    lit.insert(lit.end(), ground.begin(), ground.end());
     for (ShaderProgram* p : lit) {
       p->use();
       p->set("u_view_proj", view_proj);
@@ -461,7 +463,7 @@ struct FrameRenderer::Impl {
     // The ground's lighting in linear light (as shade() in the mesh shader, with the normal +z).
     const Eigen::Vector3f ambient(0.36f, 0.40f, 0.48f);
     const Eigen::Vector3f sun = Eigen::Vector3f(1.0f, 0.96f, 0.90f) * (0.85f * kTowardsSun.z());
-    for (ShaderProgram* p : lit) {
+    for (ShaderProgram* p : ground) {
       p->use();
       p->set("u_ground_ambient", ambient);
       p->set("u_ground_sun", sun);
