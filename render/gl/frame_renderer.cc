@@ -981,8 +981,13 @@ void FrameRenderer::render_into(double t_s, const CameraPose& camera, const Pixe
   const int band_px = frame_px <= m.settings.msaa_layer_max_pixels
                           ? int(frame_px)
                           : std::min(m.settings.msaa_band_max_pixels, m.settings.msaa_layer_max_pixels);
-  m.targets->ensure(width_px, height_px, m.settings.msaa_samples, m.settings.fxaa ? &m.device->fxaa_program() : nullptr,
-                    !m.settings.msaa_whole_frame, band_px);
+  TargetPrograms programs;
+  if (m.settings.fxaa) programs.fxaa = &m.device->fxaa_program();
+  if (!m.settings.msaa_whole_frame && m.settings.msaa_samples > 1) {
+    programs.layer_copy = &m.device->layer_copy_program();
+    programs.layer_resolve = &m.device->layer_resolve_program();
+  }
+  m.targets->ensure(width_px, height_px, m.settings.msaa_samples, programs, !m.settings.msaa_whole_frame, band_px);
 
   // One instance upload per frame, in buffer order (Impl::Layout): what stays, what moves, the ground. Every
   // mesh before the ground but other runs' trails casts shadows: a spinning propeller's disc shadow is what

@@ -46,6 +46,8 @@ GlDevice::~GlDevice() {
   sky_program_.reset();
   depth_program_.reset();
   fxaa_program_.reset();
+  layer_copy_program_.reset();
+  layer_resolve_program_.reset();
   shadow_map_.reset();
   if (t_current == this) t_current = nullptr;
 }
@@ -79,12 +81,28 @@ ShaderProgram& GlDevice::ground_program(bool shadows, bool fog) {
   return lit_program(ground_program_[2 * int(shadows) + int(fog)], shadows, fog, shaders::kGroundFragment, "ground");
 }
 
+namespace {
+
+ShaderProgram& made_once(std::unique_ptr<ShaderProgram>& p, const char* vertex, const char* fragment, const char* name) {
+  if (!p) p = std::make_unique<ShaderProgram>(vertex, fragment, name);
+  return *p;
+}
+
+}  // namespace
+
 ShaderProgram& GlDevice::fxaa_program() {
-  if (!fxaa_program_) {
-    make_current();
-    fxaa_program_ = std::make_unique<ShaderProgram>(shaders::kSkyVertex, shaders::kFxaaFragment, "fxaa");
-  }
-  return *fxaa_program_;
+  make_current();
+  return made_once(fxaa_program_, shaders::kSkyVertex, shaders::kFxaaFragment, "fxaa");
+}
+
+ShaderProgram& GlDevice::layer_copy_program() {
+  make_current();
+  return made_once(layer_copy_program_, shaders::kLayerVertex, shaders::kLayerCopyFragment, "layer copy");
+}
+
+ShaderProgram& GlDevice::layer_resolve_program() {
+  make_current();
+  return made_once(layer_resolve_program_, shaders::kLayerVertex, shaders::kLayerResolveFragment, "layer resolve");
 }
 
 ShadowMap& GlDevice::shadow_map() {

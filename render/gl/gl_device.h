@@ -42,6 +42,9 @@ class GlDevice {
   ShaderProgram& sky_program() { return *sky_program_; }
   ShaderProgram& depth_program() { return *depth_program_; }
   ShaderProgram& fxaa_program();  // the post-process anti-aliasing pass; compiled on first use
+  // A multisampled layer's copy in and resolve (FrameTargets); compiled on first use.
+  ShaderProgram& layer_copy_program();
+  ShaderProgram& layer_resolve_program();
   ShadowMap& shadow_map();  // made on first use; a view renders its own shadows into it each frame
 
   // The contents of a mesh file, read once per device (assimp's parsing is the slow part of a new view).
@@ -54,7 +57,8 @@ class GlDevice {
   // may run while the environment changes.
   MeshFileCache mesh_files_;
   GlBackendKind backend_;
-  std::unique_ptr<ShaderProgram> mesh_program_[4], ground_program_[4], sky_program_, depth_program_, fxaa_program_;
+  std::unique_ptr<ShaderProgram> mesh_program_[4], ground_program_[4], sky_program_, depth_program_, fxaa_program_,
+      layer_copy_program_, layer_resolve_program_;
   std::unique_ptr<ShadowMap> shadow_map_;
 };
 

@@ -16,13 +16,20 @@ void FrameTargets::release() {
   glDeleteRenderbuffers(1, &resolve_rb_);
   glDeleteRenderbuffers(1, &post_rb_);
   glDeleteTextures(1, &scene_texture_);
+  glDeleteTextures(1, &layer_texture_);
+  glDeleteTextures(1, &base_texture_);
   glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteVertexArrays(1, &rects_vao_);
+  glDeleteBuffers(1, &rects_vbo_);
   draw_fbo_ = resolve_fbo_ = post_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = post_rb_ = scene_texture_ = 0;
+  layer_texture_ = base_texture_ = rects_vao_ = rects_vbo_ = 0;
   empty_vao_ = background_fbo_ = background_rb_ = 0;
   background_saved_ = false;
 }
 
 namespace {
+
+constexpr int kRectsTextureUnit = 3;  // 0: the shadow map, 1: FXAA's input
 
 GLuint renderbuffer(GLenum format, int samples, int w, int h) {
   GLuint rb = 0;
@@ -59,14 +66,18 @@ void check_complete(const char* what) {
 
 }  // namespace
 
-void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa, bool layered,
+void FrameTargets::ensure(int width_px, int height_px, int samples, const TargetPrograms& programs, bool layered,
                           int max_layer_pixels) {
+  ShaderProgram* fxaa = programs.fxaa;
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
   layered = layered && samples > 1;
+  if (layered && (!programs.layer_copy || !programs.layer_resolve)) {
+    throw std::logic_error("FrameTargets: a multisampled layer needs its copy and resolve programs");
+  }
   const int band_rows = layered ? std::clamp(max_layer_pixels / std::max(1, width_px), 1, height_px) : height_px;
-  if (width_px == width_ && height_px == height_ && samples == samples_ && fxaa == fxaa_ && layered == layered_ &&
+  if (width_px == width_ && height_px == height_ && samples == samples_ && fxaa == programs_.fxaa && layered == layered_ &&
       band_rows == band_rows_) {
     return;
   }
@@ -74,7 +85,7 @@ void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgra
   width_ = width_px;
   height_ = height_px;
   samples_ = samples;
-  fxaa_ = fxaa;
+  programs_ = programs;
   layered_ = layered;
   band_rows_ = band_rows;
   if (fxaa) scene_texture_ = scene_texture(width_px, height_px);
@@ -82,6 +93,12 @@ void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgra
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   if (fxaa && samples == 1) {  // drawn straight into the filter's input
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_texture_, 0);
+  } else if (layered) {  // read by the resolve's shader
+    glGenTextures(1, &layer_texture_);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, layer_texture_);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width_px, band_rows, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, layer_texture_, 0);
   } else {
     color_rb_ = renderbuffer(GL_RGBA8, samples, width_px, band_rows);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
@@ -94,11 +111,23 @@ void FrameTargets::ensure(int width_px, int height_px, int samples, ShaderProgra
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
     if (fxaa) {
       glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_texture_, 0);
+    } else if (layered) {  // read by the copy's shader
+      base_texture_ = scene_texture(width_px, height_px);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, base_texture_, 0);
     } else {
       resolve_rb_ = renderbuffer(GL_RGBA8, 1, width_px, height_px);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     }
     check_complete("resolve");
+  }
+  if (layered) {
+    glGenVertexArrays(1, &rects_vao_);
+    glGenBuffers(1, &rects_vbo_);
+    glBindVertexArray(rects_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, rects_vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
   }
   if (fxaa) {
     glGenFramebuffers(1, &post_fbo_);
@@ -117,9 +146,9 @@ void FrameTargets::run_fxaa() const {
   glDisable(GL_BLEND);
   glActiveTexture(GL_TEXTURE1);  // unit 0 is the shadow map's
   glBindTexture(GL_TEXTURE_2D, scene_texture_);
-  fxaa_->use();
-  fxaa_->set("u_scene", 1);
-  fxaa_->set("u_rcp_frame", Eigen::Vector2f(1.0f / float(width_), 1.0f / float(height_)));
+  programs_.fxaa->use();
+  programs_.fxaa->set("u_scene", 1);
+  programs_.fxaa->set("u_rcp_frame", Eigen::Vector2f(1.0f / float(width_), 1.0f / float(height_)));
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -206,19 +235,18 @@ void FrameTargets::begin_band(int index) {
   // A buffer as tall as the frame is drawn unshifted (the same pixels as before the bands existed).
   band_offset_y_ = band_rows_ < height_ ? grid_y : 0;
   const int dy = band_offset_y_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fbo_);
-  for (const PixelRect& r : band_rects()) {
-    const int rx1 = r.x + r.width, ry1 = r.y + r.height;
-    glBlitFramebuffer(r.x, r.y, rx1, ry1, r.x, r.y - dy, rx1, ry1 - dy, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  ShaderProgram& copy = *programs_.layer_copy;  // colour and the far depth, in one draw
+  copy.use();
+  copy.set("u_dy_px", dy);
+  copy.set("u_base", kRectsTextureUnit);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDepthMask(GL_TRUE);
+  draw_band_rects(copy, GL_TEXTURE_2D, programs_.fxaa ? scene_texture_ : base_texture_, band_rows_, dy);
+  glDepthFunc(GL_LESS);
   glViewport(0, -dy, width_, height_);
   glEnable(GL_SCISSOR_TEST);  // nothing outside the band is copied back
-  for (const PixelRect& r : band_rects()) {
-    scissor(r);
-    glClear(GL_DEPTH_BUFFER_BIT);
-  }
   scissor(band_);
 }
 
@@ -244,13 +272,48 @@ bool FrameTargets::scissor(const PixelRect& rect) const {
 void FrameTargets::end_band() const {
   if (!layered_) return;
   glDisable(GL_SCISSOR_TEST);
-  const int dy = band_offset_y_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  ShaderProgram& resolve = *programs_.layer_resolve;
+  resolve.use();
+  resolve.set("u_dy_px", band_offset_y_);
+  resolve.set("u_samples", samples_);
+  resolve.set("u_layer", kRectsTextureUnit);
+  GLboolean depth_test = GL_FALSE;
+  glGetBooleanv(GL_DEPTH_TEST, &depth_test);
+  glDisable(GL_DEPTH_TEST);
+  draw_band_rects(resolve, GL_TEXTURE_2D_MULTISAMPLE, layer_texture_, height_, 0);
+  if (depth_test) glEnable(GL_DEPTH_TEST);
+}
+
+void FrameTargets::draw_band_rects(ShaderProgram& program, GLenum texture_kind, GLuint texture, int target_rows,
+                                   int target_row0) const {
+  std::vector<float> corners;  // two triangles a rectangle, in the target's pixels
   for (const PixelRect& r : band_rects()) {
-    const int x1 = r.x + r.width, y1 = r.y + r.height;
-    glBlitFramebuffer(r.x, r.y - dy, x1, y1 - dy, r.x, r.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    const float x0 = float(r.x), x1 = float(r.x + r.width);
+    const float y0 = float(r.y - target_row0), y1 = float(r.y + r.height - target_row0);
+    corners.insert(corners.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
   }
+  GLint vao = 0;
+  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+  GLboolean blend = GL_FALSE, cull = GL_FALSE;
+  glGetBooleanv(GL_BLEND, &blend);
+  glGetBooleanv(GL_CULL_FACE, &cull);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glViewport(0, 0, width_, target_rows);
+  program.set("u_target_px", Eigen::Vector2f(float(width_), float(target_rows)));
+  glActiveTexture(GL_TEXTURE0 + kRectsTextureUnit);
+  glBindTexture(texture_kind, texture);
+  glBindVertexArray(rects_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, rects_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(float)), corners.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(corners.size() / 2));
+  glBindTexture(texture_kind, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(GLuint(vao));
+  if (blend) glEnable(GL_BLEND);
+  if (cull) glEnable(GL_CULL_FACE);
 }
 
 void FrameTargets::read(Image& out, int x_px, int y_px) const {
@@ -268,7 +331,7 @@ void FrameTargets::read(Image& out, int x_px, int y_px) const {
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   }
-  if (fxaa_) {
+  if (programs_.fxaa) {
     run_fxaa();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, post_fbo_);
   }

@@ -12,6 +12,13 @@
 
 namespace rotorlab {
 
+// The device's programs the targets draw with.
+struct TargetPrograms {
+  ShaderProgram* fxaa = nullptr;           // filters the resolved image before read-back; nullptr: none
+  ShaderProgram* layer_copy = nullptr;     // layered: the base into the multisampled buffer (kLayerCopyFragment)
+  ShaderProgram* layer_resolve = nullptr;  // layered: the multisampled buffer back (kLayerResolveFragment)
+};
+
 class FrameTargets {
  public:
   FrameTargets() = default;
@@ -20,11 +27,12 @@ class FrameTargets {
   FrameTargets& operator=(const FrameTargets&) = delete;
 
   // (Re)creates the buffers when the size, sample count or post filter changes; samples <= 1 means no
-  // MSAA; `fxaa` (the device's FXAA program, nullptr for none) filters the resolved image before read-back.
+  // MSAA; `programs.fxaa` filters the resolved image before read-back.
   // `layered` (with samples > 1): only what is drawn between begin_band() and end_band() is multisampled, in a
   // buffer of the frame's width and at most `max_layer_pixels` / width rows (at least one): a taller layer is
   // drawn in bands of those rows, so the multisampled buffers need not cover a large frame (1080p: 66 MB).
-  void ensure(int width_px, int height_px, int samples, ShaderProgram* fxaa = nullptr, bool layered = false,
+  // It needs `programs.layer_copy` and `layer_resolve`.
+  void ensure(int width_px, int height_px, int samples, const TargetPrograms& programs, bool layered = false,
               int max_layer_pixels = 1 << 30);
   // The framebuffer drawn into first: the single-sample base when layered, else the only one.
   void bind_for_drawing() const;
@@ -63,6 +71,10 @@ class FrameTargets {
   void release();
   void run_fxaa() const;
   void copy_rects(GLuint from, GLuint to, const std::vector<PixelRect>& rects) const;
+  // Layered: draws the band's rectangles into the bound framebuffer (`target_rows` tall, whose row 0 is frame
+  // row `target_row0`) with `program`, reading `texture` (of `texture_kind`) on a unit of its own.
+  void draw_band_rects(ShaderProgram& program, GLenum texture_kind, GLuint texture, int target_rows,
+                       int target_row0) const;
   PixelRect clamp_rect(const PixelRect& r) const;
   PixelRect layer_, band_;   // the layer (its rectangles' bounds); the band being drawn (frame pixels)
   std::vector<PixelRect> layer_rects_;  // the layer's rectangles (clamped), copied and resolved
@@ -71,9 +83,11 @@ class FrameTargets {
   int first_band_ = 0;       // the layer's first band on the grid of band_rows_ rows
   int width_ = 0, height_ = 0, samples_ = -1, band_rows_ = 0;
   bool layered_ = false;
-  ShaderProgram* fxaa_ = nullptr;
-  GLuint draw_fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;  // layered: the multisampled layer
-  GLuint resolve_fbo_ = 0, resolve_rb_ = 0;           // layered: the single-sample base
+  TargetPrograms programs_;
+  GLuint draw_fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;  // layered: the multisampled layer (colour: layer_texture_)
+  GLuint resolve_fbo_ = 0, resolve_rb_ = 0;           // layered: the single-sample base (colour: base_texture_)
+  GLuint layer_texture_ = 0, base_texture_ = 0;       // layered: sampled by each other's copy
+  GLuint rects_vao_ = 0, rects_vbo_ = 0;              // layered: the quads of the band's rectangles
   GLuint scene_texture_ = 0;  // with FXAA: the single-sample scene (drawn into or resolved to), its input
   GLuint post_fbo_ = 0, post_rb_ = 0, empty_vao_ = 0;  // with FXAA: its output, read back
   GLuint background_fbo_ = 0, background_rb_ = 0;      // the saved background (same size, single-sample)

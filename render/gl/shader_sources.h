@@ -168,6 +168,40 @@ void main() {
 }
 )";
 
+// The multisampled layer's rectangles (FrameTargets): each quad given in pixels of the buffer drawn into.
+// One draw copies all of them in, one draws them back: llvmpipe's blit sets its target anew for every
+// rectangle, which ends a scene each time (its threads meet at every end, and each rectangle cost a pass).
+inline constexpr const char* kLayerVertex = R"(#version 330 core
+layout(location = 0) in vec2 a_px;
+uniform vec2 u_target_px;
+void main() { gl_Position = vec4(a_px / u_target_px * 2.0 - 1.0, 0.0, 1.0); }
+)";
+
+// The base into every sample of the layer, with the far depth (the layer's row 0 is the frame's row u_dy_px).
+inline constexpr const char* kLayerCopyFragment = R"(#version 330 core
+uniform sampler2D u_base;
+uniform int u_dy_px;
+out vec4 frag_color;
+void main() {
+  frag_color = texelFetch(u_base, ivec2(gl_FragCoord.xy) + ivec2(0, u_dy_px), 0);
+  gl_FragDepth = 1.0;
+}
+)";
+
+// The layer's samples averaged back into the base: what a resolving blit gives, to the bit.
+inline constexpr const char* kLayerResolveFragment = R"(#version 330 core
+uniform sampler2DMS u_layer;
+uniform int u_dy_px;
+uniform int u_samples;
+out vec4 frag_color;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy) - ivec2(0, u_dy_px);
+  vec4 sum = vec4(0.0);
+  for (int i = 0; i < u_samples; ++i) sum += texelFetch(u_layer, p, i);
+  frag_color = sum / float(u_samples);
+}
+)";
+
 // FXAA 3.11 (Lottes 2011, "FXAA", NVIDIA white paper; the "quality" pixel shader), written from the paper's
 // algorithm: a pixel whose 3x3 neighbourhood has little luma contrast is passed through (most of a frame:
 // one cheap test); on an edge, the edge's direction and the side of steeper gradient are found, the edge

@@ -396,6 +396,40 @@ namespace {
 // must give the picture of the one-band render: every band copied from the base, drawn with the meshes in the
 // right rows and resolved back. Only rasterisation rounding may differ (the viewport is shifted by whole rows):
 // a few edge pixels, never a missing or displaced part.
+// The layered MSAA (only the meshes' rectangles multisampled, copied in and resolved by shaders) gives
+// what multisampling the whole frame gives, where the driver resolves it: the ground and sky are shaded once
+// a pixel either way. Frames of a moving camera with the trail and the reference path across them (dozens
+// of rectangles). Measured: at most 1 of 255 in 4-8 of the 57 600 pixels; a resolve that reads one sample
+// differs by up to 150 levels in 700-1200 pixels.
+TEST(FrameRendererLayer, MultisampledLayerGivesTheWholeFrameMultisampledPicture) {
+  const TrajectorySampler traj(demo_flight_table({}), "flight");
+  constexpr int kLayerW = 320, kLayerH = 180;
+  RenderSettings layered = small_settings();
+  layered.reference_path = true;
+  RenderSettings whole = layered;
+  whole.msaa_whole_frame = true;
+  GlDevice device(layered.backend);
+  FrameRenderer a(device, layered, demo_airframe("quad_x"), traj), b(device, whole, demo_airframe("quad_x"), traj);
+  Image ia, ib;
+  for (double t : {1.5, 3.0, 4.5}) {
+    const Eigen::Vector3d p = traj.at(t).position_m;
+    CameraPose camera;
+    camera.eye_m = p + Eigen::Vector3d(-1.2, -1.6, 0.9);
+    camera.target_m = p;
+    a.render(t, camera, kLayerW, kLayerH, ia);
+    b.render(t, camera, kLayerW, kLayerH, ib);
+    int differ = 0, largest = 0;
+    for (size_t i = 0; i < ia.rgba.size(); i += 4) {
+      int d = 0;
+      for (size_t c = 0; c < 3; ++c) d = std::max(d, std::abs(int(ia.rgba[i + c]) - int(ib.rgba[i + c])));
+      differ += d > 0;
+      largest = std::max(largest, d);
+    }
+    EXPECT_LE(largest, 1) << "t = " << t;
+    EXPECT_LT(differ, kLayerW * kLayerH / 2000) << "t = " << t;  // under 0.05 % of the pixels
+  }
+}
+
 TEST(FrameRendererBands, BandedLayerGivesTheOneBandPicture) {
   const TrajectorySampler traj(demo_flight_table({}), "flight");
   CameraPose camera;
