@@ -260,11 +260,14 @@ std::vector<PixelRect> subtract(const PixelRect& outer, const std::vector<PixelR
 }
 
 // Rectangles to redraw or multisample: each clipped to the frame, empty ones left out, and two joined where
-// their union costs little more than both (each redrawn rectangle costs a pass over every mesh's vertices
-// besides its pixels, each multisampled one a copy, a depth clear and a resolve: about as much as 6000 pixels
-// at 720p on llvmpipe; scaled with the frame, as a share of it).
-std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px) {
-  const long slack_px = long(width_px) * long(height_px) / 150;
+// their union costs little more than both, `1 / slack_share` of the frame's pixels at most (each redrawn
+// rectangle costs a pass over every mesh's vertices besides its pixels: about as much as 6000 pixels at 720p
+// on llvmpipe, kRedrawSlackShare; a multisampled one only its pixels and two triangles more in the copy and
+// the resolve, kLayerSlackShare).
+constexpr long kRedrawSlackShare = 150, kLayerSlackShare = 10000;
+std::vector<PixelRect> joined(const std::vector<PixelRect>& rects, int width_px, int height_px,
+                              long slack_share = kRedrawSlackShare) {
+  const long slack_px = long(width_px) * long(height_px) / slack_share;
   std::vector<PixelRect> out;
   for (const PixelRect& r : rects) {
     const PixelRect c = intersect(r, {0, 0, width_px, height_px});
@@ -697,7 +700,7 @@ struct FrameRenderer::Impl {
 
   // The tube meshes' runs of segments (DrawScene::tube_boxes), of this view's runs.
   std::vector<Eigen::AlignedBox3f> tube_boxes(const Batch& b) const {
-    constexpr int kSegmentsPerBox = 4;
+    constexpr int kSegmentsPerBox = 2;
     std::vector<Eigen::AlignedBox3f> boxes = scene->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
     for (size_t c = 0; c < companions.size() && boxes.empty(); ++c) {
       boxes = companions[c]->tube_boxes(b.mesh, b.index_count, kSegmentsPerBox);
@@ -752,7 +755,7 @@ struct FrameRenderer::Impl {
         }
       }
     }
-    layer.rects = disjoint(joined(seen, width_px, height_px));
+    layer.rects = disjoint(joined(seen, width_px, height_px, kLayerSlackShare));
     for (const PixelRect& r : layer.rects) layer.bounds = unite(layer.bounds, r);
     return layer;
   }
