@@ -94,8 +94,16 @@ void RgbaToYuv420::convert(const Image& image, uint8_t* const planes[3], const i
                                 std::to_string(image.height) + ", not " + std::to_string(width_px_) + "x" +
                                 std::to_string(height_px_));
   }
+  rows_seen_ += height_px_;
+  if (unhashed_left_ > 0) {
+    --unhashed_left_;
+    convert_rows(image, 0, height_px_, planes, strides);
+    tile_hashes_.clear();  // stale: the next hashed frame is converted whole
+    return;
+  }
   const int tiles = (height_px_ + kTileRows - 1) / kTileRows;
   const bool first_frame = tile_hashes_.empty();
+  int changed_tiles = 0;
   if (first_frame) tile_hashes_.resize(size_t(tiles));
   const size_t row_bytes = size_t(width_px_) * 4;
   int run_start = -1;  // first row of the run of changed tiles being gathered
@@ -105,6 +113,8 @@ void RgbaToYuv420::convert(const Image& image, uint8_t* const planes[3], const i
     const TileHash hash{h.low64, h.high64};
     const bool changed = first_frame || !(tile_hashes_[size_t(tile)] == hash);
     tile_hashes_[size_t(tile)] = hash;
+    ++tiles_hashed_;
+    changed_tiles += changed;
     if (changed) {
       if (run_start < 0) run_start = y0;
     } else if (run_start >= 0) {
@@ -113,7 +123,7 @@ void RgbaToYuv420::convert(const Image& image, uint8_t* const planes[3], const i
     }
   }
   if (run_start >= 0) convert_rows(image, run_start, height_px_, planes, strides);
-  rows_seen_ += height_px_;
+  if (!first_frame && changed_tiles == tiles) unhashed_left_ = kUnhashedFrames;
 }
 
 }  // namespace rotorlab

@@ -14,7 +14,11 @@
 // kMarginRows on either side, and the rows of the margin beyond the reach get their earlier values back.
 // With that margin every row is exactly what a whole-frame conversion gives it (compared byte for byte in
 // the tests); rows that did not move keep what the previous conversion wrote, which is the same.
-// A frame that changed everywhere (a moving camera) is one run: the whole frame in one call, as before.
+// A frame that changed everywhere (a moving camera) is one run: the whole frame in one call, as before,
+// and the kUnhashedFrames after it are converted whole without hashing (a moving camera's frames change
+// everywhere; hashing them was a quarter of their conversion's cost); the frame after those is hashed
+// and converted whole, and the next compared with it again, so a camera that stops is seen 8 frames later
+// at most.
 // Runs are converted in multiples of kRunQuantumRows (more rows than changed give the same values), so
 // that few run heights occur, and at most kMaxContexts swscale contexts are kept (least recently used
 // out): 370 KB each at 1080p, and a 10-minute video meets many heights.
@@ -35,6 +39,7 @@ class RgbaToYuv420 {
   static constexpr int kMarginRows = 4;  // the reach and the two more rows that filter reads
   static constexpr int kRunQuantumRows = 64;
   static constexpr size_t kMaxContexts = 8;
+  static constexpr int kUnhashedFrames = 6;
   // swscale's flags: each chroma sample the mean of its 2x2 pixels (SWS_AREA from full-width chroma,
   // SWS_FULL_CHR_H_INP, which swscale computes with SIMD). Twice as fast as SWS_BILINEAR's half-width chroma
   // input (plain C), the same luma, and closer to the picture round trip (RGBA -> yuv420p -> RGBA).
@@ -51,6 +56,7 @@ class RgbaToYuv420 {
 
   int64_t rows_seen() const { return rows_seen_; }
   int64_t rows_converted() const { return rows_converted_; }
+  int64_t tiles_hashed() const { return tiles_hashed_; }
 
  private:
   SwsContext* context(int height_px);  // cached per run height
@@ -69,7 +75,8 @@ class RgbaToYuv420 {
   std::map<int, Context> contexts_;  // by run height (with its margins)
   int64_t uses_ = 0;
   std::vector<uint8_t> margins_;   // the margin rows' values, put back after a run's conversion
-  int64_t rows_seen_ = 0, rows_converted_ = 0;
+  int64_t rows_seen_ = 0, rows_converted_ = 0, tiles_hashed_ = 0;
+  int unhashed_left_ = 0;  // frames still to convert whole without hashing
 };
 
 }  // namespace rotorlab

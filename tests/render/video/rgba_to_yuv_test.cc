@@ -77,7 +77,9 @@ void expect_equal_to_whole_frames(int w, int h) {
   Planes planes(w, h);
   const std::vector<std::vector<std::pair<int, int>>> changes = {
       {},         {{0, 1}},   {{h - 1, h}}, {{15, 17}}, {{40, 41}, {70, 90}}, {{0, h}},  {},
-      {{3, 5}},   {{31, 33}}, {{h - 20, h - 3}}, {{16, 32}, {48, 64}}, {{100, 102}}};
+      {{3, 5}},   {{31, 33}}, {{h - 20, h - 3}}, {{16, 32}, {48, 64}}, {{100, 102}},
+      {{0, h}},   {{0, h}},   {},           {{5, 9}},   {},                   {{0, h}},  {},
+      {{60, 61}}, {},         {{0, 1}},     {},         {{h - 2, h}}};  // moving, then still again
   std::vector<std::vector<std::pair<int, int>>> all = changes;
   for (int k = 0; k < 24; ++k) {  // bands of random places and heights: more run heights than contexts kept
     const int first = int(rng() % unsigned(h)), rows = 1 + int(rng() % unsigned(std::max(1, h / 3)));
@@ -164,6 +166,34 @@ TEST(RgbaToYuv420, RefusesOddSizesAndFramesOfAnotherSize) {
   RgbaToYuv420 converter(320, 180);
   Planes planes(320, 180);
   EXPECT_THROW(planes.convert_with(converter, Image(320, 182)), std::invalid_argument);
+}
+
+
+// A frame that changed in every tile is followed by kUnhashedFrames converted whole without hashing; the
+// next is hashed (and converted whole, having nothing to compare with), and from the one after it only the
+// changed tiles are converted again.
+TEST(RgbaToYuv420, AfterAFrameChangedEverywhereConvertsWholeFramesUnhashedThenTilesAgain) {
+  std::mt19937 rng(5);
+  const int w = 320, h = 180, tiles = (h + RgbaToYuv420::kTileRows - 1) / RgbaToYuv420::kTileRows;
+  Image image(w, h);
+  scribble(image, 0, h, rng);
+  RgbaToYuv420 converter(w, h);
+  Planes planes(w, h);
+  planes.convert_with(converter, image);  // first frame: hashed, converted whole
+  scribble(image, 0, h, rng);
+  planes.convert_with(converter, image);  // changed everywhere
+  EXPECT_EQ(converter.tiles_hashed(), 2 * tiles);
+  EXPECT_EQ(converter.rows_converted(), 2 * h);
+  for (int k = 0; k < RgbaToYuv420::kUnhashedFrames; ++k) planes.convert_with(converter, image);  // unchanged
+  EXPECT_EQ(converter.tiles_hashed(), 2 * tiles);
+  EXPECT_EQ(converter.rows_converted(), (2 + RgbaToYuv420::kUnhashedFrames) * h);
+  planes.convert_with(converter, image);  // hashed again, nothing to compare with
+  EXPECT_EQ(converter.tiles_hashed(), 3 * tiles);
+  EXPECT_EQ(converter.rows_converted(), (3 + RgbaToYuv420::kUnhashedFrames) * h);
+  planes.convert_with(converter, image);  // compared: nothing changed
+  EXPECT_EQ(converter.tiles_hashed(), 4 * tiles);
+  EXPECT_EQ(converter.rows_converted(), (3 + RgbaToYuv420::kUnhashedFrames) * h);
+  EXPECT_TRUE(planes.pixels(0) == whole_frame(image).pixels(0));
 }
 
 }  // namespace
