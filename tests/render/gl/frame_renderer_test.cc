@@ -392,10 +392,6 @@ TEST(FrameRendererBackground, StillCameraFramesEqualFreshlyDrawnOnes) {
 namespace rotorlab {
 namespace {
 
-// Layered MSAA in bands (a multisampled buffer of fewer rows than a large frame, the layer drawn band by band)
-// must give the picture of the one-band render: every band copied from the base, drawn with the meshes in the
-// right rows and resolved back. Only rasterisation rounding may differ (the viewport is shifted by whole rows):
-// a few edge pixels, never a missing or displaced part.
 // The layered MSAA (only the meshes' rectangles multisampled, copied in and resolved by shaders) gives
 // what multisampling the whole frame gives, where the driver resolves it: the ground and sky are shaded once
 // a pixel either way. Frames of a moving camera with the trail and the reference path across them (dozens
@@ -430,6 +426,10 @@ TEST(FrameRendererLayer, MultisampledLayerGivesTheWholeFrameMultisampledPicture)
   }
 }
 
+// Layered MSAA in bands (a multisampled buffer of fewer rows than a large frame, the layer drawn band by band)
+// must give the picture of the one-band render: every band copied from the base, drawn with the meshes in the
+// right rows and resolved back. Only rasterisation rounding may differ (the viewport is shifted by whole rows):
+// a few edge pixels, never a missing or displaced part.
 TEST(FrameRendererBands, BandedLayerGivesTheOneBandPicture) {
   const TrajectorySampler traj(demo_flight_table({}), "flight");
   CameraPose camera;

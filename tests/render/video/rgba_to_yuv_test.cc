@@ -168,7 +168,6 @@ TEST(RgbaToYuv420, RefusesOddSizesAndFramesOfAnotherSize) {
   EXPECT_THROW(planes.convert_with(converter, Image(320, 182)), std::invalid_argument);
 }
 
-
 // A frame that changed in every tile is followed by kUnhashedFrames converted whole without hashing; the
 // next is hashed (and converted whole, having nothing to compare with), and from the one after it only the
 // changed tiles are converted again.
