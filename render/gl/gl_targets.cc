@@ -240,11 +240,16 @@ void FrameTargets::begin_band(int index) {
   copy.use();
   copy.set("u_dy_px", dy);
   copy.set("u_base", kRectsTextureUnit);
+  GLint depth_func = GL_LESS;
+  GLboolean depth_test = GL_FALSE;
+  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+  glGetBooleanv(GL_DEPTH_TEST, &depth_test);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);
   glDepthMask(GL_TRUE);
   draw_band_rects(copy, GL_TEXTURE_2D, programs_.fxaa ? scene_texture_ : base_texture_, band_rows_, dy);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(GLenum(depth_func));  // the caller's depth test, as it was
+  if (!depth_test) glDisable(GL_DEPTH_TEST);
   glViewport(0, -dy, width_, height_);
   glEnable(GL_SCISSOR_TEST);  // nothing outside the band is copied back
   scissor(band_);
